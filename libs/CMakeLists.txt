@@ -1,0 +1,3 @@
+add_subdirectory(crane)
+add_subdirectory(physics)
+add_subdirectory(config)

@@ -1,0 +1,12 @@
+include(GoogleTest)
+# rig_add_test(NAME src... LIBS lib...): one GoogleTest binary, its tests registered with ctest.
+function(rig_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE RIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+add_subdirectory(crane)
+add_subdirectory(physics)
+add_subdirectory(config)

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package the rig needs to build, test and run. Idempotent.
+# Run as root (or with sudo available).
+set -euo pipefail
+SUDO=""
+if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
+PKGS=(
+  build-essential cmake pkg-config git
+  libode-dev            # rigid-body dynamics of the suspension model
+  liblcm-dev liblcm-bin # LCM transport, lcm-gen and lcm-logger
+  libeigen3-dev         # kinematics linear algebra
+  libyaml-cpp-dev       # scenario / plan / mapping configs
+  nlohmann-json3-dev    # summary JSON output
+  libsdl2-dev           # windows and gamepad input
+  libimgui-dev          # console panels (SDL2 + OpenGL3 backends)
+  libstb-dev            # PNG output of screenshots
+  libgl-dev libegl-dev libgl1-mesa-dri libegl-mesa0 # OpenGL / EGL (Mesa llvmpipe)
+  xvfb xauth            # virtual display for headless runs
+  libgtest-dev libgmock-dev googletest libbenchmark-dev # tests and benchmarks
+  iproute2 util-linux   # private network namespaces for LCM traffic
+  python3               # launcher and report scripts
+)
+missing=()
+for p in "${PKGS[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "install_deps: installing ${missing[*]}"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+else
+  echo "install_deps: all packages present"
+fi
