@@ -1,0 +1,41 @@
+# The scripted trainees of the full tailing lift (configs/tailing_lift.yaml).
+# Steps run in order; a step waits for its at_s and its `when` condition.
+# Stick values are fractions of each axis's max speed in the operator's sense.
+plan:
+  name: tailing-lift
+  end_time_s: 1200
+  steps:
+    # 1. Tie both rigs.
+    - {at_s: 1.0, crane: main, action: tie}
+    - {crane: tail, action: tie}
+    # 2. Lift together clear of the saddles.
+    - {at_s: 2.0, crane: main, action: goto, axis: hoist, delta_m: -1.0, max_rate: 0.4, ramp_s: 2.0}
+    - {crane: tail, action: goto, axis: hoist, delta_m: -1.0, max_rate: 0.4, ramp_s: 2.0}
+    - {when: reached, timeout_s: 60}
+    - {when: settled_below_m_s, value: 0.01, timeout_s: 60}
+    # 3. Main hoists the top; the tail walks in keeping its line plumb and the tail 1 m up.
+    - {crane: tail, action: keep_plumb, max_rate: 1.0}
+    - {crane: tail, action: keep_clearance, clearance_m: 1.0, max_rate: 1.0}
+    - {crane: main, action: goto, axis: hoist, target_m: 24.4, max_rate: 1.0, ramp_s: 5.0}
+    # 4. Near vertical the tail pays out, still following plumb, until the main crane carries it
+    #    all; then the tail lets go and backs off, and the main crane lifts 1.5 m clear.
+    - {crane: main, when: reached, timeout_s: 400}
+    - {when: tilt_above_deg, value: 88.0, timeout_s: 120}
+    - {crane: tail, action: goto, axis: hoist, delta_m: 1.0, max_rate: 0.2, ramp_s: 2.0}
+    - {crane: tail, when: reached, timeout_s: 60}
+    - {when: settled_below_m_s, value: 0.01, timeout_s: 120}
+    - {crane: tail, action: release}
+    - {crane: tail, action: stop}
+    - {crane: tail, action: goto, axis: travel, delta_m: -6.0, max_rate: 0.5, ramp_s: 3.0}
+    - {crane: main, action: goto, axis: hoist, delta_m: -1.5, max_rate: 0.5, ramp_s: 3.0}
+    - {crane: main, when: reached, timeout_s: 60}
+    - {when: settled_below_m_s, value: 0.02, timeout_s: 120}
+    # 5. Main slews over the foundation and sets the vessel down.
+    - {crane: main, action: goto, axis: slew, target_deg: 40.0, max_rate: 0.8, ramp_s: 13.0}
+    - {crane: main, when: reached, timeout_s: 200}
+    - {when: settled_below_m_s, value: 0.03, timeout_s: 200}
+    - {crane: main, action: goto, axis: hoist, delta_m: 3.0, max_rate: 0.2, ramp_s: 3.0}
+    - {when: load_supported_above, value: 0.9, timeout_s: 200}
+    - {crane: main, action: stop}
+    - {when: settled_below_m_s, value: 0.01, timeout_s: 60}
+    - {action: end}

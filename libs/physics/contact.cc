@@ -1,0 +1,159 @@
+#include "physics/contact.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace rig::physics {
+namespace {
+
+constexpr int kMaxContactsPerPair = 16;
+
+GeomTag TagOf(dGeomID geom) {
+  const void* data = dGeomGetData(geom);
+  return data ? *static_cast<const GeomTag*>(data) : GeomTag{};
+}
+
+bool IsRigging(GeomKind k) {
+  return k == GeomKind::kRopePiece || k == GeomKind::kHookBlock || k == GeomKind::kSpreader;
+}
+
+bool IsSupport(GeomKind k) {
+  return k == GeomKind::kSaddle || k == GeomKind::kFoundation;
+}
+
+// Pairs that never produce contacts: parts of one crane's own rig touching each other (the rope
+// folds onto its hook when slack), and kinematic parts against the ground or each other's crane
+// body (they cannot react).
+bool Ignored(const GeomTag& a, const GeomTag& b) {
+  if (IsRigging(a.kind) && IsRigging(b.kind) && a.crane_index == b.crane_index) return true;
+  // A crane's own boom against its own boom segments or its own hoist rope and hook (the line
+  // leaves the boom tip sheave; contact there is the rope running over the sheave).
+  if (a.crane_index == b.crane_index && a.crane_index >= 0 &&
+      ((a.kind == GeomKind::kBoom && (b.kind == GeomKind::kBoom || IsRigging(b.kind))) ||
+       (b.kind == GeomKind::kBoom && IsRigging(a.kind)))) {
+    return true;
+  }
+  return false;
+}
+
+// Whether a touching pair is a clash a lift planner must hear about.
+bool IsClash(const GeomTag& a, const GeomTag& b) {
+  const GeomKind x = a.kind, y = b.kind;
+  if (IsSupport(x) || IsSupport(y)) {
+    // Load resting on saddles or set on the foundation is the plan; anything else there clashes.
+    return !(x == GeomKind::kLoad || y == GeomKind::kLoad);
+  }
+  if ((x == GeomKind::kLoad && IsRigging(y)) || (y == GeomKind::kLoad && IsRigging(x))) {
+    return false;  // a sling or hook touching the load it carries
+  }
+  return true;
+}
+
+uint64_t PairKey(dGeomID a, dGeomID b) {
+  uint64_t x = reinterpret_cast<uintptr_t>(a), y = reinterpret_cast<uintptr_t>(b);
+  if (x > y) std::swap(x, y);
+  // Geoms are heap objects: the low bits carry little information. Mix both into one key.
+  return (x * 0x9E3779B97F4A7C15ull) ^ (y + 0x632BE59BD9B4E019ull + (x << 6) + (x >> 2));
+}
+
+}  // namespace
+
+std::string DescribeGeom(const GeomTag& tag, const std::vector<std::string>& crane_names) {
+  std::string name;
+  if (tag.crane_index >= 0 && tag.crane_index < static_cast<int>(crane_names.size())) {
+    name = crane_names[tag.crane_index] + "/";
+  }
+  name += GeomKindName(tag.kind);
+  if (tag.kind == GeomKind::kSteel || tag.kind == GeomKind::kRopePiece ||
+      tag.kind == GeomKind::kBoom || tag.kind == GeomKind::kSaddle) {
+    name += "/" + std::to_string(tag.index);
+  }
+  return name;
+}
+
+ContactTracker::ContactTracker() {
+  touching_prev_.reserve(1024);
+  touching_now_.reserve(1024);
+  events_.reserve(4096);
+  scratch_.resize(kMaxContactsPerPair);
+}
+
+void ContactTracker::Begin(dWorldID world, dJointGroupID group, const ContactSettings& settings,
+                           double time_s) {
+  world_ = world;
+  group_ = group;
+  settings_ = settings;
+  time_s_ = time_s;
+  touching_now_.clear();
+  contact_points_ = 0;
+}
+
+void ContactTracker::End() {
+  std::sort(touching_now_.begin(), touching_now_.end());
+  touching_now_.erase(std::unique(touching_now_.begin(), touching_now_.end()), touching_now_.end());
+  touching_prev_.swap(touching_now_);
+}
+
+bool ContactTracker::WasTouching(uint64_t key) const {
+  return std::binary_search(touching_prev_.begin(), touching_prev_.end(), key);
+}
+
+void ContactTracker::TruncateEvents(size_t n, int64_t clash_count) {
+  if (n < events_.size()) events_.resize(n);
+  clash_count_ = clash_count;
+}
+
+void ContactTracker::NearCallback(void* self, dGeomID o1, dGeomID o2) {
+  static_cast<ContactTracker*>(self)->Handle(o1, o2);
+}
+
+void ContactTracker::Handle(dGeomID g1, dGeomID g2) {
+  if (dGeomIsSpace(g1) || dGeomIsSpace(g2)) {  // space against space: descend into it
+    dSpaceCollide2(g1, g2, this, &ContactTracker::NearCallback);
+    return;
+  }
+  dBodyID b1 = dGeomGetBody(g1), b2 = dGeomGetBody(g2);
+  if (b1 && b1 == b2) return;
+  if (b1 && b2 && dAreConnectedExcluding(b1, b2, dJointTypeContact)) return;
+  const GeomTag t1 = TagOf(g1), t2 = TagOf(g2);
+  if (Ignored(t1, t2)) return;
+  const bool dynamic1 = b1 && !dBodyIsKinematic(b1);
+  const bool dynamic2 = b2 && !dBodyIsKinematic(b2);
+
+  const int max_contacts = std::clamp(settings_.max_contacts_per_pair, 1, kMaxContactsPerPair);
+  const int n = dCollide(g1, g2, max_contacts, &scratch_[0].geom, sizeof(dContact));
+  if (n <= 0) return;
+
+  const uint64_t key = PairKey(g1, g2);
+  touching_now_.push_back(key);
+  contact_points_ += n;
+  if (!WasTouching(key)) {
+    CollisionEvent event;
+    event.time_s = time_s_;
+    event.a = t1;
+    event.b = t2;
+    int deepest = 0;
+    for (int i = 1; i < n; ++i) {
+      if (scratch_[i].geom.depth > scratch_[deepest].geom.depth) deepest = i;
+    }
+    const dContactGeom& c = scratch_[deepest].geom;
+    event.position_m = Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]);
+    event.depth_m = c.depth;
+    event.clash = IsClash(t1, t2);
+    if (event.clash) ++clash_count_;
+    events_.push_back(event);
+  }
+
+  if (!dynamic1 && !dynamic2) return;  // kinematic or static on both sides: report only
+  for (int i = 0; i < n; ++i) {
+    dContact& contact = scratch_[i];
+    contact.surface.mode = dContactSoftERP | dContactSoftCFM | dContactApprox1;
+    contact.surface.mu = settings_.mu;
+    contact.surface.soft_erp = settings_.erp;
+    contact.surface.soft_cfm = settings_.cfm;
+    dJointID joint = dJointCreateContact(world_, group_, &contact);
+    dJointAttach(joint, dynamic1 ? b1 : nullptr, dynamic2 ? b2 : nullptr);
+  }
+}
+
+}  // namespace rig::physics

@@ -1,0 +1,204 @@
+#include "physics/plan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace rig::physics {
+namespace {
+
+constexpr double kArrivedTolerance[crane::kAxisCount] = {2e-3, 2e-4, 2e-4, 2e-3};  // m, rad, rad, m
+constexpr double kPlumbGain_1_s = 0.4;      // travel speed per metre of hoist-line offset
+constexpr double kClearanceGain_1_s = 0.5;  // hoist speed per metre of clearance error
+
+// Axis sense -> operator sense factor (travel +, slew +, luff = -boom_up, hoist = -hoist_up).
+constexpr double kOperatorSign[crane::kAxisCount] = {1.0, 1.0, -1.0, -1.0};
+
+const char* ActionName(PlanAction a) {
+  switch (a) {
+    case PlanAction::kNone: return "wait";
+    case PlanAction::kTie: return "tie";
+    case PlanAction::kRelease: return "release";
+    case PlanAction::kDrive: return "drive";
+    case PlanAction::kGoto: return "goto";
+    case PlanAction::kKeepPlumb: return "keep_plumb";
+    case PlanAction::kKeepClearance: return "keep_clearance";
+    case PlanAction::kStop: return "stop";
+    case PlanAction::kEnd: return "end";
+  }
+  return "?";
+}
+
+}  // namespace
+
+PlanRunner::PlanRunner(const Plan& plan, const Simulation& sim)
+    : plan_(plan), drivers_(sim.crane_count()) {}
+
+bool PlanRunner::ConditionMet(const PlanStep& step, const Simulation& sim) const {
+  switch (step.condition) {
+    case PlanCondition::kNone:
+      return true;
+    case PlanCondition::kReached: {
+      const int only = step.crane.empty() ? -1 : sim.CraneIndex(step.crane);
+      for (int c = 0; c < sim.crane_count(); ++c) {
+        if (only >= 0 && c != only) continue;
+        for (const AxisBehaviour& a : drivers_[c].axes) {
+          if (a.mode == AxisBehaviour::kGoto && !a.arrived) return false;
+        }
+      }
+      return true;
+    }
+    case PlanCondition::kTiltAbove:
+      return sim.load_tilt_rad() * 180.0 / M_PI > step.condition_value;
+    case PlanCondition::kSettled: {
+      const dReal* v = dBodyGetLinearVel(sim.suspension().load());
+      return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) < step.condition_value;
+    }
+    case PlanCondition::kLoadSupported: {
+      double slings_up = 0.0;
+      for (int c = 0; c < sim.crane_count(); ++c) {
+        for (size_t s = 0; s < sim.suspension().rig(c).slings.size(); ++s) {
+          slings_up += sim.suspension().SlingForceOnLoad_n(c, static_cast<int>(s)).z();
+        }
+      }
+      return 1.0 - slings_up / sim.load_weight_n() > step.condition_value;
+    }
+  }
+  return false;
+}
+
+void PlanRunner::Apply(const PlanStep& step, Simulation* sim) {
+  const int c = step.crane.empty() ? -1 : sim->CraneIndex(step.crane);
+  char text[200];
+  std::snprintf(text, sizeof text, "t=%.3f s line %d: %s %s", sim->time_s(), step.line,
+                step.crane.empty() ? "plan" : step.crane.c_str(), ActionName(step.action));
+  log_.push_back(text);
+  if (step.action == PlanAction::kEnd) {
+    ended_ = true;
+    return;
+  }
+  if (step.action == PlanAction::kNone) return;
+  if (c < 0) {
+    failure_ = "line " + std::to_string(step.line) + ": unknown crane '" + step.crane + "'";
+    return;
+  }
+  CraneDriver& d = drivers_[c];
+  const auto& q = sim->control(c).joints.position;
+  switch (step.action) {
+    case PlanAction::kTie:
+      if (!sim->Tie(c)) {
+        failure_ = "line " + std::to_string(step.line) + ": slings of '" + step.crane + "' do not reach their lugs";
+      }
+      break;
+    case PlanAction::kRelease:
+      sim->Release(c);
+      break;
+    case PlanAction::kDrive: {
+      const double sticks[crane::kAxisCount] = {step.sticks.travel_forward, step.sticks.slew_left,
+                                                step.sticks.boom_up, step.sticks.hoist_up};
+      for (int a = 0; a < crane::kAxisCount; ++a) {
+        d.axes[a] = {AxisBehaviour::kFixed, sticks[a] * kOperatorSign[a], 1.0, step.ramp_s, true};
+      }
+      break;
+    }
+    case PlanAction::kGoto:
+      d.axes[step.axis] = {AxisBehaviour::kGoto, step.relative ? q[step.axis] + step.target : step.target,
+                           step.max_rate, step.ramp_s, false};
+      break;
+    case PlanAction::kKeepPlumb:
+      d.axes[crane::kTravel] = {AxisBehaviour::kPlumb, 0.0, step.max_rate, step.ramp_s, true};
+      break;
+    case PlanAction::kKeepClearance:
+      d.axes[crane::kHoist] = {AxisBehaviour::kClearance, step.clearance_m, step.max_rate, step.ramp_s, true};
+      break;
+    case PlanAction::kStop:
+      for (AxisBehaviour& a : d.axes) a = AxisBehaviour{};
+      break;
+    default:
+      break;
+  }
+}
+
+void PlanRunner::Drive(Simulation* sim) {
+  const double dt = sim->dt_s();
+  for (int c = 0; c < sim->crane_count(); ++c) {
+    CraneDriver& d = drivers_[c];
+    const auto& limits = sim->scenario().cranes[c].crane.axes;
+    const auto& joints = sim->control(c).joints;
+    const CraneReadings& r = sim->readings(c);
+    std::array<double, crane::kAxisCount> want{};  // axis sense, fraction of max speed
+    for (int a = 0; a < crane::kAxisCount; ++a) {
+      AxisBehaviour& b = d.axes[a];
+      const double vmax = limits[a].max_speed;
+      switch (b.mode) {
+        case AxisBehaviour::kIdle:
+          break;
+        case AxisBehaviour::kFixed:
+          want[a] = b.value;
+          break;
+        case AxisBehaviour::kGoto: {
+          const double error = b.value - joints.position[a];
+          // Deceleration the trainee can count on: the crane's, or the stick ramp's if slower.
+          double decel = limits[a].max_accel;
+          if (b.ramp_s > 0.0) decel = std::min(decel, vmax / b.ramp_s);
+          const double v = std::min({b.max_rate * vmax, 0.8 * std::sqrt(2.0 * decel * std::abs(error)),
+                                     2.0 * std::abs(error)});
+          want[a] = std::copysign(v / vmax, error);
+          b.arrived = std::abs(error) < kArrivedTolerance[a] && std::abs(joints.velocity[a]) < 0.05 * vmax;
+          if (b.arrived) want[a] = 0.0;
+          break;
+        }
+        case AxisBehaviour::kPlumb: {
+          const double heading = sim->scenario().cranes[c].crane.geometry.theta1_rad;
+          const Eigen::Vector2d along(std::cos(heading), std::sin(heading));
+          const double offset = (r.hook_world_m - r.boom.tip_world_m).head<2>().dot(along);
+          want[a] = std::clamp(kPlumbGain_1_s * offset / vmax, -b.max_rate, b.max_rate);
+          break;
+        }
+        case AxisBehaviour::kClearance: {
+          const double error = sim->load_clearance_m() - b.value;  // + = too high: pay out
+          want[a] = std::clamp(kClearanceGain_1_s * error / vmax, -b.max_rate, b.max_rate);
+          break;
+        }
+      }
+      // The stick moves from where it is toward the wanted position no faster than the ramp.
+      const double step = b.ramp_s > 0.0 ? dt / b.ramp_s : 1.0;
+      d.stick[a] += std::clamp(want[a] - d.stick[a], -step, step);
+    }
+    crane::OperatorCommand cmd;
+    cmd.travel_forward = d.stick[crane::kTravel] * kOperatorSign[crane::kTravel];
+    cmd.slew_left = d.stick[crane::kSlew] * kOperatorSign[crane::kSlew];
+    cmd.boom_up = d.stick[crane::kLuff] * kOperatorSign[crane::kLuff];
+    cmd.hoist_up = d.stick[crane::kHoist] * kOperatorSign[crane::kHoist];
+    sim->SetCommand(c, cmd);
+  }
+}
+
+bool PlanRunner::Update(Simulation* sim) {
+  if (ended_ || failed()) return false;
+  if (sim->time_s() >= plan_.end_time_s) {
+    ended_ = true;
+    return false;
+  }
+  while (cursor_ < plan_.steps.size()) {
+    const PlanStep& step = plan_.steps[cursor_];
+    if (sim->time_s() + 1e-9 < step.at_s) break;
+    if (wait_started_s_ < 0.0) wait_started_s_ = sim->time_s();
+    if (!ConditionMet(step, *sim)) {
+      if (sim->time_s() - wait_started_s_ > step.timeout_s) {
+        failure_ = "line " + std::to_string(step.line) + ": condition not met within " +
+                   std::to_string(step.timeout_s) + " s";
+        return false;
+      }
+      break;
+    }
+    wait_started_s_ = -1.0;
+    Apply(step, sim);
+    ++cursor_;
+    if (ended_ || failed()) return false;
+  }
+  Drive(sim);
+  return true;
+}
+
+}  // namespace rig::physics

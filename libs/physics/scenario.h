@@ -1,0 +1,89 @@
+// The loaded scenario: everything that is constant during a session (the model, in MuJoCo's
+// sense). Built from configs/ by libs/config, then never modified.
+#pragma once
+
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "crane/crane_params.h"
+#include "physics/steel_scene.h"
+
+namespace rig::physics {
+
+// Hook block, spreader bar and slings of one crane: crane -> rope -> hook -> spreader -> lugs.
+struct RiggingParams {
+  Eigen::Vector3d hook_block_size_m = Eigen::Vector3d(1.0, 0.8, 1.6);  // box, z = rope axis
+  double spreader_length_m = 0.0;     // 0 = no spreader bar: slings hang from the hook
+  double spreader_mass_kg = 0.0;
+  double spreader_section_m = 0.5;    // square section of the bar
+  double sling_length_m = 3.0;        // spreader end (or hook bottom) to lug
+  std::vector<std::string> lugs;      // load lugs this crane's slings tie to (1 or 2)
+};
+
+struct CraneSetup {
+  crane::CraneParams crane;
+  RiggingParams rigging;
+  std::array<double, crane::kAxisCount> initial_joints{};  // axis sense (travel, slew, luff, rope)
+};
+
+struct Lug {
+  std::string name;
+  Eigen::Vector3d position_load_m = Eigen::Vector3d::Zero();  // in the load frame (z = axis)
+};
+
+// The lifted object: a cylindrical vessel. Load frame: origin at the centre of the cylinder,
+// z along the axis from the tail (bottom) to the top.
+struct LoadParams {
+  std::string name = "vessel";
+  double mass_kg = 120000.0;
+  double length_m = 30.0;
+  double diameter_m = 4.5;
+  Eigen::Vector3d cog_load_m = Eigen::Vector3d::Zero();  // centre of mass, load frame
+  Eigen::Vector3d initial_position_m = Eigen::Vector3d(0.0, 0.0, 3.25);  // cylinder centre, world
+  double initial_heading_rad = 0.0;   // horizontal direction of the axis (tail -> top)
+  double initial_tilt_rad = 0.0;      // axis above the horizontal
+  double drag_coefficient = 0.8;      // cross-flow drag of the cylinder
+  std::vector<Lug> lugs;
+};
+
+struct BoxSite {
+  Eigen::Vector3d center_m = Eigen::Vector3d::Zero();  // world
+  Eigen::Vector3d size_m = Eigen::Vector3d::Ones();
+};
+
+struct WindParams {
+  double speed_m_s = 0.0;          // steady wind speed at the load
+  double direction_rad = 0.0;      // direction the wind blows TOWARD, from world +x, CCW
+  double air_density_kg_m3 = 1.225;
+};
+
+// Integrator and guard settings. Defaults are the ones the tests and benchmarks use.
+struct SimParams {
+  double dt_s = 1e-3;                 // fixed physics step
+  double gravity_m_s2 = 9.80665;
+  int rope_pieces = 10;               // rigid bead bodies per hoist rope
+  double erp = 0.2;                   // ODE error reduction per step
+  double cfm = 1e-10;                 // ODE constraint force mixing
+  double contact_mu = 0.6;            // friction coefficient steel on steel / timber
+  double contact_erp = 0.2;
+  double contact_cfm = 1e-8;
+  int max_contacts_per_pair = 4;
+  double guard_joint_error_m = 0.05;  // numerical guard: stop if any joint separates further
+  double rope_damping_n_s_m = 0.0;    // viscous damping of rope beads against the air
+};
+
+struct Scenario {
+  std::string name = "scenario";
+  std::string source_file;            // for error messages
+  SimParams sim;
+  std::vector<CraneSetup> cranes;     // 0 = main, 1 = tail
+  LoadParams load;
+  std::vector<BoxSite> saddles;
+  BoxSite foundation;                 // set-down target: top centre = center_m + size_m.z/2
+  WindParams wind;
+  std::vector<SteelElement> steel;    // generated from the scene file
+  std::string scene_file;
+};
+
+}  // namespace rig::physics

@@ -1,0 +1,331 @@
+#include "physics/simulation.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+
+namespace rig::physics {
+namespace {
+
+constexpr double kTieTolerance_m = 1.0;
+
+double WrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
+Eigen::Matrix3d InitialLoadRotation(const LoadParams& p) {
+  return (Eigen::AngleAxisd(p.initial_heading_rad, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(M_PI / 2 - p.initial_tilt_rad, Eigen::Vector3d::UnitY()))
+      .toRotationMatrix();
+}
+
+class Fnv1a {
+ public:
+  void Add(const void* data, size_t n) {
+    const auto* p = static_cast<const uint8_t*>(data);
+    for (size_t i = 0; i < n; ++i) {
+      hash_ ^= p[i];
+      hash_ *= 0x100000001b3ull;
+    }
+  }
+  void Add(double v) { Add(&v, sizeof v); }
+  void Add(int64_t v) { Add(&v, sizeof v); }
+  uint64_t value() const { return hash_; }
+
+ private:
+  uint64_t hash_ = 0xcbf29ce484222325ull;
+};
+
+}  // namespace
+
+void ResolveInitialJoints(Scenario* scenario) {
+  const LoadParams& load = scenario->load;
+  const Eigen::Matrix3d rot = InitialLoadRotation(load);
+  for (CraneSetup& setup : scenario->cranes) {
+    const crane::CraneGeometry& g = setup.crane.geometry;
+    auto& q = setup.initial_joints;
+    std::vector<Eigen::Vector3d> lugs;
+    for (const std::string& name : setup.rigging.lugs) {
+      for (const Lug& lug : load.lugs) {
+        if (lug.name == name) lugs.push_back(load.initial_position_m + rot * lug.position_load_m);
+      }
+    }
+    if (lugs.empty()) {
+      throw std::invalid_argument("crane '" + setup.crane.name + "': no lugs to rig to");
+    }
+    Eigen::Vector3d mid = Eigen::Vector3d::Zero();
+    for (const auto& l : lugs) mid += l;
+    mid /= static_cast<double>(lugs.size());
+    const double travel = std::isnan(q[crane::kTravel]) ? 0.0 : q[crane::kTravel];
+    q[crane::kTravel] = travel;
+    const double bx = g.x0_m + travel * std::cos(g.theta1_rad);
+    const double by = g.y0_m + travel * std::sin(g.theta1_rad);
+    const double dx = mid.x() - bx, dy = mid.y() - by;
+    const double r = std::hypot(dx, dy);
+    if (std::isnan(q[crane::kLuff])) {
+      if (r <= std::abs(g.d3_m)) {
+        throw std::invalid_argument("crane '" + setup.crane.name + "': lugs inside the lateral offset");
+      }
+      const double s3 = (g.a2_m + std::sqrt(r * r - g.d3_m * g.d3_m)) / g.d4_m;
+      if (s3 <= 0.0 || s3 >= 1.0) {
+        throw std::invalid_argument("crane '" + setup.crane.name + "': boom cannot reach radius " +
+                                    std::to_string(r) + " m");
+      }
+      q[crane::kLuff] = std::asin(s3);
+    }
+    if (std::isnan(q[crane::kSlew])) {
+      const double u = g.a2_m - std::sin(q[crane::kLuff]) * g.d4_m, v = -g.d3_m;
+      q[crane::kSlew] = WrapAngle(std::atan2(dy, dx) - std::atan2(v, u) - g.theta1_rad);
+    }
+    if (std::isnan(q[crane::kHoist])) {
+      const crane::BoomPose pose = crane::ComputeBoomPose(g, q);
+      const RiggingParams& rp = setup.rigging;
+      // Height of the sling tops below the tip for rope length 0.
+      double top_below_tip = rp.hook_block_size_m.z();
+      if (rp.spreader_length_m > 0.0) top_below_tip += 0.5 * rp.spreader_section_m;
+      double drop = 0.0;  // average vertical sling extent
+      for (size_t s = 0; s < lugs.size(); ++s) {
+        Eigen::Vector3d top = pose.tip_world_m;
+        if (rp.spreader_length_m > 0.0 && lugs.size() == 2) {
+          const Eigen::Vector3d dir = (lugs[1] - lugs[0]).normalized();
+          top += (s == 0 ? -0.5 : 0.5) * rp.spreader_length_m * dir;
+        }
+        const double h = std::hypot(top.x() - lugs[s].x(), top.y() - lugs[s].y());
+        if (h >= rp.sling_length_m) {
+          throw std::invalid_argument("crane '" + setup.crane.name + "': sling too short for its lug");
+        }
+        drop += std::sqrt(rp.sling_length_m * rp.sling_length_m - h * h) + lugs[s].z();
+      }
+      drop /= static_cast<double>(lugs.size());
+      q[crane::kHoist] = pose.tip_world_m.z() - top_below_tip - drop;
+      if (q[crane::kHoist] <= 0.5) {
+        throw std::invalid_argument("crane '" + setup.crane.name + "': boom tip too low for its rigging");
+      }
+    }
+  }
+}
+
+Simulation::Simulation(const Scenario& scenario, BroadPhase broad_phase) : scenario_(scenario) {
+  std::vector<Eigen::Vector3d> tips;
+  std::vector<double> ropes;
+  for (const CraneSetup& setup : scenario.cranes) {
+    for (double v : setup.initial_joints) {
+      if (!std::isfinite(v)) {
+        throw std::invalid_argument("crane '" + setup.crane.name +
+                                    "': initial joints unresolved (call ResolveInitialJoints)");
+      }
+    }
+    controllers_.emplace_back(setup.crane.axes);
+    charts_.emplace_back(setup.crane.load_chart);
+    CraneControl control;
+    control.joints.position = setup.initial_joints;
+    state_.cranes.push_back(control);
+    state_.stats.emplace_back();
+    tips.push_back(crane::ComputeBoomPose(setup.crane.geometry, setup.initial_joints).tip_world_m);
+    ropes.push_back(setup.initial_joints[crane::kHoist]);
+  }
+  suspension_ = std::make_unique<Suspension>(scenario, tips, ropes, broad_phase);
+  readings_.resize(scenario.cranes.size());
+  for (int i = 0; i < crane_count(); ++i) {
+    const auto pose = crane::ComputeBoomPose(scenario.cranes[i].crane.geometry, state_.cranes[i].joints.position);
+    suspension_->SetBoomLine(i, pose.foot_world_m, pose.tip_world_m);
+  }
+  UpdateReadings();
+}
+
+int Simulation::CraneIndex(const std::string& name) const {
+  for (int i = 0; i < crane_count(); ++i) {
+    if (scenario_.cranes[i].crane.name == name) return i;
+  }
+  return -1;
+}
+
+std::vector<std::string> Simulation::crane_names() const {
+  std::vector<std::string> names;
+  for (const CraneSetup& s : scenario_.cranes) names.push_back(s.crane.name);
+  return names;
+}
+
+void Simulation::SetCommand(int crane, const crane::OperatorCommand& command) {
+  CraneControl& c = state_.cranes.at(crane);
+  crane::OperatorCommand clean;
+  clean.travel_forward = crane::SanitizeRate(command.travel_forward, &c.command_stats);
+  clean.slew_left = crane::SanitizeRate(command.slew_left, &c.command_stats);
+  clean.boom_up = crane::SanitizeRate(command.boom_up, &c.command_stats);
+  clean.hoist_up = crane::SanitizeRate(command.hoist_up, &c.command_stats);
+  c.command = clean;
+}
+
+void Simulation::SetHeld(int crane, bool held) { state_.cranes.at(crane).held = held; }
+
+void Simulation::SetEStop(int crane, bool e_stop) {
+  CraneControl& c = state_.cranes.at(crane);
+  c.e_stop = e_stop;
+  if (e_stop) crane::AxisController::StopNow(&c.joints);
+}
+
+bool Simulation::Tie(int crane) {
+  const bool ok = suspension_->Tie(crane, kTieTolerance_m);
+  readings_[crane].tied_slings = suspension_->TiedSlings(crane);
+  return ok;
+}
+
+void Simulation::Release(int crane) {
+  suspension_->Release(crane);
+  state_.stats[crane].released_at_s = state_.time_s;
+  readings_[crane].tied_slings = 0;
+}
+
+bool Simulation::Step() {
+  if (state_.stopped) return false;
+  const double dt = scenario_.sim.dt_s;
+  for (int i = 0; i < crane_count(); ++i) {
+    CraneControl& c = state_.cranes[i];
+    std::array<double, crane::kAxisCount> rates{};
+    if (!c.held && !c.e_stop) rates = crane::ToAxisRates(c.command, &c.command_stats);
+    const double travel_before = c.joints.position[crane::kTravel];
+    if (c.e_stop) {
+      crane::AxisController::StopNow(&c.joints);
+    } else {
+      controllers_[i].Step(&c.joints, rates, readings_[i].lmi.blocked_mask, dt);
+    }
+    state_.stats[i].travel_distance_m += std::abs(c.joints.position[crane::kTravel] - travel_before);
+    const auto pose = crane::ComputeBoomPose(scenario_.cranes[i].crane.geometry, c.joints.position);
+    suspension_->SetTipMotion(i, pose.tip_world_m, dt);
+    suspension_->SetBoomLine(i, pose.foot_world_m, pose.tip_world_m);
+    suspension_->SetRopeLength(i, c.joints.position[crane::kHoist]);
+  }
+  suspension_->Step(dt, state_.time_s);
+  state_.time_s = static_cast<double>(state_.step + 1) * dt;  // no drift from repeated adds
+  ++state_.step;
+  UpdateReadings();
+  UpdateStats();
+
+  const double error = suspension_->MaxJointError_m();
+  state_.max_joint_error_m = std::max(state_.max_joint_error_m, std::isfinite(error) ? error : 1e9);
+  if (!suspension_->AllFinite() || !std::isfinite(error)) {
+    state_.stopped = true;
+    state_.stop_reason = "numerical guard: non-finite body state at t = " + std::to_string(state_.time_s) + " s";
+  } else if (error > scenario_.sim.guard_joint_error_m) {
+    state_.stopped = true;
+    char text[160];
+    std::snprintf(text, sizeof text, "numerical guard: joint separated by %.4f m (limit %.4f m) at t = %.3f s",
+                  error, scenario_.sim.guard_joint_error_m, state_.time_s);
+    state_.stop_reason = text;
+  }
+  return !state_.stopped;
+}
+
+void Simulation::UpdateReadings() {
+  for (int i = 0; i < crane_count(); ++i) {
+    const CraneSetup& setup = scenario_.cranes[i];
+    CraneReadings& r = readings_[i];
+    r.boom = crane::ComputeBoomPose(setup.crane.geometry, state_.cranes[i].joints.position);
+    r.hook_world_m = suspension_->Position_m(suspension_->rig(i).hook);
+    r.hook_load_n = suspension_->TopTension_n(i);
+    const Eigen::Vector3d line = r.boom.tip_world_m - r.hook_world_m;
+    r.cable_angle_rad = std::atan2(line.head<2>().norm(), line.z());
+    r.lmi = crane::EvaluateLmi(setup.crane, charts_[i], state_.cranes[i].joints.position, r.hook_load_n,
+                               r.hook_world_m, scenario_.sim.gravity_m_s2);
+    r.tied_slings = suspension_->TiedSlings(i);
+  }
+}
+
+void Simulation::UpdateStats() {
+  const double dt = scenario_.sim.dt_s;
+  for (int i = 0; i < crane_count(); ++i) {
+    const CraneReadings& r = readings_[i];
+    CraneStats& s = state_.stats[i];
+    if (r.hook_load_n > s.max_hook_load_n) {
+      s.max_hook_load_n = r.hook_load_n;
+      s.max_hook_load_time_s = state_.time_s;
+    }
+    s.max_capacity_pct = std::max(s.max_capacity_pct, r.lmi.capacity_pct);
+    if (r.lmi.state == crane::LmiState::kWarning) s.lmi_warning_s += dt;
+    if (r.lmi.state == crane::LmiState::kBlocking) s.lmi_blocked_s += dt;
+    if (!r.lmi.tandem_ok && r.tied_slings > 0) s.tandem_exceeded_s += dt;
+    if (r.tied_slings > 0) s.max_cable_angle_rad = std::max(s.max_cable_angle_rad, r.cable_angle_rad);
+    s.min_working_radius_m = std::min(s.min_working_radius_m, r.boom.working_radius_m);
+    s.max_working_radius_m = std::max(s.max_working_radius_m, r.boom.working_radius_m);
+  }
+}
+
+double Simulation::load_clearance_m() const {
+  // Lowest point of a cylinder: the lower end's centre minus the radius times the horizontal
+  // component of the end disc.
+  const LoadParams& p = scenario_.load;
+  const Eigen::Matrix3d r = suspension_->Rotation(suspension_->load());
+  const Eigen::Vector3d axis = r.col(2);
+  const Eigen::Vector3d center = load_cog_world_m() - r * p.cog_load_m;
+  const double half = 0.5 * p.length_m, radius = 0.5 * p.diameter_m;
+  const double end_low = std::min(center.z() + half * axis.z(), center.z() - half * axis.z());
+  const double disc = radius * std::sqrt(std::max(0.0, 1.0 - axis.z() * axis.z()));
+  return end_low - disc;
+}
+
+Eigen::Vector3d Simulation::load_bottom_center_world_m() const {
+  const LoadParams& p = scenario_.load;
+  const Eigen::Matrix3d r = suspension_->Rotation(suspension_->load());
+  return load_cog_world_m() + r * (Eigen::Vector3d(0, 0, -0.5 * p.length_m) - p.cog_load_m);
+}
+
+SimState Simulation::Save() const {
+  SimState s = state_;
+  s.bodies = suspension_->SaveBodies();
+  s.sling_lengths_m.clear();
+  s.slings_tied.clear();
+  for (int i = 0; i < crane_count(); ++i) {
+    s.sling_lengths_m.push_back(suspension_->SlingLengths(i));
+    s.slings_tied.push_back(suspension_->SlingsTied(i));
+  }
+  s.events_seen = suspension_->contacts().events_seen();
+  s.clash_count = suspension_->contacts().clash_count();
+  return s;
+}
+
+void Simulation::Restore(const SimState& state) {
+  if (state.cranes.size() != state_.cranes.size() || state.bodies.size() != suspension_->SaveBodies().size()) {
+    throw std::invalid_argument("Simulation::Restore: snapshot is of another scenario");
+  }
+  state_ = state;
+  for (int i = 0; i < crane_count(); ++i) {
+    suspension_->SetRopeLength(i, state.cranes[i].joints.position[crane::kHoist]);
+    const auto pose = crane::ComputeBoomPose(scenario_.cranes[i].crane.geometry, state.cranes[i].joints.position);
+    suspension_->SetBoomLine(i, pose.foot_world_m, pose.tip_world_m);
+  }
+  suspension_->RestoreBodies(state.bodies);
+  for (int i = 0; i < crane_count(); ++i) {
+    suspension_->RestoreSlings(i, state.sling_lengths_m[i], state.slings_tied[i]);
+  }
+  suspension_->contacts().TruncateEvents(state.events_seen, state.clash_count);
+  UpdateReadings();
+}
+
+uint64_t Simulation::StateHash() const {
+  Fnv1a h;
+  h.Add(state_.time_s);
+  h.Add(state_.step);
+  for (int i = 0; i < crane_count(); ++i) {
+    const CraneControl& c = state_.cranes[i];
+    for (double v : c.joints.position) h.Add(v);
+    for (double v : c.joints.velocity) h.Add(v);
+    h.Add(static_cast<int64_t>(c.held) | static_cast<int64_t>(c.e_stop) << 1);
+    for (bool t : suspension_->SlingsTied(i)) h.Add(static_cast<int64_t>(t));
+    for (double l : suspension_->SlingLengths(i)) h.Add(l);
+  }
+  for (const BodyState& b : suspension_->SaveBodies()) {
+    h.Add(b.position.data(), sizeof(double) * 3);
+    h.Add(b.quaternion.data(), sizeof(double) * 4);
+    h.Add(b.linear_velocity.data(), sizeof(double) * 3);
+    h.Add(b.angular_velocity.data(), sizeof(double) * 3);
+  }
+  return h.value();
+}
+
+std::string Simulation::HashHex(uint64_t hash) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
+  return text;
+}
+
+}  // namespace rig::physics

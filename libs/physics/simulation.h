@@ -1,0 +1,134 @@
+// One dual-crane site: the manipulation models of every crane driving one shared suspension
+// model, with the load moment indicator, a numerical guard and exact save/restore.
+//
+// Model vs state: the Scenario is constant and must outlive the Simulation. SimState (returned
+// by Save) is everything that evolves; Restore(Save()) continues bit-identically.
+// Threading: not thread-safe; one owner thread calls everything.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "crane/axis_control.h"
+#include "crane/kinematics.h"
+#include "crane/lmi.h"
+#include "crane/load_chart.h"
+#include "physics/scenario.h"
+#include "physics/suspension.h"
+
+namespace rig::physics {
+
+// Control inputs and joint state of one crane (part of SimState).
+struct CraneControl {
+  crane::JointState joints;
+  crane::OperatorCommand command;  // latest accepted command, operator sense, sanitised
+  bool held = false;               // link lost / not armed: motions ramp to zero, brakes hold
+  bool e_stop = false;             // motions stopped at once
+  crane::CommandStats command_stats;
+};
+
+// Running figures of one crane over the session (part of SimState).
+struct CraneStats {
+  double max_hook_load_n = 0.0;
+  double max_hook_load_time_s = 0.0;  // when the peak happened
+  double max_capacity_pct = 0.0;
+  double lmi_warning_s = 0.0;
+  double lmi_blocked_s = 0.0;
+  double tandem_exceeded_s = 0.0;
+  double max_cable_angle_rad = 0.0;
+  double min_working_radius_m = 1e9;
+  double max_working_radius_m = 0.0;
+  double travel_distance_m = 0.0;  // path length travelled on the tracks
+  double released_at_s = -1.0;     // when its rigging was let go, -1 if never
+};
+
+// Figures derived from the state after each step (what lcmt_crane_state carries).
+struct CraneReadings {
+  crane::BoomPose boom;
+  Eigen::Vector3d hook_world_m = Eigen::Vector3d::Zero();
+  double hook_load_n = 0.0;       // rope tension at the boom tip
+  double cable_angle_rad = 0.0;   // hoist line from vertical
+  crane::LmiReading lmi;
+  int tied_slings = 0;
+};
+
+struct SimState {
+  double time_s = 0.0;
+  int64_t step = 0;
+  std::vector<CraneControl> cranes;
+  std::vector<CraneStats> stats;
+  std::vector<std::vector<double>> sling_lengths_m;
+  std::vector<std::vector<bool>> slings_tied;
+  std::vector<BodyState> bodies;
+  double max_joint_error_m = 0.0;
+  size_t events_seen = 0;
+  int64_t clash_count = 0;
+  bool stopped = false;
+  std::string stop_reason;
+};
+
+class Simulation {
+ public:
+  explicit Simulation(const Scenario& scenario, BroadPhase broad_phase = BroadPhase::kOwnQuadTree);
+
+  // Commands. Values are sanitised (non-finite -> 0, clamped to -1..1) and counted.
+  void SetCommand(int crane, const crane::OperatorCommand& command);
+  void SetHeld(int crane, bool held);
+  void SetEStop(int crane, bool e_stop);
+  bool Tie(int crane);   // false if the slings do not reach their lugs
+  void Release(int crane);
+
+  // Advances one fixed step. Returns false once the numerical guard has stopped the run
+  // (NaN or a joint separated by more than SimParams::guard_joint_error_m); see stop_reason().
+  bool Step();
+
+  const Scenario& scenario() const { return scenario_; }
+  double time_s() const { return state_.time_s; }
+  int64_t step_count() const { return state_.step; }
+  double dt_s() const { return scenario_.sim.dt_s; }
+  int crane_count() const { return static_cast<int>(scenario_.cranes.size()); }
+  int CraneIndex(const std::string& name) const;  // -1 if unknown
+  const CraneReadings& readings(int crane) const { return readings_[crane]; }
+  const CraneControl& control(int crane) const { return state_.cranes[crane]; }
+  const CraneStats& stats(int crane) const { return state_.stats[crane]; }
+  double max_joint_error_m() const { return state_.max_joint_error_m; }
+  bool stopped() const { return state_.stopped; }
+  const std::string& stop_reason() const { return state_.stop_reason; }
+  const Suspension& suspension() const { return *suspension_; }
+  double load_tilt_rad() const { return suspension_->load_tilt_rad(); }
+  double load_weight_n() const { return scenario_.load.mass_kg * scenario_.sim.gravity_m_s2; }
+  Eigen::Vector3d load_cog_world_m() const { return suspension_->Position_m(suspension_->load()); }
+  // Lowest point of the load's cylinder above the ground, m.
+  double load_clearance_m() const;
+  // World position of the load's bottom (tail) end centre.
+  Eigen::Vector3d load_bottom_center_world_m() const;
+  const std::vector<CollisionEvent>& events() const { return suspension_->contacts().events(); }
+  int64_t clash_count() const { return suspension_->contacts().clash_count(); }
+  std::vector<std::string> crane_names() const;
+
+  SimState Save() const;
+  void Restore(const SimState& state);
+  // FNV-1a 64-bit over the time, joints, rigging topology and every body's exact state.
+  uint64_t StateHash() const;
+  static std::string HashHex(uint64_t hash);
+
+ private:
+  void UpdateReadings();
+  void UpdateStats();
+
+  const Scenario& scenario_;
+  std::vector<crane::AxisController> controllers_;
+  std::vector<crane::LoadChart> charts_;
+  std::unique_ptr<Suspension> suspension_;
+  SimState state_;
+  std::vector<CraneReadings> readings_;
+};
+
+// Fills the scenario's initial joints that are NaN ("auto"): slew and luff put the boom tip
+// above the midpoint of the crane's lugs, the rope length makes the slings exactly their rigged
+// length with the hook plumb. Throws std::invalid_argument if a crane cannot reach.
+void ResolveInitialJoints(Scenario* scenario);
+
+}  // namespace rig::physics

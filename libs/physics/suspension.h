@@ -1,0 +1,141 @@
+// The suspension model (paper 5.2 and 6): per crane a kinematic boom-tip body, the hoist rope
+// as a chain of rigid beads joined by distance joints, the hook block, an optional spreader bar
+// and slings to the lugs of one shared rigid load. Owns the ODE world, its bodies, joints and
+// collision spaces. No LCM, no crane control: Simulation drives it.
+//
+// Rope: rope_pieces bead bodies, rope_pieces + 1 dJointTypeDBall links of equal length (tip ->
+// bead 0 -> ... -> bead n-1 -> hook top). Hoisting changes the link length each step. Rejected:
+// slider joints between pieces (the paper's choice) — with ODE 0.16 they left the rope stretched
+// under the 1e5 mass ratios here; distance joints on beads hoisted stably.
+// Integrator: dWorldStep (direct solver). Rejected: dWorldQuickStep, whose iterative solver left
+// the rope stretched by centimetres at these mass ratios.
+#pragma once
+
+#include <ode/ode.h>
+
+#include <Eigen/Dense>
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "physics/contact.h"
+#include "physics/geom_tag.h"
+#include "physics/ode_world.h"
+#include "physics/scenario.h"
+#include "physics/steel_collision.h"
+
+namespace rig::physics {
+
+// Kinematic state of one rigid body, exactly as ODE stores it.
+struct BodyState {
+  std::array<double, 3> position{};
+  std::array<double, 4> quaternion{};  // w, x, y, z
+  std::array<double, 3> linear_velocity{};
+  std::array<double, 3> angular_velocity{};
+};
+
+// What a renderer or a message needs to know about one dynamic body.
+enum class BodyKind : int8_t { kRopePiece = 0, kHookBlock = 1, kSpreader = 2, kLoad = 3 };
+struct BodyInfo {
+  dBodyID body = nullptr;
+  BodyKind kind = BodyKind::kRopePiece;
+  int8_t crane_index = -1;
+};
+
+struct CraneRig {
+  dBodyID tip = nullptr;                 // kinematic, driven by the manipulation model
+  std::vector<dBodyID> beads;            // top to bottom
+  dBodyID hook = nullptr;
+  dBodyID spreader = nullptr;            // null when the crane has no spreader bar
+  std::vector<dJointID> rope_links;      // DBall, [0] = bead 0 <-> tip
+  dJointID hook_spreader = nullptr;      // ball joint hook bottom <-> spreader centre
+  std::vector<dJointID> slings;          // DBall per lug, null while not tied
+  std::vector<double> sling_length_m;    // rigged length of each sling
+  std::vector<Eigen::Vector3d> sling_top_body_m;  // sling top anchor in spreader (or hook) frame
+  std::vector<int> lug_index;            // index into LoadParams::lugs
+  dJointFeedback top_feedback{};
+  std::vector<dJointFeedback> sling_feedback;
+  double rope_length_m = 0.0;
+  double hook_half_height_m = 0.0;
+  std::vector<GeomTag> tags;             // stable storage for dGeomSetData
+  std::vector<dGeomID> boom_geoms;       // kinematic capsules along the boom
+};
+
+class Suspension {
+ public:
+  // tips_world_m[i] and rope_lengths_m[i]: crane i's boom tip and rope length at t = 0. The rope
+  // hangs plumb; the spreader is turned toward its lugs. Rigging is not tied.
+  Suspension(const Scenario& scenario, const std::vector<Eigen::Vector3d>& tips_world_m,
+             const std::vector<double>& rope_lengths_m, BroadPhase broad_phase);
+  ~Suspension();
+  Suspension(const Suspension&) = delete;
+  Suspension& operator=(const Suspension&) = delete;
+
+  // Drives crane i's tip from its current position to tip_next_world_m over the next step.
+  void SetTipMotion(int crane, const Eigen::Vector3d& tip_next_world_m, double dt_s);
+  // Kinematic boom geoms: the boom axis from foot to tip for collision.
+  void SetBoomLine(int crane, const Eigen::Vector3d& foot_world_m, const Eigen::Vector3d& tip_world_m);
+  // Rope length reached at the end of the next step; also updates the bead masses.
+  void SetRopeLength(int crane, double length_m);
+
+  // Ties every sling of crane i to its lug at the current distance. Returns false if a lug is
+  // further than max_distance_m away (nothing is tied then).
+  bool Tie(int crane, double max_distance_m = 1.0);
+  void Release(int crane);
+  int TiedSlings(int crane) const;
+
+  // Applies wind, collides, steps the world by dt_s, empties contacts. Events go to *contacts.
+  void Step(double dt_s, double time_s);
+
+  // Measurements after the last Step.
+  double TopTension_n(int crane) const;              // rope tension at the boom tip
+  Eigen::Vector3d SlingForceOnLoad_n(int crane, int sling) const;  // zero if not tied
+  Eigen::Vector3d LugWorld_m(int lug_index) const;
+  double MaxJointError_m() const;                    // worst constraint violation now
+  bool AllFinite() const;
+
+  Eigen::Vector3d Position_m(dBodyID body) const;
+  Eigen::Matrix3d Rotation(dBodyID body) const;
+  dBodyID load() const { return load_; }
+  const CraneRig& rig(int crane) const { return rigs_[crane]; }
+  int crane_count() const { return static_cast<int>(rigs_.size()); }
+  const std::vector<BodyInfo>& bodies() const { return bodies_; }
+  ContactTracker& contacts() { return contacts_; }
+  const ContactTracker& contacts() const { return contacts_; }
+  double load_tilt_rad() const;  // load axis above the horizontal
+
+  // Exact save/restore of every dynamic body (tips included). Joint topology (ties) and rope
+  // lengths are restored by the caller through Tie/Release/SetRopeLength first.
+  std::vector<BodyState> SaveBodies() const;
+  void RestoreBodies(const std::vector<BodyState>& states);
+  void RestoreSlings(int crane, const std::vector<double>& lengths_m, const std::vector<bool>& tied);
+  std::vector<double> SlingLengths(int crane) const { return rigs_[crane].sling_length_m; }
+  std::vector<bool> SlingsTied(int crane) const;
+
+ private:
+  void BuildCrane(int index, const CraneSetup& setup, const Eigen::Vector3d& tip,
+                  double rope_length_m);
+  void BuildLoad();
+  void BuildSite();
+  void MakeSling(int crane, int sling, double length_m);
+  Eigen::Vector3d SlingTopWorld_m(int crane, int sling) const;
+  dBodyID SlingTopBody(int crane) const;
+  void ApplyWind();
+
+  const Scenario& scenario_;
+  OdeLibrary ode_library_;
+  dWorldID world_ = nullptr;
+  dSpaceID moving_space_ = nullptr;   // rigging, load, booms
+  dSpaceID site_space_ = nullptr;     // ground, saddles, foundation
+  dJointGroupID contact_group_ = nullptr;
+  std::unique_ptr<SteelCollisionSet> steel_;
+  std::vector<CraneRig> rigs_;
+  dBodyID load_ = nullptr;
+  std::vector<GeomTag> site_tags_;
+  GeomTag load_tag_;
+  std::vector<BodyInfo> bodies_;
+  ContactTracker contacts_;
+};
+
+}  // namespace rig::physics

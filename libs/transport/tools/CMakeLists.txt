@@ -1,0 +1,4 @@
+# hostile-sender: the hostile packet corpus on the wire (see the header of hostile_sender.cc).
+# Run it only inside a private network namespace: tools/netns/run_private.sh hostile-sender ...
+add_executable(hostile-sender hostile_sender.cc)
+target_link_libraries(hostile-sender PRIVATE rig_transport_testing)

@@ -1,0 +1,34 @@
+// Headless mode of physics-proc: run a plan as fast as possible and summarise the lift.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "physics/plan.h"
+#include "physics/simulation.h"
+
+namespace rig::physics_proc {
+
+struct HeadlessOptions {
+  bool progress_bar = false;      // draw a progress bar on stderr (when it is a terminal)
+  double max_wall_time_s = 3600;  // give up after this much wall time
+  std::string trace_csv;          // if set: one row per trace_period_s of the lift's figures
+  double trace_period_s = 0.5;
+};
+
+struct LiftTracker {
+  double max_tilt_deg = 0.0;
+  double min_clearance_lifted_m = 1e9;  // lowest point of the load while off the saddles
+  double peak_share_main = 0.0;
+  int64_t steps = 0;
+};
+
+// Runs the plan to its end (or the guard / a plan failure) and returns the summary JSON:
+// sim_time_s, steps, wall_time_s, real_time_factor, exploded, max_joint_error_m, state_hash,
+// collisions, load{...}, cranes[...], plan{...}, collision_events[...].
+nlohmann::json RunHeadless(physics::Simulation* sim, const physics::Plan& plan, const HeadlessOptions& options);
+
+// Horizontal distance from the load's bottom centre to the foundation's top centre, m.
+double SetDownError_m(const physics::Simulation& sim);
+
+}  // namespace rig::physics_proc

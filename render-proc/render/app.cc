@@ -1,0 +1,374 @@
+#include "render/app.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <thread>
+#include <vector>
+
+#include "render/camera.h"
+#include "render/crane_mesh.h"
+#include "render/gl.h"
+#include "render/gl_context.h"
+#include "render/lcm_input.h"
+#include "render/log_player.h"
+#include "render/renderer.h"
+#include "render/scene_cache.h"
+#include "render/screenshot.h"
+#include "render/site_feed.h"
+
+namespace rig::render {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+int64_t ToUtime(double seconds) { return static_cast<int64_t>(std::llround(seconds * 1e6)); }
+
+constexpr int kExitSetup = 1;
+constexpr int kExitNotReached = 2;
+constexpr int kBenchWarmupFrames = 20;  // llvmpipe compiles shaders on first use
+constexpr float kOrbitDragRad_px = 0.005f;
+constexpr float kFreeSpeed_m_s = 25.0f;
+
+struct Session {
+  Options options;
+  SiteFeed feed;
+  bool replay = false;
+  LogPlayer log;
+  LcmInput live;
+  std::unique_ptr<GlContext> context;
+  std::unique_ptr<Renderer> renderer;
+  int uploaded_generation = 0;
+  RenderState sampled;
+  Highlights highlights;
+  DynamicGeometry dynamic;
+  CameraMode camera = CameraMode::kOrbit;
+  OrbitSettings orbit;
+  FreeCamera free_camera;
+  RenderStats stats;
+};
+
+void SyncScene(Session* s) {
+  const SceneAssembler& scene = s->feed.scene();
+  if (scene.generation() == s->uploaded_generation) return;
+  StaticSceneMesh mesh;
+  BuildStaticSceneMesh(scene.site(), scene.members(), s->options.chunk_members, &mesh);
+  s->renderer->UploadStatic(mesh);
+  s->uploaded_generation = scene.generation();
+  std::fprintf(stderr,
+               "render-proc: scene %016llx: %zu steel members in %zu chunks (%zu I-beam / %zu box "
+               "triangles), %zu cranes, %lld members dropped\n",
+               static_cast<unsigned long long>(scene.scene_hash()), scene.members().size(),
+               mesh.chunks.size(), mesh.ibeam.triangle_count(), mesh.box.triangle_count(),
+               scene.site().cranes.size(), static_cast<long long>(scene.dropped_members()));
+}
+
+void DrawFrame(Session* s, const RenderState& state) {
+  const SiteInfo& site = s->feed.scene().site();
+  CollectHighlights(state, site, &s->highlights);
+  BuildDynamicGeometry(site, s->feed.scene().members(), state, s->highlights, &s->dynamic);
+  const CameraPose pose = ComputeCameraPose(s->camera, s->orbit, s->free_camera, site, state);
+  s->context->BeginFrame();
+  FrameView view;
+  view.eye_m = pose.eye_m;
+  view.view = LookAtMatrix(pose.eye_m, pose.forward, pose.up);
+  const float aspect = static_cast<float>(s->context->width()) /
+                       static_cast<float>(std::max(1, s->context->height()));
+  view.projection = PerspectiveMatrix(pose.fov_y_rad, aspect, pose.near_m, pose.far_m);
+  s->renderer->Draw(view, s->dynamic, &s->stats);
+}
+
+bool Setup(Session* s) {
+  std::string error;
+  if (!s->options.log_file.empty()) {
+    s->replay = true;
+    if (!s->log.Open(s->options.log_file, &error)) {
+      std::fprintf(stderr, "render-proc: %s\n", error.c_str());
+      return false;
+    }
+  } else if (!s->live.Start(s->options.lcm_url, &s->feed, &error)) {
+    std::fprintf(stderr, "render-proc: %s\n", error.c_str());
+    return false;
+  }
+  const Options& o = s->options;
+  s->context = o.headless ? CreateHeadlessContext(o.width, o.height, &error)
+                          : CreateWindowContext(o.width, o.height, o.bench_s <= 0.0, &error);
+  if (!s->context) {
+    std::fprintf(stderr, "render-proc: no OpenGL 3.3 core context: %s\n", error.c_str());
+    return false;
+  }
+  RendererSettings settings;
+  settings.ibeam_distance_m = o.ibeam_distance_m;
+  s->renderer = std::make_unique<Renderer>(settings);
+  if (!s->renderer->Initialize(&error)) {
+    std::fprintf(stderr, "render-proc: %s\n", error.c_str());
+    return false;
+  }
+  s->camera = o.camera;
+  s->orbit = o.orbit;
+  return true;
+}
+
+int RunScreenshot(Session* s) {
+  const Options& o = s->options;
+  const int64_t target = ToUtime(o.at_s);
+  const Clock::time_point deadline =
+      Clock::now() + std::chrono::microseconds(ToUtime(o.timeout_s));
+  const StateInterpolator& states = s->feed.states();
+  RenderState snapshot;
+  if (s->replay) {
+    s->log.AdvanceTo(target, &s->feed);
+    if (!states.has_state() || states.latest_utime() < target) {
+      std::fprintf(stderr, "render-proc: sim time %.3f s is never reached: log '%s' %s\n",
+                   o.at_s, o.log_file.c_str(),
+                   states.has_state()
+                       ? ("ends at sim time " + std::to_string(states.latest_utime() * 1e-6) + " s").c_str()
+                       : "holds no world_state");
+      return kExitNotReached;
+    }
+  } else {
+    while (!states.has_state() || states.latest_utime() < target) {
+      if (Clock::now() > deadline) {
+        std::fprintf(stderr,
+                     "render-proc: sim time %.3f s not reached within --timeout-s %.1f: %s\n",
+                     o.at_s, o.timeout_s,
+                     states.has_state()
+                         ? ("latest world_state at " + std::to_string(states.latest_utime() * 1e-6) + " s").c_str()
+                         : "no world_state received");
+        return kExitNotReached;
+      }
+      s->live.Poll(20);
+    }
+  }
+  if (states.previous_utime() > target) {
+    std::fprintf(stderr, "render-proc: sim time %.3f s already passed: first world_state at %.3f s\n",
+                 o.at_s, states.previous_utime() * 1e-6);
+    return kExitNotReached;
+  }
+  states.Sample(target, &snapshot);
+  // The state is taken; finish the scene if its chunks are still on the way.
+  s->feed.set_accept_states(false);
+  if (s->replay) {
+    s->log.ReadUntilSceneComplete(&s->feed);
+  } else {
+    while (!s->feed.scene().complete() && Clock::now() < deadline) s->live.Poll(20);
+  }
+  if (!s->feed.scene().complete()) {
+    std::fprintf(stderr, "render-proc: no complete scene_description %s\n",
+                 s->replay ? ("in log '" + o.log_file + "'").c_str()
+                           : ("within --timeout-s " + std::to_string(o.timeout_s)).c_str());
+    return kExitNotReached;
+  }
+  SyncScene(s);
+  DrawFrame(s, snapshot);
+  std::vector<uint8_t> rgb;
+  ReadPixelsTopDown(s->context->width(), s->context->height(), &rgb);
+  std::string error;
+  if (!WritePng(o.screenshot_file, s->context->width(), s->context->height(), rgb, &error)) {
+    std::fprintf(stderr, "render-proc: %s\n", error.c_str());
+    return kExitSetup;
+  }
+  std::fprintf(stderr, "render-proc: wrote %s (%dx%d, camera %s) at sim time %.3f s, %lld triangles\n",
+               o.screenshot_file.c_str(), s->context->width(), s->context->height(),
+               CameraModeName(s->camera), snapshot.utime * 1e-6,
+               static_cast<long long>(s->stats.triangles));
+  return 0;
+}
+
+void ApplyInput(Session* s, const InputEvents& in, double dt_s) {
+  if (in.select_camera >= 0 && in.select_camera <= static_cast<int>(CameraMode::kFree)) {
+    const CameraMode next = static_cast<CameraMode>(in.select_camera);
+    if (next == CameraMode::kFree && s->camera != CameraMode::kFree) {
+      // Start flying from wherever the current camera is.
+      const CameraPose pose = ComputeCameraPose(s->camera, s->orbit, s->free_camera,
+                                                s->feed.scene().site(), s->sampled);
+      s->free_camera.position_m = pose.eye_m;
+      s->free_camera.yaw_rad = std::atan2(pose.forward.y(), pose.forward.x());
+      s->free_camera.pitch_rad = std::asin(std::clamp(pose.forward.z(), -1.0f, 1.0f));
+    }
+    s->camera = next;
+  }
+  if (s->camera == CameraMode::kFree) {
+    FreeCamera& f = s->free_camera;
+    f.yaw_rad -= in.drag_dx_px * kOrbitDragRad_px;
+    f.pitch_rad = std::clamp(f.pitch_rad - in.drag_dy_px * kOrbitDragRad_px, -1.5f, 1.5f);
+    const Eigen::Vector3f forward(std::cos(f.pitch_rad) * std::cos(f.yaw_rad),
+                                  std::cos(f.pitch_rad) * std::sin(f.yaw_rad), std::sin(f.pitch_rad));
+    const Eigen::Vector3f right = forward.cross(Eigen::Vector3f::UnitZ()).normalized();
+    const float step = kFreeSpeed_m_s * static_cast<float>(dt_s);
+    f.position_m += step * (in.move_forward * forward + in.move_right * right +
+                            in.move_up * Eigen::Vector3f::UnitZ());
+  } else {
+    // Dragging orbits (whatever camera was active, it becomes the orbit camera).
+    if (in.drag_dx_px != 0.0f || in.drag_dy_px != 0.0f || in.wheel != 0.0f) {
+      if (s->orbit.distance_m <= 0.0f) {
+        s->orbit.distance_m = FitOrbitDistance(s->feed.scene().site(), 0.96f);
+      }
+      s->camera = CameraMode::kOrbit;
+    }
+    s->orbit.yaw_rad -= in.drag_dx_px * kOrbitDragRad_px;
+    s->orbit.pitch_rad = std::clamp(s->orbit.pitch_rad + in.drag_dy_px * kOrbitDragRad_px, -0.2f, 1.5f);
+    if (in.wheel != 0.0f) s->orbit.distance_m *= std::pow(0.9f, in.wheel);
+  }
+}
+
+// Frame completion times, measured like a swap chain two frames deep: after submitting frame
+// n we wait for frame n-1 to finish. (Rejected: glFinish per frame, which idles the
+// rasteriser threads while the main thread builds the next frame, so it under-reports what a
+// window would show.)
+class FrameClock {
+ public:
+  ~FrameClock() {
+    if (pending_) glDeleteSync(pending_);
+  }
+  // Call after EndFrame. Returns the seconds since the previous completed frame (0 at first).
+  double FrameDone() {
+    GLsync fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+    glFlush();
+    double dt = 0.0;
+    if (pending_) {
+      glClientWaitSync(pending_, GL_SYNC_FLUSH_COMMANDS_BIT, 2000000000ull);
+      glDeleteSync(pending_);
+      const Clock::time_point now = Clock::now();
+      if (last_.time_since_epoch().count() != 0) dt = Seconds(now - last_);
+      last_ = now;
+    }
+    pending_ = fence;
+    return dt;
+  }
+
+ private:
+  GLsync pending_ = nullptr;
+  Clock::time_point last_{};
+};
+
+void PrintBench(const Session& s, const std::vector<double>& frame_s, double wall_s,
+                double triangles_sum, double chunks_drawn_sum, double ibeam_chunks_sum) {
+  std::vector<double> sorted = frame_s;
+  std::sort(sorted.begin(), sorted.end());
+  const size_t n = sorted.size();
+  // 1 % low: the mean frame time of the slowest 1 % of frames, as a rate.
+  const size_t worst = std::max<size_t>(1, n / 100);
+  double worst_sum = 0.0;
+  for (size_t i = n - worst; i < n; ++i) worst_sum += sorted[i];
+  const double avg_fps = n > 0 ? n / wall_s : 0.0;
+  const double low_fps = n > 0 ? worst / worst_sum : 0.0;
+  const double median_ms = n > 0 ? 1e3 * sorted[n / 2] : 0.0;
+  std::printf(
+      "{\"bench_s\":%.2f,\"frames\":%zu,\"avg_fps\":%.1f,\"low_1pct_fps\":%.1f,"
+      "\"median_frame_ms\":%.2f,\"width\":%d,\"height\":%d,\"elements\":%zu,\"chunks\":%d,"
+      "\"avg_chunks_drawn\":%.1f,\"avg_ibeam_chunks\":%.1f,\"avg_triangles\":%.0f,"
+      "\"camera\":\"%s\"}\n",
+      wall_s, n, avg_fps, low_fps, median_ms, s.context->width(), s.context->height(),
+      s.feed.scene().members().size(), s.stats.chunks_total, n ? chunks_drawn_sum / n : 0.0,
+      n ? ibeam_chunks_sum / n : 0.0, n ? triangles_sum / n : 0.0, CameraModeName(s.camera));
+  std::fflush(stdout);
+}
+
+int RunLoop(Session* s) {
+  const Options& o = s->options;
+  const bool bench = o.bench_s > 0.0;
+  const StateInterpolator& states = s->feed.states();
+  // A benchmark starts once there is something to draw.
+  if (bench) {
+    const Clock::time_point deadline = Clock::now() + std::chrono::microseconds(ToUtime(o.timeout_s));
+    while (!(s->feed.scene().complete() && states.has_state())) {
+      if (Clock::now() > deadline || (s->replay && s->log.ended())) {
+        std::fprintf(stderr, "render-proc: --bench: no complete scene and world_state %s\n",
+                     s->replay ? "in the log" : "within --timeout-s");
+        return kExitNotReached;
+      }
+      if (s->replay) {
+        s->log.AdvanceTo(INT64_MIN, &s->feed);
+        s->log.ReadUntilSceneComplete(&s->feed);
+      } else {
+        s->live.Poll(20);
+      }
+    }
+  }
+  Clock::time_point replay_start_wall = Clock::now();
+  int64_t replay_start_utime = 0;
+  bool replay_clock_set = false;
+  FrameClock frame_clock;
+  std::vector<double> frame_s;
+  frame_s.reserve(bench ? static_cast<size_t>(o.bench_s * 2000) : 0);
+  double triangles_sum = 0, chunks_sum = 0, ibeam_sum = 0;
+  int frame = 0;
+  Clock::time_point bench_start{};
+  Clock::time_point last_frame = Clock::now();
+  double rate_hz = 0.0;
+  for (;; ++frame) {
+    const Clock::time_point now = Clock::now();
+    const double dt_s = Seconds(now - last_frame);
+    last_frame = now;
+    if (dt_s > 0.0) rate_hz = 0.95 * rate_hz + 0.05 / dt_s;
+    InputEvents input;
+    s->context->PollInput(&input);
+    if (input.quit) break;
+    ApplyInput(s, input, dt_s);
+
+    int64_t render_utime = 0;
+    if (s->replay) {
+      if (!replay_clock_set) {
+        s->log.AdvanceTo(INT64_MIN, &s->feed);
+        replay_start_utime = states.latest_utime();
+        replay_start_wall = now;
+        replay_clock_set = states.has_state();
+      }
+      render_utime = replay_start_utime + ToUtime(Seconds(now - replay_start_wall) * o.speed);
+      if (!s->log.AdvanceTo(render_utime, &s->feed) && states.latest_utime() < render_utime) {
+        if (bench) {  // loop the replay so that the benchmark keeps moving
+          std::string error;
+          s->log.Rewind(&error);
+          s->feed.mutable_states().Reset();
+          replay_clock_set = false;
+        } else if (s->context->headless()) {
+          break;  // a headless replay without a screenshot ends with the log
+        }
+      }
+    } else {
+      s->live.Poll(0);
+      s->live.MaybePublishHeartbeat(rate_hz, s->feed.rejected_packets());
+      const double since_s = Seconds(now - s->feed.latest_state_arrival());
+      render_utime = LiveRenderTime(states.latest_utime(), states.state_interval_us(), since_s,
+                                    s->feed.real_time_factor());
+    }
+    SyncScene(s);
+    if (!states.Sample(render_utime, &s->sampled)) s->sampled = RenderState();
+    DrawFrame(s, s->sampled);
+    s->context->EndFrame();
+    const double frame_time = frame_clock.FrameDone();
+    if (!bench) {
+      if (s->context->headless()) std::this_thread::sleep_for(std::chrono::milliseconds(15));
+      continue;
+    }
+    if (frame == kBenchWarmupFrames) bench_start = Clock::now();
+    if (frame > kBenchWarmupFrames) {
+      frame_s.push_back(frame_time);
+      triangles_sum += static_cast<double>(s->stats.triangles);
+      chunks_sum += s->stats.chunks_drawn;
+      ibeam_sum += s->stats.chunks_ibeam;
+      const double elapsed = Seconds(Clock::now() - bench_start);
+      if (elapsed >= o.bench_s) {
+        PrintBench(*s, frame_s, elapsed, triangles_sum, chunks_sum, ibeam_sum);
+        break;
+      }
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+int RunRenderProc(const Options& options) {
+  Session session;
+  session.options = options;
+  if (!Setup(&session)) return kExitSetup;
+  if (!options.screenshot_file.empty()) return RunScreenshot(&session);
+  return RunLoop(&session);
+}
+
+}  // namespace rig::render

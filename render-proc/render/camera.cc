@@ -1,0 +1,183 @@
+#include "render/camera.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rig::render {
+namespace {
+
+constexpr float kOrbitFov_rad = 0.96f;   // 55 deg vertical
+constexpr float kCabFov_rad = 1.13f;     // 65 deg: the cab sees more of its surroundings
+constexpr float kHookFov_rad = 1.05f;    // 60 deg
+constexpr float kCabEyeAboveRing_m = 1.8f;
+constexpr float kCabLateral_m = 1.8f;    // cab beside the boom foot, on the right
+constexpr float kHookCamHeight_m = 14.0f;
+constexpr float kHookCamBack_m = 3.0f;   // toward the crane, so the rope is not edge-on
+
+Eigen::Vector3f ToFloat(const Eigen::Vector3d& v) { return v.cast<float>(); }
+
+// Horizontal unit direction from the slew axis toward the boom tip. When the tip is right
+// above the axis, Eq. 2's direction -(cos(th1 + th2), sin(th1 + th2)).
+Eigen::Vector3f BoomDirection(const CraneView& crane) {
+  Eigen::Vector3f d = ToFloat(crane.boom_tip_world_m - crane.base_world_m);
+  d.z() = 0.0f;
+  if (d.norm() > 0.05f) return d.normalized();
+  const double a = crane.heading_rad + crane.slew_rad;
+  return Eigen::Vector3f(static_cast<float>(-std::cos(a)), static_cast<float>(-std::sin(a)), 0.f);
+}
+
+CameraPose OrbitPose(const OrbitSettings& orbit, const SiteInfo& site) {
+  CameraPose pose;
+  pose.fov_y_rad = kOrbitFov_rad;
+  const float distance =
+      orbit.distance_m > 0.0f ? orbit.distance_m : FitOrbitDistance(site, kOrbitFov_rad);
+  const float pitch = std::clamp(orbit.pitch_rad, -1.55f, 1.55f);
+  const Eigen::Vector3f dir(std::cos(pitch) * std::cos(orbit.yaw_rad),
+                            std::cos(pitch) * std::sin(orbit.yaw_rad), std::sin(pitch));
+  pose.eye_m = site.centre_m + distance * dir;
+  pose.forward = -dir;
+  pose.up = Eigen::Vector3f::UnitZ();
+  pose.near_m = std::max(0.5f, 0.004f * distance);
+  pose.far_m = std::max(4000.0f, 4.0f * distance);
+  return pose;
+}
+
+}  // namespace
+
+bool ParseCameraMode(const std::string& text, CameraMode* mode) {
+  static const struct {
+    const char* name;
+    CameraMode mode;
+  } kModes[] = {{"orbit", CameraMode::kOrbit},         {"cab-main", CameraMode::kCabMain},
+                {"cab-tail", CameraMode::kCabTail},    {"hook-main", CameraMode::kHookMain},
+                {"hook-tail", CameraMode::kHookTail},  {"free", CameraMode::kFree}};
+  for (const auto& m : kModes) {
+    if (text == m.name) {
+      *mode = m.mode;
+      return true;
+    }
+  }
+  return false;
+}
+
+const char* CameraModeName(CameraMode mode) {
+  switch (mode) {
+    case CameraMode::kOrbit: return "orbit";
+    case CameraMode::kCabMain: return "cab-main";
+    case CameraMode::kCabTail: return "cab-tail";
+    case CameraMode::kHookMain: return "hook-main";
+    case CameraMode::kHookTail: return "hook-tail";
+    case CameraMode::kFree: return "free";
+  }
+  return "?";
+}
+
+float FitOrbitDistance(const SiteInfo& site, float fov_y_rad) {
+  // The bounding sphere fills ~80 % of the view height.
+  return std::max(20.0f, site.radius_m / std::tan(0.5f * fov_y_rad) * 0.8f);
+}
+
+CameraPose ComputeCameraPose(CameraMode mode, const OrbitSettings& orbit, const FreeCamera& free,
+                             const SiteInfo& site, const RenderState& state) {
+  if (mode == CameraMode::kFree) {
+    CameraPose pose;
+    pose.fov_y_rad = kOrbitFov_rad;
+    pose.eye_m = free.position_m;
+    const float pitch = std::clamp(free.pitch_rad, -1.55f, 1.55f);
+    pose.forward = Eigen::Vector3f(std::cos(pitch) * std::cos(free.yaw_rad),
+                                   std::cos(pitch) * std::sin(free.yaw_rad), std::sin(pitch));
+    pose.near_m = 0.3f;
+    return pose;
+  }
+  if (mode == CameraMode::kOrbit) return OrbitPose(orbit, site);
+
+  const int crane_index = (mode == CameraMode::kCabMain || mode == CameraMode::kHookMain) ? 0 : 1;
+  const CraneView* crane = state.FindCrane(crane_index);
+  if (!crane) return OrbitPose(orbit, site);
+  const CraneDrawParams* params = site.Crane(crane_index);
+  const float d1 = params ? params->d1_m : 3.0f;
+  const Eigen::Vector3f boom_dir = BoomDirection(*crane);
+  const Eigen::Vector3f right = boom_dir.cross(Eigen::Vector3f::UnitZ());
+  const Eigen::Vector3f hook = ToFloat(crane->hook_world_m);
+  CameraPose pose;
+  if (mode == CameraMode::kCabMain || mode == CameraMode::kCabTail) {
+    pose.fov_y_rad = kCabFov_rad;
+    pose.near_m = 0.3f;
+    pose.eye_m = ToFloat(crane->base_world_m) + boom_dir * 1.0f + right * kCabLateral_m +
+                 Eigen::Vector3f(0, 0, d1 + kCabEyeAboveRing_m);
+    // Along the boom, pitched to the hook: what the operator watches. The pitch is clamped so
+    // that a hook right below the cab does not turn the view into the floor.
+    Eigen::Vector3f to_hook = hook - pose.eye_m;
+    const float horizontal = std::max(1.0f, std::hypot(to_hook.x(), to_hook.y()));
+    const float pitch = std::clamp(std::atan2(to_hook.z(), horizontal), -0.8f, 1.2f);
+    pose.forward = std::cos(pitch) * boom_dir + std::sin(pitch) * Eigen::Vector3f::UnitZ();
+    pose.up = Eigen::Vector3f::UnitZ();
+  } else {
+    pose.fov_y_rad = kHookFov_rad;
+    pose.near_m = 0.3f;
+    pose.eye_m = hook + Eigen::Vector3f(0, 0, kHookCamHeight_m) - boom_dir * kHookCamBack_m;
+    pose.forward = (hook - pose.eye_m).normalized();
+    pose.up = boom_dir;  // not parallel: forward is nearly straight down
+  }
+  return pose;
+}
+
+Eigen::Matrix4f LookAtMatrix(const Eigen::Vector3f& eye_m, const Eigen::Vector3f& forward,
+                             const Eigen::Vector3f& up) {
+  const Eigen::Vector3f f = forward.normalized();
+  Eigen::Vector3f s = f.cross(up);
+  if (s.norm() < 1e-6f) s = f.cross(std::abs(f.z()) < 0.9f ? Eigen::Vector3f::UnitZ()
+                                                           : Eigen::Vector3f::UnitX());
+  s.normalize();
+  const Eigen::Vector3f u = s.cross(f);
+  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+  m.block<1, 3>(0, 0) = s.transpose();
+  m.block<1, 3>(1, 0) = u.transpose();
+  m.block<1, 3>(2, 0) = -f.transpose();
+  m(0, 3) = -s.dot(eye_m);
+  m(1, 3) = -u.dot(eye_m);
+  m(2, 3) = f.dot(eye_m);
+  return m;
+}
+
+Eigen::Matrix4f PerspectiveMatrix(float fov_y_rad, float aspect, float near_m, float far_m) {
+  const float f = 1.0f / std::tan(0.5f * fov_y_rad);
+  Eigen::Matrix4f m = Eigen::Matrix4f::Zero();
+  m(0, 0) = f / aspect;
+  m(1, 1) = f;
+  m(2, 2) = (far_m + near_m) / (near_m - far_m);
+  m(2, 3) = 2.0f * far_m * near_m / (near_m - far_m);
+  m(3, 2) = -1.0f;
+  return m;
+}
+
+Frustum Frustum::FromViewProjection(const Eigen::Matrix4f& m) {
+  Frustum frustum;
+  const Eigen::Vector4f r0 = m.row(0), r1 = m.row(1), r2 = m.row(2), r3 = m.row(3);
+  frustum.planes_[0] = r3 + r0;  // left
+  frustum.planes_[1] = r3 - r0;  // right
+  frustum.planes_[2] = r3 + r1;  // bottom
+  frustum.planes_[3] = r3 - r1;  // top
+  frustum.planes_[4] = r3 + r2;  // near
+  frustum.planes_[5] = r3 - r2;  // far
+  for (Eigen::Vector4f& p : frustum.planes_) p /= p.head<3>().norm();
+  return frustum;
+}
+
+bool Frustum::IntersectsAabb(const Aabb3f& box) const {
+  for (const Eigen::Vector4f& p : planes_) {
+    // The box corner furthest along the plane normal.
+    const Eigen::Vector3f corner((p.x() >= 0 ? box.max_m.x() : box.min_m.x()),
+                                 (p.y() >= 0 ? box.max_m.y() : box.min_m.y()),
+                                 (p.z() >= 0 ? box.max_m.z() : box.min_m.z()));
+    if (p.head<3>().dot(corner) + p.w() < 0.0f) return false;
+  }
+  return true;
+}
+
+float DistanceToAabb(const Aabb3f& box, const Eigen::Vector3f& p) {
+  const Eigen::Vector3f d = (box.min_m - p).cwiseMax(p - box.max_m).cwiseMax(0.0f);
+  return d.norm();
+}
+
+}  // namespace rig::render

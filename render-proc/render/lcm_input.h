@@ -1,0 +1,33 @@
+// Live input: subscribes untyped to world_state and scene_description (every packet goes
+// through the SiteFeed's decoder) and publishes render-proc's heartbeat at 2 Hz.
+#pragma once
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <chrono>
+#include <memory>
+#include <string>
+
+#include "render/site_feed.h"
+
+namespace rig::render {
+
+class LcmInput {
+ public:
+  // url empty = LCM's default (LCM_DEFAULT_URL or udpm). False with *error on failure.
+  bool Start(const std::string& url, SiteFeed* feed, std::string* error);
+  // Handles every packet that is waiting, waiting at most max_wait_ms for the first one.
+  void Poll(int max_wait_ms);
+  // Publishes a heartbeat if half a second passed since the last one.
+  void MaybePublishHeartbeat(double rate_hz, int64_t rejected_packets);
+
+ private:
+  static void Handle(const lcm::ReceiveBuffer* buffer, const std::string& channel,
+                     SiteFeed* feed);
+
+  std::unique_ptr<lcm::LCM> lcm_;
+  std::chrono::steady_clock::time_point last_heartbeat_{};
+  std::string station_id_;
+};
+
+}  // namespace rig::render

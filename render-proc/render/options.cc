@@ -1,0 +1,124 @@
+#include "render/options.h"
+
+#include <cmath>
+#include <cstdlib>
+
+namespace rig::render {
+namespace {
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+bool ParseDouble(const std::string& text, double* value) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  *value = std::strtod(text.c_str(), &end);
+  return end && *end == '\0' && std::isfinite(*value);
+}
+
+}  // namespace
+
+const char* UsageText() {
+  return "usage: render-proc [--headless] [--log FILE] [--lcm-url URL]\n"
+         "                   [--screenshot FILE.png --at SIM_SECONDS] [--timeout-s S]\n"
+         "                   [--bench SECONDS] [--width 1280] [--height 720]\n"
+         "                   [--camera orbit|cab-main|cab-tail|hook-main|hook-tail|free]\n"
+         "                   [--orbit-distance M] [--orbit-yaw-deg DEG] [--orbit-pitch-deg DEG]\n"
+         "                   [--ibeam-distance M] [--chunk-members N] [--speed X]\n"
+         "Window keys: 1 orbit, 2 cab-main, 3 cab-tail, 4 hook-main, 5 hook-tail, 6 free\n"
+         "(WASD/QE fly); left drag orbits or looks, wheel zooms, Esc quits.\n";
+}
+
+bool ParseOptions(int argc, const char* const* argv, Options* o, std::string* error) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (flag == "--help" || flag == "-h") {
+      o->help = true;
+      continue;
+    }
+    if (flag == "--headless") {
+      o->headless = true;
+      continue;
+    }
+    if (i + 1 >= argc) {
+      *error = flag.rfind("--", 0) == 0 ? flag + " needs a value" : "unexpected argument '" + flag + "'";
+      return false;
+    }
+    const std::string value = argv[++i];
+    double number = 0.0;
+    // Parses the value as a number in [lo, hi] or fails naming flag, value and range.
+    auto numeric = [&](double lo, double hi) {
+      if (ParseDouble(value, &number) && number >= lo && number <= hi) return true;
+      *error = flag + " " + value + ": must be a number in [" + std::to_string(lo) + ", " +
+               std::to_string(hi) + "]";
+      return false;
+    };
+    if (flag == "--lcm-url") {
+      o->lcm_url = value;
+    } else if (flag == "--log") {
+      o->log_file = value;
+    } else if (flag == "--screenshot") {
+      o->screenshot_file = value;
+    } else if (flag == "--at") {
+      if (!numeric(0.0, 1e9)) return false;
+      o->at_s = number;
+    } else if (flag == "--timeout-s") {
+      if (!numeric(0.1, 1e6)) return false;
+      o->timeout_s = number;
+    } else if (flag == "--bench") {
+      if (!numeric(0.1, 1e5)) return false;
+      o->bench_s = number;
+    } else if (flag == "--width") {
+      if (!numeric(16, 8192)) return false;
+      o->width = static_cast<int>(number);
+    } else if (flag == "--height") {
+      if (!numeric(16, 8192)) return false;
+      o->height = static_cast<int>(number);
+    } else if (flag == "--camera") {
+      if (!ParseCameraMode(value, &o->camera)) {
+        *error = "--camera " + value +
+                 ": must be one of orbit, cab-main, cab-tail, hook-main, hook-tail, free";
+        return false;
+      }
+    } else if (flag == "--orbit-distance") {
+      if (!numeric(0.0, 1e5)) return false;
+      o->orbit.distance_m = static_cast<float>(number);
+    } else if (flag == "--orbit-yaw-deg") {
+      if (!numeric(-3600.0, 3600.0)) return false;
+      o->orbit.yaw_rad = static_cast<float>(number * kDegToRad);
+    } else if (flag == "--orbit-pitch-deg") {
+      if (!numeric(-89.0, 89.0)) return false;
+      o->orbit.pitch_rad = static_cast<float>(number * kDegToRad);
+    } else if (flag == "--ibeam-distance") {
+      if (!numeric(0.0, 1e5)) return false;
+      o->ibeam_distance_m = static_cast<float>(number);
+    } else if (flag == "--chunk-members") {
+      if (!numeric(1, 1e6)) return false;
+      o->chunk_members = static_cast<int>(number);
+    } else if (flag == "--speed") {
+      if (!numeric(0.01, 1000.0)) return false;
+      o->speed = number;
+    } else {
+      *error = "unknown flag '" + flag + "'";
+      return false;
+    }
+  }
+  if (!o->screenshot_file.empty() && o->at_s < 0.0) {
+    *error = "--screenshot needs --at SIM_SECONDS";
+    return false;
+  }
+  if (o->screenshot_file.empty() && o->at_s >= 0.0) {
+    *error = "--at is only meaningful with --screenshot FILE.png";
+    return false;
+  }
+  if (!o->screenshot_file.empty() && o->bench_s > 0.0) {
+    *error = "--screenshot and --bench cannot be combined";
+    return false;
+  }
+  if (!o->log_file.empty() && !o->lcm_url.empty()) {
+    *error = "--log replays a file; --lcm-url is for live input: give one of them";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace rig::render

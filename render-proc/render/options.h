@@ -1,0 +1,49 @@
+// render-proc's command line. Parameters and defaults:
+//   --lcm-url URL            LCM provider URL; default: LCM's default (LCM_DEFAULT_URL / udpm)
+//   --log FILE               replay an lcm-logger file by sim time instead of listening
+//   --screenshot FILE.png    render the state at --at, write a PNG, exit 0
+//   --at SIM_SECONDS         sim time of the screenshot (required with --screenshot)
+//   --timeout-s S            give up on a screenshot or bench start after S s wall time (30)
+//   --bench SECONDS          render as fast as possible for that long, print one JSON line
+//   --width 1280 --height 720  framebuffer / window size in pixels
+//   --headless               EGL surfaceless context + FBO; otherwise an SDL2 window
+//   --camera MODE            orbit | cab-main | cab-tail | hook-main | hook-tail | free (orbit)
+//   --orbit-distance M       orbit camera distance from the site centre; 0 = fit the site (0)
+//   --orbit-yaw-deg DEG      orbit azimuth seen from the centre, from +x, CCW (-120)
+//   --orbit-pitch-deg DEG    orbit elevation (20)
+//   --ibeam-distance M       chunks closer than this are drawn as I-beams, else boxes (75)
+//   --chunk-members N        steel members per culling chunk (200)
+//   --speed X                replay speed, sim seconds per wall second (1)
+#pragma once
+
+#include <string>
+
+#include "render/camera.h"
+
+namespace rig::render {
+
+struct Options {
+  std::string lcm_url;
+  std::string log_file;
+  std::string screenshot_file;
+  double at_s = -1.0;  // < 0: not given
+  double timeout_s = 30.0;
+  double bench_s = 0.0;  // 0: no benchmark
+  int width = 1280;
+  int height = 720;
+  bool headless = false;
+  CameraMode camera = CameraMode::kOrbit;
+  OrbitSettings orbit;
+  float ibeam_distance_m = 75.0f;
+  int chunk_members = 200;
+  double speed = 1.0;
+  bool help = false;
+};
+
+// Parses argv into *options. False with *error naming the flag, the value and the allowed
+// range on anything unknown, missing or out of range.
+bool ParseOptions(int argc, const char* const* argv, Options* options, std::string* error);
+
+const char* UsageText();
+
+}  // namespace rig::render

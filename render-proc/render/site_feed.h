@@ -1,0 +1,61 @@
+// Where packets enter render-proc, from the network or from a log: decodes them, files scene
+// chunks with the SceneAssembler and world states with the StateInterpolator, and counts and
+// reports (rate-limited, one line each) what it rejects. Owned by the render loop thread.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+
+#include "crane_msgs/lcmt_scene_description.hpp"
+#include "crane_msgs/lcmt_world_state.hpp"
+#include "render/interpolation.h"
+#include "render/scene_cache.h"
+
+namespace rig::render {
+
+inline constexpr const char* kWorldStateChannel = "world_state";
+inline constexpr const char* kSceneChannel = "scene_description";
+inline constexpr const char* kHeartbeatChannel = "heartbeat";
+
+class SiteFeed {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  // One packet as received. Other channels are ignored. Never throws.
+  void OnPacket(const std::string& channel, const void* data, int64_t size);
+
+  // While false, world states are decoded but not kept (used to finish a scene after a
+  // screenshot's state has been taken).
+  void set_accept_states(bool accept) { accept_states_ = accept; }
+
+  const SceneAssembler& scene() const { return scene_; }
+  const StateInterpolator& states() const { return states_; }
+  StateInterpolator& mutable_states() { return states_; }
+  int64_t rejected_packets() const { return rejected_; }
+  int64_t out_of_order_states() const { return out_of_order_; }
+  double real_time_factor() const { return real_time_factor_; }
+  Clock::time_point latest_state_arrival() const { return latest_arrival_; }
+
+  // Reports one rejected packet: counted, and logged to stderr unless more than kMaxLogLines
+  // were logged in the last second (the next line then says how many were not).
+  void Reject(const std::string& channel, const std::string& why);
+
+ private:
+  static constexpr int kMaxLogLines = 5;
+
+  SceneAssembler scene_;
+  StateInterpolator states_;
+  crane_msgs::lcmt_world_state world_scratch_;
+  crane_msgs::lcmt_scene_description scene_scratch_;
+  bool accept_states_ = true;
+  int64_t rejected_ = 0;
+  int64_t out_of_order_ = 0;
+  double real_time_factor_ = 1.0;
+  Clock::time_point latest_arrival_{};
+  Clock::time_point log_window_start_{};
+  int log_lines_in_window_ = 0;
+  int64_t suppressed_ = 0;
+};
+
+}  // namespace rig::render

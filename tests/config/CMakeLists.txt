@@ -1,0 +1,1 @@
+# Placeholder so the tree configures; replaced by the owner of this folder.

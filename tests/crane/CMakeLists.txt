@@ -1,0 +1,5 @@
+# Tests of libs/crane: closed-form answers with stated tolerances.
+rig_add_test(dh_test SOURCES dh_test.cc LIBS rig_crane)
+rig_add_test(axis_control_test SOURCES axis_control_test.cc LIBS rig_crane)
+rig_add_test(load_chart_test SOURCES load_chart_test.cc LIBS rig_crane GTest::gmock)
+rig_add_test(lmi_test SOURCES lmi_test.cc LIBS rig_crane)
