@@ -46,3 +46,7 @@ add_subdirectory(libs)
 add_subdirectory(physics-proc)
 add_subdirectory(bench)
 add_subdirectory(tests)
+
+if(RIG_BUILD_GUI)
+  add_subdirectory(render-proc)
+endif()

@@ -1,3 +1,9 @@
 # Micro-benchmarks (Google Benchmark). Results and the commands that made them: RESULTS.md.
 add_executable(broad_phase_bench broad_phase_bench.cc)
 target_link_libraries(broad_phase_bench PRIVATE rig_physics benchmark::benchmark)
+
+# Step time of the full tailing rig (both cranes, ropes, load, contacts, steel) per scene and
+# broad phase; reads configs/ under RIG_SOURCE_DIR (override: --rig_source_dir=PATH).
+add_executable(rig_step_bench rig_step_bench.cc)
+target_link_libraries(rig_step_bench PRIVATE rig_config benchmark::benchmark)
+target_compile_definitions(rig_step_bench PRIVATE RIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

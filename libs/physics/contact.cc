@@ -72,30 +72,36 @@ std::string DescribeGeom(const GeomTag& tag, const std::vector<std::string>& cra
 }
 
 ContactTracker::ContactTracker() {
-  touching_prev_.reserve(1024);
-  touching_now_.reserve(1024);
+  recent_.reserve(1024);
   events_.reserve(4096);
   scratch_.resize(kMaxContactsPerPair);
 }
 
 void ContactTracker::Begin(dWorldID world, dJointGroupID group, const ContactSettings& settings,
-                           double time_s) {
+                           double time_s, int64_t step) {
   world_ = world;
   group_ = group;
   settings_ = settings;
   time_s_ = time_s;
-  touching_now_.clear();
+  step_ = step;
   contact_points_ = 0;
 }
 
 void ContactTracker::End() {
-  std::sort(touching_now_.begin(), touching_now_.end());
-  touching_now_.erase(std::unique(touching_now_.begin(), touching_now_.end()), touching_now_.end());
-  touching_prev_.swap(touching_now_);
+  recent_.erase(std::remove_if(recent_.begin(), recent_.end(),
+                               [&](const Touch& t) { return t.last_step < step_ - kEventHoldSteps; }),
+                recent_.end());
 }
 
-bool ContactTracker::WasTouching(uint64_t key) const {
-  return std::binary_search(touching_prev_.begin(), touching_prev_.end(), key);
+bool ContactTracker::TouchedRecently(uint64_t key) {
+  for (Touch& t : recent_) {
+    if (t.key == key) {
+      t.last_step = step_;
+      return true;
+    }
+  }
+  recent_.push_back({key, step_});
+  return false;
 }
 
 void ContactTracker::TruncateEvents(size_t n, int64_t clash_count) {
@@ -125,9 +131,8 @@ void ContactTracker::Handle(dGeomID g1, dGeomID g2) {
   if (n <= 0) return;
 
   const uint64_t key = PairKey(g1, g2);
-  touching_now_.push_back(key);
   contact_points_ += n;
-  if (!WasTouching(key)) {
+  if (!TouchedRecently(key)) {
     CollisionEvent event;
     event.time_s = time_s_;
     event.a = t1;

@@ -1,8 +1,9 @@
 // Contact generation and collision events.
 //
 // Every step the near callbacks turn touching geoms into ODE contact joints (physical reaction)
-// and report clashes as events: a pair that touches now and did not touch in the previous step
-// is a new event. Supports (load on saddles or foundation) and a crane's own slings touching the
+// and report clashes as events: a pair that touches now and has not touched during the last
+// kEventHoldSteps steps is a new event (a hook scraping along a column chatters in and out of
+// contact; that is one event, not fifty). Supports (load on saddles or foundation) and a crane's own slings touching the
 // load it carries are contacts, not clashes. Storage is reserved up front: stepping allocates
 // only when a scene produces more touching pairs than ever before.
 #pragma once
@@ -39,10 +40,13 @@ struct ContactSettings {
 
 class ContactTracker {
  public:
+  static constexpr int64_t kEventHoldSteps = 200;
+
   ContactTracker();
 
   // Set before each collision pass.
-  void Begin(dWorldID world, dJointGroupID group, const ContactSettings& settings, double time_s);
+  void Begin(dWorldID world, dJointGroupID group, const ContactSettings& settings, double time_s,
+             int64_t step);
   // After the pass: pairs touching now become the reference for the next step.
   void End();
 
@@ -55,18 +59,23 @@ class ContactTracker {
   size_t events_seen() const { return events_.size(); }
   // Keeps only the first n events (used when restoring a snapshot).
   void TruncateEvents(size_t n, int64_t clash_count);
-  void ClearTouching() { touching_prev_.clear(); touching_now_.clear(); }
+  void ClearTouching() { recent_.clear(); }
 
  private:
   void Handle(dGeomID g1, dGeomID g2);
-  bool WasTouching(uint64_t key) const;
+  // Marks the pair as touching now; returns whether it touched within the hold window.
+  bool TouchedRecently(uint64_t key);
 
   dWorldID world_ = nullptr;
   dJointGroupID group_ = nullptr;
   ContactSettings settings_;
   double time_s_ = 0.0;
-  std::vector<uint64_t> touching_prev_;  // sorted pair keys
-  std::vector<uint64_t> touching_now_;
+  struct Touch {
+    uint64_t key;
+    int64_t last_step;
+  };
+  std::vector<Touch> recent_;  // pairs touching within the hold window (few: linear search)
+  int64_t step_ = 0;
   std::vector<CollisionEvent> events_;
   int64_t clash_count_ = 0;
   int64_t contact_points_ = 0;

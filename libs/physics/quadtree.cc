@@ -26,14 +26,13 @@ bool OverlapsXy(const NodeT& node, const Aabb& box) {
 QuadTree::QuadTree(std::vector<Aabb> boxes, const QuadTreeParams& params)
     : params_(params), boxes_(std::move(boxes)) {
   if (params_.max_depth < 0 || params_.max_depth > kMaxDepth) {
-    throw std::invalid_argument("QuadTreeParams.max_depth = " +
-                                std::to_string(params_.max_depth) + ": must be in [0, " +
-                                std::to_string(kMaxDepth) + "]");
+    throw std::invalid_argument("QuadTreeParams.max_depth = " + std::to_string(params_.max_depth) +
+                                ": must be in [0, " + std::to_string(kMaxDepth) + "]");
   }
   if (params_.leaf_capacity < 1 || params_.leaf_capacity > kMaxLeafCapacity) {
-    throw std::invalid_argument("QuadTreeParams.leaf_capacity = " +
-                                std::to_string(params_.leaf_capacity) + ": must be in [1, " +
-                                std::to_string(kMaxLeafCapacity) + "]");
+    throw std::invalid_argument(
+        "QuadTreeParams.leaf_capacity = " + std::to_string(params_.leaf_capacity) +
+        ": must be in [1, " + std::to_string(kMaxLeafCapacity) + "]");
   }
   if (boxes_.size() > static_cast<size_t>(std::numeric_limits<int>::max())) {
     throw std::invalid_argument("QuadTree: " + std::to_string(boxes_.size()) +

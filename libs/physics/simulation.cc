@@ -195,7 +195,19 @@ bool Simulation::Step() {
     suspension_->SetBoomLine(i, pose.foot_world_m, pose.tip_world_m);
     suspension_->SetRopeLength(i, c.joints.position[crane::kHoist]);
   }
-  suspension_->Step(dt, state_.time_s);
+  // A non-finite body would trip ODE's own assertions inside the step: check first.
+  if (!suspension_->AllFinite()) {
+    state_.stopped = true;
+    state_.stop_reason = "numerical guard: non-finite body state at t = " + std::to_string(state_.time_s) + " s";
+    return false;
+  }
+  try {
+    suspension_->Step(dt, state_.time_s, state_.step);
+  } catch (const OdeError& e) {
+    state_.stopped = true;
+    state_.stop_reason = std::string("numerical guard: ") + e.what() + " at t = " + std::to_string(state_.time_s) + " s";
+    return false;
+  }
   state_.time_s = static_cast<double>(state_.step + 1) * dt;  // no drift from repeated adds
   ++state_.step;
   UpdateReadings();

@@ -104,22 +104,21 @@ const char* BroadPhaseName(BroadPhase kind) {
 }
 
 BroadPhase ParseBroadPhase(const std::string& name) {
-  for (BroadPhase kind : {BroadPhase::kOwnQuadTree, BroadPhase::kOdeQuadTree,
-                          BroadPhase::kOdeHash, BroadPhase::kOdeSimple}) {
+  for (BroadPhase kind : {BroadPhase::kOwnQuadTree, BroadPhase::kOdeQuadTree, BroadPhase::kOdeHash,
+                          BroadPhase::kOdeSimple}) {
     if (name == BroadPhaseName(kind)) return kind;
   }
   throw std::invalid_argument("broad phase \"" + name +
                               "\": must be one of quadtree, ode-quadtree, hash, simple");
 }
 
-SteelCollisionSet::SteelCollisionSet(const std::vector<SteelElement>& elements,
-                                     BroadPhase kind, const SteelCollisionOptions& options)
+SteelCollisionSet::SteelCollisionSet(const std::vector<SteelElement>& elements, BroadPhase kind,
+                                     const SteelCollisionOptions& options)
     : kind_(kind), elements_(elements) {
   if (options.ode_quadtree_depth < 0 || options.ode_quadtree_depth > kMaxOdeQuadTreeDepth) {
-    throw std::invalid_argument("SteelCollisionOptions.ode_quadtree_depth = " +
-                                std::to_string(options.ode_quadtree_depth) +
-                                ": must be in [0, " + std::to_string(kMaxOdeQuadTreeDepth) +
-                                "] (0 = automatic)");
+    throw std::invalid_argument(
+        "SteelCollisionOptions.ode_quadtree_depth = " + std::to_string(options.ode_quadtree_depth) +
+        ": must be in [0, " + std::to_string(kMaxOdeQuadTreeDepth) + "] (0 = automatic)");
   }
   for (size_t i = 0; i < elements_.size(); ++i) CheckElement(elements_[i], i);
   if (kind_ == BroadPhase::kOwnQuadTree) {
@@ -154,9 +153,8 @@ SteelCollisionSet::SteelCollisionSet(const std::vector<SteelElement>& elements,
           extents[i] = 0.5 * (max_m[i] - min_m[i]) + kOdeQuadTreeMarginM;
         }
         centre[3] = extents[3] = 0.0;
-        const int depth = options.ode_quadtree_depth > 0
-                              ? options.ode_quadtree_depth
-                              : AutoOdeQuadTreeDepth(elements_.size());
+        const int depth = options.ode_quadtree_depth > 0 ? options.ode_quadtree_depth
+                                                         : AutoOdeQuadTreeDepth(elements_.size());
         space_ = dQuadTreeSpaceCreate(nullptr, centre, extents, depth);
         break;
       }
@@ -215,11 +213,11 @@ SteelCollisionSet::~SteelCollisionSet() {
   if (space_ != nullptr) dSpaceDestroy(space_);
 }
 
-void SteelCollisionSet::CollideWith(dSpaceID moving_space, void* data,
-                                    dNearCallback* callback) {
+void SteelCollisionSet::CollideWith(dSpaceID moving_space, void* data, dNearCallback* callback) {
   if (moving_space == nullptr || callback == nullptr) {
-    throw std::invalid_argument("SteelCollisionSet::CollideWith: moving_space and callback "
-                                "must not be null");
+    throw std::invalid_argument(
+        "SteelCollisionSet::CollideWith: moving_space and callback "
+        "must not be null");
   }
   if (kind_ != BroadPhase::kOwnQuadTree) {
     OrderedCall call{data, callback, space_};
@@ -229,9 +227,10 @@ void SteelCollisionSet::CollideWith(dSpaceID moving_space, void* data,
   }
 
   if (dSpaceGetClass(moving_space) == dQuadTreeSpaceClass) {
-    throw std::invalid_argument("SteelCollisionSet::CollideWith: the moving space is an ODE "
-                                "quadtree space, which cannot list its geoms; use a simple "
-                                "or hash space for moving geoms");
+    throw std::invalid_argument(
+        "SteelCollisionSet::CollideWith: the moving space is an ODE "
+        "quadtree space, which cannot list its geoms; use a simple "
+        "or hash space for moving geoms");
   }
   const int count = dSpaceGetNumGeoms(moving_space);
   for (int i = 0; i < count; ++i) {

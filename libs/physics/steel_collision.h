@@ -20,10 +20,10 @@
 namespace rig::physics {
 
 enum class BroadPhase {
-  kOwnQuadTree,   // "quadtree": physics/quadtree.h over the members' AABBs (the paper's)
-  kOdeQuadTree,   // "ode-quadtree": dQuadTreeSpaceCreate sized to the frame
-  kOdeHash,       // "hash": dHashSpaceCreate with ODE's default levels
-  kOdeSimple,     // "simple": dSimpleSpaceCreate, every pair tested
+  kOwnQuadTree,  // "quadtree": physics/quadtree.h over the members' AABBs (the paper's)
+  kOdeQuadTree,  // "ode-quadtree": dQuadTreeSpaceCreate sized to the frame
+  kOdeHash,      // "hash": dHashSpaceCreate with ODE's default levels
+  kOdeSimple,    // "simple": dSimpleSpaceCreate, every pair tested
 };
 
 // "quadtree", "ode-quadtree", "hash", "simple" (the names ParseBroadPhase accepts).
@@ -102,11 +102,11 @@ class SteelCollisionSet {
  private:
   BroadPhase kind_;
   std::vector<SteelElement> elements_;
-  std::vector<GeomTag> tags_;     // tags_[i] is the data of geoms_[i]; never resized
+  std::vector<GeomTag> tags_;  // tags_[i] is the data of geoms_[i]; never resized
   std::vector<dGeomID> geoms_;
   dSpaceID space_ = nullptr;
   std::unique_ptr<QuadTree> quadtree_;
-  std::vector<int> candidates_;   // Query scratch, reserved to size(): no allocation per call
+  std::vector<int> candidates_;  // Query scratch, reserved to size(): no allocation per call
 };
 
 }  // namespace rig::physics

@@ -53,8 +53,8 @@ void CheckGrid(const SteelFrameParams& params) {
   CheckLength("beam.width_m", params.beam.width_m);
   if (!params.origin_m.allFinite()) {
     ThrowField("origin_m",
-               "[" + ToString(params.origin_m.x()) + ", " + ToString(params.origin_m.y()) +
-                   ", " + ToString(params.origin_m.z()) + "]",
+               "[" + ToString(params.origin_m.x()) + ", " + ToString(params.origin_m.y()) + ", " +
+                   ToString(params.origin_m.z()) + "]",
                "every coordinate must be finite (m)");
   }
 }

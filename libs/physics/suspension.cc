@@ -307,10 +307,16 @@ std::vector<bool> Suspension::SlingsTied(int crane) const {
 
 void Suspension::RestoreSlings(int crane, const std::vector<double>& lengths_m,
                                const std::vector<bool>& tied) {
-  Release(crane);
+  // Joints whose tie state is unchanged are kept as they are: recreating one would recompute
+  // its body-relative anchors from world positions and change the last bits of the state.
   CraneRig& rig = rigs_[crane];
   for (size_t s = 0; s < rig.slings.size() && s < tied.size(); ++s) {
-    if (tied[s]) MakeSling(crane, static_cast<int>(s), lengths_m[s]);
+    const bool now = rig.slings[s] != nullptr;
+    if (now && (!tied[s] || rig.sling_length_m[s] != lengths_m[s])) {
+      dJointDestroy(rig.slings[s]);
+      rig.slings[s] = nullptr;
+    }
+    if (tied[s] && !rig.slings[s]) MakeSling(crane, static_cast<int>(s), lengths_m[s]);
     rig.sling_length_m[s] = lengths_m[s];
   }
 }
@@ -377,11 +383,11 @@ void Suspension::ApplyWind() {
   }
 }
 
-void Suspension::Step(double dt_s, double time_s) {
+void Suspension::Step(double dt_s, double time_s, int64_t step) {
   ApplyWind();
   ContactSettings settings{scenario_.sim.contact_mu, scenario_.sim.contact_erp, scenario_.sim.contact_cfm,
                            scenario_.sim.max_contacts_per_pair};
-  contacts_.Begin(world_, contact_group_, settings, time_s);
+  contacts_.Begin(world_, contact_group_, settings, time_s, step);
   dSpaceCollide(moving_space_, &contacts_, &ContactTracker::NearCallback);
   dSpaceCollide2(reinterpret_cast<dGeomID>(site_space_), reinterpret_cast<dGeomID>(moving_space_), &contacts_,
                  &ContactTracker::NearCallback);

@@ -86,7 +86,7 @@ class Suspension {
   int TiedSlings(int crane) const;
 
   // Applies wind, collides, steps the world by dt_s, empties contacts. Events go to *contacts.
-  void Step(double dt_s, double time_s);
+  void Step(double dt_s, double time_s, int64_t step);
 
   // Measurements after the last Step.
   double TopTension_n(int crane) const;              // rope tension at the boom tip

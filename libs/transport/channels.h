@@ -11,7 +11,9 @@
 //
 // URLs: the rig runs on one host (ttl=0) or one private LAN segment (ttl=1). A larger ttl would
 // let 60 Hz world states and, worse, operator commands leak past the first router, so
-// CheckLcmUrl refuses it.
+// CheckLcmUrl refuses it. ttl=0 is a request, not a wall: on Linux 6.18 a ttl-0 multicast
+// datagram was seen to leave through a veth and arrive in the peer namespace (with TTL 0).
+// Isolation of tests and drills comes from network namespaces (tools/netns/), never from ttl.
 #pragma once
 
 #include <string>
@@ -35,7 +37,7 @@ inline constexpr const char* kAllChannels[] = {
 // or unknown channel.
 const char* ChannelTypeName(std::string_view channel);
 
-// Host-private multicast: ttl=0 keeps every packet on this machine.
+// Host-private multicast: ttl=0 asks that no router forwards the packets (see above).
 inline constexpr const char* kDefaultLcmUrl = "udpm://239.255.76.67:7667?ttl=0";
 // The same group for a private LAN segment (tools/netns/lan.sh, the training room switch).
 inline constexpr const char* kLanLcmUrl = "udpm://239.255.76.67:7667?ttl=1";

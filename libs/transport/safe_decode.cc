@@ -89,7 +89,7 @@ template <typename T>
 DecodeError SafeDecode(const void* data, int64_t size, T* out, std::string* detail) {
   const char* type_name = T::getTypeName();
   const int64_t max_size = MessageLimits<T>::MaxEncodedSize();
-  if (size > max_size) {
+  if (data != nullptr && size > max_size) {
     return Reject(DecodeError::kTooLarge, detail, type_name,
                   "packet of " + std::to_string(size) + " bytes exceeds the limit of " +
                       std::to_string(max_size));

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <sys/resource.h>
 #include <memory>
 #include <thread>
 #include <vector>
@@ -25,6 +26,15 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+// User + system CPU seconds of the whole process (all llvmpipe threads), for benchmarks: on a
+// shared machine CPU time per frame varies much less than wall time per frame.
+double ProcessCpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
+         1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
 int64_t ToUtime(double seconds) { return static_cast<int64_t>(std::llround(seconds * 1e6)); }
 
 constexpr int kExitSetup = 1;
@@ -74,6 +84,7 @@ void DrawFrame(Session* s, const RenderState& state) {
   s->context->BeginFrame();
   FrameView view;
   view.eye_m = pose.eye_m;
+  view.viewport_height_px = s->context->height();
   view.view = LookAtMatrix(pose.eye_m, pose.forward, pose.up);
   const float aspect = static_cast<float>(s->context->width()) /
                        static_cast<float>(std::max(1, s->context->height()));
@@ -102,6 +113,7 @@ bool Setup(Session* s) {
   }
   RendererSettings settings;
   settings.ibeam_distance_m = o.ibeam_distance_m;
+  settings.line_below_px = o.line_below_px;
   s->renderer = std::make_unique<Renderer>(settings);
   if (!s->renderer->Initialize(&error)) {
     std::fprintf(stderr, "render-proc: %s\n", error.c_str());
@@ -245,8 +257,9 @@ class FrameClock {
   Clock::time_point last_{};
 };
 
-void PrintBench(const Session& s, const std::vector<double>& frame_s, double wall_s,
-                double triangles_sum, double chunks_drawn_sum, double ibeam_chunks_sum) {
+void PrintBench(const Session& s, const std::vector<double>& frame_s, double wall_s, double cpu_s,
+                double triangles_sum, double chunks_drawn_sum, double ibeam_chunks_sum,
+                double line_chunks_sum) {
   std::vector<double> sorted = frame_s;
   std::sort(sorted.begin(), sorted.end());
   const size_t n = sorted.size();
@@ -259,12 +272,12 @@ void PrintBench(const Session& s, const std::vector<double>& frame_s, double wal
   const double median_ms = n > 0 ? 1e3 * sorted[n / 2] : 0.0;
   std::printf(
       "{\"bench_s\":%.2f,\"frames\":%zu,\"avg_fps\":%.1f,\"low_1pct_fps\":%.1f,"
-      "\"median_frame_ms\":%.2f,\"width\":%d,\"height\":%d,\"elements\":%zu,\"chunks\":%d,"
-      "\"avg_chunks_drawn\":%.1f,\"avg_ibeam_chunks\":%.1f,\"avg_triangles\":%.0f,"
+      "\"median_frame_ms\":%.2f,\"cpu_ms_per_frame\":%.2f,\"width\":%d,\"height\":%d,\"elements\":%zu,\"chunks\":%d,"
+      "\"avg_chunks_drawn\":%.1f,\"avg_ibeam_chunks\":%.1f,\"avg_line_chunks\":%.1f,\"avg_triangles\":%.0f,"
       "\"camera\":\"%s\"}\n",
-      wall_s, n, avg_fps, low_fps, median_ms, s.context->width(), s.context->height(),
+      wall_s, n, avg_fps, low_fps, median_ms, n ? 1e3 * cpu_s / n : 0.0, s.context->width(), s.context->height(),
       s.feed.scene().members().size(), s.stats.chunks_total, n ? chunks_drawn_sum / n : 0.0,
-      n ? ibeam_chunks_sum / n : 0.0, n ? triangles_sum / n : 0.0, CameraModeName(s.camera));
+      n ? ibeam_chunks_sum / n : 0.0, n ? line_chunks_sum / n : 0.0, n ? triangles_sum / n : 0.0, CameraModeName(s.camera));
   std::fflush(stdout);
 }
 
@@ -295,9 +308,10 @@ int RunLoop(Session* s) {
   FrameClock frame_clock;
   std::vector<double> frame_s;
   frame_s.reserve(bench ? static_cast<size_t>(o.bench_s * 2000) : 0);
-  double triangles_sum = 0, chunks_sum = 0, ibeam_sum = 0;
+  double triangles_sum = 0, chunks_sum = 0, ibeam_sum = 0, line_sum = 0;
   int frame = 0;
   Clock::time_point bench_start{};
+  double bench_cpu_start_s = 0.0;
   Clock::time_point last_frame = Clock::now();
   double rate_hz = 0.0;
   for (;; ++frame) {
@@ -345,15 +359,20 @@ int RunLoop(Session* s) {
       if (s->context->headless()) std::this_thread::sleep_for(std::chrono::milliseconds(15));
       continue;
     }
-    if (frame == kBenchWarmupFrames) bench_start = Clock::now();
+    if (frame == kBenchWarmupFrames) {
+      bench_start = Clock::now();
+      bench_cpu_start_s = ProcessCpuSeconds();
+    }
     if (frame > kBenchWarmupFrames) {
       frame_s.push_back(frame_time);
       triangles_sum += static_cast<double>(s->stats.triangles);
       chunks_sum += s->stats.chunks_drawn;
       ibeam_sum += s->stats.chunks_ibeam;
+      line_sum += s->stats.chunks_line;
       const double elapsed = Seconds(Clock::now() - bench_start);
       if (elapsed >= o.bench_s) {
-        PrintBench(*s, frame_s, elapsed, triangles_sum, chunks_sum, ibeam_sum);
+        PrintBench(*s, frame_s, elapsed, ProcessCpuSeconds() - bench_cpu_start_s, triangles_sum,
+                   chunks_sum, ibeam_sum, line_sum);
         break;
       }
     }

@@ -1,5 +1,7 @@
 #include "render/camera.h"
 
+#include "render/crane_mesh.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -9,22 +11,10 @@ namespace {
 constexpr float kOrbitFov_rad = 0.96f;   // 55 deg vertical
 constexpr float kCabFov_rad = 1.13f;     // 65 deg: the cab sees more of its surroundings
 constexpr float kHookFov_rad = 1.05f;    // 60 deg
-constexpr float kCabEyeAboveRing_m = 1.8f;
-constexpr float kCabLateral_m = 1.8f;    // cab beside the boom foot, on the right
 constexpr float kHookCamHeight_m = 14.0f;
 constexpr float kHookCamBack_m = 3.0f;   // toward the crane, so the rope is not edge-on
 
 Eigen::Vector3f ToFloat(const Eigen::Vector3d& v) { return v.cast<float>(); }
-
-// Horizontal unit direction from the slew axis toward the boom tip. When the tip is right
-// above the axis, Eq. 2's direction -(cos(th1 + th2), sin(th1 + th2)).
-Eigen::Vector3f BoomDirection(const CraneView& crane) {
-  Eigen::Vector3f d = ToFloat(crane.boom_tip_world_m - crane.base_world_m);
-  d.z() = 0.0f;
-  if (d.norm() > 0.05f) return d.normalized();
-  const double a = crane.heading_rad + crane.slew_rad;
-  return Eigen::Vector3f(static_cast<float>(-std::cos(a)), static_cast<float>(-std::sin(a)), 0.f);
-}
 
 CameraPose OrbitPose(const OrbitSettings& orbit, const SiteInfo& site) {
   CameraPose pose;
@@ -94,17 +84,16 @@ CameraPose ComputeCameraPose(CameraMode mode, const OrbitSettings& orbit, const 
   const int crane_index = (mode == CameraMode::kCabMain || mode == CameraMode::kHookMain) ? 0 : 1;
   const CraneView* crane = state.FindCrane(crane_index);
   if (!crane) return OrbitPose(orbit, site);
+  static const CraneDrawParams kDefaults;
   const CraneDrawParams* params = site.Crane(crane_index);
-  const float d1 = params ? params->d1_m : 3.0f;
-  const Eigen::Vector3f boom_dir = BoomDirection(*crane);
-  const Eigen::Vector3f right = boom_dir.cross(Eigen::Vector3f::UnitZ());
+  if (!params) params = &kDefaults;
+  const Eigen::Vector3f boom_dir = BoomDirectionHorizontal(*crane);
   const Eigen::Vector3f hook = ToFloat(crane->hook_world_m);
   CameraPose pose;
   if (mode == CameraMode::kCabMain || mode == CameraMode::kCabTail) {
     pose.fov_y_rad = kCabFov_rad;
     pose.near_m = 0.3f;
-    pose.eye_m = ToFloat(crane->base_world_m) + boom_dir * 1.0f + right * kCabLateral_m +
-                 Eigen::Vector3f(0, 0, d1 + kCabEyeAboveRing_m);
+    pose.eye_m = CabEye(*crane, *params);
     // Along the boom, pitched to the hook: what the operator watches. The pitch is clamped so
     // that a hook right below the cab does not turn the view into the floor.
     Eigen::Vector3f to_hook = hook - pose.eye_m;

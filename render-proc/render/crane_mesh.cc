@@ -30,16 +30,6 @@ Eigen::Matrix3f YawFrame(const Vector3f& forward) {
   return axes;
 }
 
-Vector3f BoomDirectionH(const CraneView& crane) {
-  Vector3f d = F(crane.boom_tip_world_m - crane.base_world_m);
-  d.z() = 0.0f;
-  if (d.norm() > 0.05f) return d.normalized();
-  const double a = crane.heading_rad + crane.slew_rad;  // Eq. 2: tip at -(c12, s12) * radius
-  return Vector3f(static_cast<float>(-std::cos(a)), static_cast<float>(-std::sin(a)), 0.0f);
-}
-
-bool StartsWith(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
-
 bool ParseIndex(const std::string& text, int* value) {
   if (text.empty() || text.size() > 9) return false;
   for (char c : text) {
@@ -186,10 +176,34 @@ void AppendRope(const RenderState& state, const CraneView& crane, const Vector3f
   AppendLine(previous, hook_top, colour, &out->lines);
 }
 
-struct CraneColours {
-  Rgb body;
-  Rgb boom;
+// Where the superstructure's parts sit for a crane; shared by the mesh and the cab camera.
+struct Superstructure {
+  Vector3f boom_dir;        // horizontal, toward the boom
+  Eigen::Matrix3f axes;     // x = boom_dir, z up
+  float deck_length_m;
+  float deck_half_width_m;
+  float deck_bottom_m;      // heights above the crane base
+  float deck_top_m;
+  Vector3f cab_centre_m;    // world
 };
+constexpr float kCabHalfLength_m = 1.2f;
+constexpr float kCabHalfWidth_m = 0.6f;
+constexpr float kCabHalfHeight_m = 1.0f;
+
+Superstructure Layout(const CraneView& crane, const CraneDrawParams& p) {
+  Superstructure s;
+  s.boom_dir = BoomDirectionHorizontal(crane);
+  s.axes = YawFrame(s.boom_dir);
+  s.deck_length_m = std::clamp(0.13f * p.boom_length_m, 6.0f, 12.0f);
+  s.deck_half_width_m = std::clamp(0.3f * p.track_gauge_m, 1.8f, 3.0f);
+  s.deck_bottom_m = kTrackHeight_m + 0.3f;
+  s.deck_top_m = std::max(s.deck_bottom_m + 0.8f, p.d1_m + 0.8f);
+  // Cab beside the boom foot, on the right seen from the cab looking along the boom.
+  s.cab_centre_m = F(crane.base_world_m) + s.boom_dir * (0.15f * s.deck_length_m) -
+                   s.axes.col(1) * (s.deck_half_width_m + kCabHalfWidth_m) +
+                   Vector3f(0, 0, s.deck_top_m - 0.2f);
+  return s;
+}
 
 void AppendCraneBody(const CraneView& crane, const CraneDrawParams& p, const Rgb& body,
                      const Rgb& track, DynamicGeometry* out) {
@@ -210,13 +224,14 @@ void AppendCraneBody(const CraneView& crane, const CraneDrawParams& p, const Rgb
             &out->triangles);
 
   // Superstructure, turned with the slew toward the boom.
-  const Vector3f b = BoomDirectionH(crane);
-  const Eigen::Matrix3f axes = YawFrame(b);
+  const Superstructure s = Layout(crane, p);
+  const Vector3f b = s.boom_dir;
+  const Eigen::Matrix3f& axes = s.axes;
   const Vector3f left = axes.col(1);
-  const float deck_length = std::clamp(0.13f * p.boom_length_m, 6.0f, 12.0f);
-  const float deck_half_width = std::clamp(0.3f * p.track_gauge_m, 1.8f, 3.0f);
-  const float deck_bottom = kTrackHeight_m + 0.3f;
-  const float deck_top = std::max(deck_bottom + 0.8f, p.d1_m + 0.8f);
+  const float deck_length = s.deck_length_m;
+  const float deck_half_width = s.deck_half_width_m;
+  const float deck_bottom = s.deck_bottom_m;
+  const float deck_top = s.deck_top_m;
   const Vector3f deck_centre =
       base - b * (0.2f * deck_length) + Vector3f(0, 0, 0.5f * (deck_bottom + deck_top));
   AppendBox(deck_centre, axes,
@@ -225,12 +240,12 @@ void AppendCraneBody(const CraneView& crane, const CraneDrawParams& p, const Rgb
   // Counterweight at the rear.
   AppendBox(base - b * (0.7f * deck_length) + Vector3f(0, 0, deck_top - 0.2f), axes,
             Vector3f(0.9f, deck_half_width, 1.3f), palette::kCounterweight, &out->triangles);
-  // Cab beside the boom foot, on the right.
-  const Vector3f cab = base + b * (0.15f * deck_length) - left * (deck_half_width + 0.6f) +
-                       Vector3f(0, 0, deck_top - 0.2f);
-  AppendBox(cab, axes, Vector3f(1.2f, 0.6f, 1.0f), body, &out->triangles);
-  AppendBox(cab + b * 1.05f, axes, Vector3f(0.2f, 0.55f, 0.8f), palette::kCabinGlass,
+  // Cab and its front window.
+  const Vector3f cab = s.cab_centre_m;
+  AppendBox(cab, axes, Vector3f(kCabHalfLength_m, kCabHalfWidth_m, kCabHalfHeight_m), body,
             &out->triangles);
+  AppendBox(cab + b * (kCabHalfLength_m - 0.15f), axes, Vector3f(0.2f, 0.55f, 0.8f),
+            palette::kCabinGlass, &out->triangles);
   // Gantry (A-frame) and the boom pendants from its top to the tip.
   const Vector3f gantry_top = base - b * (0.35f * deck_length) + Vector3f(0, 0, deck_top + 5.0f);
   const Rgb frame = Darken(body, 0.7f);
@@ -324,8 +339,24 @@ void CollectHighlights(const RenderState& state, const SiteInfo& site, Highlight
                        out->steel_ids.end());
 }
 
+Eigen::Vector3f BoomDirectionHorizontal(const CraneView& crane) {
+  Vector3f d = F(crane.boom_tip_world_m - crane.base_world_m);
+  d.z() = 0.0f;
+  if (d.norm() > 0.05f) return d.normalized();
+  const double a = crane.heading_rad + crane.slew_rad;  // Eq. 2: tip at -(c12, s12) * radius
+  return Vector3f(static_cast<float>(-std::cos(a)), static_cast<float>(-std::sin(a)), 0.0f);
+}
+
+Eigen::Vector3f CabEye(const CraneView& crane, const CraneDrawParams& params) {
+  // Just ahead of the window pane, so that the cab's own faces (culled from inside) and the
+  // window never fill the view.
+  const Superstructure s = Layout(crane, params);
+  return s.cab_centre_m + s.boom_dir * (kCabHalfLength_m + 0.1f) + Vector3f(0, 0, 0.45f);
+}
+
 Eigen::Vector3f BoomFoot(const CraneView& crane, const CraneDrawParams& params) {
-  return F(crane.base_world_m) + Vector3f(0, 0, params.d1_m) + BoomDirectionH(crane) * params.a2_m;
+  return F(crane.base_world_m) + Vector3f(0, 0, params.d1_m) +
+         BoomDirectionHorizontal(crane) * params.a2_m;
 }
 
 void BuildDynamicGeometry(const SiteInfo& site, const std::vector<SteelMember>& members,
@@ -348,7 +379,7 @@ void BuildDynamicGeometry(const SiteInfo& site, const std::vector<SteelMember>& 
     if (crane.lmi_state >= 2) colour = palette::Mix(colour, palette::kLmiTint, palette::kLmiTintAmount);
     AppendCraneBody(crane, *p, hl.body ? palette::kCollision : colour,
                     hl.body ? palette::kCollision : palette::kTrack, out);
-    const Vector3f boom_dir = BoomDirectionH(crane);
+    const Vector3f boom_dir = BoomDirectionHorizontal(crane);
     AppendBoom(BoomFoot(crane, *p), F(crane.boom_tip_world_m), boom_dir, p->boom_length_m,
                hl.boom ? palette::kCollision : colour, out);
     AppendRigging(state, site, crane, *p, hl, load, out, &scratch);

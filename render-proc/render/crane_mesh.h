@@ -51,6 +51,13 @@ struct DynamicGeometry {
 // Boom foot for drawing: on the slew axis at ring height d1, a2 toward the boom tip.
 Eigen::Vector3f BoomFoot(const CraneView& crane, const CraneDrawParams& params);
 
+// Horizontal unit direction from the slew axis toward the boom tip; when the tip is right above
+// the axis, Eq. 2's -(cos(theta1 + theta2), sin(theta1 + theta2)).
+Eigen::Vector3f BoomDirectionHorizontal(const CraneView& crane);
+
+// Eye of the cab camera: the operator's seat in the cab drawn by BuildDynamicGeometry.
+Eigen::Vector3f CabEye(const CraneView& crane, const CraneDrawParams& params);
+
 // Fills *out (cleared first). `members` sorted by id (for steel highlights).
 void BuildDynamicGeometry(const SiteInfo& site, const std::vector<SteelMember>& members,
                           const RenderState& state, const Highlights& highlights,

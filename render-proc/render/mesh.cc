@@ -39,6 +39,8 @@ constexpr int kHeadStacks = 6;
 
 }  // namespace
 
+Eigen::Vector3f SunDirection() { return kSunDirection; }
+
 uint32_t ShadeRgba(const Rgb& colour, const Eigen::Vector3f& normal_world) {
   const float diffuse = std::max(0.0f, normal_world.dot(kSunDirection));
   const float hemisphere = 0.5f + 0.5f * normal_world.z();

@@ -47,6 +47,9 @@ struct LineBuffer {
 constexpr int kBoxTriangles = 12;
 constexpr int kIBeamTriangles = 36;  // three boxes: two flanges and the web
 
+// Unit vector toward the sun, world frame (the one light of the scene).
+Eigen::Vector3f SunDirection();
+
 // Colour of a surface with unit normal `normal_world` under the fixed sun, packed RGBA8.
 uint32_t ShadeRgba(const Rgb& colour, const Eigen::Vector3f& normal_world);
 // Unlit colour packed RGBA8 (lines, highlights).

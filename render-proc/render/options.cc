@@ -23,7 +23,8 @@ const char* UsageText() {
          "                   [--bench SECONDS] [--width 1280] [--height 720]\n"
          "                   [--camera orbit|cab-main|cab-tail|hook-main|hook-tail|free]\n"
          "                   [--orbit-distance M] [--orbit-yaw-deg DEG] [--orbit-pitch-deg DEG]\n"
-         "                   [--ibeam-distance M] [--chunk-members N] [--speed X]\n"
+         "                   [--ibeam-distance M] [--line-below-px PX] [--chunk-members N]\n"
+         "                   [--speed X]\n"
          "Window keys: 1 orbit, 2 cab-main, 3 cab-tail, 4 hook-main, 5 hook-tail, 6 free\n"
          "(WASD/QE fly); left drag orbits or looks, wheel zooms, Esc quits.\n";
 }
@@ -91,6 +92,9 @@ bool ParseOptions(int argc, const char* const* argv, Options* o, std::string* er
     } else if (flag == "--ibeam-distance") {
       if (!numeric(0.0, 1e5)) return false;
       o->ibeam_distance_m = static_cast<float>(number);
+    } else if (flag == "--line-below-px") {
+      if (!numeric(0.0, 100.0)) return false;
+      o->line_below_px = static_cast<float>(number);
     } else if (flag == "--chunk-members") {
       if (!numeric(1, 1e6)) return false;
       o->chunk_members = static_cast<int>(number);

@@ -12,6 +12,8 @@
 //   --orbit-yaw-deg DEG      orbit azimuth seen from the centre, from +x, CCW (-120)
 //   --orbit-pitch-deg DEG    orbit elevation (20)
 //   --ibeam-distance M       chunks closer than this are drawn as I-beams, else boxes (75)
+//   --line-below-px PX       chunks whose sections would be thinner than PX pixels are drawn as
+//                            one line per member; 0 = never (1.5)
 //   --chunk-members N        steel members per culling chunk (200)
 //   --speed X                replay speed, sim seconds per wall second (1)
 #pragma once
@@ -35,6 +37,7 @@ struct Options {
   CameraMode camera = CameraMode::kOrbit;
   OrbitSettings orbit;
   float ibeam_distance_m = 75.0f;
+  float line_below_px = 1.5f;
   int chunk_members = 200;
   double speed = 1.0;
   bool help = false;

@@ -1,6 +1,7 @@
 #include "render/renderer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 #include "render/gl.h"
@@ -9,54 +10,67 @@
 namespace rig::render {
 namespace {
 
-// Lighting is baked into the vertex colour (mesh.h), so the pixel work is one interpolated
-// colour: llvmpipe shades every pixel on the CPU. Fog is per vertex for the same reason.
-const char* kVertexShader = R"(#version 330 core
+// Lighting is baked into the vertex colour (mesh.h), so the pixel work is one colour: llvmpipe
+// shades every pixel on the CPU. Fog is per vertex for the same reason. The source is compiled
+// twice: with INTERPOLATION "flat" for the flat-shaded boxes (steel, site), whose faces have one
+// colour anyway and so need no per-pixel interpolation, and "smooth" for everything else.
+const char* kVertexShader = R"(
 layout(location = 0) in vec3 a_position_m;
 layout(location = 1) in vec4 a_colour;
 uniform mat4 u_view_projection;
+uniform vec3 u_origin_m;    // added to every position (the sky dome follows the eye)
 uniform vec3 u_eye_m;
 uniform vec3 u_fog;         // start m, 1 / (end - start) 1/m, max fraction
 uniform vec3 u_fog_colour;
-out vec3 v_colour;
+INTERPOLATION out vec3 v_colour;
 void main() {
-  gl_Position = u_view_projection * vec4(a_position_m, 1.0);
-  float fog = clamp((distance(a_position_m, u_eye_m) - u_fog.x) * u_fog.y, 0.0, u_fog.z);
+  vec3 position = a_position_m + u_origin_m;
+  gl_Position = u_view_projection * vec4(position, 1.0);
+  float fog = clamp((distance(position, u_eye_m) - u_fog.x) * u_fog.y, 0.0, u_fog.z);
   v_colour = mix(a_colour.rgb, u_fog_colour, fog);
 }
 )";
 
-const char* kFragmentShader = R"(#version 330 core
-in vec3 v_colour;
+const char* kFragmentShader = R"(
+INTERPOLATION in vec3 v_colour;
 out vec4 o_colour;
 void main() { o_colour = vec4(v_colour, 1.0); }
 )";
 
-// One triangle covering the screen at the far plane; drawn last with depth test LEQUAL, so only
-// pixels that nothing else covered are shaded. The eye ray is linear in screen space in the
-// form (far point * w - eye * w), so it interpolates exactly without a perspective divide.
-const char* kSkyVertexShader = R"(#version 330 core
-uniform mat4 u_inverse_view_projection;
-uniform vec3 u_eye_m;
-out vec3 v_ray;
-void main() {
-  vec2 corner = vec2(float((gl_VertexID & 1) << 2) - 1.0, float((gl_VertexID & 2) << 1) - 1.0);
-  vec4 far_point = u_inverse_view_projection * vec4(corner, 1.0, 1.0);
-  v_ray = far_point.xyz - u_eye_m * far_point.w;
-  gl_Position = vec4(corner, 1.0, 1.0);
+// Sky dome around the eye: rings of constant elevation, colour from the horizon to the zenith.
+// Radius 10 m: it is drawn first without depth, so only its direction matters, and so close it
+// gets no fog.
+constexpr float kSkyRadius_m = 10.0f;
+void BuildSkyDome(MeshBuffer* mesh) {
+  constexpr int kSlices = 24;
+  const float elevations_deg[] = {-2.0f, 0.0f, 6.0f, 15.0f, 30.0f, 50.0f, 72.0f};
+  constexpr int kRings = sizeof(elevations_deg) / sizeof(elevations_deg[0]);
+  for (int r = 0; r < kRings; ++r) {
+    const float e = elevations_deg[r] * static_cast<float>(M_PI) / 180.0f;
+    const float t = std::sqrt(std::max(0.0f, std::sin(e)));
+    const uint32_t rgba = PackRgba(palette::Mix(palette::kSkyHorizon, palette::kSkyZenith, t));
+    for (int j = 0; j < kSlices; ++j) {
+      const float a = 2.0f * static_cast<float>(M_PI) * j / kSlices;
+      mesh->vertices.push_back(Vertex{{kSkyRadius_m * std::cos(e) * std::cos(a),
+                                       kSkyRadius_m * std::cos(e) * std::sin(a),
+                                       kSkyRadius_m * std::sin(e)}, rgba});
+    }
+  }
+  const uint32_t pole = static_cast<uint32_t>(mesh->vertices.size());
+  mesh->vertices.push_back(Vertex{{0.0f, 0.0f, kSkyRadius_m}, PackRgba(palette::kSkyZenith)});
+  for (int r = 0; r + 1 < kRings; ++r) {
+    for (int j = 0; j < kSlices; ++j) {
+      const uint32_t a = static_cast<uint32_t>(r * kSlices + j);
+      const uint32_t b = static_cast<uint32_t>(r * kSlices + (j + 1) % kSlices);
+      mesh->indices.insert(mesh->indices.end(), {a, b, b + kSlices, a, b + kSlices, a + kSlices});
+    }
+  }
+  for (int j = 0; j < kSlices; ++j) {
+    const uint32_t a = static_cast<uint32_t>((kRings - 1) * kSlices + j);
+    const uint32_t b = static_cast<uint32_t>((kRings - 1) * kSlices + (j + 1) % kSlices);
+    mesh->indices.insert(mesh->indices.end(), {a, b, pole});
+  }
 }
-)";
-
-const char* kSkyFragmentShader = R"(#version 330 core
-in vec3 v_ray;
-uniform vec3 u_zenith;
-uniform vec3 u_horizon;
-out vec4 o_colour;
-void main() {
-  float elevation = clamp(normalize(v_ray).z, 0.0, 1.0);
-  o_colour = vec4(mix(u_horizon, u_zenith, sqrt(elevation)), 1.0);
-}
-)";
 
 bool Compile(GLenum type, const char* source, GLuint* shader, std::string* error) {
   *shader = glCreateShader(type);
@@ -72,10 +86,14 @@ bool Compile(GLenum type, const char* source, GLuint* shader, std::string* error
   return false;
 }
 
-bool Link(const char* vs_source, const char* fs_source, GLuint* program, std::string* error) {
+bool Link(const char* interpolation, GLuint* program, std::string* error) {
+  const std::string prefix =
+      std::string("#version 330 core\n#define INTERPOLATION ") + interpolation + "\n";
+  const std::string vs_source = prefix + kVertexShader;
+  const std::string fs_source = prefix + kFragmentShader;
   GLuint vs = 0, fs = 0;
-  if (!Compile(GL_VERTEX_SHADER, vs_source, &vs, error) ||
-      !Compile(GL_FRAGMENT_SHADER, fs_source, &fs, error)) {
+  if (!Compile(GL_VERTEX_SHADER, vs_source.c_str(), &vs, error) ||
+      !Compile(GL_FRAGMENT_SHADER, fs_source.c_str(), &fs, error)) {
     return false;
   }
   *program = glCreateProgram();
@@ -100,32 +118,36 @@ const void* ByteOffset(size_t bytes) { return reinterpret_cast<const void*>(byte
 Renderer::Renderer(RendererSettings settings) : settings_(settings) {}
 
 Renderer::~Renderer() {
-  for (GpuMesh* m : {&ibeam_, &box_, &site_, &ground_, &grid_, &dynamic_, &highlight_, &lines_}) {
+  for (GpuMesh* m : {&sky_, &ibeam_, &box_, &line_steel_, &site_, &ground_, &grid_, &dynamic_,
+                     &highlight_, &lines_}) {
     if (m->vao) glDeleteVertexArrays(1, &m->vao);
     if (m->vbo) glDeleteBuffers(1, &m->vbo);
     if (m->ibo) glDeleteBuffers(1, &m->ibo);
   }
-  if (sky_vao_) glDeleteVertexArrays(1, &sky_vao_);
-  if (program_) glDeleteProgram(program_);
-  if (sky_program_) glDeleteProgram(sky_program_);
+  for (Program* p : {&smooth_, &flat_}) {
+    if (p->id) glDeleteProgram(p->id);
+  }
+}
+
+bool Renderer::LinkProgram(const char* interpolation, Program* program, std::string* error) {
+  if (!Link(interpolation, &program->id, error)) return false;
+  program->view_projection = glGetUniformLocation(program->id, "u_view_projection");
+  program->origin = glGetUniformLocation(program->id, "u_origin_m");
+  program->eye = glGetUniformLocation(program->id, "u_eye_m");
+  program->fog = glGetUniformLocation(program->id, "u_fog");
+  program->fog_colour = glGetUniformLocation(program->id, "u_fog_colour");
+  return true;
 }
 
 bool Renderer::Initialize(std::string* error) {
-  if (!Link(kVertexShader, kFragmentShader, &program_, error)) return false;
-  if (!Link(kSkyVertexShader, kSkyFragmentShader, &sky_program_, error)) return false;
-  u_view_projection_ = glGetUniformLocation(program_, "u_view_projection");
-  u_eye_ = glGetUniformLocation(program_, "u_eye_m");
-  u_fog_ = glGetUniformLocation(program_, "u_fog");
-  u_fog_colour_ = glGetUniformLocation(program_, "u_fog_colour");
-  u_sky_inverse_ = glGetUniformLocation(sky_program_, "u_inverse_view_projection");
-  u_sky_eye_ = glGetUniformLocation(sky_program_, "u_eye_m");
-  u_sky_zenith_ = glGetUniformLocation(sky_program_, "u_zenith");
-  u_sky_horizon_ = glGetUniformLocation(sky_program_, "u_horizon");
-  for (GpuMesh* m : {&ibeam_, &box_, &site_, &ground_, &dynamic_, &highlight_}) CreateMesh(m, true);
-  for (GpuMesh* m : {&grid_, &lines_}) CreateMesh(m, false);
-  glGenVertexArrays(1, &sky_vao_);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
+  if (!LinkProgram("smooth", &smooth_, error) || !LinkProgram("flat", &flat_, error)) return false;
+  for (GpuMesh* m : {&sky_, &ibeam_, &box_, &site_, &ground_, &dynamic_, &highlight_}) {
+    CreateMesh(m, true);
+  }
+  for (GpuMesh* m : {&line_steel_, &grid_, &lines_}) CreateMesh(m, false);
+  MeshBuffer sky;
+  BuildSkyDome(&sky);
+  UploadMesh(&sky_, sky, GL_STATIC_DRAW);
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
   glFrontFace(GL_CCW);
@@ -179,6 +201,9 @@ void Renderer::UploadLines(GpuMesh* mesh, const LineBuffer& data, unsigned usage
 void Renderer::UploadStatic(const StaticSceneMesh& mesh) {
   UploadMesh(&ibeam_, mesh.ibeam, GL_STATIC_DRAW);
   UploadMesh(&box_, mesh.box, GL_STATIC_DRAW);
+  glBindVertexArray(line_steel_.vao);
+  UploadLines(&line_steel_, mesh.line, GL_STATIC_DRAW);
+  glBindVertexArray(0);
   UploadMesh(&site_, mesh.site, GL_STATIC_DRAW);
   UploadMesh(&ground_, mesh.ground, GL_STATIC_DRAW);
   UploadLines(&grid_, mesh.grid, GL_STATIC_DRAW);
@@ -186,53 +211,21 @@ void Renderer::UploadStatic(const StaticSceneMesh& mesh) {
   visible_.reserve(chunks_.size());
 }
 
+void Renderer::UseProgram(const Program& program, const FrameView& view,
+                          const Eigen::Matrix4f& view_projection) {
+  glUseProgram(program.id);
+  glUniformMatrix4fv(program.view_projection, 1, GL_FALSE, view_projection.data());
+  glUniform3f(program.origin, 0.0f, 0.0f, 0.0f);
+  glUniform3f(program.eye, view.eye_m.x(), view.eye_m.y(), view.eye_m.z());
+  const float fog_span = std::max(1.0f, settings_.fog_end_m - settings_.fog_start_m);
+  glUniform3f(program.fog, settings_.fog_start_m, 1.0f / fog_span, settings_.fog_max);
+  const Rgb& horizon = palette::kSkyHorizon;
+  glUniform3f(program.fog_colour, horizon.r, horizon.g, horizon.b);
+}
+
 void Renderer::Draw(const FrameView& view, const DynamicGeometry& dynamic, RenderStats* stats) {
   RenderStats local;
   const Eigen::Matrix4f view_projection = view.projection * view.view;
-  const Rgb& horizon = palette::kSkyHorizon;
-  glClearColor(horizon.r, horizon.g, horizon.b, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glDepthMask(GL_TRUE);
-  glDepthFunc(GL_LESS);
-
-  glUseProgram(program_);
-  glUniformMatrix4fv(u_view_projection_, 1, GL_FALSE, view_projection.data());
-  glUniform3f(u_eye_, view.eye_m.x(), view.eye_m.y(), view.eye_m.z());
-  const float fog_span = std::max(1.0f, settings_.fog_end_m - settings_.fog_start_m);
-  glUniform3f(u_fog_, settings_.fog_start_m, 1.0f / fog_span, settings_.fog_max);
-  glUniform3f(u_fog_colour_, horizon.r, horizon.g, horizon.b);
-
-  // Steel: cull, then draw front to back so that the depth test rejects hidden pixels before
-  // they are shaded.
-  const Frustum frustum = Frustum::FromViewProjection(view_projection);
-  visible_.clear();
-  for (size_t i = 0; i < chunks_.size(); ++i) {
-    if (!frustum.IntersectsAabb(chunks_[i].bounds)) continue;
-    visible_.push_back({DistanceToAabb(chunks_[i].bounds, view.eye_m), static_cast<int>(i)});
-  }
-  std::sort(visible_.begin(), visible_.end(),
-            [](const Visible& a, const Visible& b) { return a.distance_m < b.distance_m; });
-  local.chunks_total = static_cast<int>(chunks_.size());
-  local.chunks_drawn = static_cast<int>(visible_.size());
-  // Two passes so each VAO is bound once.
-  glBindVertexArray(ibeam_.vao);
-  for (const Visible& v : visible_) {
-    if (v.distance_m >= settings_.ibeam_distance_m) break;  // sorted: the rest are far
-    const SteelChunk& c = chunks_[static_cast<size_t>(v.chunk)];
-    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(c.ibeam_index_count), GL_UNSIGNED_INT,
-                   ByteOffset(c.ibeam_first_index * sizeof(uint32_t)));
-    local.triangles += c.ibeam_index_count / 3;
-    ++local.chunks_ibeam;
-  }
-  glBindVertexArray(box_.vao);
-  for (const Visible& v : visible_) {
-    if (v.distance_m < settings_.ibeam_distance_m) continue;
-    const SteelChunk& c = chunks_[static_cast<size_t>(v.chunk)];
-    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(c.box_index_count), GL_UNSIGNED_INT,
-                   ByteOffset(c.box_first_index * sizeof(uint32_t)));
-    local.triangles += c.box_index_count / 3;
-  }
-
   auto draw_triangles = [&](const GpuMesh& mesh) {
     if (mesh.index_count == 0) return;
     glBindVertexArray(mesh.vao);
@@ -244,14 +237,91 @@ void Renderer::Draw(const FrameView& view, const DynamicGeometry& dynamic, Rende
     glBindVertexArray(mesh.vao);
     glDrawArrays(GL_LINES, 0, mesh.index_count);
   };
+  const Rgb& horizon = palette::kSkyHorizon;
+  glClearColor(horizon.r, horizon.g, horizon.b, 1.0f);
+  glDepthMask(GL_TRUE);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
+  // Background without depth: the sky dome around the eye, then the ground plane and its grid.
+  // Everything stands on the ground, so from above it the ground is behind whatever is drawn
+  // later, and skipping its depth test and write saves llvmpipe a depth pass over half the
+  // screen. (Rejected: a full-screen sky pass last with depth test LEQUAL, which still ran the
+  // depth test over every tile; and banded scissored clears, which llvmpipe turns into quads.)
+  UseProgram(smooth_, view, view_projection);
+  glDisable(GL_DEPTH_TEST);
+  glDepthMask(GL_FALSE);
+  glDisable(GL_CULL_FACE);  // the dome is seen from inside
+  glUniform3f(smooth_.origin, view.eye_m.x(), view.eye_m.y(), view.eye_m.z());
+  draw_triangles(sky_);
+  glUniform3f(smooth_.origin, 0.0f, 0.0f, 0.0f);
+  glEnable(GL_CULL_FACE);
+  if (view.eye_m.z() > 0.0f) {
+    draw_triangles(ground_);
+    draw_lines(grid_);
+  }
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+
+  // Steel: cull, pick the detail, then draw front to back so that the depth test rejects hidden
+  // pixels before they are shaded.
+  const Frustum frustum = Frustum::FromViewProjection(view_projection);
+  // A section of s metres at distance d covers s * P11 * H / (2 d) pixels.
+  const float pixels_per_m_at_1m = 0.5f * view.projection(1, 1) * view.viewport_height_px;
+  visible_.clear();
+  for (size_t i = 0; i < chunks_.size(); ++i) {
+    const SteelChunk& c = chunks_[i];
+    if (!frustum.IntersectsAabb(c.bounds)) continue;
+    const float distance = DistanceToAabb(c.bounds, view.eye_m);
+    Detail detail = Detail::kBox;
+    if (distance < settings_.ibeam_distance_m) {
+      detail = Detail::kIBeam;
+    } else if (settings_.line_below_px > 0.0f &&
+               c.max_section_m * pixels_per_m_at_1m < settings_.line_below_px * distance) {
+      detail = Detail::kLine;
+    }
+    visible_.push_back({distance, static_cast<int>(i), detail});
+  }
+  std::sort(visible_.begin(), visible_.end(),
+            [](const Visible& a, const Visible& b) { return a.distance_m < b.distance_m; });
+  local.chunks_total = static_cast<int>(chunks_.size());
+  local.chunks_drawn = static_cast<int>(visible_.size());
+  UseProgram(flat_, view, view_projection);
+  // One pass per detail so that each VAO is bound once; front to back within each.
+  glBindVertexArray(ibeam_.vao);
+  for (const Visible& v : visible_) {
+    if (v.detail != Detail::kIBeam) continue;
+    const SteelChunk& c = chunks_[static_cast<size_t>(v.chunk)];
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(c.ibeam_index_count), GL_UNSIGNED_INT,
+                   ByteOffset(c.ibeam_first_index * sizeof(uint32_t)));
+    local.triangles += c.ibeam_index_count / 3;
+    ++local.chunks_ibeam;
+  }
+  glBindVertexArray(box_.vao);
+  for (const Visible& v : visible_) {
+    if (v.detail != Detail::kBox) continue;
+    const SteelChunk& c = chunks_[static_cast<size_t>(v.chunk)];
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(c.box_index_count), GL_UNSIGNED_INT,
+                   ByteOffset(c.box_first_index * sizeof(uint32_t)));
+    local.triangles += c.box_index_count / 3;
+  }
+  glBindVertexArray(line_steel_.vao);
+  for (const Visible& v : visible_) {
+    if (v.detail != Detail::kLine) continue;
+    const SteelChunk& c = chunks_[static_cast<size_t>(v.chunk)];
+    glDrawArrays(GL_LINES, static_cast<GLint>(c.line_first_vertex),
+                 static_cast<GLsizei>(c.line_vertex_count));
+    ++local.chunks_line;
+  }
+  draw_triangles(site_);
+
+  // Cranes, rigging and the load: rebuilt every frame.
   UploadMesh(&dynamic_, dynamic.triangles, GL_STREAM_DRAW);
   UploadMesh(&highlight_, dynamic.highlight, GL_STREAM_DRAW);
   glBindVertexArray(lines_.vao);
   UploadLines(&lines_, dynamic.lines, GL_STREAM_DRAW);
-
+  UseProgram(smooth_, view, view_projection);
   draw_triangles(dynamic_);
-  draw_triangles(site_);
   if (highlight_.index_count > 0) {
     // Highlights are drawn over the geometry they mark: pulled toward the camera in depth.
     glEnable(GL_POLYGON_OFFSET_FILL);
@@ -260,27 +330,6 @@ void Renderer::Draw(const FrameView& view, const DynamicGeometry& dynamic, Rende
     glDisable(GL_POLYGON_OFFSET_FILL);
   }
   draw_lines(lines_);
-  draw_lines(grid_);
-  // Ground last among the opaque passes (most of it is hidden behind what stands on it),
-  // pushed back in depth so that the grid lines on it win.
-  glEnable(GL_POLYGON_OFFSET_FILL);
-  glPolygonOffset(1.0f, 2.0f);
-  draw_triangles(ground_);
-  glDisable(GL_POLYGON_OFFSET_FILL);
-
-  // Sky where nothing was drawn.
-  glUseProgram(sky_program_);
-  const Eigen::Matrix4f inverse = view_projection.inverse();
-  glUniformMatrix4fv(u_sky_inverse_, 1, GL_FALSE, inverse.data());
-  glUniform3f(u_sky_eye_, view.eye_m.x(), view.eye_m.y(), view.eye_m.z());
-  glUniform3f(u_sky_zenith_, palette::kSkyZenith.r, palette::kSkyZenith.g, palette::kSkyZenith.b);
-  glUniform3f(u_sky_horizon_, horizon.r, horizon.g, horizon.b);
-  glDepthFunc(GL_LEQUAL);
-  glDepthMask(GL_FALSE);
-  glBindVertexArray(sky_vao_);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  glDepthMask(GL_TRUE);
-  glDepthFunc(GL_LESS);
   glBindVertexArray(0);
   if (stats) *stats = local;
 }

@@ -1,6 +1,7 @@
-// Draws one frame: static steel from chunked GPU buffers (frustum culled per chunk, I-beams
-// near the camera and plain boxes further away, chunks front to back), the site, the dynamic
-// geometry of the cranes and the load, highlights, lines, the ground and a sky gradient.
+// Draws one frame: a sky dome and the ground, then static steel from chunked GPU buffers
+// (frustum culled per chunk; I-beams near the camera, plain boxes further away, single lines
+// where a member is thinner than a pixel or so; chunks front to back), the site, the dynamic
+// geometry of the cranes and the load, highlights and lines.
 // Needs a current OpenGL 3.3 core context; all calls on that context's thread.
 #pragma once
 
@@ -19,12 +20,14 @@ struct FrameView {
   Eigen::Matrix4f view = Eigen::Matrix4f::Identity();
   Eigen::Matrix4f projection = Eigen::Matrix4f::Identity();
   Eigen::Vector3f eye_m = Eigen::Vector3f::Zero();
+  int viewport_height_px = 720;
 };
 
 struct RenderStats {
   int chunks_total = 0;
   int chunks_drawn = 0;   // passed the frustum test
   int chunks_ibeam = 0;   // of those, drawn as I-beams
+  int chunks_line = 0;    // of those, drawn as lines
   int64_t triangles = 0;  // submitted this frame, all passes
 };
 
@@ -33,9 +36,16 @@ struct RendererSettings {
   // 1280x720 with a 55 deg view a 0.4 m section spans ~5 px, so the I is still visible;
   // beyond, the flange recess is a pixel or less and a box looks the same.
   float ibeam_distance_m = 75.0f;
+  // Chunks whose thickest section would cover fewer pixels than this on screen are drawn as one
+  // line per member: a box that thin is a line anyway, and llvmpipe pays per triangle and tile
+  // touched, not per pixel, for such slivers. 0 = never (boxes to the horizon).
+  float line_below_px = 1.5f;
+  // Distance fog toward the horizon colour. It reaches 1 before the edge of the ground
+  // (scene_cache.cc builds it +-6 km) and the far plane, so the ground fades into the sky
+  // without a seam.
   float fog_start_m = 300.0f;
-  float fog_end_m = 2500.0f;
-  float fog_max = 0.65f;
+  float fog_end_m = 3500.0f;
+  float fog_max = 1.0f;
 };
 
 class Renderer {
@@ -64,17 +74,25 @@ class Renderer {
   void UploadLines(GpuMesh* mesh, const LineBuffer& data, unsigned usage);
 
   RendererSettings settings_;
-  unsigned program_ = 0;
-  int u_view_projection_ = -1, u_eye_ = -1, u_fog_ = -1, u_fog_colour_ = -1;
-  unsigned sky_program_ = 0;
-  int u_sky_inverse_ = -1, u_sky_eye_ = -1, u_sky_zenith_ = -1, u_sky_horizon_ = -1;
-  unsigned sky_vao_ = 0;
-  GpuMesh ibeam_, box_, site_, ground_, grid_;
+  struct Program {
+    unsigned id = 0;
+    int view_projection = -1, origin = -1, eye = -1, fog = -1, fog_colour = -1;
+  };
+  bool LinkProgram(const char* interpolation, Program* program, std::string* error);
+  // Binds the program and sets the per-frame uniforms (origin 0).
+  void UseProgram(const Program& program, const FrameView& view,
+                  const Eigen::Matrix4f& view_projection);
+
+  Program smooth_, flat_;
+  GpuMesh sky_;
+  GpuMesh ibeam_, box_, line_steel_, site_, ground_, grid_;
   GpuMesh dynamic_, highlight_, lines_;
   std::vector<SteelChunk> chunks_;
+  enum class Detail : int { kIBeam, kBox, kLine };
   struct Visible {
     float distance_m;
     int chunk;
+    Detail detail;
   };
   std::vector<Visible> visible_;  // reused every frame
 };

@@ -262,12 +262,24 @@ Rgb SteelColour(int kind) {
   }
 }
 
+uint32_t SteelLineRgba(const SteelMember& member) {
+  // The sun direction made perpendicular to the member axis: the normal of its brightest side.
+  const Eigen::Vector3f sun = SunDirection();
+  Eigen::Vector3f axis = member.end_m - member.start_m;
+  axis = axis.norm() > 0.0f ? axis.normalized() : Eigen::Vector3f::UnitZ();
+  Eigen::Vector3f normal = sun - sun.dot(axis) * axis;
+  normal = normal.norm() > 1e-3f ? normal.normalized() : Eigen::Vector3f::UnitZ();
+  const Rgb c = SteelColour(member.kind);
+  constexpr float kLineDarkening = 0.85f;
+  return ShadeRgba(Rgb{c.r * kLineDarkening, c.g * kLineDarkening, c.b * kLineDarkening}, normal);
+}
+
 namespace {
 
 void BuildGround(const SiteInfo& site, StaticSceneMesh* mesh) {
   // Tessellated so that the per-vertex distance fog reads right across the plane.
-  constexpr int kQuads = 40;
-  constexpr float kHalfExtent_m = 2000.0f;
+  constexpr int kQuads = 48;
+  constexpr float kHalfExtent_m = 6000.0f;  // past the fog end: fades into the sky
   const float cx = site.centre_m.x(), cy = site.centre_m.y();
   const uint32_t rgba = ShadeRgba(palette::kGround, Eigen::Vector3f::UnitZ());
   const uint32_t base = static_cast<uint32_t>(mesh->ground.vertices.size());
@@ -307,15 +319,21 @@ void BuildStaticSceneMesh(const SiteInfo& site, const std::vector<SteelMember>& 
   mesh->ibeam.indices.reserve(members.size() * kIBeamTriangles * 3);
   mesh->box.vertices.reserve(members.size() * 24);
   mesh->box.indices.reserve(members.size() * kBoxTriangles * 3);
+  mesh->line.vertices.reserve(members.size() * 2);
   for (const std::vector<int>& group : PartitionMembers(members, members_per_chunk)) {
     SteelChunk chunk;
     chunk.ibeam_first_index = static_cast<uint32_t>(mesh->ibeam.indices.size());
     chunk.box_first_index = static_cast<uint32_t>(mesh->box.indices.size());
+    chunk.line_first_vertex = static_cast<uint32_t>(mesh->line.vertices.size());
     for (int index : group) {
       const SteelMember& m = members[static_cast<size_t>(index)];
       const Rgb colour = SteelColour(m.kind);
       AppendIBeam(m.start_m, m.end_m, m.depth_m, m.width_m, colour, &mesh->ibeam);
       AppendMemberBox(m.start_m, m.end_m, m.depth_m, m.width_m, colour, &mesh->box);
+      const uint32_t line_rgba = SteelLineRgba(m);
+      mesh->line.vertices.push_back(Vertex{{m.start_m.x(), m.start_m.y(), m.start_m.z()}, line_rgba});
+      mesh->line.vertices.push_back(Vertex{{m.end_m.x(), m.end_m.y(), m.end_m.z()}, line_rgba});
+      chunk.max_section_m = std::max({chunk.max_section_m, m.depth_m, m.width_m});
       const float r = 0.5f * std::hypot(m.depth_m, m.width_m);
       chunk.bounds.Extend(m.start_m.cwiseMin(m.end_m) - Eigen::Vector3f::Constant(r));
       chunk.bounds.Extend(m.start_m.cwiseMax(m.end_m) + Eigen::Vector3f::Constant(r));
@@ -323,6 +341,8 @@ void BuildStaticSceneMesh(const SiteInfo& site, const std::vector<SteelMember>& 
     chunk.ibeam_index_count =
         static_cast<uint32_t>(mesh->ibeam.indices.size()) - chunk.ibeam_first_index;
     chunk.box_index_count = static_cast<uint32_t>(mesh->box.indices.size()) - chunk.box_first_index;
+    chunk.line_vertex_count =
+        static_cast<uint32_t>(mesh->line.vertices.size()) - chunk.line_first_vertex;
     chunk.member_count = static_cast<int>(group.size());
     mesh->chunks.push_back(chunk);
   }

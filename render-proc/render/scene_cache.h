@@ -96,7 +96,10 @@ struct SteelChunk {
   uint32_t ibeam_index_count = 0;
   uint32_t box_first_index = 0;    // into StaticSceneMesh::box.indices
   uint32_t box_index_count = 0;
+  uint32_t line_first_vertex = 0;  // into StaticSceneMesh::line.vertices
+  uint32_t line_vertex_count = 0;
   int member_count = 0;
+  float max_section_m = 0.0f;  // largest depth or width of its members
 };
 
 // Everything static that the GPU keeps: steel at two levels of detail, chunk by chunk; the
@@ -104,6 +107,7 @@ struct SteelChunk {
 struct StaticSceneMesh {
   MeshBuffer ibeam;  // near: 36 triangles per member
   MeshBuffer box;    // far: 12 triangles per member
+  LineBuffer line;   // farthest, thinner than ~1.5 px: one line along the member axis
   MeshBuffer site;   // foundation, saddles
   MeshBuffer ground;
   LineBuffer grid;
@@ -117,5 +121,9 @@ void BuildStaticSceneMesh(const SiteInfo& site, const std::vector<SteelMember>& 
 
 // Colour of a steel member by kind.
 Rgb SteelColour(int kind);
+
+// Colour of a member drawn as a single line: its sunlit side, a little darker (a line stands for
+// a lit and an unlit face at once).
+uint32_t SteelLineRgba(const SteelMember& member);
 
 }  // namespace rig::render

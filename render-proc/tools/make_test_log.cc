@@ -5,6 +5,7 @@
 //   make-test-log --out FILE [--scene-file configs/scenes/frame_X.yaml]
 //                 [--bays-x 10 --bays-y 6 --storeys 2 --elements 0]
 //                 [--duration-s 5] [--rate-hz 60] [--chunk-elements 1500] [--no-alarms]
+//                 [--no-steel]
 // Flags after --scene-file override its values.
 #include <lcm/lcm-cpp.hpp>
 
@@ -42,7 +43,7 @@ int Usage(const std::string& why) {
   std::fprintf(stderr,
                "make-test-log: %s\nusage: make-test-log --out FILE [--scene-file YAML] "
                "[--bays-x N] [--bays-y N] [--storeys N] [--elements N] [--duration-s S] "
-               "[--rate-hz HZ] [--chunk-elements N] [--no-alarms]\n",
+               "[--rate-hz HZ] [--chunk-elements N] [--no-alarms] [--no-steel]\n",
                why.c_str());
   return 64;
 }
@@ -56,10 +57,15 @@ int main(int argc, char** argv) {
   double duration_s = 5.0, rate_hz = 60.0;
   int chunk_elements = 1500;
   bool alarms = true;
+  bool no_steel = false;
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
     if (flag == "--no-alarms") {
       alarms = false;
+      continue;
+    }
+    if (flag == "--no-steel") {  // the reference scene of the benchmarks: cranes and load only
+      no_steel = true;
       continue;
     }
     if (i + 1 >= argc) return Usage(flag + " needs a value");
@@ -97,7 +103,8 @@ int main(int argc, char** argv) {
                  std::to_string(FrameCapacity(frame)) + " members of the grid");
   }
 
-  const auto elements = GenerateFrame(frame);
+  const auto elements =
+      no_steel ? std::vector<crane_msgs::lcmt_steel_element>() : GenerateFrame(frame);
   const auto chunks = MakeSceneChunks(elements, chunk_elements);
   std::vector<std::vector<uint8_t>> chunk_bytes;
   for (const auto& c : chunks) chunk_bytes.push_back(Encode(c));

@@ -164,11 +164,31 @@ bool ReadFrameParamsFromYaml(const std::string& path, FrameParams* p, std::strin
     return false;
   }
   const std::regex line_re(R"(^\s*([A-Za-z_]+)\s*:\s*([^#\s]+))");
+  // "origin_m: [x, y, z]" and "column: {depth_m: d, width_m: w}" on one line each.
+  const std::regex vector_re(R"(^\s*origin_m\s*:\s*\[\s*([-+.0-9eE]+)\s*,\s*([-+.0-9eE]+)\s*,\s*([-+.0-9eE]+)\s*\])");
+  const std::regex section_re(
+      R"(^\s*(column|beam)\s*:\s*\{\s*depth_m\s*:\s*([-+.0-9eE]+)\s*,\s*width_m\s*:\s*([-+.0-9eE]+)\s*\})");
   std::string line;
   int line_number = 0;
   while (std::getline(in, line)) {
     ++line_number;
     std::smatch m;
+    if (std::regex_search(line, m, vector_re)) {
+      for (int i = 0; i < 3; ++i) p->origin_m[i] = std::strtod(m[i + 1].str().c_str(), nullptr);
+      continue;
+    }
+    if (std::regex_search(line, m, section_re)) {
+      const double depth = std::strtod(m[2].str().c_str(), nullptr);
+      const double width = std::strtod(m[3].str().c_str(), nullptr);
+      if (m[1] == "column") {
+        p->column_depth_m = depth;
+        p->column_width_m = width;
+      } else {
+        p->beam_depth_m = depth;
+        p->beam_width_m = width;
+      }
+      continue;
+    }
     if (!std::regex_search(line, m, line_re)) continue;
     const std::string key = m[1], value = m[2];
     int* int_field = key == "bays_x" ? &p->bays_x : key == "bays_y" ? &p->bays_y

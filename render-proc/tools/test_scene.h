@@ -32,8 +32,9 @@ int FrameCapacity(const FrameParams& params);
 // exactly as GenerateSteelFrame lays it out. Stops after element_count members.
 std::vector<crane_msgs::lcmt_steel_element> GenerateFrame(const FrameParams& params);
 
-// Reads bays_x, bays_y, storeys, element_count, bay_x_m, bay_y_m, storey_height_m from a
-// scene YAML file with a line-based ad-hoc parser ("key: value", wherever they are nested).
+// Reads bays_x, bays_y, storeys, element_count, bay_x_m, bay_y_m, storey_height_m,
+// origin_m: [x, y, z] and column / beam: {depth_m: d, width_m: w} from a scene YAML file with a
+// line-based ad-hoc parser (one key per line, wherever it is nested; other keys are ignored).
 // False with *error if the file cannot be read or a value is not a number.
 bool ReadFrameParamsFromYaml(const std::string& path, FrameParams* params, std::string* error);
 

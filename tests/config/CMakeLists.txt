@@ -1,1 +1,2 @@
-# Placeholder so the tree configures; replaced by the owner of this folder.
+# Tests of libs/config.
+rig_add_test(config_test SOURCES config_test.cc LIBS rig_config GTest::gmock)

@@ -2,3 +2,7 @@
 rig_add_test(steel_scene_test SOURCES steel_scene_test.cc LIBS rig_physics)
 rig_add_test(quadtree_test SOURCES quadtree_test.cc LIBS rig_physics)
 rig_add_test(steel_collision_test SOURCES steel_collision_test.cc LIBS rig_physics)
+rig_add_test(suspension_test SOURCES suspension_test.cc LIBS rig_physics)
+rig_add_test(tailing_test SOURCES tailing_test.cc LIBS rig_config)
+rig_add_test(collision_test SOURCES collision_test.cc LIBS rig_physics)
+rig_add_test(lmi_sim_test SOURCES lmi_sim_test.cc LIBS rig_physics)

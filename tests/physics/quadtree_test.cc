@@ -79,13 +79,13 @@ TEST_P(QuadTreeRandomTest, QueryEqualsBruteForceOnRandomBoxes) {
   EXPECT_GT(non_empty, 300);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Shapes, QuadTreeRandomTest,
-    ::testing::Values(Case{{}, "default"}, Case{{8, 8}, "capacity_8"},
-                      Case{{0, 8}, "single_leaf"},
-                      Case{{16, 1}, "deepest"}, Case{{4, 64}, "shallow_fat"},
-                      Case{{6, 2}, "medium"}),
-    [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(Shapes, QuadTreeRandomTest,
+                         ::testing::Values(Case{{}, "default"}, Case{{8, 8}, "capacity_8"},
+                                           Case{{0, 8}, "single_leaf"}, Case{{16, 1}, "deepest"},
+                                           Case{{4, 64}, "shallow_fat"}, Case{{6, 2}, "medium"}),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           return std::string(info.param.name);
+                         });
 
 TEST(QuadTreeTest, TouchingCountsAndZIsChecked) {
   const std::vector<Aabb> boxes = {Box(0, 0, 0, 1, 1, 1), Box(1, 0, 0, 2, 1, 1),
@@ -148,12 +148,10 @@ std::string ThrownMessage(std::vector<Aabb> boxes, const QuadTreeParams& params)
 
 TEST(QuadTreeTest, RejectsBadParametersAndBoxes) {
   EXPECT_EQ(ThrownMessage({}, {17, 8}), "QuadTreeParams.max_depth = 17: must be in [0, 16]");
-  EXPECT_EQ(ThrownMessage({}, {8, 0}),
-            "QuadTreeParams.leaf_capacity = 0: must be in [1, 1048576]");
+  EXPECT_EQ(ThrownMessage({}, {8, 0}), "QuadTreeParams.leaf_capacity = 0: must be in [1, 1048576]");
   EXPECT_EQ(ThrownMessage({Box(0, 0, 0, 1, 1, 1), Box(0, 0, 2, 1, 1, 1)}, {}),
             "QuadTree: box 1 must have finite coordinates and min_m <= max_m on every axis");
-  EXPECT_NE(ThrownMessage({Box(0, 0, 0, std::nan(""), 1, 1)}, {}).find("box 0"),
-            std::string::npos);
+  EXPECT_NE(ThrownMessage({Box(0, 0, 0, std::nan(""), 1, 1)}, {}).find("box 0"), std::string::npos);
 }
 
 }  // namespace

@@ -40,31 +40,31 @@ void SetRotationAboutY(dGeomID geom, double angle_rad) {
 class MovingGeoms {
  public:
   MovingGeoms() : space_(dSimpleSpaceCreate(nullptr)), nested_(dSimpleSpaceCreate(space_)) {
-    Add(dCreateSphere(space_, 0.5), 0.3, 0.0, 2.0, true);      // against column (0, 0)
-    Add(dCreateSphere(space_, 0.3), 4.0, 4.0, 2.0, true);      // inside a bay: nothing
-    Add(dCreateSphere(space_, 0.3), 4.0, 0.0, 3.75, true);     // on an x beam
-    Add(dCreateSphere(space_, 0.3), 0.45, 0.45, 2.0, true);    // AABB overlap, no contact
+    Add(dCreateSphere(space_, 0.5), 0.3, 0.0, 2.0, true);        // against column (0, 0)
+    Add(dCreateSphere(space_, 0.3), 4.0, 4.0, 2.0, true);        // inside a bay: nothing
+    Add(dCreateSphere(space_, 0.3), 4.0, 0.0, 3.75, true);       // on an x beam
+    Add(dCreateSphere(space_, 0.3), 0.45, 0.45, 2.0, true);      // AABB overlap, no contact
     Add(dCreateCapsule(space_, 0.2, 6.0), 8.1, 8.0, 5.0, true);  // along a column line
-    dGeomID across = dCreateCapsule(space_, 0.2, 4.0);         // along x, across a y beam
+    dGeomID across = dCreateCapsule(space_, 0.2, 4.0);           // along x, across a y beam
     SetRotationAboutY(across, M_PI / 2);
     Add(across, 8.0, 4.0, 7.75, true);
-    dGeomID turned = dCreateBox(space_, 1.0, 1.0, 1.0);        // at the corner column
+    dGeomID turned = dCreateBox(space_, 1.0, 1.0, 1.0);  // at the corner column
     dMatrix3 rotation;
     dRFromAxisAndAngle(rotation, 0.0, 0.0, 1.0, M_PI / 6);
     dGeomSetRotation(turned, rotation);
     Add(turned, 24.5, 16.3, 1.0, true);
     Add(dCreateBox(space_, 2.0, 2.0, 2.0), 100.0, 100.0, 100.0, true);  // far away
-    dGeomID disabled = dCreateSphere(space_, 0.5);             // on column (16, 0), disabled
+    dGeomID disabled = dCreateSphere(space_, 0.5);  // on column (16, 0), disabled
     dGeomDisable(disabled);
     Add(disabled, 16.0, 0.0, 2.0, false);
-    dGeomID ghost = dCreateSphere(space_, 0.5);                // on column (16, 8), no bits
+    dGeomID ghost = dCreateSphere(space_, 0.5);  // on column (16, 8), no bits
     dGeomSetCategoryBits(ghost, 0);
     dGeomSetCollideBits(ghost, 0);
     Add(ghost, 16.0, 8.0, 2.0, false);
-    dGeomID lying = dCreateCylinder(space_, 0.4, 3.0);         // along x over the edge
+    dGeomID lying = dCreateCylinder(space_, 0.4, 3.0);  // along x over the edge
     SetRotationAboutY(lying, M_PI / 2);
     Add(lying, 24.3, 4.0, 3.9, true);
-    Add(dCreateSphere(nested_, 0.4), 8.0, 0.2, 7.75, true);    // in a nested space
+    Add(dCreateSphere(nested_, 0.4), 8.0, 0.2, 7.75, true);  // in a nested space
   }
   ~MovingGeoms() { dSpaceDestroy(space_); }  // cleanup mode 1: destroys geoms and nested_
   MovingGeoms(const MovingGeoms&) = delete;
@@ -117,8 +117,7 @@ void CollectCandidate(void* data, dGeomID moving, dGeomID steel) {
   collector->candidates.emplace_back(index, tag->index);
 }
 
-std::vector<Pair> Candidates(SteelCollisionSet* set, const MovingGeoms& moving,
-                             int* wrong_order) {
+std::vector<Pair> Candidates(SteelCollisionSet* set, const MovingGeoms& moving, int* wrong_order) {
   Collector collector;
   collector.set = set;
   collector.moving = &moving;
@@ -240,8 +239,7 @@ void CountPair(void* data, dGeomID, dGeomID) { ++*static_cast<int*>(data); }
 
 TEST_F(SteelCollisionTest, SteelNeverTestsAgainstSteel) {
   const std::vector<SteelElement> frame = SmallFrame();
-  for (BroadPhase kind : {BroadPhase::kOdeQuadTree, BroadPhase::kOdeHash,
-                          BroadPhase::kOdeSimple}) {
+  for (BroadPhase kind : {BroadPhase::kOdeQuadTree, BroadPhase::kOdeHash, BroadPhase::kOdeSimple}) {
     SCOPED_TRACE(BroadPhaseName(kind));
     SteelCollisionSet set(frame, kind);
     ASSERT_NE(set.space(), nullptr);

@@ -160,8 +160,8 @@ TEST(GenerateSteelFrameTest, PartlyBuiltStopsMidStorey) {
 // The eight corners of the member's section box for a roll angle about its axis.
 std::vector<Eigen::Vector3d> BoxCorners(const SteelElement& e, double roll_rad) {
   const Eigen::Vector3d u = (e.end_m - e.start_m).normalized();
-  const Eigen::Vector3d any = std::abs(u.z()) < 0.9 ? Eigen::Vector3d::UnitZ()
-                                                    : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d any =
+      std::abs(u.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
   const Eigen::Vector3d a = u.cross(any).normalized();
   const Eigen::Vector3d b = u.cross(a);
   const Eigen::Vector3d d = std::cos(roll_rad) * a + std::sin(roll_rad) * b;
@@ -220,8 +220,7 @@ TEST(ElementAabbTest, ColumnBoundIsTheSectionDiagonal) {
 TEST(GenerateSteelFrameTest, RejectsBadInputNamingFieldAndRange) {
   SteelFrameParams params = SceneParams(840);
   params.bays_x = 0;
-  EXPECT_EQ(ThrownMessage(params),
-            "SteelFrameParams.bays_x = 0: must be an integer in [1, 1000]");
+  EXPECT_EQ(ThrownMessage(params), "SteelFrameParams.bays_x = 0: must be an integer in [1, 1000]");
 
   params = SceneParams(840);
   params.storeys = 501;

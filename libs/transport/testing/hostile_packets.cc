@@ -135,9 +135,11 @@ void AddMutations(Mutations<lcmt_scene_description>* out) {
 
 // Writes `value`, clamped to what `width` bytes hold, big-endian at `offset`.
 void WriteSigned(std::vector<uint8_t>* bytes, int64_t offset, int width, int64_t value) {
-  const int64_t high = (int64_t{1} << (8 * width - 1)) - 1;
-  const int64_t low = -high - 1;
-  value = value < low ? low : (value > high ? high : value);
+  if (width < 8) {
+    const int64_t high = (int64_t{1} << (8 * width - 1)) - 1;
+    const int64_t low = -high - 1;
+    value = value < low ? low : (value > high ? high : value);
+  }
   const auto raw = static_cast<uint64_t>(value);
   for (int i = 0; i < width; ++i) {
     (*bytes)[static_cast<size_t>(offset + i)] =
@@ -264,7 +266,9 @@ std::vector<HostilePacket> MakeHostilePackets(const HostileOptions& options) {
   for (int i = 0; i < cap; ++i) {
     std::vector<uint8_t> bytes = random_bytes(random() % 513);
     if (is_known(bytes)) bytes[0] ^= 0x80;  // never happens in practice; keeps the promise
-    if (bytes.size() < 8) {
+    if (static_cast<int64_t>(bytes.size()) > MessageLimits<T>::MaxEncodedSize()) {
+      add(HostileKind::kRandomBytes, std::move(bytes), DecodeError::kTooLarge, true, "limit");
+    } else if (bytes.size() < 8) {
       add(HostileKind::kRandomBytes, std::move(bytes), DecodeError::kTooSmall, true, type_name);
     } else {
       add(HostileKind::kRandomBytes, std::move(bytes), DecodeError::kBadFingerprint, true,

@@ -1,0 +1,131 @@
+// Collisions of the suspension model with the steel structure, and the numerical guard.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "physics/simulation.h"
+#include "test_scenarios.h"
+
+namespace rig::physics {
+namespace {
+
+using testing::EmptySite;
+using testing::LuffForRadius;
+using testing::TestCrane;
+
+// The crane travels along world +y (heading 90 deg) with its boom slewed to world -x; its hook
+// hangs 5 m above the ground at (-10.5, 0). A column stands square in its path at y = +3 m.
+Scenario HookBesideColumn() {
+  Scenario s = EmptySite();
+  CraneSetup c = TestCrane("main", 0.0, 0.0, 30.0);
+  c.crane.geometry.theta1_rad = M_PI / 2;
+  const double luff = LuffForRadius(c.crane.geometry, 10.5);
+  const double tip_z = std::cos(luff) * 30.0 + 3.0;
+  c.initial_joints = {0.0, -M_PI / 2, luff, tip_z - 5.0 - 0.6};
+  s.cranes.push_back(c);
+  SteelElement column;
+  column.id = 0;
+  column.kind = SteelKind::kColumn;
+  column.start_m = Eigen::Vector3d(-10.5, 3.0, 0.0);
+  column.end_m = Eigen::Vector3d(-10.5, 3.0, 12.0);
+  column.depth_m = 0.4;
+  column.width_m = 0.4;
+  s.steel.push_back(column);
+  // A second member far away, so the broad phase has something to reject.
+  SteelElement far = column;
+  far.id = 1;
+  far.start_m = Eigen::Vector3d(40.0, 40.0, 0.0);
+  far.end_m = Eigen::Vector3d(40.0, 40.0, 12.0);
+  s.steel.push_back(far);
+  return s;
+}
+
+class HookIntoColumnTest : public ::testing::TestWithParam<BroadPhase> {};
+
+TEST_P(HookIntoColumnTest, RaisesAnEventAndDoesNotPassThrough) {
+  const Scenario s = HookBesideColumn();
+  Simulation sim(s, GetParam());
+  // Travel drives the boom tip along +y, past the column; the hook is dragged into it.
+  crane::OperatorCommand cmd;
+  cmd.travel_forward = 1.0;
+  double max_hook_y = -1e9;
+  for (int i = 0; i < 40000; ++i) {  // 40 s at 0.2 m/s: the tip travels about 8 m
+    sim.SetCommand(0, cmd);
+    ASSERT_TRUE(sim.Step()) << sim.stop_reason();
+    max_hook_y = std::max(max_hook_y, sim.readings(0).hook_world_m.y());
+  }
+  // The tip went well past the column; the hook stayed on this side of its face.
+  EXPECT_GT(sim.readings(0).boom.tip_world_m.y(), 6.0);
+  const double face_y = 3.0 - 0.2, hook_half_width = 0.5 * s.cranes[0].rigging.hook_block_size_m.y();
+  EXPECT_LT(max_hook_y, face_y - hook_half_width + 0.02) << "hook passed into the column";
+  ASSERT_GE(sim.clash_count(), 1);
+  EXPECT_LE(sim.clash_count(), 4) << "one sustained contact must not be reported as many events";
+  bool hook_event = false;
+  for (const CollisionEvent& e : sim.events()) {
+    const bool steel_a = e.a.kind == GeomKind::kSteel, steel_b = e.b.kind == GeomKind::kSteel;
+    const GeomTag other = steel_a ? e.b : e.a;
+    if ((steel_a || steel_b) && (steel_a ? e.a.index : e.b.index) == 0 &&
+        (other.kind == GeomKind::kHookBlock || other.kind == GeomKind::kRopePiece)) {
+      hook_event = hook_event || other.kind == GeomKind::kHookBlock;
+      EXPECT_TRUE(e.clash);
+      EXPECT_NEAR(e.position_m.y(), face_y, 0.1);
+      EXPECT_GT(e.time_s, 0.5);
+    }
+    EXPECT_NE(steel_a ? e.a.index : (steel_b ? e.b.index : -1), 1) << "the far member was touched";
+  }
+  EXPECT_TRUE(hook_event);
+  EXPECT_EQ(DescribeGeom(GeomTag{GeomKind::kHookBlock, 0, 0}, sim.crane_names()), "main/hook_block");
+  EXPECT_EQ(DescribeGeom(GeomTag{GeomKind::kSteel, -1, 7}, sim.crane_names()), "steel/7");
+}
+
+INSTANTIATE_TEST_SUITE_P(BroadPhases, HookIntoColumnTest,
+                         ::testing::Values(BroadPhase::kOwnQuadTree, BroadPhase::kOdeQuadTree, BroadPhase::kOdeHash,
+                                           BroadPhase::kOdeSimple),
+                         [](const auto& info) { return std::string(BroadPhaseName(info.param)) == "ode-quadtree"
+                                                           ? std::string("ode_quadtree")
+                                                           : std::string(BroadPhaseName(info.param)); });
+
+TEST(GuardTest, StopsWithAReportWhenAJointSeparates) {
+  Scenario s = HookBesideColumn();
+  s.steel.clear();
+  s.sim.guard_joint_error_m = 0.01;
+  Simulation sim(s);
+  for (int i = 0; i < 10; ++i) ASSERT_TRUE(sim.Step());
+  // Tear the hook away from its rope: the constraint cannot be met within one step.
+  const CraneRig& rig = sim.suspension().rig(0);
+  const Eigen::Vector3d p = sim.suspension().Position_m(rig.hook);
+  dBodySetPosition(rig.hook, p.x() + 3.0, p.y(), p.z());
+  EXPECT_FALSE(sim.Step());
+  EXPECT_TRUE(sim.stopped());
+  EXPECT_NE(sim.stop_reason().find("joint separated"), std::string::npos) << sim.stop_reason();
+  EXPECT_FALSE(sim.Step()) << "a stopped simulation must stay stopped";
+}
+
+TEST(GuardTest, StopsOnNonFiniteState) {
+  Scenario s = HookBesideColumn();
+  Simulation sim(s);
+  const CraneRig& rig = sim.suspension().rig(0);
+  dBodySetLinearVel(rig.hook, NAN, 0.0, 0.0);
+  EXPECT_FALSE(sim.Step());
+  EXPECT_NE(sim.stop_reason().find("non-finite"), std::string::npos) << sim.stop_reason();
+}
+
+TEST(CommandTest, NonFiniteAndOutOfRangeCommandsAreCleanedAndCounted) {
+  Scenario s = HookBesideColumn();
+  Simulation sim(s);
+  crane::OperatorCommand cmd;
+  cmd.hoist_up = NAN;
+  cmd.slew_left = 7.0;
+  cmd.boom_up = -INFINITY;
+  sim.SetCommand(0, cmd);
+  EXPECT_EQ(sim.control(0).command.hoist_up, 0.0);
+  EXPECT_EQ(sim.control(0).command.slew_left, 1.0);
+  EXPECT_EQ(sim.control(0).command.boom_up, 0.0);
+  EXPECT_EQ(sim.control(0).command_stats.non_finite, 2);
+  EXPECT_EQ(sim.control(0).command_stats.clamped, 1);
+  for (int i = 0; i < 100; ++i) ASSERT_TRUE(sim.Step());
+  for (double q : sim.control(0).joints.position) EXPECT_TRUE(std::isfinite(q));
+}
+
+}  // namespace
+}  // namespace rig::physics

@@ -1,0 +1,55 @@
+// Small scenarios built in code for the physics tests, so each test states its own numbers.
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+#include "physics/scenario.h"
+#include "physics/simulation.h"
+
+namespace rig::physics::testing {
+
+// A crane at (x0, y0) heading 0 whose boom tip stands at working radius `radius_m` in the -x
+// direction (slew 0) with a boom of `boom_m`; generous limits, a flat 500 t chart.
+inline CraneSetup TestCrane(const std::string& name, double x0_m, double y0_m, double boom_m = 40.0) {
+  CraneSetup s;
+  s.crane.name = name;
+  s.crane.geometry.x0_m = x0_m;
+  s.crane.geometry.y0_m = y0_m;
+  s.crane.geometry.d1_m = 3.0;
+  s.crane.geometry.a2_m = -1.5;
+  s.crane.geometry.d4_m = boom_m;
+  s.crane.axes[crane::kTravel] = {-50.0, 50.0, 0.2, 0.1};
+  s.crane.axes[crane::kSlew] = {-M_PI, M_PI, 0.02, 0.01};
+  s.crane.axes[crane::kLuff] = {0.05, 1.3, 0.01, 0.005};
+  s.crane.axes[crane::kHoist] = {1.0, 100.0, 0.2, 0.1};
+  s.crane.hook_block_mass_kg = 2000.0;
+  s.crane.rope_mass_kg_per_m = 10.0;
+  s.crane.load_chart = {{2.0, 500000.0}, {60.0, 500000.0}};
+  s.rigging.hook_block_size_m = Eigen::Vector3d(0.8, 0.6, 1.2);
+  s.rigging.sling_length_m = 3.0;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  s.initial_joints = {0.0, nan, nan, nan};
+  return s;
+}
+
+// Luff angle theta3 that puts the tip at `radius_m` from the slew axis (d3 = 0).
+inline double LuffForRadius(const crane::CraneGeometry& g, double radius_m) {
+  return std::asin((radius_m + g.a2_m) / g.d4_m);
+}
+
+// A site with no steel, no saddles and a small load parked far away on the ground.
+inline Scenario EmptySite() {
+  Scenario s;
+  s.name = "test";
+  s.source_file = "test";
+  s.load.mass_kg = 1000.0;
+  s.load.length_m = 2.0;
+  s.load.diameter_m = 1.0;
+  s.load.initial_position_m = Eigen::Vector3d(200.0, 200.0, 0.5);
+  s.foundation.center_m = Eigen::Vector3d(300.0, 300.0, 0.5);
+  s.foundation.size_m = Eigen::Vector3d(2.0, 2.0, 1.0);
+  return s;
+}
+
+}  // namespace rig::physics::testing

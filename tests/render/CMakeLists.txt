@@ -1,0 +1,18 @@
+# render-proc tests: unit tests of the rig_render library (no GL context needed) and an
+# end-to-end screenshot test that runs make-test-log and render-proc --headless (EGL
+# surfaceless, Mesa llvmpipe) and checks the pixels.
+find_path(RENDER_TEST_STB_DIR stb/stb_image.h REQUIRED)
+
+rig_add_test(render_interpolation_test SOURCES interpolation_test.cc LIBS rig_render)
+rig_add_test(render_camera_test SOURCES camera_test.cc LIBS rig_render)
+rig_add_test(render_mesh_test SOURCES mesh_test.cc LIBS rig_render)
+rig_add_test(render_scene_cache_test SOURCES scene_cache_test.cc LIBS rig_render)
+rig_add_test(render_decode_test SOURCES decode_test.cc LIBS rig_render)
+
+rig_add_test(render_screenshot_test SOURCES screenshot_test.cc LIBS rig_render)
+target_include_directories(render_screenshot_test PRIVATE ${RENDER_TEST_STB_DIR})
+add_dependencies(render_screenshot_test render-proc make-test-log)
+target_compile_definitions(render_screenshot_test PRIVATE
+  RENDER_PROC_BIN="$<TARGET_FILE:render-proc>"
+  MAKE_TEST_LOG_BIN="$<TARGET_FILE:make-test-log>"
+  RENDER_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")

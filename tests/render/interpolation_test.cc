@@ -1,0 +1,168 @@
+#include "render/interpolation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace rig::render {
+namespace {
+
+crane_msgs::lcmt_world_state State(int64_t utime, double hook_x, float body_x,
+                                   const Eigen::Quaterniond& q) {
+  crane_msgs::lcmt_world_state w{};
+  w.utime = utime;
+  crane_msgs::lcmt_crane_state c{};
+  c.utime = utime;
+  c.name = "main";
+  c.crane_index = 0;
+  c.hook_world_m[0] = hook_x;
+  c.boom_tip_world_m[2] = 60.0;
+  c.slew_rad = 3.0;
+  w.cranes.push_back(c);
+  w.num_cranes = 1;
+  crane_msgs::lcmt_body_pose b{};
+  b.id = 7;
+  b.kind = 3;
+  b.crane_index = -1;
+  b.position_m[0] = body_x;
+  b.quaternion_wxyz[0] = static_cast<float>(q.w());
+  b.quaternion_wxyz[1] = static_cast<float>(q.x());
+  b.quaternion_wxyz[2] = static_cast<float>(q.y());
+  b.quaternion_wxyz[3] = static_cast<float>(q.z());
+  w.bodies.push_back(b);
+  w.num_bodies = 1;
+  return w;
+}
+
+TEST(LerpTest, MidpointIsExact) {
+  const Eigen::Vector3d a(0.0, 1.0, -2.0), b(2.0, 5.0, -6.0);
+  EXPECT_EQ(Lerp(a, b, 0.5), Eigen::Vector3d(1.0, 3.0, -4.0));
+  EXPECT_EQ(Lerp(a, b, 0.0), a);
+  EXPECT_EQ(Lerp(a, b, 1.0), b);
+}
+
+TEST(SlerpTest, MidpointIsHalfTheRotation) {
+  // Tolerance 1e-12: double arithmetic on unit quaternions, a few ulps of sin/acos.
+  const Eigen::Vector3d axis = Eigen::Vector3d(1.0, -2.0, 0.5).normalized();
+  const Eigen::Quaterniond a(Eigen::AngleAxisd(0.3, axis));
+  const Eigen::Quaterniond b(Eigen::AngleAxisd(2.3, axis));
+  const Eigen::Quaterniond mid = Slerp(a, b, 0.5);
+  const Eigen::Quaterniond expected(Eigen::AngleAxisd(1.3, axis));
+  EXPECT_NEAR(std::abs(mid.dot(expected)), 1.0, 1e-12);
+  EXPECT_NEAR(mid.angularDistance(expected), 0.0, 1e-7);
+  EXPECT_NEAR(Slerp(a, b, 0.0).angularDistance(a), 0.0, 1e-7);
+  EXPECT_NEAR(Slerp(a, b, 1.0).angularDistance(b), 0.0, 1e-7);
+}
+
+TEST(SlerpTest, QuarterTurnAboutZ) {
+  const Eigen::Quaterniond a = Eigen::Quaterniond::Identity();
+  const Eigen::Quaterniond b(Eigen::AngleAxisd(M_PI_2, Eigen::Vector3d::UnitZ()));
+  const Eigen::Quaterniond mid = Slerp(a, b, 0.5);
+  EXPECT_NEAR(mid.w(), std::cos(M_PI / 8), 1e-14);
+  EXPECT_NEAR(mid.z(), std::sin(M_PI / 8), 1e-14);
+  EXPECT_NEAR(mid.x(), 0.0, 1e-14);
+  EXPECT_NEAR(mid.y(), 0.0, 1e-14);
+}
+
+TEST(SlerpTest, TakesTheShortWayForNegatedQuaternions) {
+  const Eigen::Quaterniond a = Eigen::Quaterniond::Identity();
+  const Eigen::Quaterniond b(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitX()));
+  const Eigen::Quaterniond b_negated(-b.coeffs());
+  const Eigen::Quaterniond expected(Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitX()));
+  EXPECT_NEAR(Slerp(a, b_negated, 0.5).angularDistance(expected), 0.0, 1e-7);
+}
+
+TEST(SlerpTest, NearlyEqualQuaternionsStayUnitAndFinite) {
+  const Eigen::Quaterniond a(Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitY()));
+  const Eigen::Quaterniond b(Eigen::AngleAxisd(1.0 + 1e-9, Eigen::Vector3d::UnitY()));
+  const Eigen::Quaterniond mid = Slerp(a, b, 0.5);
+  EXPECT_NEAR(mid.norm(), 1.0, 1e-14);
+  EXPECT_NEAR(mid.angularDistance(a), 0.5e-9, 1e-12);
+}
+
+TEST(LerpAngleTest, GoesTheShortWayAcrossPi) {
+  EXPECT_NEAR(std::abs(std::remainder(LerpAngle(3.0, -3.0, 0.5), 2 * M_PI)), M_PI, 1e-12);
+  EXPECT_DOUBLE_EQ(LerpAngle(0.2, 0.6, 0.5), 0.4);
+}
+
+TEST(StateInterpolatorTest, SamplesTheMidpointBetweenTheLastTwoStates) {
+  StateInterpolator interpolator;
+  const Eigen::Quaterniond q0 = Eigen::Quaterniond::Identity();
+  const Eigen::Quaterniond q1(Eigen::AngleAxisd(M_PI_2, Eigen::Vector3d::UnitY()));
+  ASSERT_TRUE(interpolator.Push(State(1000000, 10.0, 4.0f, q0)));
+  ASSERT_TRUE(interpolator.Push(State(1016000, 12.0, 6.0f, q1)));
+  EXPECT_EQ(interpolator.state_interval_us(), 16000);
+  RenderState out;
+  ASSERT_TRUE(interpolator.Sample(1008000, &out));
+  EXPECT_EQ(out.utime, 1008000);
+  ASSERT_EQ(out.cranes.size(), 1u);
+  EXPECT_EQ(out.cranes[0].hook_world_m.x(), 11.0);
+  ASSERT_EQ(out.bodies.size(), 1u);
+  EXPECT_NEAR(out.bodies[0].position_m.x(), 5.0, 1e-6);
+  const Eigen::Quaterniond expected(Eigen::AngleAxisd(M_PI_4, Eigen::Vector3d::UnitY()));
+  EXPECT_NEAR(out.bodies[0].orientation.angularDistance(expected), 0.0, 1e-6);
+  // Past the newest state: the newest state, not an extrapolation.
+  ASSERT_TRUE(interpolator.Sample(2000000, &out));
+  EXPECT_EQ(out.cranes[0].hook_world_m.x(), 12.0);
+  // Before the older state: clamped to it.
+  ASSERT_TRUE(interpolator.Sample(0, &out));
+  EXPECT_EQ(out.cranes[0].hook_world_m.x(), 10.0);
+}
+
+TEST(StateInterpolatorTest, RefusesOlderOrRepeatedStates) {
+  StateInterpolator interpolator;
+  ASSERT_TRUE(interpolator.Push(State(2000, 1.0, 0.0f, Eigen::Quaterniond::Identity())));
+  EXPECT_FALSE(interpolator.Push(State(2000, 9.0, 0.0f, Eigen::Quaterniond::Identity())));
+  EXPECT_FALSE(interpolator.Push(State(1000, 9.0, 0.0f, Eigen::Quaterniond::Identity())));
+  EXPECT_EQ(interpolator.latest_utime(), 2000);
+  interpolator.Reset();
+  EXPECT_FALSE(interpolator.has_state());
+  EXPECT_TRUE(interpolator.Push(State(1000, 9.0, 0.0f, Eigen::Quaterniond::Identity())));
+}
+
+TEST(StateInterpolatorTest, DropsNonFinitePosesAndZeroQuaternions) {
+  StateInterpolator interpolator;
+  auto bad = State(1000, 1.0, std::nanf(""), Eigen::Quaterniond::Identity());
+  crane_msgs::lcmt_body_pose zero_q = bad.bodies[0];
+  zero_q.id = 8;
+  zero_q.position_m[0] = 1.0f;
+  zero_q.quaternion_wxyz[0] = 0.0f;
+  bad.bodies.push_back(zero_q);
+  bad.num_bodies = 2;
+  bad.cranes[0].boom_tip_world_m[1] = INFINITY;
+  ASSERT_TRUE(interpolator.Push(bad));
+  RenderState out;
+  ASSERT_TRUE(interpolator.Sample(1000, &out));
+  EXPECT_TRUE(out.bodies.empty());
+  EXPECT_TRUE(out.cranes.empty());
+  EXPECT_EQ(interpolator.stats().dropped_bodies, 2);
+  EXPECT_EQ(interpolator.stats().dropped_cranes, 1);
+}
+
+TEST(InterpolateStatesTest, MatchesBodiesByIdWhateverTheirOrder) {
+  RenderState a, b, out;
+  a.utime = 0;
+  b.utime = 100;
+  BodyView one{1, BodyKind::kRopePiece, 0, Eigen::Vector3d(0, 0, 0), Eigen::Quaterniond::Identity()};
+  BodyView two{2, BodyKind::kHookBlock, 0, Eigen::Vector3d(10, 0, 0), Eigen::Quaterniond::Identity()};
+  a.bodies = {one, two};
+  one.position_m = Eigen::Vector3d(0, 0, 2);
+  two.position_m = Eigen::Vector3d(10, 0, 4);
+  b.bodies = {two, one};
+  InterpolateStates(a, b, 0.5, &out);
+  ASSERT_EQ(out.bodies.size(), 2u);
+  EXPECT_EQ(out.bodies[0].id, 2);
+  EXPECT_EQ(out.bodies[0].position_m, Eigen::Vector3d(10, 0, 2));
+  EXPECT_EQ(out.bodies[1].position_m, Eigen::Vector3d(0, 0, 1));
+}
+
+TEST(LiveRenderTimeTest, OneIntervalBehindAndNeverPastTheNewestState) {
+  EXPECT_EQ(LiveRenderTime(1000000, 16667, 0.0, 1.0), 1000000 - 16667);
+  EXPECT_EQ(LiveRenderTime(1000000, 16667, 0.008, 1.0), 1000000 - 16667 + 8000);
+  EXPECT_EQ(LiveRenderTime(1000000, 16667, 5.0, 1.0), 1000000);
+  EXPECT_EQ(LiveRenderTime(1000000, 16667, 0.004, 2.0), 1000000 - 16667 + 8000);
+  EXPECT_EQ(LiveRenderTime(1000000, 16667, 0.004, NAN), 1000000 - 16667 + 4000);
+}
+
+}  // namespace
+}  // namespace rig::render
