@@ -49,4 +49,5 @@ add_subdirectory(tests)
 
 if(RIG_BUILD_GUI)
   add_subdirectory(render-proc)
+  add_subdirectory(operator-console)
 endif()

@@ -31,6 +31,83 @@ double SetDownError_m(const physics::Simulation& sim) {
   return std::hypot(bottom.x() - f.center_m.x(), bottom.y() - f.center_m.y());
 }
 
+void Track(const physics::Simulation& sim, LiftTracker* track) {
+  ++track->steps;
+  track->max_tilt_deg = std::max(track->max_tilt_deg, sim.load_tilt_rad() * kRadToDeg);
+  double total = 0.0;
+  for (int i = 0; i < sim.crane_count(); ++i) total += sim.readings(i).hook_load_n;
+  if (sim.readings(0).tied_slings > 0 && total > 0.9 * sim.load_weight_n()) {
+    track->min_clearance_lifted_m = std::min(track->min_clearance_lifted_m, sim.load_clearance_m());
+    track->peak_share_main = std::max(track->peak_share_main, sim.readings(0).hook_load_n / total);
+  }
+}
+
+nlohmann::json SessionSummary(const physics::Simulation& sim, const LiftTracker& track, double wall_s) {
+  nlohmann::json j;
+  j["scenario"] = sim.scenario().name;
+  j["scenario_file"] = sim.scenario().source_file;
+  j["scene_file"] = sim.scenario().scene_file;
+  j["steel_elements"] = sim.scenario().steel.size();
+  j["dt_s"] = sim.dt_s();
+  j["sim_time_s"] = sim.time_s();
+  j["steps"] = sim.step_count();
+  j["wall_time_s"] = wall_s;
+  j["real_time_factor"] = wall_s > 0 ? sim.time_s() / wall_s : 0.0;
+  j["exploded"] = sim.stopped();
+  j["stop_reason"] = sim.stop_reason();
+  j["max_joint_error_m"] = sim.max_joint_error_m();
+  j["state_hash"] = physics::Simulation::HashHex(sim.StateHash());
+  j["collisions"] = sim.clash_count();
+
+  nlohmann::json load;
+  load["final_tilt_deg"] = sim.load_tilt_rad() * kRadToDeg;
+  load["max_tilt_deg"] = track.max_tilt_deg;
+  load["set_down_error_m"] = SetDownError_m(sim);
+  load["final_clearance_m"] = sim.load_clearance_m();
+  load["min_clearance_while_lifted_m"] = track.min_clearance_lifted_m < 1e8 ? track.min_clearance_lifted_m : -1.0;
+  load["peak_main_share"] = track.peak_share_main;
+  const Eigen::Vector3d b = sim.load_bottom_center_world_m();
+  load["final_bottom_center_m"] = {b.x(), b.y(), b.z()};
+  j["load"] = load;
+
+  nlohmann::json cranes = nlohmann::json::array();
+  for (int i = 0; i < sim.crane_count(); ++i) {
+    const physics::CraneStats& s = sim.stats(i);
+    const physics::CraneReadings& r = sim.readings(i);
+    nlohmann::json c;
+    c["name"] = sim.scenario().cranes[i].crane.name;
+    c["max_hook_load_kN"] = s.max_hook_load_n / 1000.0;
+    c["max_hook_load_time_s"] = s.max_hook_load_time_s;
+    c["max_capacity_pct"] = s.max_capacity_pct;
+    c["lmi_blocked_s"] = s.lmi_blocked_s;
+    c["lmi_warning_s"] = s.lmi_warning_s;
+    c["tandem_exceeded_s"] = s.tandem_exceeded_s;
+    c["max_cable_angle_deg"] = s.max_cable_angle_rad * kRadToDeg;
+    c["working_radius_range_m"] = {s.min_working_radius_m, s.max_working_radius_m};
+    c["travel_distance_m"] = s.travel_distance_m;
+    c["released_at_s"] = s.released_at_s;
+    c["final_tied_slings"] = r.tied_slings;
+    c["final_hook_load_kN"] = r.hook_load_n / 1000.0;
+    c["rejected_commands"] = sim.control(i).command_stats.non_finite + sim.control(i).command_stats.clamped;
+    cranes.push_back(c);
+  }
+  j["cranes"] = cranes;
+
+  nlohmann::json events = nlohmann::json::array();
+  const auto names = sim.crane_names();
+  for (const physics::CollisionEvent& e : sim.events()) {
+    if (!e.clash) continue;
+    if (events.size() >= 100) break;
+    events.push_back({{"time_s", e.time_s},
+                      {"a", physics::DescribeGeom(e.a, names)},
+                      {"b", physics::DescribeGeom(e.b, names)},
+                      {"position_m", {e.position_m.x(), e.position_m.y(), e.position_m.z()}},
+                      {"depth_m", e.depth_m}});
+  }
+  j["collision_events"] = events;
+  return j;
+}
+
 nlohmann::json RunHeadless(physics::Simulation* sim, const physics::Plan& plan, const HeadlessOptions& options) {
   physics::PlanRunner runner(plan, *sim);
   const bool bar = options.progress_bar && isatty(STDERR_FILENO);
@@ -50,17 +127,10 @@ nlohmann::json RunHeadless(physics::Simulation* sim, const physics::Plan& plan, 
     std::fprintf(trace, ",clashes,max_joint_error_m\n");
   }
   bool timed_out = false;
-  const int main_index = 0;
   while (runner.Update(sim)) {
     if (!sim->Step()) break;
-    ++track.steps;
+    Track(*sim, &track);
     const double tilt = sim->load_tilt_rad() * kRadToDeg;
-    track.max_tilt_deg = std::max(track.max_tilt_deg, tilt);
-    const double total = sim->readings(0).hook_load_n + (sim->crane_count() > 1 ? sim->readings(1).hook_load_n : 0);
-    if (sim->readings(main_index).tied_slings > 0 && total > 0.9 * sim->load_weight_n()) {
-      track.min_clearance_lifted_m = std::min(track.min_clearance_lifted_m, sim->load_clearance_m());
-      track.peak_share_main = std::max(track.peak_share_main, sim->readings(main_index).hook_load_n / total);
-    }
     if (trace && track.steps % trace_every == 0) {
       const Eigen::Vector3d cog = sim->load_cog_world_m();
       std::fprintf(trace, "%.3f,%.3f,%.4f,%.4f,%.4f,%.4f", sim->time_s(), tilt, sim->load_clearance_m(), cog.x(),
@@ -87,56 +157,8 @@ nlohmann::json RunHeadless(physics::Simulation* sim, const physics::Plan& plan, 
   if (trace) std::fclose(trace);
   if (bar) std::fprintf(stderr, "\n");
 
-  nlohmann::json j;
-  j["scenario"] = sim->scenario().name;
-  j["scenario_file"] = sim->scenario().source_file;
-  j["scene_file"] = sim->scenario().scene_file;
-  j["steel_elements"] = sim->scenario().steel.size();
-  j["dt_s"] = sim->dt_s();
-  j["sim_time_s"] = sim->time_s();
-  j["steps"] = sim->step_count();
-  j["wall_time_s"] = wall_s;
-  j["real_time_factor"] = wall_s > 0 ? sim->time_s() / wall_s : 0.0;
-  j["exploded"] = sim->stopped();
-  j["stop_reason"] = sim->stop_reason();
-  j["max_joint_error_m"] = sim->max_joint_error_m();
-  j["state_hash"] = physics::Simulation::HashHex(sim->StateHash());
-  j["collisions"] = sim->clash_count();
+  nlohmann::json j = SessionSummary(*sim, track, wall_s);
   j["wall_time_limit_hit"] = timed_out;
-
-  nlohmann::json load;
-  load["final_tilt_deg"] = sim->load_tilt_rad() * kRadToDeg;
-  load["max_tilt_deg"] = track.max_tilt_deg;
-  load["set_down_error_m"] = SetDownError_m(*sim);
-  load["final_clearance_m"] = sim->load_clearance_m();
-  load["min_clearance_while_lifted_m"] = track.min_clearance_lifted_m < 1e8 ? track.min_clearance_lifted_m : -1.0;
-  load["peak_main_share"] = track.peak_share_main;
-  const Eigen::Vector3d b = sim->load_bottom_center_world_m();
-  load["final_bottom_center_m"] = {b.x(), b.y(), b.z()};
-  j["load"] = load;
-
-  nlohmann::json cranes = nlohmann::json::array();
-  for (int i = 0; i < sim->crane_count(); ++i) {
-    const physics::CraneStats& s = sim->stats(i);
-    const physics::CraneReadings& r = sim->readings(i);
-    nlohmann::json c;
-    c["name"] = sim->scenario().cranes[i].crane.name;
-    c["max_hook_load_kN"] = s.max_hook_load_n / 1000.0;
-    c["max_hook_load_time_s"] = s.max_hook_load_time_s;
-    c["max_capacity_pct"] = s.max_capacity_pct;
-    c["lmi_blocked_s"] = s.lmi_blocked_s;
-    c["lmi_warning_s"] = s.lmi_warning_s;
-    c["tandem_exceeded_s"] = s.tandem_exceeded_s;
-    c["max_cable_angle_deg"] = s.max_cable_angle_rad * kRadToDeg;
-    c["working_radius_range_m"] = {s.min_working_radius_m, s.max_working_radius_m};
-    c["travel_distance_m"] = s.travel_distance_m;
-    c["released_at_s"] = s.released_at_s;
-    c["final_tied_slings"] = r.tied_slings;
-    c["final_hook_load_kN"] = r.hook_load_n / 1000.0;
-    c["rejected_commands"] = sim->control(i).command_stats.non_finite + sim->control(i).command_stats.clamped;
-    cranes.push_back(c);
-  }
-  j["cranes"] = cranes;
 
   nlohmann::json p;
   p["name"] = plan.name;
@@ -148,18 +170,6 @@ nlohmann::json RunHeadless(physics::Simulation* sim, const physics::Plan& plan, 
   p["log"] = runner.log();
   j["plan"] = p;
 
-  nlohmann::json events = nlohmann::json::array();
-  const auto names = sim->crane_names();
-  for (const physics::CollisionEvent& e : sim->events()) {
-    if (!e.clash) continue;
-    if (events.size() >= 100) break;
-    events.push_back({{"time_s", e.time_s},
-                      {"a", physics::DescribeGeom(e.a, names)},
-                      {"b", physics::DescribeGeom(e.b, names)},
-                      {"position_m", {e.position_m.x(), e.position_m.y(), e.position_m.z()}},
-                      {"depth_m", e.depth_m}});
-  }
-  j["collision_events"] = events;
   return j;
 }
 

@@ -23,6 +23,12 @@ struct LiftTracker {
   int64_t steps = 0;
 };
 
+// Updates the tracker after a step.
+void Track(const physics::Simulation& sim, LiftTracker* track);
+
+// The session summary without the plan section (real-time sessions have no plan).
+nlohmann::json SessionSummary(const physics::Simulation& sim, const LiftTracker& track, double wall_s);
+
 // Runs the plan to its end (or the guard / a plan failure) and returns the summary JSON:
 // sim_time_s, steps, wall_time_s, real_time_factor, exploded, max_joint_error_m, state_hash,
 // collisions, load{...}, cranes[...], plan{...}, collision_events[...].

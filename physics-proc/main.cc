@@ -1,31 +1,54 @@
-// physics-proc: the one authority of the rig. Headless mode runs a plan as fast as it can:
-//   physics-proc --headless --scenario FILE --plan FILE --summary OUT.json
+// physics-proc: the one authority of the rig.
+//   physics-proc --headless --scenario FILE --plan FILE [--summary OUT.json] ...
+//       runs a plan as fast as it can and summarises the lift;
+//   physics-proc --scenario FILE [--lcm-url URL] [--watchdog-ms 500] ...
+//       serves the real-time rig over LCM: consoles drive, renderers and loggers listen.
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <string>
 
 #include "config/rig_config.h"
 #include "physics-proc/headless.h"
+#include "physics-proc/realtime.h"
 #include "physics/steel_collision.h"
 
 namespace {
+
+std::atomic<bool> g_stop{false};
+void OnSignal(int) { g_stop = true; }
 
 void Usage() {
   std::fprintf(stderr,
                "usage: physics-proc --headless --scenario FILE --plan FILE [--summary OUT.json]\n"
                "                    [--broad-phase quadtree|ode-quadtree|hash|simple] [--no-progress]\n"
-               "                    [--trace OUT.csv] [--trace-period SECONDS]\n");
+               "                    [--trace OUT.csv] [--trace-period SECONDS]\n"
+               "       physics-proc --scenario FILE [--lcm-url URL] [--watchdog-ms MS] [--duration-s S]\n"
+               "                    [--end-after-set-down-s S] [--time-scale X] [--summary OUT.json]\n"
+               "                    [--station NAME]\n");
+}
+
+bool ParsePositive(const std::string& flag, const std::string& text, double* out) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0' || !(v >= 0.0) || v > 1e7) {
+    std::fprintf(stderr, "physics-proc: %s must be a number >= 0, got '%s'\n", flag.c_str(), text.c_str());
+    return false;
+  }
+  *out = v;
+  return true;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string scenario_path, plan_path, summary_path, trace_path, broad_phase = "quadtree";
+  std::string scenario_path, plan_path, summary_path, trace_path, broad_phase = "quadtree", lcm_url,
+      station = "physics";
   bool headless = false, progress = true;
-  double trace_period_s = 0.5;
+  double trace_period_s = 0.5, watchdog_ms = 500, duration_s = 0, end_after_s = -1, time_scale = 1;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](std::string* out) {
@@ -35,22 +58,25 @@ int main(int argc, char** argv) {
       }
       *out = argv[++i];
     };
+    auto number = [&](double* out) {
+      std::string v;
+      value(&v);
+      if (!ParsePositive(a, v, out)) std::exit(2);
+    };
     if (a == "--headless") headless = true;
     else if (a == "--scenario") value(&scenario_path);
     else if (a == "--plan") value(&plan_path);
     else if (a == "--summary") value(&summary_path);
     else if (a == "--broad-phase") value(&broad_phase);
     else if (a == "--trace") value(&trace_path);
-    else if (a == "--trace-period") {
-      std::string v;
-      value(&v);
-      trace_period_s = std::atof(v.c_str());
-      if (!(trace_period_s > 0.0)) {
-        std::fprintf(stderr, "physics-proc: --trace-period must be > 0 s\n");
-        return 2;
-      }
-    }
+    else if (a == "--trace-period") number(&trace_period_s);
     else if (a == "--no-progress") progress = false;
+    else if (a == "--lcm-url") value(&lcm_url);
+    else if (a == "--station") value(&station);
+    else if (a == "--watchdog-ms") number(&watchdog_ms);
+    else if (a == "--duration-s") number(&duration_s);
+    else if (a == "--time-scale") number(&time_scale);
+    else if (a == "--end-after-set-down-s") number(&end_after_s);
     else if (a == "--help" || a == "-h") {
       Usage();
       return 0;
@@ -60,19 +86,41 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (!headless || scenario_path.empty() || plan_path.empty()) {
+  if (scenario_path.empty() || (headless && plan_path.empty())) {
     Usage();
+    return 2;
+  }
+  if (headless && trace_period_s <= 0.0) {
+    std::fprintf(stderr, "physics-proc: --trace-period must be > 0 s\n");
     return 2;
   }
   try {
     const rig::physics::Scenario scenario = rig::config::LoadScenario(scenario_path);
-    const rig::physics::Plan plan = rig::config::LoadPlan(plan_path, scenario);
     rig::physics::Simulation sim(scenario, rig::physics::ParseBroadPhase(broad_phase));
-    rig::physics_proc::HeadlessOptions options;
-    options.progress_bar = progress;
-    options.trace_csv = trace_path;
-    options.trace_period_s = trace_period_s;
-    const nlohmann::json summary = rig::physics_proc::RunHeadless(&sim, plan, options);
+    nlohmann::json summary;
+    if (headless) {
+      const rig::physics::Plan plan = rig::config::LoadPlan(plan_path, scenario);
+      rig::physics_proc::HeadlessOptions options;
+      options.progress_bar = progress;
+      options.trace_csv = trace_path;
+      options.trace_period_s = trace_period_s;
+      summary = rig::physics_proc::RunHeadless(&sim, plan, options);
+    } else {
+      std::signal(SIGINT, OnSignal);
+      std::signal(SIGTERM, OnSignal);
+      rig::physics_proc::RealtimeOptions options;
+      options.lcm_url = lcm_url;
+      options.station_id = station;
+      options.links.watchdog_s = watchdog_ms / 1000.0;
+      options.duration_s = duration_s;
+      if (time_scale < 0.01 || time_scale > 100) {
+        std::fprintf(stderr, "physics-proc: --time-scale must be in [0.01, 100]\n");
+        return 2;
+      }
+      options.time_scale = time_scale;
+      options.end_after_set_down_s = end_after_s;
+      summary = rig::physics_proc::RunRealtime(&sim, options, &g_stop);
+    }
     const std::string text = summary.dump(2);
     if (!summary_path.empty()) {
       std::ofstream out(summary_path);
@@ -81,14 +129,14 @@ int main(int argc, char** argv) {
         return 1;
       }
       out << text << "\n";
-    } else {
+    } else if (headless) {
       std::cout << text << "\n";
     }
     if (summary["exploded"].get<bool>()) {
       std::fprintf(stderr, "physics-proc: %s\n", summary["stop_reason"].get<std::string>().c_str());
       return 3;
     }
-    if (!summary["plan"]["completed"].get<bool>()) {
+    if (headless && !summary["plan"]["completed"].get<bool>()) {
       std::fprintf(stderr, "physics-proc: plan did not complete: %s\n",
                    summary["plan"]["failure"].get<std::string>().c_str());
       return 4;

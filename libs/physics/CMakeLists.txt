@@ -9,6 +9,7 @@ add_library(rig_physics STATIC
   contact.cc
   suspension.cc
   simulation.cc
-  plan.cc)
+  plan.cc
+  plan_world.cc)
 target_include_directories(rig_physics PUBLIC ${PROJECT_SOURCE_DIR}/libs)
 target_link_libraries(rig_physics PUBLIC rig_crane Eigen3::Eigen PkgConfig::ODE)

@@ -31,10 +31,17 @@ const char* ActionName(PlanAction a) {
 
 }  // namespace
 
-PlanRunner::PlanRunner(const Plan& plan, const Simulation& sim)
-    : plan_(plan), drivers_(sim.crane_count()) {}
+PlanRunner::PlanRunner(const Plan& plan, const PlanWorld& world)
+    : plan_(plan), drivers_(world.crane_count()) {}
 
-bool PlanRunner::ConditionMet(const PlanStep& step, const Simulation& sim) const {
+PlanRunner::PlanRunner(const Plan& plan, const Simulation& sim) : plan_(plan), drivers_(sim.crane_count()) {}
+
+bool PlanRunner::Update(Simulation* sim) {
+  SimulationPlanWorld world(sim);
+  return Update(&world);
+}
+
+bool PlanRunner::ConditionMet(const PlanStep& step, const PlanWorld& sim) const {
   switch (step.condition) {
     case PlanCondition::kNone:
       return true;
@@ -50,24 +57,15 @@ bool PlanRunner::ConditionMet(const PlanStep& step, const Simulation& sim) const
     }
     case PlanCondition::kTiltAbove:
       return sim.load_tilt_rad() * 180.0 / M_PI > step.condition_value;
-    case PlanCondition::kSettled: {
-      const dReal* v = dBodyGetLinearVel(sim.suspension().load());
-      return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) < step.condition_value;
-    }
-    case PlanCondition::kLoadSupported: {
-      double slings_up = 0.0;
-      for (int c = 0; c < sim.crane_count(); ++c) {
-        for (size_t s = 0; s < sim.suspension().rig(c).slings.size(); ++s) {
-          slings_up += sim.suspension().SlingForceOnLoad_n(c, static_cast<int>(s)).z();
-        }
-      }
-      return 1.0 - slings_up / sim.load_weight_n() > step.condition_value;
-    }
+    case PlanCondition::kSettled:
+      return sim.load_speed_m_s() < step.condition_value;
+    case PlanCondition::kLoadSupported:
+      return sim.load_supported_fraction() > step.condition_value;
   }
   return false;
 }
 
-void PlanRunner::Apply(const PlanStep& step, Simulation* sim) {
+void PlanRunner::Apply(const PlanStep& step, PlanWorld* sim) {
   const int c = step.crane.empty() ? -1 : sim->CraneIndex(step.crane);
   char text[200];
   std::snprintf(text, sizeof text, "t=%.3f s line %d: %s %s", sim->time_s(), step.line,
@@ -83,7 +81,7 @@ void PlanRunner::Apply(const PlanStep& step, Simulation* sim) {
     return;
   }
   CraneDriver& d = drivers_[c];
-  const auto& q = sim->control(c).joints.position;
+  const auto q = sim->joints(c).position;
   switch (step.action) {
     case PlanAction::kTie:
       if (!sim->Tie(c)) {
@@ -119,17 +117,15 @@ void PlanRunner::Apply(const PlanStep& step, Simulation* sim) {
   }
 }
 
-void PlanRunner::Drive(Simulation* sim) {
-  const double dt = sim->dt_s();
+void PlanRunner::Drive(PlanWorld* sim, double dt) {
   for (int c = 0; c < sim->crane_count(); ++c) {
     CraneDriver& d = drivers_[c];
-    const auto& limits = sim->scenario().cranes[c].crane.axes;
-    const auto& joints = sim->control(c).joints;
-    const CraneReadings& r = sim->readings(c);
+    const crane::JointState joints = sim->joints(c);
     std::array<double, crane::kAxisCount> want{};  // axis sense, fraction of max speed
     for (int a = 0; a < crane::kAxisCount; ++a) {
       AxisBehaviour& b = d.axes[a];
-      const double vmax = limits[a].max_speed;
+      const crane::AxisLimits& limit = sim->axis_limits(c, a);
+      const double vmax = limit.max_speed;
       switch (b.mode) {
         case AxisBehaviour::kIdle:
           break;
@@ -139,7 +135,7 @@ void PlanRunner::Drive(Simulation* sim) {
         case AxisBehaviour::kGoto: {
           const double error = b.value - joints.position[a];
           // Deceleration the trainee can count on: the crane's, or the stick ramp's if slower.
-          double decel = limits[a].max_accel;
+          double decel = limit.max_accel;
           if (b.ramp_s > 0.0) decel = std::min(decel, vmax / b.ramp_s);
           const double v = std::min({b.max_rate * vmax, 0.8 * std::sqrt(2.0 * decel * std::abs(error)),
                                      2.0 * std::abs(error)});
@@ -149,9 +145,9 @@ void PlanRunner::Drive(Simulation* sim) {
           break;
         }
         case AxisBehaviour::kPlumb: {
-          const double heading = sim->scenario().cranes[c].crane.geometry.theta1_rad;
+          const double heading = sim->heading_rad(c);
           const Eigen::Vector2d along(std::cos(heading), std::sin(heading));
-          const double offset = (r.hook_world_m - r.boom.tip_world_m).head<2>().dot(along);
+          const double offset = (sim->hook_world_m(c) - sim->boom_tip_world_m(c)).head<2>().dot(along);
           want[a] = std::clamp(kPlumbGain_1_s * offset / vmax, -b.max_rate, b.max_rate);
           break;
         }
@@ -174,7 +170,7 @@ void PlanRunner::Drive(Simulation* sim) {
   }
 }
 
-bool PlanRunner::Update(Simulation* sim) {
+bool PlanRunner::Update(PlanWorld* sim) {
   if (ended_ || failed()) return false;
   if (sim->time_s() >= plan_.end_time_s) {
     ended_ = true;
@@ -197,7 +193,9 @@ bool PlanRunner::Update(Simulation* sim) {
     ++cursor_;
     if (ended_ || failed()) return false;
   }
-  Drive(sim);
+  const double dt = last_update_s_ < 0.0 ? 0.0 : std::max(0.0, sim->time_s() - last_update_s_);
+  last_update_s_ = sim->time_s();
+  Drive(sim, dt);
   return true;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "crane/axis_control.h"
+#include "physics/plan_world.h"
 #include "physics/simulation.h"
 
 namespace rig::physics {
@@ -58,10 +59,14 @@ struct Plan {
 
 class PlanRunner {
  public:
+  PlanRunner(const Plan& plan, const PlanWorld& world);
+  // Convenience for the simulation itself (wraps it in a SimulationPlanWorld).
   PlanRunner(const Plan& plan, const Simulation& sim);
 
-  // Call before each Simulation::Step: applies due steps and sets every crane's command.
-  // Returns false when the plan has ended (kEnd, last step done and idle, or end_time_s).
+  // Call once per control period (every physics step, or every console frame): applies due
+  // steps and sets every crane's command. The stick ramps use the time since the last call.
+  // Returns false when the plan has ended (kEnd, or end_time_s) or failed.
+  bool Update(PlanWorld* world);
   bool Update(Simulation* sim);
 
   bool failed() const { return !failure_.empty(); }
@@ -83,14 +88,15 @@ class PlanRunner {
     std::array<double, crane::kAxisCount> stick{};  // current stick, axis sense
   };
 
-  bool ConditionMet(const PlanStep& step, const Simulation& sim) const;
-  void Apply(const PlanStep& step, Simulation* sim);
-  void Drive(Simulation* sim);
+  bool ConditionMet(const PlanStep& step, const PlanWorld& world) const;
+  void Apply(const PlanStep& step, PlanWorld* world);
+  void Drive(PlanWorld* world, double dt_s);
 
   const Plan& plan_;
   std::vector<CraneDriver> drivers_;
   size_t cursor_ = 0;
   double wait_started_s_ = -1.0;
+  double last_update_s_ = -1.0;
   bool ended_ = false;
   std::string failure_;
   std::vector<std::string> log_;

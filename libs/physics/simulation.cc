@@ -1,5 +1,6 @@
 #include "physics/simulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -273,6 +274,21 @@ double Simulation::load_clearance_m() const {
   const double end_low = std::min(center.z() + half * axis.z(), center.z() - half * axis.z());
   const double disc = radius * std::sqrt(std::max(0.0, 1.0 - axis.z() * axis.z()));
   return end_low - disc;
+}
+
+double Simulation::load_speed_m_s() const {
+  const dReal* v = dBodyGetLinearVel(suspension_->load());
+  return Eigen::Vector3d(v[0], v[1], v[2]).norm();
+}
+
+double Simulation::load_supported_fraction() const {
+  double slings_up_n = 0.0;
+  for (int c = 0; c < crane_count(); ++c) {
+    for (size_t s = 0; s < suspension_->rig(c).slings.size(); ++s) {
+      slings_up_n += suspension_->SlingForceOnLoad_n(c, static_cast<int>(s)).z();
+    }
+  }
+  return std::clamp(1.0 - slings_up_n / load_weight_n(), 0.0, 1.0);
 }
 
 Eigen::Vector3d Simulation::load_bottom_center_world_m() const {

@@ -102,6 +102,9 @@ class Simulation {
   Eigen::Vector3d load_cog_world_m() const { return suspension_->Position_m(suspension_->load()); }
   // Lowest point of the load's cylinder above the ground, m.
   double load_clearance_m() const;
+  double load_speed_m_s() const;
+  // Share of the load's weight carried by supports rather than slings, 0..1.
+  double load_supported_fraction() const;
   // World position of the load's bottom (tail) end centre.
   Eigen::Vector3d load_bottom_center_world_m() const;
   const std::vector<CollisionEvent>& events() const { return suspension_->contacts().events(); }

@@ -395,6 +395,23 @@ void Suspension::Step(double dt_s, double time_s, int64_t step) {
   contacts_.End();
   dWorldStep(world_, dt_s);
   dJointGroupEmpty(contact_group_);
+  CanonicalizeRotations();
+}
+
+void Suspension::CanonicalizeRotations() {
+  // dBodySetQuaternion normalises its argument, and normalising an already unit quaternion can
+  // change its last bit. Restore() sets quaternions, so every saved quaternion must be a fixed
+  // point of that normalisation, or a restored run would differ in the last bits from the
+  // original. One or two passes reach the fixed point.
+  for (const BodyInfo& b : bodies_) {
+    for (int pass = 0; pass < 4; ++pass) {
+      const dReal* q = dBodyGetQuaternion(b.body);
+      dQuaternion copy = {q[0], q[1], q[2], q[3]};
+      dBodySetQuaternion(b.body, copy);
+      const dReal* after = dBodyGetQuaternion(b.body);
+      if (after[0] == copy[0] && after[1] == copy[1] && after[2] == copy[2] && after[3] == copy[3]) break;
+    }
+  }
 }
 
 double Suspension::TopTension_n(int crane) const {

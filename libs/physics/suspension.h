@@ -122,6 +122,7 @@ class Suspension {
   Eigen::Vector3d SlingTopWorld_m(int crane, int sling) const;
   dBodyID SlingTopBody(int crane) const;
   void ApplyWind();
+  void CanonicalizeRotations();
 
   const Scenario& scenario_;
   OdeLibrary ode_library_;

@@ -80,7 +80,8 @@ bool Check(const crane_msgs::lcmt_crane_state& m, FieldCheck* c) {
          c->Finite("capacity_pct", m.capacity_pct) && c->InRange("lmi_state", m.lmi_state, 0, 2) &&
          c->Boolean("tandem_ok", m.tandem_ok) &&
          c->InRange("rigging_attached", m.rigging_attached, 0, 16) &&
-         c->InRange("control_state", m.control_state, 0, 2);
+         c->InRange("control_state", m.control_state, 0, 2) &&
+         c->MaxChars("owner_station", m.owner_station, kMaxNameChars);
 }
 
 bool Check(const crane_msgs::lcmt_alarm& m, FieldCheck* c) {
@@ -112,6 +113,7 @@ bool Check(const crane_msgs::lcmt_operator_command& m, FieldCheck* c) {
          c->Boolean("dead_man", m.dead_man) && c->Boolean("e_stop", m.e_stop) &&
          c->Boolean("horn", m.horn) && c->Boolean("claim", m.claim) &&
          c->Boolean("release_claim", m.release_claim) &&
+         c->Boolean("rigging_tie", m.rigging_tie) &&
          c->Boolean("rigging_release", m.rigging_release);
 }
 
@@ -123,6 +125,9 @@ bool Check(const crane_msgs::lcmt_world_state& m, FieldCheck* c) {
          c->CountMatches("num_bodies", m.num_bodies, "bodies", m.bodies.size(), kMaxBodies) &&
          CheckElements(c, "bodies", m.bodies) && c->Finite("load_tilt_rad", m.load_tilt_rad) &&
          c->Finite("load_cog_world_m", m.load_cog_world_m, 3) &&
+         c->AtLeast("load_speed_m_s", m.load_speed_m_s, 0.0) &&
+         c->Finite("load_clearance_m", m.load_clearance_m) &&
+         c->Within("load_supported_fraction", m.load_supported_fraction, 0.0, 1.0) &&
          c->CountMatches("num_alarms", m.num_alarms, "alarms", m.alarms.size(), kMaxAlarms) &&
          CheckElements(c, "alarms", m.alarms);
 }

@@ -24,11 +24,11 @@ bool WalkElements(WireWalk* walk, const char* array, int64_t count) {
 int64_t MaxEncodedSize(const crane_msgs::lcmt_body_pose*) { return 64; }            // 40 used
 int64_t MaxEncodedSize(const crane_msgs::lcmt_steel_element*) { return 64; }        // 45 used
 int64_t MaxEncodedSize(const crane_msgs::lcmt_crane_geometry*) { return 256; }      // <= 197
-int64_t MaxEncodedSize(const crane_msgs::lcmt_crane_state*) { return 512; }         // <= 286
+int64_t MaxEncodedSize(const crane_msgs::lcmt_crane_state*) { return 512; }         // <= 355
 int64_t MaxEncodedSize(const crane_msgs::lcmt_alarm*) { return 1024; }              // <= 434
 int64_t MaxEncodedSize(const crane_msgs::lcmt_heartbeat*) { return 512; }           // <= 167
-int64_t MaxEncodedSize(const crane_msgs::lcmt_operator_command*) { return 512; }    // <= 116
-int64_t MaxEncodedSize(const crane_msgs::lcmt_world_state*) { return 32 * 1024; }   // <= 22449
+int64_t MaxEncodedSize(const crane_msgs::lcmt_operator_command*) { return 512; }    // <= 117
+int64_t MaxEncodedSize(const crane_msgs::lcmt_world_state*) { return 32 * 1024; }   // <= 22611
 // One scene chunk: 1500 elements of 37 bytes plus the cranes and saddles, <= 56373 bytes.
 int64_t MaxEncodedSize(const crane_msgs::lcmt_scene_description*) { return 64 * 1024; }
 
@@ -63,7 +63,7 @@ bool Walk(const crane_msgs::lcmt_crane_state*, WireWalk* w) {
          w->Fixed("rated_capacity_n", 8) && w->Fixed("capacity_pct", 8) &&
          w->Fixed("lmi_state", 1) && w->Fixed("lmi_blocked_mask", 4) &&
          w->Fixed("tandem_ok", 1) && w->Fixed("rigging_attached", 1) &&
-         w->Fixed("control_state", 1);
+         w->Fixed("control_state", 1) && w->String("owner_station", kMaxNameChars);
 }
 
 bool Walk(const crane_msgs::lcmt_alarm*, WireWalk* w) {
@@ -85,7 +85,7 @@ bool Walk(const crane_msgs::lcmt_operator_command*, WireWalk* w) {
          w->Fixed("travel_forward", 4) && w->Fixed("slew_left", 4) && w->Fixed("boom_up", 4) &&
          w->Fixed("hoist_up", 4) && w->Fixed("dead_man", 1) && w->Fixed("e_stop", 1) &&
          w->Fixed("horn", 1) && w->Fixed("claim", 1) && w->Fixed("release_claim", 1) &&
-         w->Fixed("rigging_release", 1);
+         w->Fixed("rigging_tie", 1) && w->Fixed("rigging_release", 1);
 }
 
 bool Walk(const crane_msgs::lcmt_world_state*, WireWalk* w) {
@@ -100,6 +100,8 @@ bool Walk(const crane_msgs::lcmt_world_state*, WireWalk* w) {
          w->Count("num_bodies", 2, kMaxBodies, MinWireSize<lcmt_body_pose>(), &num_bodies) &&
          WalkElements<lcmt_body_pose>(w, "bodies", num_bodies) &&
          w->Fixed("load_tilt_rad", 8) && w->Fixed("load_cog_world_m", 3 * 8) &&
+         w->Fixed("load_speed_m_s", 8) && w->Fixed("load_clearance_m", 8) &&
+         w->Fixed("load_supported_fraction", 8) &&
          w->Count("num_alarms", 1, kMaxAlarms, MinWireSize<lcmt_alarm>(), &num_alarms) &&
          WalkElements<lcmt_alarm>(w, "alarms", num_alarms);
 }

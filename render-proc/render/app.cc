@@ -1,10 +1,11 @@
 #include "render/app.h"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <sys/resource.h>
 #include <memory>
 #include <thread>
 #include <vector>
@@ -26,16 +27,15 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+int64_t ToUtime(double seconds) { return static_cast<int64_t>(std::llround(seconds * 1e6)); }
 
 // User + system CPU seconds of the whole process (all llvmpipe threads), for benchmarks: on a
 // shared machine CPU time per frame varies much less than wall time per frame.
 double ProcessCpuSeconds() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
-         1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec + 1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 }
-int64_t ToUtime(double seconds) { return static_cast<int64_t>(std::llround(seconds * 1e6)); }
 
 constexpr int kExitSetup = 1;
 constexpr int kExitNotReached = 2;
@@ -71,9 +71,9 @@ void SyncScene(Session* s) {
   std::fprintf(stderr,
                "render-proc: scene %016llx: %zu steel members in %zu chunks (%zu I-beam / %zu box "
                "triangles), %zu cranes, %lld members dropped\n",
-               static_cast<unsigned long long>(scene.scene_hash()), scene.members().size(),
-               mesh.chunks.size(), mesh.ibeam.triangle_count(), mesh.box.triangle_count(),
-               scene.site().cranes.size(), static_cast<long long>(scene.dropped_members()));
+               static_cast<unsigned long long>(scene.scene_hash()), scene.members().size(), mesh.chunks.size(),
+               mesh.ibeam.triangle_count(), mesh.box.triangle_count(), scene.site().cranes.size(),
+               static_cast<long long>(scene.dropped_members()));
 }
 
 void DrawFrame(Session* s, const RenderState& state) {
@@ -86,8 +86,7 @@ void DrawFrame(Session* s, const RenderState& state) {
   view.eye_m = pose.eye_m;
   view.viewport_height_px = s->context->height();
   view.view = LookAtMatrix(pose.eye_m, pose.forward, pose.up);
-  const float aspect = static_cast<float>(s->context->width()) /
-                       static_cast<float>(std::max(1, s->context->height()));
+  const float aspect = static_cast<float>(s->context->width()) / static_cast<float>(std::max(1, s->context->height()));
   view.projection = PerspectiveMatrix(pose.fov_y_rad, aspect, pose.near_m, pose.far_m);
   s->renderer->Draw(view, s->dynamic, &s->stats);
 }
@@ -127,15 +126,13 @@ bool Setup(Session* s) {
 int RunScreenshot(Session* s) {
   const Options& o = s->options;
   const int64_t target = ToUtime(o.at_s);
-  const Clock::time_point deadline =
-      Clock::now() + std::chrono::microseconds(ToUtime(o.timeout_s));
+  const Clock::time_point deadline = Clock::now() + std::chrono::microseconds(ToUtime(o.timeout_s));
   const StateInterpolator& states = s->feed.states();
   RenderState snapshot;
   if (s->replay) {
     s->log.AdvanceTo(target, &s->feed);
     if (!states.has_state() || states.latest_utime() < target) {
-      std::fprintf(stderr, "render-proc: sim time %.3f s is never reached: log '%s' %s\n",
-                   o.at_s, o.log_file.c_str(),
+      std::fprintf(stderr, "render-proc: sim time %.3f s is never reached: log '%s' %s\n", o.at_s, o.log_file.c_str(),
                    states.has_state()
                        ? ("ends at sim time " + std::to_string(states.latest_utime() * 1e-6) + " s").c_str()
                        : "holds no world_state");
@@ -144,20 +141,20 @@ int RunScreenshot(Session* s) {
   } else {
     while (!states.has_state() || states.latest_utime() < target) {
       if (Clock::now() > deadline) {
-        std::fprintf(stderr,
-                     "render-proc: sim time %.3f s not reached within --timeout-s %.1f: %s\n",
-                     o.at_s, o.timeout_s,
+        std::fprintf(stderr, "render-proc: sim time %.3f s not reached within --timeout-s %.1f: %s\n", o.at_s,
+                     o.timeout_s,
                      states.has_state()
                          ? ("latest world_state at " + std::to_string(states.latest_utime() * 1e-6) + " s").c_str()
                          : "no world_state received");
         return kExitNotReached;
       }
       s->live.Poll(20);
+      s->live.MaybePublishHeartbeat(0.0, s->feed.rejected_packets());
     }
   }
   if (states.previous_utime() > target) {
-    std::fprintf(stderr, "render-proc: sim time %.3f s already passed: first world_state at %.3f s\n",
-                 o.at_s, states.previous_utime() * 1e-6);
+    std::fprintf(stderr, "render-proc: sim time %.3f s already passed: first world_state at %.3f s\n", o.at_s,
+                 states.previous_utime() * 1e-6);
     return kExitNotReached;
   }
   states.Sample(target, &snapshot);
@@ -166,7 +163,10 @@ int RunScreenshot(Session* s) {
   if (s->replay) {
     s->log.ReadUntilSceneComplete(&s->feed);
   } else {
-    while (!s->feed.scene().complete() && Clock::now() < deadline) s->live.Poll(20);
+    while (!s->feed.scene().complete() && Clock::now() < deadline) {
+      s->live.Poll(20);
+      s->live.MaybePublishHeartbeat(0.0, s->feed.rejected_packets());
+    }
   }
   if (!s->feed.scene().complete()) {
     std::fprintf(stderr, "render-proc: no complete scene_description %s\n",
@@ -184,9 +184,8 @@ int RunScreenshot(Session* s) {
     return kExitSetup;
   }
   std::fprintf(stderr, "render-proc: wrote %s (%dx%d, camera %s) at sim time %.3f s, %lld triangles\n",
-               o.screenshot_file.c_str(), s->context->width(), s->context->height(),
-               CameraModeName(s->camera), snapshot.utime * 1e-6,
-               static_cast<long long>(s->stats.triangles));
+               o.screenshot_file.c_str(), s->context->width(), s->context->height(), CameraModeName(s->camera),
+               snapshot.utime * 1e-6, static_cast<long long>(s->stats.triangles));
   return 0;
 }
 
@@ -195,8 +194,8 @@ void ApplyInput(Session* s, const InputEvents& in, double dt_s) {
     const CameraMode next = static_cast<CameraMode>(in.select_camera);
     if (next == CameraMode::kFree && s->camera != CameraMode::kFree) {
       // Start flying from wherever the current camera is.
-      const CameraPose pose = ComputeCameraPose(s->camera, s->orbit, s->free_camera,
-                                                s->feed.scene().site(), s->sampled);
+      const CameraPose pose =
+          ComputeCameraPose(s->camera, s->orbit, s->free_camera, s->feed.scene().site(), s->sampled);
       s->free_camera.position_m = pose.eye_m;
       s->free_camera.yaw_rad = std::atan2(pose.forward.y(), pose.forward.x());
       s->free_camera.pitch_rad = std::asin(std::clamp(pose.forward.z(), -1.0f, 1.0f));
@@ -211,8 +210,7 @@ void ApplyInput(Session* s, const InputEvents& in, double dt_s) {
                                   std::cos(f.pitch_rad) * std::sin(f.yaw_rad), std::sin(f.pitch_rad));
     const Eigen::Vector3f right = forward.cross(Eigen::Vector3f::UnitZ()).normalized();
     const float step = kFreeSpeed_m_s * static_cast<float>(dt_s);
-    f.position_m += step * (in.move_forward * forward + in.move_right * right +
-                            in.move_up * Eigen::Vector3f::UnitZ());
+    f.position_m += step * (in.move_forward * forward + in.move_right * right + in.move_up * Eigen::Vector3f::UnitZ());
   } else {
     // Dragging orbits (whatever camera was active, it becomes the orbit camera).
     if (in.drag_dx_px != 0.0f || in.drag_dy_px != 0.0f || in.wheel != 0.0f) {
@@ -257,9 +255,8 @@ class FrameClock {
   Clock::time_point last_{};
 };
 
-void PrintBench(const Session& s, const std::vector<double>& frame_s, double wall_s, double cpu_s,
-                double triangles_sum, double chunks_drawn_sum, double ibeam_chunks_sum,
-                double line_chunks_sum) {
+void PrintBench(const Session& s, const std::vector<double>& frame_s, double wall_s, double cpu_s, double triangles_sum,
+                double chunks_drawn_sum, double ibeam_chunks_sum, double line_chunks_sum) {
   std::vector<double> sorted = frame_s;
   std::sort(sorted.begin(), sorted.end());
   const size_t n = sorted.size();
@@ -277,7 +274,8 @@ void PrintBench(const Session& s, const std::vector<double>& frame_s, double wal
       "\"camera\":\"%s\"}\n",
       wall_s, n, avg_fps, low_fps, median_ms, n ? 1e3 * cpu_s / n : 0.0, s.context->width(), s.context->height(),
       s.feed.scene().members().size(), s.stats.chunks_total, n ? chunks_drawn_sum / n : 0.0,
-      n ? ibeam_chunks_sum / n : 0.0, n ? line_chunks_sum / n : 0.0, n ? triangles_sum / n : 0.0, CameraModeName(s.camera));
+      n ? ibeam_chunks_sum / n : 0.0, n ? line_chunks_sum / n : 0.0, n ? triangles_sum / n : 0.0,
+      CameraModeName(s.camera));
   std::fflush(stdout);
 }
 
@@ -347,8 +345,8 @@ int RunLoop(Session* s) {
       s->live.Poll(0);
       s->live.MaybePublishHeartbeat(rate_hz, s->feed.rejected_packets());
       const double since_s = Seconds(now - s->feed.latest_state_arrival());
-      render_utime = LiveRenderTime(states.latest_utime(), states.state_interval_us(), since_s,
-                                    s->feed.real_time_factor());
+      render_utime =
+          LiveRenderTime(states.latest_utime(), states.state_interval_us(), since_s, s->feed.real_time_factor());
     }
     SyncScene(s);
     if (!states.Sample(render_utime, &s->sampled)) s->sampled = RenderState();
@@ -371,8 +369,14 @@ int RunLoop(Session* s) {
       line_sum += s->stats.chunks_line;
       const double elapsed = Seconds(Clock::now() - bench_start);
       if (elapsed >= o.bench_s) {
-        PrintBench(*s, frame_s, elapsed, ProcessCpuSeconds() - bench_cpu_start_s, triangles_sum,
-                   chunks_sum, ibeam_sum, line_sum);
+        if (!o.bench_times_file.empty()) {
+          if (FILE* f = std::fopen(o.bench_times_file.c_str(), "w")) {
+            for (double t : frame_s) std::fprintf(f, "%.6f\n", t);
+            std::fclose(f);
+          }
+        }
+        PrintBench(*s, frame_s, elapsed, ProcessCpuSeconds() - bench_cpu_start_s, triangles_sum, chunks_sum, ibeam_sum,
+                   line_sum);
         break;
       }
     }

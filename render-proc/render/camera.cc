@@ -1,29 +1,28 @@
 #include "render/camera.h"
 
-#include "render/crane_mesh.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "render/crane_mesh.h"
 
 namespace rig::render {
 namespace {
 
-constexpr float kOrbitFov_rad = 0.96f;   // 55 deg vertical
-constexpr float kCabFov_rad = 1.13f;     // 65 deg: the cab sees more of its surroundings
-constexpr float kHookFov_rad = 1.05f;    // 60 deg
+constexpr float kOrbitFov_rad = 0.96f;  // 55 deg vertical
+constexpr float kCabFov_rad = 1.13f;    // 65 deg: the cab sees more of its surroundings
+constexpr float kHookFov_rad = 1.05f;   // 60 deg
 constexpr float kHookCamHeight_m = 14.0f;
-constexpr float kHookCamBack_m = 3.0f;   // toward the crane, so the rope is not edge-on
+constexpr float kHookCamBack_m = 3.0f;  // toward the crane, so the rope is not edge-on
 
 Eigen::Vector3f ToFloat(const Eigen::Vector3d& v) { return v.cast<float>(); }
 
 CameraPose OrbitPose(const OrbitSettings& orbit, const SiteInfo& site) {
   CameraPose pose;
   pose.fov_y_rad = kOrbitFov_rad;
-  const float distance =
-      orbit.distance_m > 0.0f ? orbit.distance_m : FitOrbitDistance(site, kOrbitFov_rad);
+  const float distance = orbit.distance_m > 0.0f ? orbit.distance_m : FitOrbitDistance(site, kOrbitFov_rad);
   const float pitch = std::clamp(orbit.pitch_rad, -1.55f, 1.55f);
-  const Eigen::Vector3f dir(std::cos(pitch) * std::cos(orbit.yaw_rad),
-                            std::cos(pitch) * std::sin(orbit.yaw_rad), std::sin(pitch));
+  const Eigen::Vector3f dir(std::cos(pitch) * std::cos(orbit.yaw_rad), std::cos(pitch) * std::sin(orbit.yaw_rad),
+                            std::sin(pitch));
   pose.eye_m = site.centre_m + distance * dir;
   pose.forward = -dir;
   pose.up = Eigen::Vector3f::UnitZ();
@@ -38,9 +37,9 @@ bool ParseCameraMode(const std::string& text, CameraMode* mode) {
   static const struct {
     const char* name;
     CameraMode mode;
-  } kModes[] = {{"orbit", CameraMode::kOrbit},         {"cab-main", CameraMode::kCabMain},
-                {"cab-tail", CameraMode::kCabTail},    {"hook-main", CameraMode::kHookMain},
-                {"hook-tail", CameraMode::kHookTail},  {"free", CameraMode::kFree}};
+  } kModes[] = {{"orbit", CameraMode::kOrbit},        {"cab-main", CameraMode::kCabMain},
+                {"cab-tail", CameraMode::kCabTail},   {"hook-main", CameraMode::kHookMain},
+                {"hook-tail", CameraMode::kHookTail}, {"free", CameraMode::kFree}};
   for (const auto& m : kModes) {
     if (text == m.name) {
       *mode = m.mode;
@@ -52,12 +51,18 @@ bool ParseCameraMode(const std::string& text, CameraMode* mode) {
 
 const char* CameraModeName(CameraMode mode) {
   switch (mode) {
-    case CameraMode::kOrbit: return "orbit";
-    case CameraMode::kCabMain: return "cab-main";
-    case CameraMode::kCabTail: return "cab-tail";
-    case CameraMode::kHookMain: return "hook-main";
-    case CameraMode::kHookTail: return "hook-tail";
-    case CameraMode::kFree: return "free";
+    case CameraMode::kOrbit:
+      return "orbit";
+    case CameraMode::kCabMain:
+      return "cab-main";
+    case CameraMode::kCabTail:
+      return "cab-tail";
+    case CameraMode::kHookMain:
+      return "hook-main";
+    case CameraMode::kHookTail:
+      return "hook-tail";
+    case CameraMode::kFree:
+      return "free";
   }
   return "?";
 }
@@ -67,15 +72,15 @@ float FitOrbitDistance(const SiteInfo& site, float fov_y_rad) {
   return std::max(20.0f, site.radius_m / std::tan(0.5f * fov_y_rad) * 0.8f);
 }
 
-CameraPose ComputeCameraPose(CameraMode mode, const OrbitSettings& orbit, const FreeCamera& free,
-                             const SiteInfo& site, const RenderState& state) {
+CameraPose ComputeCameraPose(CameraMode mode, const OrbitSettings& orbit, const FreeCamera& free, const SiteInfo& site,
+                             const RenderState& state) {
   if (mode == CameraMode::kFree) {
     CameraPose pose;
     pose.fov_y_rad = kOrbitFov_rad;
     pose.eye_m = free.position_m;
     const float pitch = std::clamp(free.pitch_rad, -1.55f, 1.55f);
-    pose.forward = Eigen::Vector3f(std::cos(pitch) * std::cos(free.yaw_rad),
-                                   std::cos(pitch) * std::sin(free.yaw_rad), std::sin(pitch));
+    pose.forward = Eigen::Vector3f(std::cos(pitch) * std::cos(free.yaw_rad), std::cos(pitch) * std::sin(free.yaw_rad),
+                                   std::sin(pitch));
     pose.near_m = 0.3f;
     return pose;
   }
@@ -111,12 +116,10 @@ CameraPose ComputeCameraPose(CameraMode mode, const OrbitSettings& orbit, const 
   return pose;
 }
 
-Eigen::Matrix4f LookAtMatrix(const Eigen::Vector3f& eye_m, const Eigen::Vector3f& forward,
-                             const Eigen::Vector3f& up) {
+Eigen::Matrix4f LookAtMatrix(const Eigen::Vector3f& eye_m, const Eigen::Vector3f& forward, const Eigen::Vector3f& up) {
   const Eigen::Vector3f f = forward.normalized();
   Eigen::Vector3f s = f.cross(up);
-  if (s.norm() < 1e-6f) s = f.cross(std::abs(f.z()) < 0.9f ? Eigen::Vector3f::UnitZ()
-                                                           : Eigen::Vector3f::UnitX());
+  if (s.norm() < 1e-6f) s = f.cross(std::abs(f.z()) < 0.9f ? Eigen::Vector3f::UnitZ() : Eigen::Vector3f::UnitX());
   s.normalize();
   const Eigen::Vector3f u = s.cross(f);
   Eigen::Matrix4f m = Eigen::Matrix4f::Identity();

@@ -18,9 +18,9 @@ bool ParseCameraMode(const std::string& text, CameraMode* mode);
 const char* CameraModeName(CameraMode mode);
 
 struct OrbitSettings {
-  float distance_m = 0.0f;   // from the site centre; 0 = fit the site bounds
-  float yaw_rad = -2.0944f;  // azimuth of the camera seen from the centre, from +x, CCW (-120 deg)
-  float pitch_rad = 0.3491f; // elevation above the horizontal (20 deg)
+  float distance_m = 0.0f;    // from the site centre; 0 = fit the site bounds
+  float yaw_rad = -2.0944f;   // azimuth of the camera seen from the centre, from +x, CCW (-120 deg)
+  float pitch_rad = 0.3491f;  // elevation above the horizontal (20 deg)
 };
 
 struct FreeCamera {
@@ -40,14 +40,13 @@ struct CameraPose {
 
 // Places the camera for `mode`. Crane cameras fall back to the orbit camera while that crane
 // is not in the state.
-CameraPose ComputeCameraPose(CameraMode mode, const OrbitSettings& orbit, const FreeCamera& free,
-                             const SiteInfo& site, const RenderState& state);
+CameraPose ComputeCameraPose(CameraMode mode, const OrbitSettings& orbit, const FreeCamera& free, const SiteInfo& site,
+                             const RenderState& state);
 
 // Orbit distance that frames the whole site for a vertical field of view.
 float FitOrbitDistance(const SiteInfo& site, float fov_y_rad);
 
-Eigen::Matrix4f LookAtMatrix(const Eigen::Vector3f& eye_m, const Eigen::Vector3f& forward,
-                             const Eigen::Vector3f& up);
+Eigen::Matrix4f LookAtMatrix(const Eigen::Vector3f& eye_m, const Eigen::Vector3f& forward, const Eigen::Vector3f& up);
 Eigen::Matrix4f PerspectiveMatrix(float fov_y_rad, float aspect, float near_m, float far_m);
 
 // The six planes of a view-projection matrix (Gribb & Hartmann), normals pointing inward.

@@ -12,8 +12,8 @@ namespace {
 using Eigen::Vector3f;
 
 constexpr int kVesselSlices = 24;
-constexpr float kChord_m = 0.22f;          // lattice boom chord section
-constexpr float kPanel_m = 3.0f;           // lacing panel length
+constexpr float kChord_m = 0.22f;  // lattice boom chord section
+constexpr float kPanel_m = 3.0f;   // lacing panel length
 constexpr float kHighlightInflate_m = 0.03f;
 constexpr float kTrackHeight_m = 1.2f;
 
@@ -39,8 +39,7 @@ bool ParseIndex(const std::string& text, int* value) {
   return true;
 }
 
-void MarkObject(const std::string& name, const RenderState& state, const SiteInfo& site,
-                Highlights* out) {
+void MarkObject(const std::string& name, const RenderState& state, const SiteInfo& site, Highlights* out) {
   if (name.empty()) return;
   const size_t slash = name.find('/');
   const std::string head = name.substr(0, slash);
@@ -101,8 +100,8 @@ float BoomHalfSection(float x, float boom_length_m) {
   return full;
 }
 
-void AppendBoom(const Vector3f& foot, const Vector3f& tip, const Vector3f& boom_dir_h,
-                float boom_length_m, const Rgb& colour, DynamicGeometry* out) {
+void AppendBoom(const Vector3f& foot, const Vector3f& tip, const Vector3f& boom_dir_h, float boom_length_m,
+                const Rgb& colour, DynamicGeometry* out) {
   const Vector3f axis = tip - foot;
   const float length = axis.norm();
   if (length < 1.0f) return;
@@ -121,8 +120,7 @@ void AppendBoom(const Vector3f& foot, const Vector3f& tip, const Vector3f& boom_
   const float stations[] = {0.0f, 0.12f, 0.8f, 1.0f};
   for (int s = 0; s + 1 < 4; ++s) {
     for (int c = 0; c < 4; ++c) {
-      AppendMemberBox(corner(stations[s], c), corner(stations[s + 1], c), kChord_m, kChord_m,
-                      colour, &out->triangles);
+      AppendMemberBox(corner(stations[s], c), corner(stations[s + 1], c), kChord_m, kChord_m, colour, &out->triangles);
     }
   }
   // Lacing: a batten square at every panel point and a zigzag diagonal on each face.
@@ -156,8 +154,8 @@ const BodyView* FindBody(const RenderState& state, BodyKind kind, int crane_inde
 
 // Hoist rope: boom tip, the rope pieces ordered by distance from the tip (robust to any id
 // order; the rope hangs from the tip so distance grows along it), then the hook's top.
-void AppendRope(const RenderState& state, const CraneView& crane, const Vector3f& hook_top,
-                const Rgb& colour, DynamicGeometry* out, std::vector<std::pair<float, Vector3f>>* scratch) {
+void AppendRope(const RenderState& state, const CraneView& crane, const Vector3f& hook_top, const Rgb& colour,
+                DynamicGeometry* out, std::vector<std::pair<float, Vector3f>>* scratch) {
   const Vector3f tip = F(crane.boom_tip_world_m);
   scratch->clear();
   for (const BodyView& b : state.bodies) {
@@ -166,8 +164,7 @@ void AppendRope(const RenderState& state, const CraneView& crane, const Vector3f
       scratch->emplace_back((p - tip).squaredNorm(), p);
     }
   }
-  std::sort(scratch->begin(), scratch->end(),
-            [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::sort(scratch->begin(), scratch->end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   Vector3f previous = tip;
   for (const auto& piece : *scratch) {
     AppendLine(previous, piece.second, colour, &out->lines);
@@ -178,13 +175,13 @@ void AppendRope(const RenderState& state, const CraneView& crane, const Vector3f
 
 // Where the superstructure's parts sit for a crane; shared by the mesh and the cab camera.
 struct Superstructure {
-  Vector3f boom_dir;        // horizontal, toward the boom
-  Eigen::Matrix3f axes;     // x = boom_dir, z up
+  Vector3f boom_dir;     // horizontal, toward the boom
+  Eigen::Matrix3f axes;  // x = boom_dir, z up
   float deck_length_m;
   float deck_half_width_m;
-  float deck_bottom_m;      // heights above the crane base
+  float deck_bottom_m;  // heights above the crane base
   float deck_top_m;
-  Vector3f cab_centre_m;    // world
+  Vector3f cab_centre_m;  // world
 };
 constexpr float kCabHalfLength_m = 1.2f;
 constexpr float kCabHalfWidth_m = 0.6f;
@@ -200,13 +197,12 @@ Superstructure Layout(const CraneView& crane, const CraneDrawParams& p) {
   s.deck_top_m = std::max(s.deck_bottom_m + 0.8f, p.d1_m + 0.8f);
   // Cab beside the boom foot, on the right seen from the cab looking along the boom.
   s.cab_centre_m = F(crane.base_world_m) + s.boom_dir * (0.15f * s.deck_length_m) -
-                   s.axes.col(1) * (s.deck_half_width_m + kCabHalfWidth_m) +
-                   Vector3f(0, 0, s.deck_top_m - 0.2f);
+                   s.axes.col(1) * (s.deck_half_width_m + kCabHalfWidth_m) + Vector3f(0, 0, s.deck_top_m - 0.2f);
   return s;
 }
 
-void AppendCraneBody(const CraneView& crane, const CraneDrawParams& p, const Rgb& body,
-                     const Rgb& track, DynamicGeometry* out) {
+void AppendCraneBody(const CraneView& crane, const CraneDrawParams& p, const Rgb& body, const Rgb& track,
+                     DynamicGeometry* out) {
   const Vector3f base = F(crane.base_world_m);
   const float h = static_cast<float>(crane.heading_rad);
   const Vector3f along(std::cos(h), std::sin(h), 0.0f);
@@ -214,14 +210,11 @@ void AppendCraneBody(const CraneView& crane, const CraneDrawParams& p, const Rgb
   const Vector3f lateral = track_axes.col(1);
   const float shoe = std::max(0.8f, 0.16f * p.track_gauge_m);
   for (float side : {-1.0f, 1.0f}) {
-    AppendBox(base + lateral * (0.5f * side * p.track_gauge_m) +
-                  Vector3f(0, 0, 0.5f * kTrackHeight_m),
-              track_axes, Vector3f(0.5f * p.track_length_m, 0.5f * shoe, 0.5f * kTrackHeight_m),
-              track, &out->triangles);
+    AppendBox(base + lateral * (0.5f * side * p.track_gauge_m) + Vector3f(0, 0, 0.5f * kTrackHeight_m), track_axes,
+              Vector3f(0.5f * p.track_length_m, 0.5f * shoe, 0.5f * kTrackHeight_m), track, &out->triangles);
   }
   AppendBox(base + Vector3f(0, 0, 0.85f * kTrackHeight_m), track_axes,
-            Vector3f(0.25f * p.track_length_m, 0.5f * (p.track_gauge_m - shoe), 0.35f), track,
-            &out->triangles);
+            Vector3f(0.25f * p.track_length_m, 0.5f * (p.track_gauge_m - shoe), 0.35f), track, &out->triangles);
 
   // Superstructure, turned with the slew toward the boom.
   const Superstructure s = Layout(crane, p);
@@ -232,46 +225,41 @@ void AppendCraneBody(const CraneView& crane, const CraneDrawParams& p, const Rgb
   const float deck_half_width = s.deck_half_width_m;
   const float deck_bottom = s.deck_bottom_m;
   const float deck_top = s.deck_top_m;
-  const Vector3f deck_centre =
-      base - b * (0.2f * deck_length) + Vector3f(0, 0, 0.5f * (deck_bottom + deck_top));
-  AppendBox(deck_centre, axes,
-            Vector3f(0.5f * deck_length, deck_half_width, 0.5f * (deck_top - deck_bottom)), body,
+  const Vector3f deck_centre = base - b * (0.2f * deck_length) + Vector3f(0, 0, 0.5f * (deck_bottom + deck_top));
+  AppendBox(deck_centre, axes, Vector3f(0.5f * deck_length, deck_half_width, 0.5f * (deck_top - deck_bottom)), body,
             &out->triangles);
   // Counterweight at the rear.
   AppendBox(base - b * (0.7f * deck_length) + Vector3f(0, 0, deck_top - 0.2f), axes,
             Vector3f(0.9f, deck_half_width, 1.3f), palette::kCounterweight, &out->triangles);
   // Cab and its front window.
   const Vector3f cab = s.cab_centre_m;
-  AppendBox(cab, axes, Vector3f(kCabHalfLength_m, kCabHalfWidth_m, kCabHalfHeight_m), body,
+  AppendBox(cab, axes, Vector3f(kCabHalfLength_m, kCabHalfWidth_m, kCabHalfHeight_m), body, &out->triangles);
+  AppendBox(cab + b * (kCabHalfLength_m - 0.15f), axes, Vector3f(0.2f, 0.55f, 0.8f), palette::kCabinGlass,
             &out->triangles);
-  AppendBox(cab + b * (kCabHalfLength_m - 0.15f), axes, Vector3f(0.2f, 0.55f, 0.8f),
-            palette::kCabinGlass, &out->triangles);
   // Gantry (A-frame) and the boom pendants from its top to the tip.
   const Vector3f gantry_top = base - b * (0.35f * deck_length) + Vector3f(0, 0, deck_top + 5.0f);
   const Rgb frame = Darken(body, 0.7f);
   for (float side : {-1.0f, 1.0f}) {
     const Vector3f off = left * (0.7f * side * deck_half_width);
-    AppendLine(base - b * (0.7f * deck_length) + off + Vector3f(0, 0, deck_top), gantry_top + off * 0.3f,
-               frame, &out->lines);
-    AppendLine(base + off + Vector3f(0, 0, deck_top), gantry_top + off * 0.3f, frame, &out->lines);
-    AppendLine(gantry_top + off * 0.3f, F(crane.boom_tip_world_m) + off * 0.15f, palette::kRope,
+    AppendLine(base - b * (0.7f * deck_length) + off + Vector3f(0, 0, deck_top), gantry_top + off * 0.3f, frame,
                &out->lines);
+    AppendLine(base + off + Vector3f(0, 0, deck_top), gantry_top + off * 0.3f, frame, &out->lines);
+    AppendLine(gantry_top + off * 0.3f, F(crane.boom_tip_world_m) + off * 0.15f, palette::kRope, &out->lines);
   }
 }
 
-void AppendRigging(const RenderState& state, const SiteInfo& site, const CraneView& crane,
-                   const CraneDrawParams& p, const CraneHighlight& hl, const BodyView* load,
-                   DynamicGeometry* out, std::vector<std::pair<float, Vector3f>>* scratch) {
+void AppendRigging(const RenderState& state, const SiteInfo& site, const CraneView& crane, const CraneDrawParams& p,
+                   const CraneHighlight& hl, const BodyView* load, DynamicGeometry* out,
+                   std::vector<std::pair<float, Vector3f>>* scratch) {
   const BodyView* hook = FindBody(state, BodyKind::kHookBlock, crane.crane_index);
   const Vector3f hook_centre = hook ? F(hook->position_m) : F(crane.hook_world_m);
-  const Eigen::Matrix3f hook_axes = hook ? hook->orientation.cast<float>().toRotationMatrix()
-                                         : Eigen::Matrix3f::Identity();
+  const Eigen::Matrix3f hook_axes =
+      hook ? hook->orientation.cast<float>().toRotationMatrix() : Eigen::Matrix3f::Identity();
   const Vector3f hook_up = hook_axes.col(2);  // hook block frame: z along the rope
   const Vector3f hook_top = hook_centre + hook_up * (0.5f * p.hook_block_size_m.z());
   const Vector3f hook_bottom = hook_centre - hook_up * (0.5f * p.hook_block_size_m.z());
   AppendRope(state, crane, hook_top, hl.rope ? palette::kCollision : palette::kRope, out, scratch);
-  AppendBox(hook_centre, hook_axes, 0.5f * p.hook_block_size_m,
-            hl.hook ? palette::kCollision : palette::kHookBlock,
+  AppendBox(hook_centre, hook_axes, 0.5f * p.hook_block_size_m, hl.hook ? palette::kCollision : palette::kHookBlock,
             hl.hook ? &out->highlight : &out->triangles);
 
   // Sling tops: the spreader's two ends, or the hook's bottom.
@@ -284,8 +272,7 @@ void AppendRigging(const RenderState& state, const SiteInfo& site, const CraneVi
     const Vector3f centre = F(spreader->position_m);
     spreader_x = axes.col(0);  // the bar lies along its body x
     AppendBox(centre, axes, Vector3f(0.5f * p.spreader_length_m, 0.25f, 0.25f),
-              hl.spreader ? palette::kCollision : palette::kSpreader,
-              hl.spreader ? &out->highlight : &out->triangles);
+              hl.spreader ? palette::kCollision : palette::kSpreader, hl.spreader ? &out->highlight : &out->triangles);
     const Vector3f centre_top = centre + axes.col(2) * 0.25f;
     AppendLine(hook_bottom, centre_top, palette::kSling, &out->lines);
     tops[0] = centre + spreader_x * (0.5f * p.spreader_length_m);
@@ -299,8 +286,7 @@ void AppendRigging(const RenderState& state, const SiteInfo& site, const CraneVi
   const Vector3f centre = F(load->position_m);
   const float half = 0.5f * site.load_length_m;
   const Vector3f ends[2] = {centre + axis * half, centre - axis * half};
-  const Vector3f end = (ends[0] - hook_bottom).norm() < (ends[1] - hook_bottom).norm() ? ends[0]
-                                                                                        : ends[1];
+  const Vector3f end = (ends[0] - hook_bottom).norm() < (ends[1] - hook_bottom).norm() ? ends[0] : ends[1];
   Vector3f side = spreader_x - spreader_x.dot(axis) * axis;
   side = side.norm() > 1e-3f ? side.normalized() : load_axes.col(0);
   const float r = 0.5f * site.load_diameter_m;
@@ -335,8 +321,7 @@ void CollectHighlights(const RenderState& state, const SiteInfo& site, Highlight
     MarkObject(alarm.object_b, state, site, out);
   }
   std::sort(out->steel_ids.begin(), out->steel_ids.end());
-  out->steel_ids.erase(std::unique(out->steel_ids.begin(), out->steel_ids.end()),
-                       out->steel_ids.end());
+  out->steel_ids.erase(std::unique(out->steel_ids.begin(), out->steel_ids.end()), out->steel_ids.end());
 }
 
 Eigen::Vector3f BoomDirectionHorizontal(const CraneView& crane) {
@@ -355,13 +340,11 @@ Eigen::Vector3f CabEye(const CraneView& crane, const CraneDrawParams& params) {
 }
 
 Eigen::Vector3f BoomFoot(const CraneView& crane, const CraneDrawParams& params) {
-  return F(crane.base_world_m) + Vector3f(0, 0, params.d1_m) +
-         BoomDirectionHorizontal(crane) * params.a2_m;
+  return F(crane.base_world_m) + Vector3f(0, 0, params.d1_m) + BoomDirectionHorizontal(crane) * params.a2_m;
 }
 
-void BuildDynamicGeometry(const SiteInfo& site, const std::vector<SteelMember>& members,
-                          const RenderState& state, const Highlights& highlights,
-                          DynamicGeometry* out) {
+void BuildDynamicGeometry(const SiteInfo& site, const std::vector<SteelMember>& members, const RenderState& state,
+                          const Highlights& highlights, DynamicGeometry* out) {
   out->Clear();
   static thread_local std::vector<std::pair<float, Vector3f>> scratch;
   const BodyView* load = FindBody(state, BodyKind::kLoad, -1);
@@ -377,36 +360,33 @@ void BuildDynamicGeometry(const SiteInfo& site, const std::vector<SteelMember>& 
     const CraneHighlight hl = HighlightFor(highlights, crane.crane_index);
     Rgb colour = crane.crane_index == 0 ? palette::kMainCrane : palette::kTailCrane;
     if (crane.lmi_state >= 2) colour = palette::Mix(colour, palette::kLmiTint, palette::kLmiTintAmount);
-    AppendCraneBody(crane, *p, hl.body ? palette::kCollision : colour,
-                    hl.body ? palette::kCollision : palette::kTrack, out);
+    AppendCraneBody(crane, *p, hl.body ? palette::kCollision : colour, hl.body ? palette::kCollision : palette::kTrack,
+                    out);
     const Vector3f boom_dir = BoomDirectionHorizontal(crane);
     AppendBoom(BoomFoot(crane, *p), F(crane.boom_tip_world_m), boom_dir, p->boom_length_m,
                hl.boom ? palette::kCollision : colour, out);
     AppendRigging(state, site, crane, *p, hl, load, out, &scratch);
   }
   if (load) {
-    AppendVessel(F(load->position_m), load->orientation.cast<float>(), site.load_length_m,
-                 site.load_diameter_m, highlights.load ? palette::kCollision : palette::kLoad,
-                 kVesselSlices, &out->triangles);
+    AppendVessel(F(load->position_m), load->orientation.cast<float>(), site.load_length_m, site.load_diameter_m,
+                 highlights.load ? palette::kCollision : palette::kLoad, kVesselSlices, &out->triangles);
   }
   // Steel, saddles and foundation in collision: red copies drawn over the static geometry.
   for (int id : highlights.steel_ids) {
     auto it = std::lower_bound(members.begin(), members.end(), id,
                                [](const SteelMember& m, int value) { return m.id < value; });
     if (it == members.end() || it->id != id) continue;
-    AppendIBeam(it->start_m, it->end_m, it->depth_m, it->width_m, palette::kCollision,
-                &out->highlight, kHighlightInflate_m);
+    AppendIBeam(it->start_m, it->end_m, it->depth_m, it->width_m, palette::kCollision, &out->highlight,
+                kHighlightInflate_m);
   }
   for (int index : highlights.saddles) {
     if (index < 0 || static_cast<size_t>(index) >= site.saddles.size()) continue;
     const BoxSite& s = site.saddles[static_cast<size_t>(index)];
-    AppendAlignedBox(s.centre_m - 0.5f * s.size_m, s.centre_m + 0.5f * s.size_m,
-                     palette::kCollision, &out->highlight);
+    AppendAlignedBox(s.centre_m - 0.5f * s.size_m, s.centre_m + 0.5f * s.size_m, palette::kCollision, &out->highlight);
   }
   if (highlights.foundation) {
     AppendAlignedBox(site.foundation.centre_m - 0.5f * site.foundation.size_m,
-                     site.foundation.centre_m + 0.5f * site.foundation.size_m,
-                     palette::kCollision, &out->highlight);
+                     site.foundation.centre_m + 0.5f * site.foundation.size_m, palette::kCollision, &out->highlight);
   }
 }
 

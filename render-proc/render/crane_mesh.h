@@ -16,9 +16,9 @@
 namespace rig::render {
 
 struct CraneHighlight {
-  bool body = false;      // tracks and superstructure
+  bool body = false;  // tracks and superstructure
   bool boom = false;
-  bool rope = false;      // hoist rope and slings
+  bool rope = false;  // hoist rope and slings
   bool hook = false;
   bool spreader = false;
 };
@@ -27,8 +27,8 @@ struct CraneHighlight {
 // "steel/<id>", "<crane name>/<part>" (hook, rope, spreader, boom, sling; anything else is the
 // crane body), "load" (or the load's name), "saddle/<i>", "foundation".
 struct Highlights {
-  std::vector<int> steel_ids;           // sorted, unique
-  std::vector<CraneHighlight> cranes;   // indexed by crane_index
+  std::vector<int> steel_ids;          // sorted, unique
+  std::vector<CraneHighlight> cranes;  // indexed by crane_index
   bool load = false;
   bool foundation = false;
   std::vector<int> saddles;
@@ -59,8 +59,7 @@ Eigen::Vector3f BoomDirectionHorizontal(const CraneView& crane);
 Eigen::Vector3f CabEye(const CraneView& crane, const CraneDrawParams& params);
 
 // Fills *out (cleared first). `members` sorted by id (for steel highlights).
-void BuildDynamicGeometry(const SiteInfo& site, const std::vector<SteelMember>& members,
-                          const RenderState& state, const Highlights& highlights,
-                          DynamicGeometry* out);
+void BuildDynamicGeometry(const SiteInfo& site, const std::vector<SteelMember>& members, const RenderState& state,
+                          const Highlights& highlights, DynamicGeometry* out);
 
 }  // namespace rig::render

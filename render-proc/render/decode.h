@@ -16,9 +16,7 @@ constexpr int64_t kMaxSceneChunkBytes = 131072;
 
 // Decode `size` bytes into *out. False with a one-line reason in *why for anything that is
 // not a well-formed message of that type. Never throws.
-bool DecodeOrReject(const void* data, int64_t size, crane_msgs::lcmt_world_state* out,
-                    std::string* why);
-bool DecodeOrReject(const void* data, int64_t size, crane_msgs::lcmt_scene_description* out,
-                    std::string* why);
+bool DecodeOrReject(const void* data, int64_t size, crane_msgs::lcmt_world_state* out, std::string* why);
+bool DecodeOrReject(const void* data, int64_t size, crane_msgs::lcmt_scene_description* out, std::string* why);
 
 }  // namespace rig::render

@@ -3,9 +3,9 @@
 // Otherwise it uses the local guard below.
 // TODO(render): drop the local guard once rig_transport is always built; SafeDecode then covers
 // every type with per-type length prechecks and validation.
-#include "render/decode.h"
-
 #include <exception>
+
+#include "render/decode.h"
 
 #ifdef RIG_RENDER_HAVE_SAFE_DECODE
 #include "transport/safe_decode.h"
@@ -110,8 +110,7 @@ bool Decode(const void* data, int64_t size, T* out, std::string* why, int64_t ma
 
 }  // namespace
 
-bool DecodeOrReject(const void* data, int64_t size, crane_msgs::lcmt_world_state* out,
-                    std::string* why) {
+bool DecodeOrReject(const void* data, int64_t size, crane_msgs::lcmt_world_state* out, std::string* why) {
 #ifdef RIG_RENDER_HAVE_SAFE_DECODE
   return Decode(data, size, out, why);
 #else
@@ -119,8 +118,7 @@ bool DecodeOrReject(const void* data, int64_t size, crane_msgs::lcmt_world_state
 #endif
 }
 
-bool DecodeOrReject(const void* data, int64_t size, crane_msgs::lcmt_scene_description* out,
-                    std::string* why) {
+bool DecodeOrReject(const void* data, int64_t size, crane_msgs::lcmt_scene_description* out, std::string* why) {
 #ifdef RIG_RENDER_HAVE_SAFE_DECODE
   return Decode(data, size, out, why);
 #else

@@ -33,8 +33,8 @@ class HeadlessContext final : public GlContext {
   }
 
   bool Create(std::string* error) {
-    auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
-        eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    auto get_platform_display =
+        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
     if (!get_platform_display) {
       *error = "eglGetPlatformDisplayEXT is not available (EGL_EXT_platform_base)";
       return false;
@@ -58,13 +58,12 @@ class HeadlessContext final : public GlContext {
     EGLConfig config = nullptr;
     EGLint config_count = 0;
     eglChooseConfig(display_, config_attributes, &config, 1, &config_count);
-    const EGLint context_attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3,
-                                         EGL_CONTEXT_MINOR_VERSION, 3,
-                                         EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                         EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+    const EGLint context_attributes[] = {
+        EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
     // No config is fine too (EGL_KHR_no_config_context): we never create a surface.
-    context_ = eglCreateContext(display_, config_count > 0 ? config : EGL_NO_CONFIG_KHR,
-                                EGL_NO_CONTEXT, context_attributes);
+    context_ =
+        eglCreateContext(display_, config_count > 0 ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, context_attributes);
     if (context_ == EGL_NO_CONTEXT) {
       *error = EglErrorText("eglCreateContext(OpenGL 3.3 core)");
       return false;
@@ -78,17 +77,14 @@ class HeadlessContext final : public GlContext {
     glGenRenderbuffers(2, renderbuffers_);
     glBindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[0]);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_, height_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                              renderbuffers_[0]);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, renderbuffers_[0]);
     glBindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[1]);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width_, height_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
-                              renderbuffers_[1]);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, renderbuffers_[1]);
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
       char buffer[80];
-      std::snprintf(buffer, sizeof(buffer), "framebuffer %dx%d incomplete (0x%04x)", width_,
-                    height_, status);
+      std::snprintf(buffer, sizeof(buffer), "framebuffer %dx%d incomplete (0x%04x)", width_, height_, status);
       *error = buffer;
       return false;
     }
@@ -131,8 +127,8 @@ class WindowContext final : public GlContext {
     SDL_GL_SetAttribute(SDL_GL_CONTEXT_PROFILE_MASK, SDL_GL_CONTEXT_PROFILE_CORE);
     SDL_GL_SetAttribute(SDL_GL_DEPTH_SIZE, 24);
     SDL_GL_SetAttribute(SDL_GL_DOUBLEBUFFER, 1);
-    window_ = SDL_CreateWindow("render-proc", SDL_WINDOWPOS_UNDEFINED, SDL_WINDOWPOS_UNDEFINED,
-                               width, height, SDL_WINDOW_OPENGL | SDL_WINDOW_RESIZABLE);
+    window_ = SDL_CreateWindow("render-proc", SDL_WINDOWPOS_UNDEFINED, SDL_WINDOWPOS_UNDEFINED, width, height,
+                               SDL_WINDOW_OPENGL | SDL_WINDOW_RESIZABLE);
     if (!window_) {
       *error = std::string("SDL_CreateWindow: ") + SDL_GetError();
       return false;
@@ -209,8 +205,7 @@ std::unique_ptr<GlContext> CreateHeadlessContext(int width, int height, std::str
   return context;
 }
 
-std::unique_ptr<GlContext> CreateWindowContext(int width, int height, bool vsync,
-                                               std::string* error) {
+std::unique_ptr<GlContext> CreateWindowContext(int width, int height, bool vsync, std::string* error) {
   auto context = std::make_unique<WindowContext>();
   if (!context->Create(width, height, vsync, error)) return nullptr;
   return context;

@@ -11,10 +11,10 @@ namespace rig::render {
 // Input gathered since the last poll (windowed mode only).
 struct InputEvents {
   bool quit = false;
-  int select_camera = -1;     // a CameraMode from the number keys 1..5 (6 = free), -1 none
-  float drag_dx_px = 0.0f;    // mouse movement with the left button held
+  int select_camera = -1;   // a CameraMode from the number keys 1..5 (6 = free), -1 none
+  float drag_dx_px = 0.0f;  // mouse movement with the left button held
   float drag_dy_px = 0.0f;
-  float wheel = 0.0f;         // + = away from the user (zoom in)
+  float wheel = 0.0f;  // + = away from the user (zoom in)
   // Free camera: keys held now, -1..1 each (W/S forward, D/A right, E/Q up).
   float move_forward = 0.0f;
   float move_right = 0.0f;
@@ -24,7 +24,7 @@ struct InputEvents {
 class GlContext {
  public:
   virtual ~GlContext() = default;
-  virtual int width() const = 0;   // pixels of the drawable
+  virtual int width() const = 0;  // pixels of the drawable
   virtual int height() const = 0;
   virtual bool headless() const = 0;
   // Binds the framebuffer to draw the next frame into and sets the viewport.
@@ -39,7 +39,6 @@ class GlContext {
 std::unique_ptr<GlContext> CreateHeadlessContext(int width, int height, std::string* error);
 
 // An SDL2 window with a 3.3 core context. vsync: swap interval 1, else 0 (benchmarks).
-std::unique_ptr<GlContext> CreateWindowContext(int width, int height, bool vsync,
-                                               std::string* error);
+std::unique_ptr<GlContext> CreateWindowContext(int width, int height, bool vsync, std::string* error);
 
 }  // namespace rig::render

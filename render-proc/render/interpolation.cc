@@ -12,12 +12,8 @@ constexpr int64_t kDefaultStateInterval_us = 16667;  // 60 Hz world_state
 constexpr int64_t kMinStateInterval_us = 1000;
 constexpr int64_t kMaxStateInterval_us = 200000;
 
-bool Finite3(const double v[3]) {
-  return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
-}
-bool Finite3(const float v[3]) {
-  return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
-}
+bool Finite3(const double v[3]) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+bool Finite3(const float v[3]) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
 
 // Body positions beyond this are not from a sane simulation; drop them rather than let one
 // blow up the camera or the depth range. Metres from the site origin.
@@ -37,8 +33,7 @@ const CraneView* RenderState::FindCrane(int crane_index) const {
   return nullptr;
 }
 
-void ToRenderState(const crane_msgs::lcmt_world_state& message, RenderState* state,
-                   ConversionStats* stats) {
+void ToRenderState(const crane_msgs::lcmt_world_state& message, RenderState* state, ConversionStats* stats) {
   state->utime = message.utime;
   state->cranes.clear();
   for (const auto& c : message.cranes) {
@@ -53,13 +48,11 @@ void ToRenderState(const crane_msgs::lcmt_world_state& message, RenderState* sta
     view.base_world_m = Eigen::Vector3d(c.base_world_m[0], c.base_world_m[1], c.base_world_m[2]);
     view.heading_rad = c.heading_rad;
     view.slew_rad = c.slew_rad;
-    view.boom_tip_world_m =
-        Eigen::Vector3d(c.boom_tip_world_m[0], c.boom_tip_world_m[1], c.boom_tip_world_m[2]);
+    view.boom_tip_world_m = Eigen::Vector3d(c.boom_tip_world_m[0], c.boom_tip_world_m[1], c.boom_tip_world_m[2]);
     view.hook_world_m = Eigen::Vector3d(c.hook_world_m[0], c.hook_world_m[1], c.hook_world_m[2]);
     view.lmi_state = c.lmi_state;
     view.rigging_attached = c.rigging_attached;
-    if (!InRange(view.base_world_m) || !InRange(view.boom_tip_world_m) ||
-        !InRange(view.hook_world_m)) {
+    if (!InRange(view.base_world_m) || !InRange(view.boom_tip_world_m) || !InRange(view.hook_world_m)) {
       if (stats) ++stats->dropped_cranes;
       continue;
     }
@@ -68,8 +61,8 @@ void ToRenderState(const crane_msgs::lcmt_world_state& message, RenderState* sta
   state->bodies.clear();
   for (const auto& b : message.bodies) {
     const float* q = b.quaternion_wxyz;
-    const bool finite = Finite3(b.position_m) && std::isfinite(q[0]) && std::isfinite(q[1]) &&
-                        std::isfinite(q[2]) && std::isfinite(q[3]);
+    const bool finite = Finite3(b.position_m) && std::isfinite(q[0]) && std::isfinite(q[1]) && std::isfinite(q[2]) &&
+                        std::isfinite(q[3]);
     Eigen::Quaterniond orientation(q[0], q[1], q[2], q[3]);
     const double norm = finite ? orientation.norm() : 0.0;
     BodyView view;
@@ -92,9 +85,7 @@ void ToRenderState(const crane_msgs::lcmt_world_state& message, RenderState* sta
   state->valid = true;
 }
 
-Eigen::Vector3d Lerp(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double t) {
-  return a + (b - a) * t;
-}
+Eigen::Vector3d Lerp(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double t) { return a + (b - a) * t; }
 
 Eigen::Quaterniond Slerp(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b, double t) {
   double cos_angle = a.dot(b);
@@ -199,14 +190,13 @@ int64_t StateInterpolator::state_interval_us() const {
   return std::clamp(latest_.utime - previous_.utime, kMinStateInterval_us, kMaxStateInterval_us);
 }
 
-int64_t LiveRenderTime(int64_t latest_utime, int64_t state_interval_us,
-                       double wall_since_latest_s, double real_time_factor) {
+int64_t LiveRenderTime(int64_t latest_utime, int64_t state_interval_us, double wall_since_latest_s,
+                       double real_time_factor) {
   if (!std::isfinite(real_time_factor) || real_time_factor <= 0.0 || real_time_factor > 100.0) {
     real_time_factor = 1.0;
   }
   if (!std::isfinite(wall_since_latest_s) || wall_since_latest_s < 0.0) wall_since_latest_s = 0.0;
-  const int64_t advanced_us =
-      static_cast<int64_t>(wall_since_latest_s * real_time_factor * 1e6);
+  const int64_t advanced_us = static_cast<int64_t>(wall_since_latest_s * real_time_factor * 1e6);
   return latest_utime - state_interval_us + std::min(advanced_us, state_interval_us);
 }
 

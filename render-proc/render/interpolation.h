@@ -19,11 +19,11 @@ struct CraneView {
   int crane_index = 0;
   std::string name;
   Eigen::Vector3d base_world_m = Eigen::Vector3d::Zero();  // slew axis at ground level
-  double heading_rad = 0.0;                                 // theta1
-  double slew_rad = 0.0;                                    // theta2
+  double heading_rad = 0.0;                                // theta1
+  double slew_rad = 0.0;                                   // theta2
   Eigen::Vector3d boom_tip_world_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d hook_world_m = Eigen::Vector3d::Zero();
-  int lmi_state = 0;  // 0 ok, 1 warning, 2 blocking
+  int lmi_state = 0;         // 0 ok, 1 warning, 2 blocking
   int rigging_attached = 0;  // slings tied to the load
 };
 
@@ -33,7 +33,7 @@ struct BodyView {
   int id = 0;
   BodyKind kind = BodyKind::kRopePiece;
   int crane_index = -1;
-  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();        // world
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();             // world
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // body to world
 };
 
@@ -65,8 +65,7 @@ struct ConversionStats {
 // Copies the renderable part of `message` into *state (reusing its storage). Cranes and bodies
 // with a non-finite value are left out and counted; a quaternion is normalised, one of zero
 // length is left out.
-void ToRenderState(const crane_msgs::lcmt_world_state& message, RenderState* state,
-                   ConversionStats* stats);
+void ToRenderState(const crane_msgs::lcmt_world_state& message, RenderState* state, ConversionStats* stats);
 
 Eigen::Vector3d Lerp(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double t);
 // Shortest-arc spherical interpolation of unit quaternions; t = 0 gives a, t = 1 gives b (or
@@ -110,7 +109,7 @@ class StateInterpolator {
 // Live sampling time: one state interval behind the newest state, advanced by the wall time
 // since that state arrived (scaled by the sim's real-time factor) and clamped so that it never
 // passes the newest state. Microseconds of sim time.
-int64_t LiveRenderTime(int64_t latest_utime, int64_t state_interval_us,
-                       double wall_since_latest_s, double real_time_factor);
+int64_t LiveRenderTime(int64_t latest_utime, int64_t state_interval_us, double wall_since_latest_s,
+                       double real_time_factor);
 
 }  // namespace rig::render

@@ -11,8 +11,7 @@ namespace rig::render {
 bool LcmInput::Start(const std::string& url, SiteFeed* feed, std::string* error) {
   lcm_ = std::make_unique<lcm::LCM>(url);
   if (!lcm_->good()) {
-    *error = "cannot start LCM" + (url.empty() ? std::string(" with the default URL")
-                                               : " with URL '" + url + "'");
+    *error = "cannot start LCM" + (url.empty() ? std::string(" with the default URL") : " with URL '" + url + "'");
     lcm_.reset();
     return false;
   }
@@ -24,8 +23,7 @@ bool LcmInput::Start(const std::string& url, SiteFeed* feed, std::string* error)
   return true;
 }
 
-void LcmInput::Handle(const lcm::ReceiveBuffer* buffer, const std::string& channel,
-                      SiteFeed* feed) {
+void LcmInput::Handle(const lcm::ReceiveBuffer* buffer, const std::string& channel, SiteFeed* feed) {
   feed->OnPacket(channel, buffer->data, buffer->data_size);
 }
 
@@ -42,9 +40,9 @@ void LcmInput::MaybePublishHeartbeat(double rate_hz, int64_t rejected_packets) {
   if (now - last_heartbeat_ < std::chrono::milliseconds(500)) return;
   last_heartbeat_ = now;
   crane_msgs::lcmt_heartbeat heartbeat;
-  heartbeat.utime = std::chrono::duration_cast<std::chrono::microseconds>(
-                        std::chrono::system_clock::now().time_since_epoch())
-                        .count();
+  heartbeat.utime =
+      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
+          .count();
   heartbeat.process = "render-proc";
   heartbeat.station_id = station_id_;
   heartbeat.crane_index = -1;

@@ -2,9 +2,8 @@
 // through the SiteFeed's decoder) and publishes render-proc's heartbeat at 2 Hz.
 #pragma once
 
-#include <lcm/lcm-cpp.hpp>
-
 #include <chrono>
+#include <lcm/lcm-cpp.hpp>
 #include <memory>
 #include <string>
 
@@ -22,8 +21,7 @@ class LcmInput {
   void MaybePublishHeartbeat(double rate_hz, int64_t rejected_packets);
 
  private:
-  static void Handle(const lcm::ReceiveBuffer* buffer, const std::string& channel,
-                     SiteFeed* feed);
+  static void Handle(const lcm::ReceiveBuffer* buffer, const std::string& channel, SiteFeed* feed);
 
   std::unique_ptr<lcm::LCM> lcm_;
   std::chrono::steady_clock::time_point last_heartbeat_{};

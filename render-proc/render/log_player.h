@@ -3,9 +3,8 @@
 // host did. Reads sequentially; nothing is loaded ahead beyond the next world state.
 #pragma once
 
-#include <lcm/lcm-cpp.hpp>
-
 #include <cstdint>
+#include <lcm/lcm-cpp.hpp>
 #include <memory>
 #include <string>
 

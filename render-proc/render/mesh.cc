@@ -9,23 +9,18 @@ namespace {
 // Direction toward the sun, world frame: from the south-west and high, so that the default
 // orbit view (from the -x -y side) looks at lit faces.
 const Eigen::Vector3f kSunDirection = Eigen::Vector3f(-0.4f, -0.6f, 0.7f).normalized();
-constexpr float kAmbientBase = 0.38f;     // every face
-constexpr float kAmbientSky = 0.22f;      // extra for faces looking up (hemisphere term)
+constexpr float kAmbientBase = 0.38f;  // every face
+constexpr float kAmbientSky = 0.22f;   // extra for faces looking up (hemisphere term)
 constexpr float kDiffuse = 0.55f;
 
-uint8_t ToByte(float value) {
-  return static_cast<uint8_t>(std::clamp(value, 0.0f, 1.0f) * 255.0f + 0.5f);
-}
+uint8_t ToByte(float value) { return static_cast<uint8_t>(std::clamp(value, 0.0f, 1.0f) * 255.0f + 0.5f); }
 
 uint32_t PackScaled(const Rgb& colour, float scale) {
-  return static_cast<uint32_t>(ToByte(colour.r * scale)) |
-         (static_cast<uint32_t>(ToByte(colour.g * scale)) << 8) |
+  return static_cast<uint32_t>(ToByte(colour.r * scale)) | (static_cast<uint32_t>(ToByte(colour.g * scale)) << 8) |
          (static_cast<uint32_t>(ToByte(colour.b * scale)) << 16) | (0xFFu << 24);
 }
 
-Vertex MakeVertex(const Eigen::Vector3f& p, uint32_t rgba) {
-  return Vertex{{p.x(), p.y(), p.z()}, rgba};
-}
+Vertex MakeVertex(const Eigen::Vector3f& p, uint32_t rgba) { return Vertex{{p.x(), p.y(), p.z()}, rgba}; }
 
 // Flange and web thickness as fractions of the section depth (close to HEA/UB proportions),
 // with floors so that small sections still read as an I at close range.
@@ -50,8 +45,8 @@ uint32_t ShadeRgba(const Rgb& colour, const Eigen::Vector3f& normal_world) {
 
 uint32_t PackRgba(const Rgb& colour) { return PackScaled(colour, 1.0f); }
 
-void AppendBox(const Eigen::Vector3f& centre_m, const Eigen::Matrix3f& axes,
-               const Eigen::Vector3f& half_extent_m, const Rgb& colour, MeshBuffer* mesh) {
+void AppendBox(const Eigen::Vector3f& centre_m, const Eigen::Matrix3f& axes, const Eigen::Vector3f& half_extent_m,
+               const Rgb& colour, MeshBuffer* mesh) {
   // Face i: outward normal n = sign * axis[k]; tangents t1, t2 with t1 x t2 = n, so that the
   // corner order (-,-) (+,-) (+,+) (-,+) is counter-clockwise seen from outside.
   static constexpr int kFaces[6][4] = {
@@ -77,22 +72,18 @@ void AppendBox(const Eigen::Vector3f& centre_m, const Eigen::Matrix3f& axes,
   }
 }
 
-void AppendAlignedBox(const Eigen::Vector3f& min_m, const Eigen::Vector3f& max_m,
-                      const Rgb& colour, MeshBuffer* mesh) {
-  AppendBox(0.5f * (min_m + max_m), Eigen::Matrix3f::Identity(), 0.5f * (max_m - min_m), colour,
-            mesh);
+void AppendAlignedBox(const Eigen::Vector3f& min_m, const Eigen::Vector3f& max_m, const Rgb& colour, MeshBuffer* mesh) {
+  AppendBox(0.5f * (min_m + max_m), Eigen::Matrix3f::Identity(), 0.5f * (max_m - min_m), colour, mesh);
 }
 
-bool ComputeMemberFrame(const Eigen::Vector3f& start_m, const Eigen::Vector3f& end_m,
-                        MemberFrame* frame) {
+bool ComputeMemberFrame(const Eigen::Vector3f& start_m, const Eigen::Vector3f& end_m, MemberFrame* frame) {
   const Eigen::Vector3f axis = end_m - start_m;
   const float length = axis.norm();
   if (!(length > 1e-6f)) return false;
   const Eigen::Vector3f u = axis / length;
   // cos 25 deg = 0.906: steeper than that is a column (or a steep brace) and gets its web
   // along world x; projecting z onto a near-vertical axis would be ill-conditioned.
-  const Eigen::Vector3f reference =
-      std::abs(u.z()) > 0.906f ? Eigen::Vector3f::UnitX() : Eigen::Vector3f::UnitZ();
+  const Eigen::Vector3f reference = std::abs(u.z()) > 0.906f ? Eigen::Vector3f::UnitX() : Eigen::Vector3f::UnitZ();
   Eigen::Vector3f depth_dir = reference - reference.dot(u) * u;
   depth_dir.normalize();
   const Eigen::Vector3f width_dir = u.cross(depth_dir);
@@ -104,19 +95,17 @@ bool ComputeMemberFrame(const Eigen::Vector3f& start_m, const Eigen::Vector3f& e
   return true;
 }
 
-void AppendMemberBox(const Eigen::Vector3f& start_m, const Eigen::Vector3f& end_m,
-                     float depth_m, float width_m, const Rgb& colour, MeshBuffer* mesh,
-                     float inflate_m) {
+void AppendMemberBox(const Eigen::Vector3f& start_m, const Eigen::Vector3f& end_m, float depth_m, float width_m,
+                     const Rgb& colour, MeshBuffer* mesh, float inflate_m) {
   MemberFrame frame;
   if (!ComputeMemberFrame(start_m, end_m, &frame)) return;
   AppendBox(frame.centre_m, frame.axes,
-            Eigen::Vector3f(0.5f * frame.length_m + inflate_m, 0.5f * depth_m + inflate_m,
-                            0.5f * width_m + inflate_m),
+            Eigen::Vector3f(0.5f * frame.length_m + inflate_m, 0.5f * depth_m + inflate_m, 0.5f * width_m + inflate_m),
             colour, mesh);
 }
 
-void AppendIBeam(const Eigen::Vector3f& start_m, const Eigen::Vector3f& end_m, float depth_m,
-                 float width_m, const Rgb& colour, MeshBuffer* mesh, float inflate_m) {
+void AppendIBeam(const Eigen::Vector3f& start_m, const Eigen::Vector3f& end_m, float depth_m, float width_m,
+                 const Rgb& colour, MeshBuffer* mesh, float inflate_m) {
   MemberFrame frame;
   if (!ComputeMemberFrame(start_m, end_m, &frame)) return;
   const float flange = std::max(kMinFlange_m, kFlangeFraction * depth_m) + inflate_m;
@@ -130,8 +119,7 @@ void AppendIBeam(const Eigen::Vector3f& start_m, const Eigen::Vector3f& end_m, f
   AppendBox(frame.centre_m + depth_dir * flange_offset, frame.axes, flange_half, colour, mesh);
   AppendBox(frame.centre_m - depth_dir * flange_offset, frame.axes, flange_half, colour, mesh);
   const float web_half_depth = std::max(0.0f, half_depth - flange);
-  AppendBox(frame.centre_m, frame.axes, Eigen::Vector3f(half_length, web_half_depth, 0.5f * web),
-            colour, mesh);
+  AppendBox(frame.centre_m, frame.axes, Eigen::Vector3f(half_length, web_half_depth, 0.5f * web), colour, mesh);
 }
 
 int VesselTriangleCount(int slices) {
@@ -139,9 +127,8 @@ int VesselTriangleCount(int slices) {
   return 2 * slices + (2 * kHeadStacks - 1) * slices * 2;
 }
 
-void AppendVessel(const Eigen::Vector3f& centre_m, const Eigen::Quaternionf& orientation,
-                  float length_m, float diameter_m, const Rgb& colour, int slices,
-                  MeshBuffer* mesh) {
+void AppendVessel(const Eigen::Vector3f& centre_m, const Eigen::Quaternionf& orientation, float length_m,
+                  float diameter_m, const Rgb& colour, int slices, MeshBuffer* mesh) {
   slices = std::max(slices, 3);
   const float radius = 0.5f * diameter_m;
   const float head_depth = std::min(0.25f * diameter_m, 0.5f * length_m);
@@ -157,8 +144,7 @@ void AppendVessel(const Eigen::Vector3f& centre_m, const Eigen::Quaternionf& ori
     const bool top = i >= kHeadStacks;
     const int k = top ? i - kHeadStacks : i + 1;  // bottom: 1..S, top: 0..S-1
     const float phi = static_cast<float>(M_PI_2) *
-                      (top ? static_cast<float>(k) / kHeadStacks
-                           : -1.0f + static_cast<float>(k) / kHeadStacks);
+                      (top ? static_cast<float>(k) / kHeadStacks : -1.0f + static_cast<float>(k) / kHeadStacks);
     const float c = std::cos(phi), s = std::sin(phi);
     ring_z[i] = (top ? half_shell : -half_shell) + head_depth * s;
     ring_r[i] = radius * c;
@@ -168,8 +154,7 @@ void AppendVessel(const Eigen::Vector3f& centre_m, const Eigen::Quaternionf& ori
     normal_z[i] = n.y();
   }
   auto add = [&](const Eigen::Vector3f& local_p, const Eigen::Vector3f& local_n) {
-    mesh->vertices.push_back(
-        MakeVertex(centre_m + rotation * local_p, ShadeRgba(colour, rotation * local_n)));
+    mesh->vertices.push_back(MakeVertex(centre_m + rotation * local_p, ShadeRgba(colour, rotation * local_n)));
   };
   const uint32_t bottom_pole = static_cast<uint32_t>(mesh->vertices.size());
   add(Eigen::Vector3f(0, 0, -half_shell - head_depth), -Eigen::Vector3f::UnitZ());
@@ -185,14 +170,11 @@ void AppendVessel(const Eigen::Vector3f& centre_m, const Eigen::Quaternionf& ori
   const uint32_t top_pole = static_cast<uint32_t>(mesh->vertices.size());
   add(Eigen::Vector3f(0, 0, half_shell + head_depth), Eigen::Vector3f::UnitZ());
 
-  auto ring_vertex = [&](int ring, int j) {
-    return first_ring + static_cast<uint32_t>(ring * slices + (j % slices));
-  };
+  auto ring_vertex = [&](int ring, int j) { return first_ring + static_cast<uint32_t>(ring * slices + (j % slices)); };
   for (int j = 0; j < slices; ++j) {
     // Bottom fan seen from below (outside) is counter-clockwise with decreasing angle.
     mesh->indices.insert(mesh->indices.end(), {bottom_pole, ring_vertex(0, j + 1), ring_vertex(0, j)});
-    mesh->indices.insert(mesh->indices.end(),
-                         {top_pole, ring_vertex(kRings - 1, j), ring_vertex(kRings - 1, j + 1)});
+    mesh->indices.insert(mesh->indices.end(), {top_pole, ring_vertex(kRings - 1, j), ring_vertex(kRings - 1, j + 1)});
   }
   for (int i = 0; i + 1 < kRings; ++i) {
     for (int j = 0; j < slices; ++j) {
@@ -203,8 +185,7 @@ void AppendVessel(const Eigen::Vector3f& centre_m, const Eigen::Quaternionf& ori
   }
 }
 
-void AppendLine(const Eigen::Vector3f& a_m, const Eigen::Vector3f& b_m, const Rgb& colour,
-                LineBuffer* lines) {
+void AppendLine(const Eigen::Vector3f& a_m, const Eigen::Vector3f& b_m, const Rgb& colour, LineBuffer* lines) {
   const uint32_t rgba = PackRgba(colour);
   lines->vertices.push_back(MakeVertex(a_m, rgba));
   lines->vertices.push_back(MakeVertex(b_m, rgba));

@@ -57,12 +57,11 @@ uint32_t PackRgba(const Rgb& colour);
 
 // Box with centre, right-handed orthonormal axes (columns of `axes`) and half extents along
 // those axes. 24 vertices, 12 triangles.
-void AppendBox(const Eigen::Vector3f& centre_m, const Eigen::Matrix3f& axes,
-               const Eigen::Vector3f& half_extent_m, const Rgb& colour, MeshBuffer* mesh);
+void AppendBox(const Eigen::Vector3f& centre_m, const Eigen::Matrix3f& axes, const Eigen::Vector3f& half_extent_m,
+               const Rgb& colour, MeshBuffer* mesh);
 
 // Axis-aligned box between two corners.
-void AppendAlignedBox(const Eigen::Vector3f& min_m, const Eigen::Vector3f& max_m,
-                      const Rgb& colour, MeshBuffer* mesh);
+void AppendAlignedBox(const Eigen::Vector3f& min_m, const Eigen::Vector3f& max_m, const Rgb& colour, MeshBuffer* mesh);
 
 // Orientation of a structural member: columns (axis within ~25 deg of vertical) have their web
 // along world x, everything else has its web in the vertical plane through the axis (beams
@@ -72,29 +71,25 @@ struct MemberFrame {
   Eigen::Matrix3f axes;  // columns: member axis, depth (web) direction, width (flange) direction
   float length_m = 0.0f;
 };
-bool ComputeMemberFrame(const Eigen::Vector3f& start_m, const Eigen::Vector3f& end_m,
-                        MemberFrame* frame);
+bool ComputeMemberFrame(const Eigen::Vector3f& start_m, const Eigen::Vector3f& end_m, MemberFrame* frame);
 
 // The member as one depth x width box: 12 triangles. `inflate_m` grows every side (highlights).
-void AppendMemberBox(const Eigen::Vector3f& start_m, const Eigen::Vector3f& end_m,
-                     float depth_m, float width_m, const Rgb& colour, MeshBuffer* mesh,
-                     float inflate_m = 0.0f);
+void AppendMemberBox(const Eigen::Vector3f& start_m, const Eigen::Vector3f& end_m, float depth_m, float width_m,
+                     const Rgb& colour, MeshBuffer* mesh, float inflate_m = 0.0f);
 
 // The member as an I-beam: two flanges and a web, 36 triangles. Flange thickness and web
 // thickness follow rolled-section proportions of the depth.
-void AppendIBeam(const Eigen::Vector3f& start_m, const Eigen::Vector3f& end_m, float depth_m,
-                 float width_m, const Rgb& colour, MeshBuffer* mesh, float inflate_m = 0.0f);
+void AppendIBeam(const Eigen::Vector3f& start_m, const Eigen::Vector3f& end_m, float depth_m, float width_m,
+                 const Rgb& colour, MeshBuffer* mesh, float inflate_m = 0.0f);
 
 // Pressure vessel: cylinder along the local z axis with 2:1 ellipsoidal heads, total length
 // `length_m` (heads included), centred at the origin of `pose`. `slices` around the axis.
-void AppendVessel(const Eigen::Vector3f& centre_m, const Eigen::Quaternionf& orientation,
-                  float length_m, float diameter_m, const Rgb& colour, int slices,
-                  MeshBuffer* mesh);
+void AppendVessel(const Eigen::Vector3f& centre_m, const Eigen::Quaternionf& orientation, float length_m,
+                  float diameter_m, const Rgb& colour, int slices, MeshBuffer* mesh);
 
 // Number of triangles AppendVessel adds for `slices`.
 int VesselTriangleCount(int slices);
 
-void AppendLine(const Eigen::Vector3f& a_m, const Eigen::Vector3f& b_m, const Rgb& colour,
-                LineBuffer* lines);
+void AppendLine(const Eigen::Vector3f& a_m, const Eigen::Vector3f& b_m, const Rgb& colour, LineBuffer* lines);
 
 }  // namespace rig::render

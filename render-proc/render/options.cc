@@ -20,7 +20,7 @@ bool ParseDouble(const std::string& text, double* value) {
 const char* UsageText() {
   return "usage: render-proc [--headless] [--log FILE] [--lcm-url URL]\n"
          "                   [--screenshot FILE.png --at SIM_SECONDS] [--timeout-s S]\n"
-         "                   [--bench SECONDS] [--width 1280] [--height 720]\n"
+         "                   [--bench SECONDS [--bench-times FILE]] [--width 1280] [--height 720]\n"
          "                   [--camera orbit|cab-main|cab-tail|hook-main|hook-tail|free]\n"
          "                   [--orbit-distance M] [--orbit-yaw-deg DEG] [--orbit-pitch-deg DEG]\n"
          "                   [--ibeam-distance M] [--line-below-px PX] [--chunk-members N]\n"
@@ -49,8 +49,7 @@ bool ParseOptions(int argc, const char* const* argv, Options* o, std::string* er
     // Parses the value as a number in [lo, hi] or fails naming flag, value and range.
     auto numeric = [&](double lo, double hi) {
       if (ParseDouble(value, &number) && number >= lo && number <= hi) return true;
-      *error = flag + " " + value + ": must be a number in [" + std::to_string(lo) + ", " +
-               std::to_string(hi) + "]";
+      *error = flag + " " + value + ": must be a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
       return false;
     };
     if (flag == "--lcm-url") {
@@ -68,6 +67,8 @@ bool ParseOptions(int argc, const char* const* argv, Options* o, std::string* er
     } else if (flag == "--bench") {
       if (!numeric(0.1, 1e5)) return false;
       o->bench_s = number;
+    } else if (flag == "--bench-times") {
+      o->bench_times_file = value;
     } else if (flag == "--width") {
       if (!numeric(16, 8192)) return false;
       o->width = static_cast<int>(number);
@@ -76,8 +77,7 @@ bool ParseOptions(int argc, const char* const* argv, Options* o, std::string* er
       o->height = static_cast<int>(number);
     } else if (flag == "--camera") {
       if (!ParseCameraMode(value, &o->camera)) {
-        *error = "--camera " + value +
-                 ": must be one of orbit, cab-main, cab-tail, hook-main, hook-tail, free";
+        *error = "--camera " + value + ": must be one of orbit, cab-main, cab-tail, hook-main, hook-tail, free";
         return false;
       }
     } else if (flag == "--orbit-distance") {

@@ -5,6 +5,7 @@
 //   --at SIM_SECONDS         sim time of the screenshot (required with --screenshot)
 //   --timeout-s S            give up on a screenshot or bench start after S s wall time (30)
 //   --bench SECONDS          render as fast as possible for that long, print one JSON line
+//   --bench-times FILE       with --bench: also write every frame time (s), one per line
 //   --width 1280 --height 720  framebuffer / window size in pixels
 //   --headless               EGL surfaceless context + FBO; otherwise an SDL2 window
 //   --camera MODE            orbit | cab-main | cab-tail | hook-main | hook-tail | free (orbit)
@@ -31,6 +32,7 @@ struct Options {
   double at_s = -1.0;  // < 0: not given
   double timeout_s = 30.0;
   double bench_s = 0.0;  // 0: no benchmark
+  std::string bench_times_file;
   int width = 1280;
   int height = 720;
   bool headless = false;

@@ -43,7 +43,8 @@ void main() { o_colour = vec4(v_colour, 1.0); }
 constexpr float kSkyRadius_m = 10.0f;
 void BuildSkyDome(MeshBuffer* mesh) {
   constexpr int kSlices = 24;
-  const float elevations_deg[] = {-2.0f, 0.0f, 6.0f, 15.0f, 30.0f, 50.0f, 72.0f};
+  // From the horizon up; below it is ground (which reaches the horizon, see BuildGroundRings).
+  const float elevations_deg[] = {0.0f, 6.0f, 15.0f, 30.0f, 50.0f, 72.0f};
   constexpr int kRings = sizeof(elevations_deg) / sizeof(elevations_deg[0]);
   for (int r = 0; r < kRings; ++r) {
     const float e = elevations_deg[r] * static_cast<float>(M_PI) / 180.0f;
@@ -52,8 +53,8 @@ void BuildSkyDome(MeshBuffer* mesh) {
     for (int j = 0; j < kSlices; ++j) {
       const float a = 2.0f * static_cast<float>(M_PI) * j / kSlices;
       mesh->vertices.push_back(Vertex{{kSkyRadius_m * std::cos(e) * std::cos(a),
-                                       kSkyRadius_m * std::cos(e) * std::sin(a),
-                                       kSkyRadius_m * std::sin(e)}, rgba});
+                                       kSkyRadius_m * std::cos(e) * std::sin(a), kSkyRadius_m * std::sin(e)},
+                                      rgba});
     }
   }
   const uint32_t pole = static_cast<uint32_t>(mesh->vertices.size());
@@ -72,6 +73,43 @@ void BuildSkyDome(MeshBuffer* mesh) {
   }
 }
 
+// The ground: rings around the eye's foot point out to "infinity" (1000 km, drawn with depth
+// clamping so that the far plane does not cut it). Only the part beyond the fog start is drawn;
+// nearer ground is the clear colour, the same colour unfogged. On llvmpipe this saves shading
+// the half of the screen that is near ground. kGroundRings_m[k] starts at index ring_first[k].
+constexpr float kGroundRings_m[] = {0.0f,   25.0f,  50.0f,   75.0f,   100.0f,  125.0f,  150.0f,
+                                    175.0f, 200.0f, 225.0f,  250.0f,  275.0f,  300.0f,  400.0f,
+                                    550.0f, 800.0f, 1200.0f, 1800.0f, 2700.0f, 4000.0f, 1.0e6f};
+constexpr int kGroundRingCount = sizeof(kGroundRings_m) / sizeof(kGroundRings_m[0]);
+
+void BuildGroundRings(MeshBuffer* mesh, std::vector<uint32_t>* ring_first) {
+  constexpr int kSlices = 32;
+  const uint32_t rgba = ShadeRgba(palette::kGround, Eigen::Vector3f::UnitZ());
+  mesh->vertices.push_back(Vertex{{0.0f, 0.0f, 0.0f}, rgba});  // ring 0: the centre point
+  for (int r = 1; r < kGroundRingCount; ++r) {
+    for (int j = 0; j < kSlices; ++j) {
+      const float a = 2.0f * static_cast<float>(M_PI) * j / kSlices;
+      mesh->vertices.push_back(Vertex{{kGroundRings_m[r] * std::cos(a), kGroundRings_m[r] * std::sin(a), 0.0f}, rgba});
+    }
+  }
+  auto ring_vertex = [](int r, int j) {
+    return r == 0 ? 0u : static_cast<uint32_t>(1 + (r - 1) * kSlices + (j % kSlices));
+  };
+  ring_first->clear();
+  for (int r = 0; r + 1 < kGroundRingCount; ++r) {
+    ring_first->push_back(static_cast<uint32_t>(mesh->indices.size()));
+    for (int j = 0; j < kSlices; ++j) {
+      const uint32_t a = ring_vertex(r, j), b = ring_vertex(r, j + 1);
+      const uint32_t c = ring_vertex(r + 1, j + 1), d = ring_vertex(r + 1, j);
+      if (r == 0) {
+        mesh->indices.insert(mesh->indices.end(), {a, d, c});  // counter-clockwise from above
+      } else {
+        mesh->indices.insert(mesh->indices.end(), {a, d, c, a, c, b});
+      }
+    }
+  }
+}
+
 bool Compile(GLenum type, const char* source, GLuint* shader, std::string* error) {
   *shader = glCreateShader(type);
   glShaderSource(*shader, 1, &source, nullptr);
@@ -81,14 +119,12 @@ bool Compile(GLenum type, const char* source, GLuint* shader, std::string* error
   if (ok) return true;
   char log[2048] = {0};
   glGetShaderInfoLog(*shader, sizeof(log) - 1, nullptr, log);
-  *error = std::string(type == GL_VERTEX_SHADER ? "vertex" : "fragment") +
-           " shader did not compile: " + log;
+  *error = std::string(type == GL_VERTEX_SHADER ? "vertex" : "fragment") + " shader did not compile: " + log;
   return false;
 }
 
 bool Link(const char* interpolation, GLuint* program, std::string* error) {
-  const std::string prefix =
-      std::string("#version 330 core\n#define INTERPOLATION ") + interpolation + "\n";
+  const std::string prefix = std::string("#version 330 core\n#define INTERPOLATION ") + interpolation + "\n";
   const std::string vs_source = prefix + kVertexShader;
   const std::string fs_source = prefix + kFragmentShader;
   GLuint vs = 0, fs = 0;
@@ -113,13 +149,16 @@ bool Link(const char* interpolation, GLuint* program, std::string* error) {
 
 const void* ByteOffset(size_t bytes) { return reinterpret_cast<const void*>(bytes); }
 
+Rgb UnpackRgb(uint32_t rgba) {
+  return Rgb{(rgba & 0xFF) / 255.0f, ((rgba >> 8) & 0xFF) / 255.0f, ((rgba >> 16) & 0xFF) / 255.0f};
+}
+
 }  // namespace
 
 Renderer::Renderer(RendererSettings settings) : settings_(settings) {}
 
 Renderer::~Renderer() {
-  for (GpuMesh* m : {&sky_, &ibeam_, &box_, &line_steel_, &site_, &ground_, &grid_, &dynamic_,
-                     &highlight_, &lines_}) {
+  for (GpuMesh* m : {&sky_, &ibeam_, &box_, &line_steel_, &site_, &ground_, &grid_, &dynamic_, &highlight_, &lines_}) {
     if (m->vao) glDeleteVertexArrays(1, &m->vao);
     if (m->vbo) glDeleteBuffers(1, &m->vbo);
     if (m->ibo) glDeleteBuffers(1, &m->ibo);
@@ -148,6 +187,9 @@ bool Renderer::Initialize(std::string* error) {
   MeshBuffer sky;
   BuildSkyDome(&sky);
   UploadMesh(&sky_, sky, GL_STATIC_DRAW);
+  MeshBuffer ground;
+  BuildGroundRings(&ground, &ground_ring_first_);
+  UploadMesh(&ground_, ground, GL_STATIC_DRAW);
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
   glFrontFace(GL_CCW);
@@ -167,8 +209,7 @@ void Renderer::CreateMesh(GpuMesh* mesh, bool indexed) {
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), ByteOffset(0));
   glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(Vertex),
-                        ByteOffset(offsetof(Vertex, rgba)));
+  glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(Vertex), ByteOffset(offsetof(Vertex, rgba)));
   if (indexed) {
     glGenBuffers(1, &mesh->ibo);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh->ibo);  // recorded in the VAO
@@ -182,10 +223,9 @@ void Renderer::UploadMesh(GpuMesh* mesh, const MeshBuffer& data, unsigned usage)
   // (Rejected: glBufferSubData into a fixed buffer, which synchronises with the rasteriser.)
   glBindVertexArray(mesh->vao);
   glBindBuffer(GL_ARRAY_BUFFER, mesh->vbo);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.vertices.size() * sizeof(Vertex)),
-               data.vertices.data(), usage);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-               static_cast<GLsizeiptr>(data.indices.size() * sizeof(uint32_t)),
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.vertices.size() * sizeof(Vertex)), data.vertices.data(),
+               usage);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.indices.size() * sizeof(uint32_t)),
                data.indices.data(), usage);
   mesh->index_count = static_cast<int>(data.indices.size());
   glBindVertexArray(0);
@@ -193,8 +233,8 @@ void Renderer::UploadMesh(GpuMesh* mesh, const MeshBuffer& data, unsigned usage)
 
 void Renderer::UploadLines(GpuMesh* mesh, const LineBuffer& data, unsigned usage) {
   glBindBuffer(GL_ARRAY_BUFFER, mesh->vbo);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.vertices.size() * sizeof(Vertex)),
-               data.vertices.data(), usage);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.vertices.size() * sizeof(Vertex)), data.vertices.data(),
+               usage);
   mesh->index_count = static_cast<int>(data.vertices.size());
 }
 
@@ -205,14 +245,12 @@ void Renderer::UploadStatic(const StaticSceneMesh& mesh) {
   UploadLines(&line_steel_, mesh.line, GL_STATIC_DRAW);
   glBindVertexArray(0);
   UploadMesh(&site_, mesh.site, GL_STATIC_DRAW);
-  UploadMesh(&ground_, mesh.ground, GL_STATIC_DRAW);
   UploadLines(&grid_, mesh.grid, GL_STATIC_DRAW);
   chunks_ = mesh.chunks;
   visible_.reserve(chunks_.size());
 }
 
-void Renderer::UseProgram(const Program& program, const FrameView& view,
-                          const Eigen::Matrix4f& view_projection) {
+void Renderer::UseProgram(const Program& program, const FrameView& view, const Eigen::Matrix4f& view_projection) {
   glUseProgram(program.id);
   glUniformMatrix4fv(program.view_projection, 1, GL_FALSE, view_projection.data());
   glUniform3f(program.origin, 0.0f, 0.0f, 0.0f);
@@ -237,28 +275,48 @@ void Renderer::Draw(const FrameView& view, const DynamicGeometry& dynamic, Rende
     glBindVertexArray(mesh.vao);
     glDrawArrays(GL_LINES, 0, mesh.index_count);
   };
-  const Rgb& horizon = palette::kSkyHorizon;
-  glClearColor(horizon.r, horizon.g, horizon.b, 1.0f);
+  // Background without depth: the clear colour is the near ground, then the sky dome around
+  // the eye, the fogged ground beyond the fog start and the grid. Everything stands on the
+  // ground, so from above it the ground is behind whatever is drawn later, and skipping its
+  // depth test and write saves llvmpipe a depth pass over the screen. (Rejected: a full-screen
+  // sky pass last with depth test LEQUAL, which ran the depth test over every tile; a ground
+  // mesh under the whole view, which shaded the near ground that the clear colour gives for
+  // free; banded scissored clears, which llvmpipe turns into quads.)
+  const bool above_ground = view.eye_m.z() > 0.0f;
+  const Rgb ground = UnpackRgb(ShadeRgba(palette::kGround, Eigen::Vector3f::UnitZ()));
+  const Rgb& clear = above_ground ? ground : palette::kSkyHorizon;
+  glClearColor(clear.r, clear.g, clear.b, 1.0f);
   glDepthMask(GL_TRUE);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-
-  // Background without depth: the sky dome around the eye, then the ground plane and its grid.
-  // Everything stands on the ground, so from above it the ground is behind whatever is drawn
-  // later, and skipping its depth test and write saves llvmpipe a depth pass over half the
-  // screen. (Rejected: a full-screen sky pass last with depth test LEQUAL, which still ran the
-  // depth test over every tile; and banded scissored clears, which llvmpipe turns into quads.)
   UseProgram(smooth_, view, view_projection);
   glDisable(GL_DEPTH_TEST);
   glDepthMask(GL_FALSE);
-  glDisable(GL_CULL_FACE);  // the dome is seen from inside
+  glEnable(GL_DEPTH_CLAMP);  // the ground's outer ring lies far beyond the far plane
+  glDisable(GL_CULL_FACE);   // the dome is seen from inside
   glUniform3f(smooth_.origin, view.eye_m.x(), view.eye_m.y(), view.eye_m.z());
   draw_triangles(sky_);
-  glUniform3f(smooth_.origin, 0.0f, 0.0f, 0.0f);
   glEnable(GL_CULL_FACE);
-  if (view.eye_m.z() > 0.0f) {
-    draw_triangles(ground_);
+  if (above_ground) {
+    // Innermost ring whose points are all nearer than the fog start: fog 0 there, the same as
+    // the clear colour, so there is no seam.
+    const float h = view.eye_m.z();
+    const float fog_free_m = std::sqrt(std::max(0.0f, settings_.fog_start_m * settings_.fog_start_m - h * h));
+    int first_ring = 0;
+    while (first_ring + 1 < static_cast<int>(ground_ring_first_.size()) &&
+           kGroundRings_m[first_ring + 1] <= fog_free_m) {
+      ++first_ring;
+    }
+    const uint32_t first = ground_ring_first_[static_cast<size_t>(first_ring)];
+    glUniform3f(smooth_.origin, view.eye_m.x(), view.eye_m.y(), 0.0f);
+    glBindVertexArray(ground_.vao);
+    glDrawElements(GL_TRIANGLES, ground_.index_count - static_cast<GLsizei>(first), GL_UNSIGNED_INT,
+                   ByteOffset(first * sizeof(uint32_t)));
+    local.triangles += (ground_.index_count - first) / 3;
+    glUniform3f(smooth_.origin, 0.0f, 0.0f, 0.0f);
     draw_lines(grid_);
   }
+  glUniform3f(smooth_.origin, 0.0f, 0.0f, 0.0f);
+  glDisable(GL_DEPTH_CLAMP);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
@@ -309,8 +367,7 @@ void Renderer::Draw(const FrameView& view, const DynamicGeometry& dynamic, Rende
   for (const Visible& v : visible_) {
     if (v.detail != Detail::kLine) continue;
     const SteelChunk& c = chunks_[static_cast<size_t>(v.chunk)];
-    glDrawArrays(GL_LINES, static_cast<GLint>(c.line_first_vertex),
-                 static_cast<GLsizei>(c.line_vertex_count));
+    glDrawArrays(GL_LINES, static_cast<GLint>(c.line_first_vertex), static_cast<GLsizei>(c.line_vertex_count));
     ++local.chunks_line;
   }
   draw_triangles(site_);

@@ -40,9 +40,8 @@ struct RendererSettings {
   // line per member: a box that thin is a line anyway, and llvmpipe pays per triangle and tile
   // touched, not per pixel, for such slivers. 0 = never (boxes to the horizon).
   float line_below_px = 1.5f;
-  // Distance fog toward the horizon colour. It reaches 1 before the edge of the ground
-  // (scene_cache.cc builds it +-6 km) and the far plane, so the ground fades into the sky
-  // without a seam.
+  // Distance fog toward the horizon colour; it reaches 1 before the far plane, so the ground
+  // (which reaches the horizon) fades into the sky without a seam.
   float fog_start_m = 300.0f;
   float fog_end_m = 3500.0f;
   float fog_max = 1.0f;
@@ -67,7 +66,7 @@ class Renderer {
  private:
   struct GpuMesh {
     unsigned vao = 0, vbo = 0, ibo = 0;
-    int index_count = 0;   // triangles * 3, or line vertices for line meshes
+    int index_count = 0;  // triangles * 3, or line vertices for line meshes
   };
   void CreateMesh(GpuMesh* mesh, bool indexed);
   void UploadMesh(GpuMesh* mesh, const MeshBuffer& data, unsigned usage);
@@ -80,13 +79,13 @@ class Renderer {
   };
   bool LinkProgram(const char* interpolation, Program* program, std::string* error);
   // Binds the program and sets the per-frame uniforms (origin 0).
-  void UseProgram(const Program& program, const FrameView& view,
-                  const Eigen::Matrix4f& view_projection);
+  void UseProgram(const Program& program, const FrameView& view, const Eigen::Matrix4f& view_projection);
 
   Program smooth_, flat_;
   GpuMesh sky_;
   GpuMesh ibeam_, box_, line_steel_, site_, ground_, grid_;
   GpuMesh dynamic_, highlight_, lines_;
+  std::vector<uint32_t> ground_ring_first_;  // first index of each ground ring's triangles
   std::vector<SteelChunk> chunks_;
   enum class Detail : int { kIBeam, kBox, kLine };
   struct Visible {

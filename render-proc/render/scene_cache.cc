@@ -13,16 +13,14 @@ bool Finite(double v) { return std::isfinite(v); }
 bool Finite3(const double v[3]) { return Finite(v[0]) && Finite(v[1]) && Finite(v[2]); }
 
 Eigen::Vector3f V3(const double v[3]) {
-  return Eigen::Vector3f(static_cast<float>(v[0]), static_cast<float>(v[1]),
-                         static_cast<float>(v[2]));
+  return Eigen::Vector3f(static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]));
 }
 Eigen::Vector3f V3(const float v[3]) { return Eigen::Vector3f(v[0], v[1], v[2]); }
 
 bool ValidMember(const crane_msgs::lcmt_steel_element& e, const SceneLimits& limits) {
   for (int i = 0; i < 3; ++i) {
     if (!std::isfinite(e.start_m[i]) || !std::isfinite(e.end_m[i]) ||
-        std::abs(e.start_m[i]) > limits.max_coordinate_m ||
-        std::abs(e.end_m[i]) > limits.max_coordinate_m) {
+        std::abs(e.start_m[i]) > limits.max_coordinate_m || std::abs(e.end_m[i]) > limits.max_coordinate_m) {
       return false;
     }
   }
@@ -32,15 +30,14 @@ bool ValidMember(const crane_msgs::lcmt_steel_element& e, const SceneLimits& lim
   return length > 1e-3f && length <= limits.max_member_m;
 }
 
-bool CheckHeader(const crane_msgs::lcmt_scene_description& c, const SceneLimits& limits,
-                 std::string* why) {
+bool CheckHeader(const crane_msgs::lcmt_scene_description& c, const SceneLimits& limits, std::string* why) {
   auto fail = [&](const std::string& text) {
     if (why) *why = text;
     return false;
   };
   if (c.chunk_count < 1 || c.chunk_count > limits.max_chunks) {
-    return fail("chunk_count " + std::to_string(c.chunk_count) + " outside [1, " +
-                std::to_string(limits.max_chunks) + "]");
+    return fail("chunk_count " + std::to_string(c.chunk_count) + " outside [1, " + std::to_string(limits.max_chunks) +
+                "]");
   }
   if (c.chunk_index < 0 || c.chunk_index >= c.chunk_count) {
     return fail("chunk_index " + std::to_string(c.chunk_index) + " outside [0, chunk_count " +
@@ -49,15 +46,13 @@ bool CheckHeader(const crane_msgs::lcmt_scene_description& c, const SceneLimits&
   if (c.total_elements < 0 || c.total_elements > limits.max_total_elements) {
     return fail("total_elements " + std::to_string(c.total_elements) + " out of range");
   }
-  if (c.num_cranes < 0 || c.num_cranes > limits.max_cranes ||
-      static_cast<int>(c.cranes.size()) != c.num_cranes) {
+  if (c.num_cranes < 0 || c.num_cranes > limits.max_cranes || static_cast<int>(c.cranes.size()) != c.num_cranes) {
     return fail("num_cranes " + std::to_string(c.num_cranes) + " out of range");
   }
   if (c.num_saddles < 0 || c.num_saddles > limits.max_saddles) {
     return fail("num_saddles " + std::to_string(c.num_saddles) + " out of range");
   }
-  if (!(c.load_length_m > 0.0 && c.load_length_m < 1000.0) ||
-      !(c.load_diameter_m > 0.0 && c.load_diameter_m < 100.0)) {
+  if (!(c.load_length_m > 0.0 && c.load_length_m < 1000.0) || !(c.load_diameter_m > 0.0 && c.load_diameter_m < 100.0)) {
     return fail("load_length_m / load_diameter_m not finite and positive");
   }
   if (!Finite3(c.foundation_world_m) || !Finite3(c.foundation_size_m)) {
@@ -69,9 +64,9 @@ bool CheckHeader(const crane_msgs::lcmt_scene_description& c, const SceneLimits&
     }
   }
   for (const auto& g : c.cranes) {
-    const double values[] = {g.heading_rad,    g.d1_m,           g.a2_m,
-                             g.d3_m,           g.boom_length_m,  g.track_length_m,
-                             g.track_gauge_m,  g.spreader_length_m, g.sling_length_m};
+    const double values[] = {g.heading_rad,   g.d1_m,           g.a2_m,          g.d3_m,
+                             g.boom_length_m, g.track_length_m, g.track_gauge_m, g.spreader_length_m,
+                             g.sling_length_m};
     bool ok = Finite3(g.base_world_m) && Finite3(g.hook_block_size_m);
     for (double v : values) ok = ok && Finite(v) && std::abs(v) < 1000.0;
     if (!ok) return fail("crane geometry '" + g.name + "' not finite or beyond 1000 m");
@@ -82,16 +77,13 @@ bool CheckHeader(const crane_msgs::lcmt_scene_description& c, const SceneLimits&
   return true;
 }
 
-float PositiveOr(double value, float fallback) {
-  return value > 0.0 ? static_cast<float>(value) : fallback;
-}
+float PositiveOr(double value, float fallback) { return value > 0.0 ? static_cast<float>(value) : fallback; }
 
 }  // namespace
 
 SceneAssembler::SceneAssembler(SceneLimits limits) : limits_(limits) {}
 
-SceneAssembler::AddResult SceneAssembler::Add(const crane_msgs::lcmt_scene_description& chunk,
-                                              std::string* why) {
+SceneAssembler::AddResult SceneAssembler::Add(const crane_msgs::lcmt_scene_description& chunk, std::string* why) {
   if (!CheckHeader(chunk, limits_, why)) return AddResult::kRejected;
   if (complete() && chunk.scene_hash == scene_hash_) return AddResult::kDuplicate;
   if (!pending_ || chunk.scene_hash != pending_hash_) {
@@ -106,14 +98,12 @@ SceneAssembler::AddResult SceneAssembler::Add(const crane_msgs::lcmt_scene_descr
     pending_header_ = chunk;
     pending_header_.elements.clear();
     pending_header_.num_elements = 0;
-  } else if (chunk.chunk_count != pending_chunk_count_ ||
-             chunk.total_elements != pending_total_) {
+  } else if (chunk.chunk_count != pending_chunk_count_ || chunk.total_elements != pending_total_) {
     if (why) {
-      *why = "chunk " + std::to_string(chunk.chunk_index) + " of scene " +
-             std::to_string(chunk.scene_hash) + " says chunk_count " +
-             std::to_string(chunk.chunk_count) + " / total_elements " +
-             std::to_string(chunk.total_elements) + ", earlier chunks said " +
-             std::to_string(pending_chunk_count_) + " / " + std::to_string(pending_total_);
+      *why = "chunk " + std::to_string(chunk.chunk_index) + " of scene " + std::to_string(chunk.scene_hash) +
+             " says chunk_count " + std::to_string(chunk.chunk_count) + " / total_elements " +
+             std::to_string(chunk.total_elements) + ", earlier chunks said " + std::to_string(pending_chunk_count_) +
+             " / " + std::to_string(pending_total_);
     }
     return AddResult::kRejected;
   }
@@ -157,8 +147,7 @@ void SceneAssembler::Complete() {
   pending_have_.clear();
 }
 
-SiteInfo SiteFromHeader(const crane_msgs::lcmt_scene_description& header,
-                        const std::vector<SteelMember>& members) {
+SiteInfo SiteFromHeader(const crane_msgs::lcmt_scene_description& header, const std::vector<SteelMember>& members) {
   SiteInfo site;
   for (const auto& g : header.cranes) {
     CraneDrawParams p;
@@ -179,8 +168,7 @@ SiteInfo SiteFromHeader(const crane_msgs::lcmt_scene_description& header,
   site.load_diameter_m = static_cast<float>(header.load_diameter_m);
   // The message gives the foundation's top centre; keep the box centre.
   site.foundation.size_m = V3(header.foundation_size_m).cwiseAbs();
-  site.foundation.centre_m =
-      V3(header.foundation_world_m) - Eigen::Vector3f(0, 0, 0.5f * site.foundation.size_m.z());
+  site.foundation.centre_m = V3(header.foundation_world_m) - Eigen::Vector3f(0, 0, 0.5f * site.foundation.size_m.z());
   for (int i = 0; i < header.num_saddles; ++i) {
     BoxSite saddle;
     saddle.centre_m = V3(header.saddle_center_world_m[i].data());
@@ -216,8 +204,7 @@ SiteInfo SiteFromHeader(const crane_msgs::lcmt_scene_description& header,
   return site;
 }
 
-std::vector<std::vector<int>> PartitionMembers(const std::vector<SteelMember>& members,
-                                               int capacity) {
+std::vector<std::vector<int>> PartitionMembers(const std::vector<SteelMember>& members, int capacity) {
   capacity = std::max(1, capacity);
   std::vector<Eigen::Vector3f> centres(members.size());
   for (size_t i = 0; i < members.size(); ++i) {
@@ -233,8 +220,7 @@ std::vector<std::vector<int>> PartitionMembers(const std::vector<SteelMember>& m
     const auto [begin, end] = stack.back();
     stack.pop_back();
     if (end - begin <= static_cast<size_t>(capacity)) {
-      groups.emplace_back(order.begin() + static_cast<long>(begin),
-                          order.begin() + static_cast<long>(end));
+      groups.emplace_back(order.begin() + static_cast<long>(begin), order.begin() + static_cast<long>(end));
       continue;
     }
     Aabb3f box;
@@ -242,11 +228,9 @@ std::vector<std::vector<int>> PartitionMembers(const std::vector<SteelMember>& m
     int axis = 0;
     (box.max_m - box.min_m).maxCoeff(&axis);
     const size_t mid = begin + (end - begin) / 2;
-    std::nth_element(order.begin() + static_cast<long>(begin),
-                     order.begin() + static_cast<long>(mid),
+    std::nth_element(order.begin() + static_cast<long>(begin), order.begin() + static_cast<long>(mid),
                      order.begin() + static_cast<long>(end), [&](int a, int b) {
-                       return centres[static_cast<size_t>(a)][axis] <
-                              centres[static_cast<size_t>(b)][axis];
+                       return centres[static_cast<size_t>(a)][axis] < centres[static_cast<size_t>(b)][axis];
                      });
     stack.emplace_back(mid, end);
     stack.emplace_back(begin, mid);
@@ -256,9 +240,12 @@ std::vector<std::vector<int>> PartitionMembers(const std::vector<SteelMember>& m
 
 Rgb SteelColour(int kind) {
   switch (kind) {
-    case 0: return palette::kColumn;
-    case 2: return palette::kBrace;
-    default: return palette::kBeam;
+    case 0:
+      return palette::kColumn;
+    case 2:
+      return palette::kBrace;
+    default:
+      return palette::kBeam;
   }
 }
 
@@ -276,44 +263,25 @@ uint32_t SteelLineRgba(const SteelMember& member) {
 
 namespace {
 
-void BuildGround(const SiteInfo& site, StaticSceneMesh* mesh) {
-  // Tessellated so that the per-vertex distance fog reads right across the plane.
-  constexpr int kQuads = 48;
-  constexpr float kHalfExtent_m = 6000.0f;  // past the fog end: fades into the sky
+void BuildGrid(const SiteInfo& site, StaticSceneMesh* mesh) {
   const float cx = site.centre_m.x(), cy = site.centre_m.y();
-  const uint32_t rgba = ShadeRgba(palette::kGround, Eigen::Vector3f::UnitZ());
-  const uint32_t base = static_cast<uint32_t>(mesh->ground.vertices.size());
-  for (int j = 0; j <= kQuads; ++j) {
-    for (int i = 0; i <= kQuads; ++i) {
-      const float x = cx - kHalfExtent_m + 2.0f * kHalfExtent_m * i / kQuads;
-      const float y = cy - kHalfExtent_m + 2.0f * kHalfExtent_m * j / kQuads;
-      mesh->ground.vertices.push_back(Vertex{{x, y, 0.0f}, rgba});
-    }
-  }
-  for (int j = 0; j < kQuads; ++j) {
-    for (int i = 0; i < kQuads; ++i) {
-      const uint32_t a = base + static_cast<uint32_t>(j * (kQuads + 1) + i);
-      const uint32_t b = a + 1, d = a + kQuads + 1, c = d + 1;
-      mesh->ground.indices.insert(mesh->ground.indices.end(), {a, b, c, a, c, d});
-    }
-  }
   // 10 m grid over the site and a margin around it.
   constexpr float kGridStep_m = 10.0f;
   const float half = std::ceil(1.3f * site.radius_m / kGridStep_m) * kGridStep_m;
   const float gx = std::round(cx / kGridStep_m) * kGridStep_m;
   const float gy = std::round(cy / kGridStep_m) * kGridStep_m;
   for (float d = -half; d <= half + 0.01f; d += kGridStep_m) {
-    AppendLine(Eigen::Vector3f(gx - half, gy + d, 0), Eigen::Vector3f(gx + half, gy + d, 0),
-               palette::kGridLine, &mesh->grid);
-    AppendLine(Eigen::Vector3f(gx + d, gy - half, 0), Eigen::Vector3f(gx + d, gy + half, 0),
-               palette::kGridLine, &mesh->grid);
+    AppendLine(Eigen::Vector3f(gx - half, gy + d, 0), Eigen::Vector3f(gx + half, gy + d, 0), palette::kGridLine,
+               &mesh->grid);
+    AppendLine(Eigen::Vector3f(gx + d, gy - half, 0), Eigen::Vector3f(gx + d, gy + half, 0), palette::kGridLine,
+               &mesh->grid);
   }
 }
 
 }  // namespace
 
-void BuildStaticSceneMesh(const SiteInfo& site, const std::vector<SteelMember>& members,
-                          int members_per_chunk, StaticSceneMesh* mesh) {
+void BuildStaticSceneMesh(const SiteInfo& site, const std::vector<SteelMember>& members, int members_per_chunk,
+                          StaticSceneMesh* mesh) {
   *mesh = StaticSceneMesh();
   mesh->ibeam.vertices.reserve(members.size() * 72);
   mesh->ibeam.indices.reserve(members.size() * kIBeamTriangles * 3);
@@ -338,25 +306,21 @@ void BuildStaticSceneMesh(const SiteInfo& site, const std::vector<SteelMember>& 
       chunk.bounds.Extend(m.start_m.cwiseMin(m.end_m) - Eigen::Vector3f::Constant(r));
       chunk.bounds.Extend(m.start_m.cwiseMax(m.end_m) + Eigen::Vector3f::Constant(r));
     }
-    chunk.ibeam_index_count =
-        static_cast<uint32_t>(mesh->ibeam.indices.size()) - chunk.ibeam_first_index;
+    chunk.ibeam_index_count = static_cast<uint32_t>(mesh->ibeam.indices.size()) - chunk.ibeam_first_index;
     chunk.box_index_count = static_cast<uint32_t>(mesh->box.indices.size()) - chunk.box_first_index;
-    chunk.line_vertex_count =
-        static_cast<uint32_t>(mesh->line.vertices.size()) - chunk.line_first_vertex;
+    chunk.line_vertex_count = static_cast<uint32_t>(mesh->line.vertices.size()) - chunk.line_first_vertex;
     chunk.member_count = static_cast<int>(group.size());
     mesh->chunks.push_back(chunk);
   }
   if (site.foundation.size_m.minCoeff() > 0.0f) {
     AppendAlignedBox(site.foundation.centre_m - 0.5f * site.foundation.size_m,
-                     site.foundation.centre_m + 0.5f * site.foundation.size_m,
-                     palette::kFoundation, &mesh->site);
+                     site.foundation.centre_m + 0.5f * site.foundation.size_m, palette::kFoundation, &mesh->site);
   }
   for (const BoxSite& s : site.saddles) {
     if (s.size_m.minCoeff() <= 0.0f) continue;
-    AppendAlignedBox(s.centre_m - 0.5f * s.size_m, s.centre_m + 0.5f * s.size_m, palette::kSaddle,
-                     &mesh->site);
+    AppendAlignedBox(s.centre_m - 0.5f * s.size_m, s.centre_m + 0.5f * s.size_m, palette::kSaddle, &mesh->site);
   }
-  BuildGround(site, mesh);
+  BuildGrid(site, mesh);
 }
 
 }  // namespace rig::render

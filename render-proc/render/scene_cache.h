@@ -35,8 +35,8 @@ struct SceneLimits {
   int max_cranes = 8;
   int max_saddles = 32;
   float max_coordinate_m = 1.0e5f;
-  float max_section_m = 10.0f;    // depth and width
-  float max_member_m = 1000.0f;   // member length
+  float max_section_m = 10.0f;   // depth and width
+  float max_member_m = 1000.0f;  // member length
 };
 
 class SceneAssembler {
@@ -81,20 +81,18 @@ class SceneAssembler {
 
 // Site information (cranes, load, saddles, foundation, bounds) from a chunk's header fields.
 // Values are assumed validated by SceneAssembler.
-SiteInfo SiteFromHeader(const crane_msgs::lcmt_scene_description& header,
-                        const std::vector<SteelMember>& members);
+SiteInfo SiteFromHeader(const crane_msgs::lcmt_scene_description& header, const std::vector<SteelMember>& members);
 
 // Spatial partition of the members for culling and level of detail: recursive median splits
 // along the longest axis of the member centres until each group holds at most `capacity`.
 // Returns groups of indices into `members`.
-std::vector<std::vector<int>> PartitionMembers(const std::vector<SteelMember>& members,
-                                               int capacity);
+std::vector<std::vector<int>> PartitionMembers(const std::vector<SteelMember>& members, int capacity);
 
 struct SteelChunk {
-  Aabb3f bounds;  // every member's full section
+  Aabb3f bounds;                   // every member's full section
   uint32_t ibeam_first_index = 0;  // into StaticSceneMesh::ibeam.indices
   uint32_t ibeam_index_count = 0;
-  uint32_t box_first_index = 0;    // into StaticSceneMesh::box.indices
+  uint32_t box_first_index = 0;  // into StaticSceneMesh::box.indices
   uint32_t box_index_count = 0;
   uint32_t line_first_vertex = 0;  // into StaticSceneMesh::line.vertices
   uint32_t line_vertex_count = 0;
@@ -102,22 +100,21 @@ struct SteelChunk {
   float max_section_m = 0.0f;  // largest depth or width of its members
 };
 
-// Everything static that the GPU keeps: steel at two levels of detail, chunk by chunk; the
-// foundation and saddles; the ground and its grid.
+// Everything static that the GPU keeps: steel at three levels of detail, chunk by chunk; the
+// foundation and saddles; the grid on the ground (the ground itself is the renderer's).
 struct StaticSceneMesh {
   MeshBuffer ibeam;  // near: 36 triangles per member
   MeshBuffer box;    // far: 12 triangles per member
   LineBuffer line;   // farthest, thinner than ~1.5 px: one line along the member axis
   MeshBuffer site;   // foundation, saddles
-  MeshBuffer ground;
   LineBuffer grid;
   std::vector<SteelChunk> chunks;
 };
 
 constexpr int kDefaultMembersPerChunk = 200;
 
-void BuildStaticSceneMesh(const SiteInfo& site, const std::vector<SteelMember>& members,
-                          int members_per_chunk, StaticSceneMesh* mesh);
+void BuildStaticSceneMesh(const SiteInfo& site, const std::vector<SteelMember>& members, int members_per_chunk,
+                          StaticSceneMesh* mesh);
 
 // Colour of a steel member by kind.
 Rgb SteelColour(int kind);

@@ -21,8 +21,7 @@ void ReadPixelsTopDown(int width, int height, std::vector<uint8_t>* rgb) {
   }
 }
 
-bool WritePng(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb,
-              std::string* error) {
+bool WritePng(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb, std::string* error) {
   if (rgb.size() != static_cast<size_t>(width) * static_cast<size_t>(height) * 3) {
     *error = "pixel buffer does not match " + std::to_string(width) + "x" + std::to_string(height);
     return false;

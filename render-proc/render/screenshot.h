@@ -12,7 +12,6 @@ namespace rig::render {
 void ReadPixelsTopDown(int width, int height, std::vector<uint8_t>* rgb);
 
 // Writes RGB pixels (top row first) as a PNG. False with *error on failure.
-bool WritePng(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb,
-              std::string* error);
+bool WritePng(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb, std::string* error);
 
 }  // namespace rig::render

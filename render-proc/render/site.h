@@ -32,13 +32,13 @@ float DistanceToAabb(const Aabb3f& box, const Eigen::Vector3f& p);
 // One crane's fixed drawing dimensions (lcmt_crane_geometry), metres.
 struct CraneDrawParams {
   std::string name;
-  float d1_m = 3.0f;             // slew ring height
-  float a2_m = 1.5f;             // boom foot offset from the slew axis, toward the boom
+  float d1_m = 3.0f;  // slew ring height
+  float a2_m = 1.5f;  // boom foot offset from the slew axis, toward the boom
   float boom_length_m = 60.0f;
   float track_length_m = 10.0f;
   float track_gauge_m = 8.0f;
   Eigen::Vector3f hook_block_size_m = Eigen::Vector3f(1.0f, 0.8f, 1.6f);  // z = rope axis
-  float spreader_length_m = 0.0f;  // 0 = none
+  float spreader_length_m = 0.0f;                                         // 0 = none
   float sling_length_m = 3.0f;
 };
 
@@ -51,17 +51,16 @@ struct SiteInfo {
   std::vector<CraneDrawParams> cranes;  // indexed by crane_index
   float load_length_m = 30.0f;
   float load_diameter_m = 4.5f;
-  BoxSite foundation;                   // centre of the box (the message gives the top centre)
+  BoxSite foundation;  // centre of the box (the message gives the top centre)
   std::vector<BoxSite> saddles;
   Aabb3f steel_bounds;
-  Aabb3f site_bounds;  // steel, foundation, saddles and the crane bases at travel 0
+  Aabb3f site_bounds;                                  // steel, foundation, saddles and the crane bases at travel 0
   Eigen::Vector3f centre_m = Eigen::Vector3f::Zero();  // orbit centre
-  float radius_m = 50.0f;                               // bounding radius around centre_m
+  float radius_m = 50.0f;                              // bounding radius around centre_m
 
   const CraneDrawParams* Crane(int crane_index) const {
-    return crane_index >= 0 && crane_index < static_cast<int>(cranes.size())
-               ? &cranes[static_cast<size_t>(crane_index)]
-               : nullptr;
+    return crane_index >= 0 && crane_index < static_cast<int>(cranes.size()) ? &cranes[static_cast<size_t>(crane_index)]
+                                                                             : nullptr;
   }
 };
 

@@ -57,13 +57,12 @@ void SiteFeed::Reject(const std::string& channel, const std::string& why) {
   }
   ++log_lines_in_window_;
   if (suppressed_ > 0) {
-    std::fprintf(stderr, "render-proc: rejected packet on '%s' (%lld total, %lld not logged): %s\n",
-                 channel.c_str(), static_cast<long long>(rejected_),
-                 static_cast<long long>(suppressed_), why.c_str());
+    std::fprintf(stderr, "render-proc: rejected packet on '%s' (%lld total, %lld not logged): %s\n", channel.c_str(),
+                 static_cast<long long>(rejected_), static_cast<long long>(suppressed_), why.c_str());
     suppressed_ = 0;
   } else {
-    std::fprintf(stderr, "render-proc: rejected packet on '%s' (%lld total): %s\n",
-                 channel.c_str(), static_cast<long long>(rejected_), why.c_str());
+    std::fprintf(stderr, "render-proc: rejected packet on '%s' (%lld total): %s\n", channel.c_str(),
+                 static_cast<long long>(rejected_), why.c_str());
   }
 }
 

@@ -7,11 +7,10 @@
 //                 [--duration-s 5] [--rate-hz 60] [--chunk-elements 1500] [--no-alarms]
 //                 [--no-steel]
 // Flags after --scene-file override its values.
-#include <lcm/lcm-cpp.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <lcm/lcm-cpp.hpp>
 #include <string>
 #include <vector>
 
@@ -21,8 +20,7 @@ namespace {
 
 constexpr int64_t kLogEpoch_us = 1700000000000000;  // log timestamps: a fixed wall-clock origin
 
-bool WriteMessage(lcm::LogFile* log, const std::string& channel, int64_t utime,
-                  const std::vector<uint8_t>& bytes) {
+bool WriteMessage(lcm::LogFile* log, const std::string& channel, int64_t utime, const std::vector<uint8_t>& bytes) {
   lcm::LogEvent event;
   event.eventnum = 0;
   event.timestamp = kLogEpoch_us + utime;
@@ -103,8 +101,7 @@ int main(int argc, char** argv) {
                  std::to_string(FrameCapacity(frame)) + " members of the grid");
   }
 
-  const auto elements =
-      no_steel ? std::vector<crane_msgs::lcmt_steel_element>() : GenerateFrame(frame);
+  const auto elements = no_steel ? std::vector<crane_msgs::lcmt_steel_element>() : GenerateFrame(frame);
   const auto chunks = MakeSceneChunks(elements, chunk_elements);
   std::vector<std::vector<uint8_t>> chunk_bytes;
   for (const auto& c : chunks) chunk_bytes.push_back(Encode(c));

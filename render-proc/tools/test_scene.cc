@@ -1,10 +1,9 @@
 #include "tools/test_scene.h"
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <fstream>
 #include <regex>
-
-#include <Eigen/Dense>
 
 namespace rig::render::testlog {
 namespace {
@@ -26,7 +25,7 @@ const CraneSpec kCranes[2] = {
 };
 constexpr double kLoadLength_m = 30.0;
 constexpr double kLoadDiameter_m = 4.5;
-const Vector3d kLyingCentre_m(8.0, -10.0, 3.25);  // on the saddles, axis along +x
+const Vector3d kLyingCentre_m(8.0, -10.0, 3.25);    // on the saddles, axis along +x
 const Vector3d kStandingCentre_m(15.0, 0.0, 16.5);  // on the foundation, axis vertical
 constexpr double kStandUpTime_s = 4.0;
 
@@ -43,8 +42,7 @@ void SetQuat(float* out, const Eigen::Quaterniond& q) {
   out[3] = static_cast<float>(q.z());
 }
 
-crane_msgs::lcmt_body_pose Body(int id, int kind, int crane, const Vector3d& p,
-                                const Eigen::Quaterniond& q) {
+crane_msgs::lcmt_body_pose Body(int id, int kind, int crane, const Vector3d& p, const Eigen::Quaterniond& q) {
   crane_msgs::lcmt_body_pose b;
   b.id = static_cast<int16_t>(id);
   b.kind = static_cast<int8_t>(kind);
@@ -72,8 +70,7 @@ crane_msgs::lcmt_crane_state CraneOver(int index, const Vector3d& hook_m, double
   const double theta12 = std::atan2(-dir.y(), -dir.x());
   s.slew_rad = std::remainder(theta12 - c.heading_rad, 2.0 * M_PI);
   s.luff_rad = std::asin(s3);
-  const Vector3d tip = c.base_m + dir * (s3 * c.boom_length_m - c.a2_m) +
-                       Vector3d(0, 0, c.d1_m + c3 * c.boom_length_m);
+  const Vector3d tip = c.base_m + dir * (s3 * c.boom_length_m - c.a2_m) + Vector3d(0, 0, c.d1_m + c3 * c.boom_length_m);
   s.rope_length_m = tip.z() - (hook_m.z() + 0.5 * c.hook_size_m.z());
   Set3(s.base_world_m, c.base_m);
   s.heading_rad = c.heading_rad;
@@ -88,21 +85,21 @@ crane_msgs::lcmt_crane_state CraneOver(int index, const Vector3d& hook_m, double
   return s;
 }
 
-void AddRope(const crane_msgs::lcmt_crane_state& crane, const Vector3d& hook_top, int first_id,
-             double t_s, std::vector<crane_msgs::lcmt_body_pose>* bodies) {
+void AddRope(const crane_msgs::lcmt_crane_state& crane, const Vector3d& hook_top, int first_id, double t_s,
+             std::vector<crane_msgs::lcmt_body_pose>* bodies) {
   const Vector3d tip(crane.boom_tip_world_m[0], crane.boom_tip_world_m[1], crane.boom_tip_world_m[2]);
   constexpr int kPieces = 10;
   for (int i = 0; i < kPieces; ++i) {
     const double f = (i + 0.5) / kPieces;
     // A slight pendulum sway, largest mid-rope, so that interpolation has something to show.
     const Vector3d sway(0.3 * std::sin(2.0 * t_s + crane.crane_index) * std::sin(M_PI * f), 0, 0);
-    bodies->push_back(Body(first_id + i, 0, crane.crane_index, tip + (hook_top - tip) * f + sway,
-                           Eigen::Quaterniond::Identity()));
+    bodies->push_back(
+        Body(first_id + i, 0, crane.crane_index, tip + (hook_top - tip) * f + sway, Eigen::Quaterniond::Identity()));
   }
 }
 
-crane_msgs::lcmt_alarm Alarm(double t_s, int code, int crane, const std::string& a,
-                             const std::string& b, const std::string& text) {
+crane_msgs::lcmt_alarm Alarm(double t_s, int code, int crane, const std::string& a, const std::string& b,
+                             const std::string& text) {
   crane_msgs::lcmt_alarm alarm{};
   alarm.utime = static_cast<int64_t>(std::llround(t_s * 1e6));
   alarm.code = static_cast<int8_t>(code);
@@ -191,17 +188,20 @@ bool ReadFrameParamsFromYaml(const std::string& path, FrameParams* p, std::strin
     }
     if (!std::regex_search(line, m, line_re)) continue;
     const std::string key = m[1], value = m[2];
-    int* int_field = key == "bays_x" ? &p->bays_x : key == "bays_y" ? &p->bays_y
-                   : key == "storeys" ? &p->storeys : key == "element_count" ? &p->element_count
-                   : nullptr;
-    double* double_field = key == "bay_x_m" ? &p->bay_x_m : key == "bay_y_m" ? &p->bay_y_m
-                         : key == "storey_height_m" ? &p->storey_height_m : nullptr;
+    int* int_field = key == "bays_x"          ? &p->bays_x
+                     : key == "bays_y"        ? &p->bays_y
+                     : key == "storeys"       ? &p->storeys
+                     : key == "element_count" ? &p->element_count
+                                              : nullptr;
+    double* double_field = key == "bay_x_m"           ? &p->bay_x_m
+                           : key == "bay_y_m"         ? &p->bay_y_m
+                           : key == "storey_height_m" ? &p->storey_height_m
+                                                      : nullptr;
     if (!int_field && !double_field) continue;
     char* end = nullptr;
     const double number = std::strtod(value.c_str(), &end);
     if (!end || *end != '\0' || !std::isfinite(number)) {
-      *error = path + ":" + std::to_string(line_number) + ": " + key + " = '" + value +
-               "' is not a number";
+      *error = path + ":" + std::to_string(line_number) + ": " + key + " = '" + value + "' is not a number";
       return false;
     }
     if (int_field) *int_field = static_cast<int>(number);
@@ -279,14 +279,14 @@ crane_msgs::lcmt_world_state MakeWorldState(double t_s, int64_t step, bool alarm
   Vector3d load_c = kStandingCentre_m;
   if (!standing) {
     load_q = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI_2, Vector3d::UnitY()));  // z -> +x
-    load_c = kLyingCentre_m + Vector3d(0, 0, 0.6 * t_s);  // lifted off the saddles
+    load_c = kLyingCentre_m + Vector3d(0, 0, 0.6 * t_s);                        // lifted off the saddles
   }
   const Vector3d axis = load_q * Vector3d::UnitZ();
   const Vector3d top = load_c + axis * half, tail_end = load_c - axis * half;
   // Main crane: spreader above the top lugs.
   const Vector3d main_hook = top + Vector3d(0, 0, (standing ? 0.0 : r) + kCranes[0].sling_length_m + 1.6);
-  const Vector3d tail_hook = standing ? Vector3d(-10.0, -8.0, 12.0)
-                                      : tail_end + Vector3d(0, 0, r + kCranes[1].sling_length_m + 0.6);
+  const Vector3d tail_hook =
+      standing ? Vector3d(-10.0, -8.0, 12.0) : tail_end + Vector3d(0, 0, r + kCranes[1].sling_length_m + 0.6);
   crane_msgs::lcmt_crane_state main = CraneOver(0, main_hook, t_s);
   crane_msgs::lcmt_crane_state tail = CraneOver(1, tail_hook, t_s);
   main.rigging_attached = 2;

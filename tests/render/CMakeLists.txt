@@ -16,3 +16,20 @@ target_compile_definitions(render_screenshot_test PRIVATE
   RENDER_PROC_BIN="$<TARGET_FILE:render-proc>"
   MAKE_TEST_LOG_BIN="$<TARGET_FILE:make-test-log>"
   RENDER_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+
+rig_add_test(render_live_test SOURCES live_test.cc LIBS lcmtypes PkgConfig::LCM)
+add_dependencies(render_live_test render-proc make-test-log)
+target_compile_definitions(render_live_test PRIVATE
+  RENDER_PROC_BIN="$<TARGET_FILE:render-proc>"
+  MAKE_TEST_LOG_BIN="$<TARGET_FILE:make-test-log>"
+  RENDER_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+
+# make-test-log's frame against the physics frame, where rig_physics is built.
+if(TARGET rig_physics)
+  rig_add_test(render_test_scene_test
+    SOURCES test_scene_test.cc ${PROJECT_SOURCE_DIR}/render-proc/tools/test_scene.cc
+    LIBS rig_physics lcmtypes Eigen3::Eigen)
+  target_include_directories(render_test_scene_test PRIVATE ${PROJECT_SOURCE_DIR}/render-proc)
+  target_compile_definitions(render_test_scene_test PRIVATE
+    RENDER_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+endif()

@@ -22,9 +22,7 @@ Frustum TestFrustum() {
   return Frustum::FromViewProjection(projection * view);
 }
 
-TEST(FrustumTest, KeepsAChunkInFront) {
-  EXPECT_TRUE(TestFrustum().IntersectsAabb(Box(10, -1, -1, 12, 1, 1)));
-}
+TEST(FrustumTest, KeepsAChunkInFront) { EXPECT_TRUE(TestFrustum().IntersectsAabb(Box(10, -1, -1, 12, 1, 1))); }
 
 TEST(FrustumTest, CullsAChunkBehindTheCamera) {
   EXPECT_FALSE(TestFrustum().IntersectsAabb(Box(-12, -1, -1, -10, 1, 1)));
@@ -42,9 +40,9 @@ TEST(FrustumTest, CullsAChunkBeyondTheFarPlane) {
 }
 
 TEST(FrustumTest, KeepsChunksThatStraddleAPlaneOrHoldTheEye) {
-  EXPECT_TRUE(TestFrustum().IntersectsAabb(Box(10, 9, -1, 12, 30, 1)));      // side plane
-  EXPECT_TRUE(TestFrustum().IntersectsAabb(Box(90, -1, -1, 130, 1, 1)));     // far plane
-  EXPECT_TRUE(TestFrustum().IntersectsAabb(Box(-5, -5, -5, 5, 5, 5)));       // eye inside
+  EXPECT_TRUE(TestFrustum().IntersectsAabb(Box(10, 9, -1, 12, 30, 1)));   // side plane
+  EXPECT_TRUE(TestFrustum().IntersectsAabb(Box(90, -1, -1, 130, 1, 1)));  // far plane
+  EXPECT_TRUE(TestFrustum().IntersectsAabb(Box(-5, -5, -5, 5, 5, 5)));    // eye inside
   EXPECT_TRUE(TestFrustum().IntersectsAabb(Box(-500, -500, -500, 500, 500, 500)));
 }
 
@@ -59,8 +57,8 @@ TEST(CameraTest, LookAtPutsTheEyeAtTheOriginLookingDownMinusZ) {
 }
 
 TEST(CameraTest, ParsesEveryModeName) {
-  for (CameraMode mode : {CameraMode::kOrbit, CameraMode::kCabMain, CameraMode::kCabTail,
-                          CameraMode::kHookMain, CameraMode::kHookTail, CameraMode::kFree}) {
+  for (CameraMode mode : {CameraMode::kOrbit, CameraMode::kCabMain, CameraMode::kCabTail, CameraMode::kHookMain,
+                          CameraMode::kHookTail, CameraMode::kFree}) {
     CameraMode parsed = CameraMode::kOrbit;
     ASSERT_TRUE(ParseCameraMode(CameraModeName(mode), &parsed));
     EXPECT_EQ(parsed, mode);
@@ -77,7 +75,7 @@ TEST(CameraTest, CabLooksAlongTheBoomAndHookCamLooksDown) {
   CraneView crane;
   crane.crane_index = 0;
   crane.base_world_m = Eigen::Vector3d(29, 0, 0);
-  crane.boom_tip_world_m = Eigen::Vector3d(9, 0, 55);   // boom toward -x
+  crane.boom_tip_world_m = Eigen::Vector3d(9, 0, 55);  // boom toward -x
   crane.hook_world_m = Eigen::Vector3d(9, 0, 20);
   state.cranes.push_back(crane);
   const CameraPose cab = ComputeCameraPose(CameraMode::kCabMain, {}, {}, site, state);
@@ -85,7 +83,7 @@ TEST(CameraTest, CabLooksAlongTheBoomAndHookCamLooksDown) {
   EXPECT_GT(cab.eye_m.z(), 3.0f);
   EXPECT_LT(cab.eye_m.z(), 6.0f);
   EXPECT_LT((cab.eye_m - Eigen::Vector3f(29, 0, cab.eye_m.z())).norm(), 6.0f);
-  EXPECT_LT(cab.forward.x(), -0.5f);                     // toward the boom
+  EXPECT_LT(cab.forward.x(), -0.5f);          // toward the boom
   EXPECT_NEAR(cab.forward.y(), 0.0f, 1e-4f);  // along the boom, not at the hook beside it
   const CameraPose hook = ComputeCameraPose(CameraMode::kHookMain, {}, {}, site, state);
   EXPECT_GT(hook.eye_m.z(), 20.0f);

@@ -12,8 +12,7 @@ namespace {
 template <typename T>
 std::vector<uint8_t> Encode(const T& message) {
   std::vector<uint8_t> bytes(static_cast<size_t>(message.getEncodedSize()));
-  EXPECT_EQ(message.encode(bytes.data(), 0, static_cast<int>(bytes.size())),
-            static_cast<int>(bytes.size()));
+  EXPECT_EQ(message.encode(bytes.data(), 0, static_cast<int>(bytes.size())), static_cast<int>(bytes.size()));
   return bytes;
 }
 

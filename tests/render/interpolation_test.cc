@@ -7,8 +7,7 @@
 namespace rig::render {
 namespace {
 
-crane_msgs::lcmt_world_state State(int64_t utime, double hook_x, float body_x,
-                                   const Eigen::Quaterniond& q) {
+crane_msgs::lcmt_world_state State(int64_t utime, double hook_x, float body_x, const Eigen::Quaterniond& q) {
   crane_msgs::lcmt_world_state w{};
   w.utime = utime;
   crane_msgs::lcmt_crane_state c{};

@@ -5,9 +5,7 @@
 namespace rig::render {
 namespace {
 
-Eigen::Vector3f P(const Vertex& v) {
-  return Eigen::Vector3f(v.position_m[0], v.position_m[1], v.position_m[2]);
-}
+Eigen::Vector3f P(const Vertex& v) { return Eigen::Vector3f(v.position_m[0], v.position_m[1], v.position_m[2]); }
 
 // Every triangle faces away from `inside` (counter-clockwise seen from outside).
 void ExpectOutward(const MeshBuffer& mesh, const Eigen::Vector3f& inside, size_t first_index = 0) {
@@ -80,8 +78,7 @@ TEST(MeshTest, ColumnsHaveTheirWebAlongXAndBeamsStandUpright) {
 TEST(MeshTest, VesselHasTheRightSizeAndFacesOutward) {
   MeshBuffer mesh;
   const Eigen::Quaterniond lying(Eigen::AngleAxisd(M_PI_2, Eigen::Vector3d::UnitY()));  // z -> x
-  AppendVessel(Eigen::Vector3f(15, 0, 5), lying.cast<float>(), 30.0f, 4.5f, Rgb{1, 0.45f, 0.05f},
-               24, &mesh);
+  AppendVessel(Eigen::Vector3f(15, 0, 5), lying.cast<float>(), 30.0f, 4.5f, Rgb{1, 0.45f, 0.05f}, 24, &mesh);
   EXPECT_EQ(mesh.triangle_count(), static_cast<size_t>(VesselTriangleCount(24)));
   Eigen::Vector3f lo, hi;
   Extents(mesh, &lo, &hi);

@@ -138,7 +138,6 @@ TEST(StaticSceneMeshTest, ChunksCoverEveryMemberAtBothLevelsOfDetail) {
   EXPECT_EQ(box, 450u * 12u);
   EXPECT_EQ(mesh.ibeam.triangle_count(), 450u * 36u);
   EXPECT_EQ(mesh.site.triangle_count(), 12u);  // the foundation
-  EXPECT_GT(mesh.ground.triangle_count(), 0u);
   EXPECT_GT(mesh.grid.segment_count(), 0u);
 }
 

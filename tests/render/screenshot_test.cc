@@ -38,8 +38,8 @@ std::string LastStderr() {
 }
 
 std::string Screenshot(const std::string& name, double at_s, const std::string& camera) {
-  return std::string(RENDER_PROC_BIN) + " --headless --log " + kLog + " --screenshot " + kOut +
-         "/" + name + " --at " + std::to_string(at_s) + " --camera " + camera +
+  return std::string(RENDER_PROC_BIN) + " --headless --log " + kLog + " --screenshot " + kOut + "/" + name + " --at " +
+         std::to_string(at_s) + " --camera " + camera +
          " --orbit-yaw-deg -120 --orbit-pitch-deg 20 --width 640 --height 360";
 }
 

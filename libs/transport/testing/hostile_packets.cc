@@ -104,6 +104,7 @@ void AddMutations(Mutations<lcmt_operator_command>* out) {
           {"travel_forward", DecodeError::kNonFinite, [](auto* m) { m->travel_forward = -kInf; }},
           {"crane_index", DecodeError::kOutOfRange, [](auto* m) { m->crane_index = 2; }},
           {"dead_man", DecodeError::kOutOfRange, [](auto* m) { m->dead_man = 2; }},
+          {"rigging_tie", DecodeError::kOutOfRange, [](auto* m) { m->rigging_tie = -1; }},
           {"station_id", DecodeError::kOutOfRange, [](auto* m) { m->station_id.clear(); }}};
 }
 void AddMutations(Mutations<lcmt_world_state>* out) {
@@ -119,6 +120,11 @@ void AddMutations(Mutations<lcmt_world_state>* out) {
            [](auto* m) { m->bodies[2].quaternion_wxyz[0] = kInf; }},
           {"load_cog_world_m[1]", DecodeError::kNonFinite,
            [](auto* m) { m->load_cog_world_m[1] = -kInf; }},
+          {"load_speed_m_s", DecodeError::kNonFinite, [](auto* m) { m->load_speed_m_s = kNaN; }},
+          {"load_clearance_m", DecodeError::kNonFinite,
+           [](auto* m) { m->load_clearance_m = kInf; }},
+          {"load_supported_fraction", DecodeError::kOutOfRange,
+           [](auto* m) { m->load_supported_fraction = 1.5; }},
           {"alarms[1].code", DecodeError::kOutOfRange, [](auto* m) { m->alarms[1].code = 0; }}};
 }
 void AddMutations(Mutations<lcmt_scene_description>* out) {

@@ -1,5 +1,6 @@
 #include "transport/testing/sample_messages.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -113,6 +114,8 @@ void Fill(lcmt_crane_state* m, Values* v, const std::string& name, int index) {
   m->tandem_ok = static_cast<int8_t>(v->Int(0, 1));
   m->rigging_attached = static_cast<int8_t>(v->Int(0, 4));
   m->control_state = static_cast<int8_t>(v->Int(0, 2));
+  // As long as the name (the largest message has both at kMaxNameChars), at least "station-b".
+  m->owner_station = Name("station-b", std::max(9, static_cast<int>(name.size())));
 }
 
 void Fill(lcmt_alarm* m, Values* v, int text_chars, int name_chars) {
@@ -142,6 +145,9 @@ lcmt_world_state World(Values* v, int bodies, int alarms, int name_chars, int te
   for (int i = 0; i < bodies; ++i) Fill(&m.bodies[i], v, i);
   m.load_tilt_rad = v->Real(0.0, 1.5);
   v->Fill(m.load_cog_world_m, 3, -20.0, 20.0);
+  m.load_speed_m_s = v->Real(0.0, 0.5);
+  m.load_clearance_m = v->Real(-0.1, 15.0);
+  m.load_supported_fraction = v->Real(0.0, 1.0);
   m.num_alarms = static_cast<int8_t>(alarms);
   m.alarms.resize(static_cast<size_t>(alarms));
   for (auto& alarm : m.alarms) Fill(&alarm, v, text_chars, name_chars);
@@ -199,6 +205,7 @@ lcmt_operator_command Command(Values* v, int name_chars) {
   m.hoist_up = 1.0f + static_cast<float>(kAxisSlack) / 2;  // inside the slack: accepted
   m.dead_man = 1;
   m.claim = static_cast<int8_t>(v->Int(0, 1));
+  m.rigging_tie = static_cast<int8_t>(v->Int(0, 1));
   return m;
 }
 

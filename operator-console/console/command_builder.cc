@@ -1,0 +1,57 @@
+#include "console/command_builder.h"
+
+#include <cmath>
+
+namespace rig::console {
+
+bool SticksNeutral(const crane::OperatorCommand& s, double band) {
+  auto small = [band](double v) { return !(std::abs(v) >= band); };  // NaN counts as neutral
+  return small(s.travel_forward) && small(s.slew_left) && small(s.boom_up) && small(s.hoist_up);
+}
+
+CommandBuilder::CommandBuilder(CommandBuilderSettings settings)
+    : settings_(std::move(settings)), next_sequence_(settings_.first_sequence) {}
+
+crane_msgs::lcmt_operator_command CommandBuilder::Base(int64_t utime_us) {
+  crane_msgs::lcmt_operator_command m{};
+  m.utime = utime_us;
+  m.sequence = next_sequence_++;
+  m.station_id = settings_.station_id;
+  m.crane_index = static_cast<int8_t>(settings_.crane_index);
+  m.claim = 1;
+  ++sent_;
+  return m;
+}
+
+crane_msgs::lcmt_operator_command CommandBuilder::Neutral(int64_t utime_us) {
+  return Base(utime_us);
+}
+
+crane_msgs::lcmt_operator_command CommandBuilder::Next(const StickInput& input, bool link_ok,
+                                                       int64_t utime_us, int64_t now_us) {
+  const auto pulse_us = static_cast<int64_t>(settings_.pulse_s * 1e6);
+  // Rigging requests made blind (no world state to see the load by) are dropped.
+  if (input.tie && link_ok) tie_until_us_ = now_us + pulse_us;
+  if (input.release && link_ok) release_until_us_ = now_us + pulse_us;
+
+  if (!link_ok && link_was_ok_ && settings_.require_neutral_after_loss) awaiting_neutral_ = true;
+  link_was_ok_ = link_ok;
+  if (awaiting_neutral_ && link_ok && SticksNeutral(input.sticks, settings_.neutral_band)) {
+    awaiting_neutral_ = false;
+  }
+
+  crane_msgs::lcmt_operator_command m = Base(utime_us);
+  if (link_ok && !awaiting_neutral_) {
+    m.travel_forward = static_cast<float>(crane::SanitizeRate(input.sticks.travel_forward, nullptr));
+    m.slew_left = static_cast<float>(crane::SanitizeRate(input.sticks.slew_left, nullptr));
+    m.boom_up = static_cast<float>(crane::SanitizeRate(input.sticks.boom_up, nullptr));
+    m.hoist_up = static_cast<float>(crane::SanitizeRate(input.sticks.hoist_up, nullptr));
+  }
+  m.dead_man = input.dead_man ? 1 : 0;
+  m.e_stop = input.e_stop ? 1 : 0;
+  m.rigging_tie = tie_active(now_us) ? 1 : 0;
+  m.rigging_release = release_active(now_us) ? 1 : 0;
+  return m;
+}
+
+}  // namespace rig::console

@@ -1,0 +1,286 @@
+#include "console/console_app.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+
+#include "crane_msgs/lcmt_heartbeat.hpp"
+#include "transport/channels.h"
+
+namespace rig::console {
+namespace {
+
+int64_t SteadyNowUs() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+int64_t WallNowUs() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+int64_t Us(double seconds) { return static_cast<int64_t>(std::llround(seconds * 1e6)); }
+
+CommandBuilderSettings BuilderSettings(const ConsoleOptions& o, bool scripted) {
+  CommandBuilderSettings s;
+  s.station_id = o.station_id;
+  s.crane_index = o.crane_index;
+  s.first_sequence = WallNowUs();
+  s.require_neutral_after_loss = !scripted;
+  return s;
+}
+
+nlohmann::json CraneJson(const crane_msgs::lcmt_crane_state& c) {
+  const CraneFigures f = FiguresOf(c);
+  return {{"name", f.name},
+          {"crane_index", f.crane_index},
+          {"travel_m", f.travel_m},
+          {"slew_deg", f.slew_deg},
+          {"boom_angle_deg", f.boom_angle_deg},
+          {"working_radius_m", f.working_radius_m},
+          {"rope_length_m", f.rope_length_m},
+          {"hook_load_t", f.hook_load_t},
+          {"capacity_pct", f.capacity_pct},
+          {"lmi_state", c.lmi_state},
+          {"blocked", f.blocked},
+          {"tandem_ok", f.tandem_ok},
+          {"cable_angle_deg", f.cable_angle_deg},
+          {"rigging_attached", f.rigging_attached},
+          {"control_state", ControlStateName(f.control_state)},
+          {"owner_station", f.owner_station}};
+}
+
+}  // namespace
+
+ConsoleApp::ConsoleApp(const ConsoleOptions& options, lcm::LCM* lcm, FrontEnd* front_end,
+                       const physics::Scenario* scenario, const physics::Plan* plan,
+                       ConsoleAppSettings settings)
+    : options_(options),
+      lcm_(lcm),
+      front_end_(front_end),
+      plan_(plan),
+      settings_(settings),
+      model_(options.crane_index, options.station_id, settings.link_timeout_s),
+      builder_(BuilderSettings(options, plan != nullptr)) {
+  if ((scenario == nullptr) != (plan == nullptr)) {
+    throw std::invalid_argument("ConsoleApp: a script needs both the scenario and the plan");
+  }
+  if (plan != nullptr) {
+    plan_world_ = std::make_unique<ConsolePlanWorld>(*scenario, options.crane_index);
+    runner_ = std::make_unique<physics::PlanRunner>(*plan, *plan_world_);
+  }
+  subscriber_ = std::make_unique<transport::SafeSubscriber>(lcm_);
+  subscriber_->Subscribe<crane_msgs::lcmt_world_state>(
+      transport::kWorldStateChannel,
+      [this](const crane_msgs::lcmt_world_state& m, const lcm::ReceiveBuffer&) { OnWorldState(m); });
+  subscriber_->Subscribe<crane_msgs::lcmt_alarm>(
+      transport::kEventsChannel,
+      [this](const crane_msgs::lcmt_alarm& m, const lcm::ReceiveBuffer&) {
+        model_.OnEvent(m, SteadyNowUs());
+      });
+  subscriber_->Subscribe<crane_msgs::lcmt_heartbeat>(
+      transport::kHeartbeatChannel,
+      [this](const crane_msgs::lcmt_heartbeat& m, const lcm::ReceiveBuffer&) {
+        model_.OnHeartbeat(m, SteadyNowUs());
+      });
+}
+
+ConsoleApp::~ConsoleApp() = default;
+
+void ConsoleApp::OnWorldState(const crane_msgs::lcmt_world_state& world) {
+  model_.OnWorldState(world, SteadyNowUs());
+  if (runner_ == nullptr || plan_done_) return;
+  plan_world_->SetWorldState(world);
+  if (!runner_->Update(plan_world_.get())) plan_done_ = true;
+  pending_tie_ |= plan_world_->TakeTieRequest();
+  pending_release_ |= plan_world_->TakeReleaseRequest();
+}
+
+void ConsoleApp::PublishCommand(int64_t now_us, bool neutral) {
+  StickInput input = input_;
+  if (runner_ != nullptr) {
+    input.sticks = plan_world_->own_command();
+    input.dead_man = true;
+  }
+  input.tie = pending_tie_;
+  input.release = pending_release_;
+  pending_tie_ = pending_release_ = false;
+  if (neutral) {
+    input.sticks = crane::OperatorCommand();
+    input.tie = input.release = false;
+  }
+  last_command_ = builder_.Next(input, model_.link_ok(), WallNowUs(), now_us);
+  if (lcm_->publish(transport::kOperatorCommandChannel, &last_command_) != 0) ++publish_failures_;
+  ++rate_window_commands_;
+}
+
+void ConsoleApp::PublishHeartbeat(int64_t now_us) {
+  if (rate_window_start_us_ > 0 && now_us > rate_window_start_us_) {
+    command_rate_hz_ = static_cast<double>(rate_window_commands_) * 1e6 /
+                       static_cast<double>(now_us - rate_window_start_us_);
+  }
+  rate_window_start_us_ = now_us;
+  rate_window_commands_ = 0;
+  crane_msgs::lcmt_heartbeat hb{};
+  hb.utime = WallNowUs();
+  hb.process = "operator-console";
+  hb.station_id = options_.station_id;
+  hb.crane_index = static_cast<int8_t>(options_.crane_index);
+  hb.rate_hz = static_cast<float>(command_rate_hz_);
+  hb.rejected_packets = subscriber_->rejected_total();
+  if (lcm_->publish(transport::kHeartbeatChannel, &hb) != 0) ++publish_failures_;
+  ++heartbeats_sent_;
+}
+
+PlanStatus ConsoleApp::CurrentPlanStatus() const {
+  PlanStatus s;
+  if (runner_ == nullptr) return s;
+  s.name = plan_->name;
+  s.steps = plan_->steps.size();
+  s.next_step = runner_->next_step();
+  s.failed = runner_->failed();
+  s.failure = runner_->failure();
+  s.finished = plan_done_ && !s.failed;
+  s.log = &runner_->log();
+  return s;
+}
+
+RunResult ConsoleApp::Run(const std::atomic<bool>* stop) {
+  RunResult result;
+  const int64_t start_us = SteadyNowUs();
+  const int64_t command_us = Us(settings_.command_period_s);
+  const int64_t heartbeat_us = Us(settings_.heartbeat_period_s);
+  const int64_t frame_us = Us(settings_.frame_period_s);
+  int64_t next_command = start_us, next_heartbeat = start_us, next_frame = start_us;
+  int64_t ending_until = -1;  // plan over: neutral sticks until then
+  const bool scripted = runner_ != nullptr;
+  auto unfinished = [&]() { return scripted ? kExitPlanUnfinished : kExitOk; };
+
+  for (;;) {
+    const int64_t now = SteadyNowUs();
+    if (on_loop) on_loop(now);
+    model_.Tick(now);
+    if (stop != nullptr && stop->load()) {
+      result = {unfinished(), "stopped by a signal", {}};
+      break;
+    }
+    if (options_.duration_s > 0.0 && now - start_us >= Us(options_.duration_s) &&
+        ending_until < 0) {
+      result = {unfinished(), "duration elapsed", {}};
+      break;
+    }
+    if (!scripted && front_end_ == nullptr && model_.world() != nullptr &&
+        model_.world()->run_state >= 2) {
+      result = {kExitOk, std::string("session ") + RunStateName(model_.world()->run_state), {}};
+      break;
+    }
+    if (plan_done_ && ending_until < 0) ending_until = now + Us(settings_.end_neutral_s);
+    if (ending_until >= 0 && now >= ending_until) {
+      if (runner_->failed()) {
+        result = {kExitPlanFailed, "plan failed: " + runner_->failure(), {}};
+      } else {
+        result = {kExitOk, "plan finished", {}};
+      }
+      break;
+    }
+    if (front_end_ != nullptr) {
+      if (!front_end_->Poll(&input_)) {
+        result = {unfinished(), "window closed", {}};
+        break;
+      }
+      if (!scripted) {  // with a script the plan does the rigging
+        pending_tie_ |= input_.tie;
+        pending_release_ |= input_.release;
+      }
+      input_.tie = input_.release = false;
+    }
+    if (now >= next_command) {
+      PublishCommand(now, ending_until >= 0);
+      next_command = std::max(next_command + command_us, now + command_us / 4);
+    }
+    if (now >= next_heartbeat) {
+      PublishHeartbeat(now);
+      next_heartbeat = std::max(next_heartbeat + heartbeat_us, now);
+    }
+    if (front_end_ != nullptr && now >= next_frame) {
+      LocalControls local;
+      local.e_stop = input_.e_stop;
+      local.dead_man = scripted || input_.dead_man;
+      local.awaiting_neutral = builder_.awaiting_neutral();
+      local.scripted = scripted;
+      const std::vector<Banner> banners = model_.Banners(local, now);
+      const PlanStatus plan = CurrentPlanStatus();
+      StickInput shown = input_;
+      if (scripted) shown.sticks = plan_world_->own_command();
+      const FrameView view{model_,    last_command_,    shown,
+                           banners,   scripted ? &plan : nullptr,
+                           now,       command_rate_hz_, subscriber_->rejected_total()};
+      front_end_->Draw(view);
+      next_frame = std::max(next_frame + frame_us, now);
+    }
+    int64_t wake = std::min(next_command, next_heartbeat);
+    if (front_end_ != nullptr) wake = std::min(wake, next_frame);
+    const int64_t wait_us = std::clamp<int64_t>(wake - SteadyNowUs(), 0, 20000);
+    subscriber_->HandleFor(static_cast<int>((wait_us + 999) / 1000));
+  }
+  // A last neutral message with the dead-man released: physics holds the crane at once instead
+  // of waiting for its watchdog.
+  last_command_ = builder_.Neutral(WallNowUs());
+  lcm_->publish(transport::kOperatorCommandChannel, &last_command_);
+  result.summary = Summary(result, static_cast<double>(SteadyNowUs() - start_us) * 1e-6);
+  return result;
+}
+
+nlohmann::json ConsoleApp::Summary(const RunResult& result, double wall_s) const {
+  nlohmann::json j;
+  j["process"] = "operator-console";
+  j["station_id"] = options_.station_id;
+  j["crane"] = options_.crane_name;
+  j["crane_index"] = options_.crane_index;
+  j["exit_code"] = result.exit_code;
+  j["exit_reason"] = result.reason;
+  j["wall_time_s"] = wall_s;
+  j["commands_sent"] = builder_.sent();
+  j["heartbeats_sent"] = heartbeats_sent_;
+  j["publish_failures"] = publish_failures_;
+  j["world_states_received"] = model_.world_states_received();
+  j["events_received"] = model_.events_received();
+  j["heartbeats_received"] = model_.heartbeats_received();
+  j["rejected_packets"] = subscriber_->rejected_total();
+  nlohmann::json by_channel = nlohmann::json::object();
+  for (const char* channel : {transport::kWorldStateChannel, transport::kEventsChannel,
+                              transport::kHeartbeatChannel}) {
+    by_channel[channel] = {{"accepted", subscriber_->accepted(channel)},
+                           {"rejected", subscriber_->rejected(channel)}};
+  }
+  j["channels"] = by_channel;
+  j["physics_link_losses"] = model_.link_losses();
+  j["physics_link_at_exit"] = LinkStateName(model_.link());
+  const crane_msgs::lcmt_crane_state* own = model_.own_crane();
+  j["final_crane_state"] = own != nullptr ? CraneJson(*own) : nlohmann::json();
+  j["last_sim_time_s"] =
+      model_.world() != nullptr ? static_cast<double>(model_.world()->utime) * 1e-6 : 0.0;
+  if (runner_ != nullptr) {
+    const PlanStatus s = CurrentPlanStatus();
+    j["plan"] = {{"file", plan_->source_file}, {"name", s.name},     {"steps", s.steps},
+                 {"next_step", s.next_step},   {"finished", s.finished}, {"failed", s.failed},
+                 {"failure", s.failure},       {"log", *s.log}};
+  }
+  return j;
+}
+
+bool WriteSummary(const std::string& path, const nlohmann::json& summary, std::string* error) {
+  std::ofstream out(path);
+  if (out) out << summary.dump(2) << "\n";
+  if (!out) {
+    *error = "cannot write " + path;
+    return false;
+  }
+  return true;
+}
+
+}  // namespace rig::console

@@ -1,0 +1,146 @@
+// The operator console's loop: LCM in (SafeSubscriber only), the operator's or the script's
+// sticks out, at fixed rates on one thread.
+//
+// Rates (wall time): lcmt_operator_command on "operator_command" every 20 ms (50 Hz);
+// lcmt_heartbeat on "heartbeat" every 0.5 s (2 Hz); front-end frames at ~60 Hz. Between them the
+// loop waits inside SafeSubscriber::HandleFor, so handlers run on this thread.
+//
+// Scripted trainee (plan and scenario given): the whole plan runs in a physics::PlanRunner on a
+// ConsolePlanWorld, one runner.Update per received world state, so conditions on the partner
+// crane are judged from the shared world state; only the own crane's sticks are published, with
+// the dead-man held. When the plan ends the console sends neutral sticks for 1 s and returns 0;
+// when it fails, the same and 4 with the failure text.
+//
+// Parameters: ConsoleAppSettings (defaults below). Not thread-safe apart from `stop`, which a
+// signal handler may set.
+#pragma once
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "console/command_builder.h"
+#include "console/console_model.h"
+#include "console/console_plan_world.h"
+#include "console/options.h"
+#include "physics/plan.h"
+#include "physics/scenario.h"
+#include "transport/subscriber.h"
+
+namespace rig::console {
+
+// Exit codes of operator-console (also in UsageText()).
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitBadFile = 1,
+  kExitBadArguments = 2,
+  kExitCannotStart = 3,      // LCM or the window could not be opened
+  kExitPlanFailed = 4,
+  kExitPlanUnfinished = 5,   // duration elapsed, window closed or signal before the plan ended
+};
+
+struct ConsoleAppSettings {
+  double command_period_s = 0.02;    // 50 Hz operator commands
+  double heartbeat_period_s = 0.5;   // 2 Hz heartbeats
+  double frame_period_s = 1.0 / 60;  // front-end frames
+  double link_timeout_s = 1.0;       // no world state this long: physics link lost
+  double end_neutral_s = 1.0;        // neutral sticks after the plan ends, before exiting
+};
+
+struct PlanStatus {
+  std::string name;
+  size_t steps = 0;
+  size_t next_step = 0;
+  bool finished = false;  // ended (end step or end_time_s)
+  bool failed = false;
+  std::string failure;
+  const std::vector<std::string>* log = nullptr;
+};
+
+// Everything a front end draws in one frame; references are valid during Draw only.
+struct FrameView {
+  const ConsoleModel& model;
+  const crane_msgs::lcmt_operator_command& last_command;
+  const StickInput& input;
+  const std::vector<Banner>& banners;
+  const PlanStatus* plan;        // null without a script
+  int64_t now_us;                // monotonic clock of the model
+  double command_rate_hz;        // measured over the last heartbeat period
+  int64_t rejected_packets;
+};
+
+// The windowed UI (or a test double). Called on the loop's thread.
+class FrontEnd {
+ public:
+  virtual ~FrontEnd() = default;
+  // Updates *input from the operator: sticks, dead-man, e-stop latch, and sets tie / release for
+  // a new request (the loop clears them once sent). False when the operator closed the window.
+  virtual bool Poll(StickInput* input) = 0;
+  virtual void Draw(const FrameView& view) = 0;
+};
+
+struct RunResult {
+  int exit_code = kExitOk;
+  std::string reason;        // "plan finished", "plan failed: ...", "duration", ...
+  nlohmann::json summary;    // see ConsoleApp::Summary
+};
+
+class ConsoleApp {
+ public:
+  // Borrows everything; all must outlive the app. lcm must be good(). front_end may be null
+  // (headless). scenario and plan: both null, or both set (scripted trainee).
+  ConsoleApp(const ConsoleOptions& options, lcm::LCM* lcm, FrontEnd* front_end,
+             const physics::Scenario* scenario, const physics::Plan* plan,
+             ConsoleAppSettings settings = ConsoleAppSettings());
+  ~ConsoleApp();
+
+  // Runs until the plan ends, the duration elapses, the session ends (headless without a
+  // script), the window closes or *stop becomes true.
+  RunResult Run(const std::atomic<bool>* stop);
+
+  // Called once per loop iteration with the monotonic time (tests drive fake physics with it).
+  std::function<void(int64_t now_us)> on_loop;
+
+  const ConsoleModel& model() const { return model_; }
+  const transport::SafeSubscriber& subscriber() const { return *subscriber_; }
+
+ private:
+  void OnWorldState(const crane_msgs::lcmt_world_state& world);
+  void PublishCommand(int64_t now_us, bool neutral);
+  void PublishHeartbeat(int64_t now_us);
+  PlanStatus CurrentPlanStatus() const;
+  nlohmann::json Summary(const RunResult& result, double wall_s) const;
+
+  ConsoleOptions options_;
+  lcm::LCM* lcm_;
+  FrontEnd* front_end_;
+  const physics::Plan* plan_;
+  ConsoleAppSettings settings_;
+  ConsoleModel model_;
+  CommandBuilder builder_;
+  std::unique_ptr<transport::SafeSubscriber> subscriber_;
+  std::unique_ptr<ConsolePlanWorld> plan_world_;
+  std::unique_ptr<physics::PlanRunner> runner_;
+  bool plan_done_ = false;
+
+  StickInput input_;
+  bool pending_tie_ = false, pending_release_ = false;
+  crane_msgs::lcmt_operator_command last_command_{};
+  int64_t heartbeats_sent_ = 0;
+  int64_t publish_failures_ = 0;
+  double command_rate_hz_ = 0.0;
+  int64_t rate_window_start_us_ = 0;
+  int64_t rate_window_commands_ = 0;
+};
+
+// Writes `summary` to `path` (2-space JSON). False with *error on failure.
+bool WriteSummary(const std::string& path, const nlohmann::json& summary, std::string* error);
+
+}  // namespace rig::console

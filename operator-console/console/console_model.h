@@ -1,0 +1,105 @@
+// What the console knows about the site: the latest world state, the physics link, recent
+// events and heartbeats, and the banners that follow from them. Pure logic on a monotonic clock
+// in microseconds (the caller's); no LCM, no UI. Not thread-safe: one thread feeds and reads it.
+//
+// Physics link: kWaiting until the first world state, kUp while world states keep arriving,
+// kLost once none came for link_timeout_s (1 s). Each kUp -> kLost transition is one loss.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "console/crane_figures.h"
+#include "crane_msgs/lcmt_alarm.hpp"
+#include "crane_msgs/lcmt_heartbeat.hpp"
+#include "crane_msgs/lcmt_world_state.hpp"
+
+namespace rig::console {
+
+enum class LinkState { kWaiting, kUp, kLost };
+const char* LinkStateName(LinkState state);  // "waiting", "up", "lost"
+
+struct Banner {
+  Level level = Level::kInfo;
+  std::string text;
+};
+
+// The console's own controls, which banners also depend on.
+struct LocalControls {
+  bool e_stop = false;            // the console's e-stop request is latched
+  bool dead_man = false;          // enable held now
+  bool awaiting_neutral = false;  // sticks held neutral after a link loss (CommandBuilder)
+  bool scripted = false;          // a plan drives the sticks (no dead-man hint)
+};
+
+struct EventEntry {
+  int64_t received_us = 0;        // the caller's clock
+  crane_msgs::lcmt_alarm alarm;
+};
+
+struct HeartbeatEntry {
+  int64_t received_us = 0;
+  crane_msgs::lcmt_heartbeat heartbeat;
+};
+
+class ConsoleModel {
+ public:
+  static constexpr size_t kMaxEvents = 32;  // events kept, newest first
+
+  ConsoleModel(int own_crane, std::string station_id, double link_timeout_s = 1.0);
+
+  void OnWorldState(const crane_msgs::lcmt_world_state& world, int64_t now_us);
+  void OnEvent(const crane_msgs::lcmt_alarm& alarm, int64_t now_us);
+  void OnHeartbeat(const crane_msgs::lcmt_heartbeat& heartbeat, int64_t now_us);
+  // Applies the link timeout. Call every loop, after the handlers.
+  void Tick(int64_t now_us);
+
+  LinkState link() const { return link_; }
+  bool link_ok() const { return link_ == LinkState::kUp; }
+  // Seconds since the last world state, or -1 if none yet.
+  double world_state_age_s(int64_t now_us) const;
+
+  // Null until the first world state.
+  const crane_msgs::lcmt_world_state* world() const { return has_world_ ? &world_ : nullptr; }
+  // The crane whose crane_index is own / the other one; null if the world state lacks it.
+  const crane_msgs::lcmt_crane_state* own_crane() const;
+  const crane_msgs::lcmt_crane_state* partner_crane() const;
+  // True if another station owns the console's crane.
+  bool owned_by_other() const;
+
+  const std::deque<EventEntry>& events() const { return events_; }
+  // Latest heartbeat per "process/station", e.g. "physics-proc/rig-host".
+  const std::map<std::string, HeartbeatEntry>& heartbeats() const { return heartbeats_; }
+
+  // Banners, most severe first. now_us ages the link-lost text.
+  std::vector<Banner> Banners(const LocalControls& local, int64_t now_us) const;
+
+  int own_crane_index() const { return own_crane_; }
+  const std::string& station_id() const { return station_id_; }
+  int64_t world_states_received() const { return world_states_; }
+  int64_t events_received() const { return events_received_; }
+  int64_t heartbeats_received() const { return heartbeats_received_; }
+  int64_t link_losses() const { return link_losses_; }
+
+ private:
+  const crane_msgs::lcmt_crane_state* CraneWithIndex(int index) const;
+
+  int own_crane_;
+  std::string station_id_;
+  int64_t link_timeout_us_;
+  crane_msgs::lcmt_world_state world_;
+  bool has_world_ = false;
+  int64_t last_world_us_ = 0;
+  LinkState link_ = LinkState::kWaiting;
+  std::deque<EventEntry> events_;
+  std::map<std::string, HeartbeatEntry> heartbeats_;
+  int64_t world_states_ = 0;
+  int64_t events_received_ = 0;
+  int64_t heartbeats_received_ = 0;
+  int64_t link_losses_ = 0;
+};
+
+}  // namespace rig::console

@@ -1,0 +1,103 @@
+#include "console/crane_figures.h"
+
+#include <cmath>
+
+#include "crane/crane_params.h"
+
+namespace rig::console {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / M_PI;
+constexpr double kStandardGravity_m_s2 = 9.80665;  // tonnes shown are masses at standard g
+
+}  // namespace
+
+Level LmiLevel(double capacity_pct) {
+  if (capacity_pct < 90.0) return Level::kOk;
+  if (capacity_pct < 100.0) return Level::kWarning;
+  return Level::kDanger;
+}
+
+std::string BlockedMotions(int32_t mask) {
+  // Operator words for {axis, +direction, -direction} in axis sense.
+  static const char* const kWords[crane::kAxisCount][2] = {{"travel forward", "travel back"},
+                                                           {"slew left", "slew right"},
+                                                           {"boom down", "boom up"},
+                                                           {"hoist down", "hoist up"}};
+  std::string out;
+  for (int axis = 0; axis < crane::kAxisCount; ++axis) {
+    for (int d = 0; d < 2; ++d) {
+      const uint32_t bit = crane::BlockBit(axis, d == 0 ? 1 : -1);
+      if ((static_cast<uint32_t>(mask) & bit) == 0) continue;
+      if (!out.empty()) out += ", ";
+      out += kWords[axis][d];
+    }
+  }
+  return out;
+}
+
+const char* ControlStateName(int control_state) {
+  switch (control_state) {
+    case 0: return "running";
+    case 1: return "held";
+    case 2: return "e-stop";
+  }
+  return "?";
+}
+
+const char* RunStateName(int run_state) {
+  switch (run_state) {
+    case 0: return "running";
+    case 1: return "paused";
+    case 2: return "finished";
+    case 3: return "stopped by the guard";
+  }
+  return "?";
+}
+
+const char* AlarmCodeName(int code) {
+  switch (code) {
+    case 1: return "LMI warning";
+    case 2: return "LMI block";
+    case 3: return "tandem";
+    case 4: return "collision";
+    case 5: return "link lost";
+    case 6: return "e-stop";
+    case 7: return "guard";
+    case 8: return "rigging";
+  }
+  return "?";
+}
+
+CraneFigures FiguresOf(const crane_msgs::lcmt_crane_state& c) {
+  CraneFigures f;
+  f.name = c.name;
+  f.crane_index = c.crane_index;
+  f.boom_angle_deg = c.boom_angle_rad * kDegPerRad;
+  f.working_radius_m = c.working_radius_m;
+  f.rope_length_m = c.rope_length_m;
+  f.hook_load_t = c.hook_load_n / kStandardGravity_m_s2 / 1000.0;
+  f.rated_capacity_t = c.rated_capacity_n / kStandardGravity_m_s2 / 1000.0;
+  f.capacity_pct = c.capacity_pct;
+  f.lmi_level = LmiLevel(c.capacity_pct);
+  f.blocked = BlockedMotions(c.lmi_blocked_mask);
+  f.tandem_ok = c.tandem_ok != 0;
+  f.cable_angle_deg = c.cable_angle_rad * kDegPerRad;
+  f.travel_m = c.travel_m;
+  f.slew_deg = c.slew_rad * kDegPerRad;
+  f.rigging_attached = c.rigging_attached;
+  f.control_state = c.control_state;
+  f.owner_station = c.owner_station;
+  return f;
+}
+
+LoadFigures LoadFiguresOf(const crane_msgs::lcmt_world_state& w) {
+  LoadFigures f;
+  f.tilt_deg = w.load_tilt_rad * kDegPerRad;
+  f.clearance_m = w.load_clearance_m;
+  f.speed_m_s = w.load_speed_m_s;
+  f.supported_pct = 100.0 * w.load_supported_fraction;
+  return f;
+}
+
+}  // namespace rig::console

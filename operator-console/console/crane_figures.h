@@ -1,0 +1,63 @@
+// The erection information a console shows, in display units (degrees, tonnes), computed from
+// the messages alone. SI stays inside the messages; conversions happen here, at the UI edge.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "crane_msgs/lcmt_crane_state.hpp"
+#include "crane_msgs/lcmt_world_state.hpp"
+
+namespace rig::console {
+
+// Severity of a figure or banner: green, neutral, amber, red.
+enum class Level { kOk, kInfo, kWarning, kDanger };
+
+// LMI bar colour from the percentage of the rated capacity: kOk below 90, kWarning from 90 to
+// below 100, kDanger at 100 and above (and for a NaN, which a valid message cannot carry).
+Level LmiLevel(double capacity_pct);
+
+// Blocked directions of lmi_blocked_mask in the operator's words, comma separated, in axis
+// order: "travel forward, slew left, boom down, hoist up". Empty if none. Bits are
+// crane::BlockBit(axis, direction) in axis sense: luff + = boom down, hoist + = hook down.
+std::string BlockedMotions(int32_t lmi_blocked_mask);
+
+// "running", "held", "e-stop", or "?".
+const char* ControlStateName(int control_state);
+// "running", "paused", "finished", "stopped by the guard", or "?".
+const char* RunStateName(int run_state);
+// "LMI warning", "LMI block", "tandem", "collision", "link lost", "e-stop", "guard", "rigging".
+const char* AlarmCodeName(int code);
+
+struct CraneFigures {
+  std::string name;
+  int crane_index = 0;
+  double boom_angle_deg = 0.0;    // above the horizontal
+  double working_radius_m = 0.0;
+  double rope_length_m = 0.0;     // hoist rope paid out
+  double hook_load_t = 0.0;       // rope tension at the tip / g, tonnes (1000 kg)
+  double rated_capacity_t = 0.0;  // load chart at the working radius, tonnes
+  double capacity_pct = 0.0;
+  Level lmi_level = Level::kOk;
+  std::string blocked;            // BlockedMotions()
+  bool tandem_ok = true;
+  double cable_angle_deg = 0.0;   // hoist line from vertical
+  double travel_m = 0.0;
+  double slew_deg = 0.0;
+  int rigging_attached = 0;
+  int control_state = 1;
+  std::string owner_station;
+};
+
+CraneFigures FiguresOf(const crane_msgs::lcmt_crane_state& crane);
+
+struct LoadFigures {
+  double tilt_deg = 0.0;          // load axis above the horizontal
+  double clearance_m = 0.0;       // lowest point above the ground
+  double speed_m_s = 0.0;         // centre of mass
+  double supported_pct = 0.0;     // weight on supports rather than slings
+};
+
+LoadFigures LoadFiguresOf(const crane_msgs::lcmt_world_state& world);
+
+}  // namespace rig::console

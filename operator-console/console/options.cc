@@ -1,0 +1,103 @@
+#include "console/options.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace rig::console {
+
+const char* UsageText() {
+  return "usage: operator-console [--crane main|tail] [--station NAME] [--lcm-url URL]\n"
+         "                        [--mapping FILE] [--headless]\n"
+         "                        [--script PLAN.yaml --scenario SCENARIO.yaml]\n"
+         "                        [--duration-s N] [--summary OUT.json] [--screenshot OUT.png]\n"
+         "                        [--window WIDTHxHEIGHT]\n"
+         "Keys: W/S hoist up/down, A/D slew left/right, Up/Down boom up/down,\n"
+         "      Left/Right travel back/forward, Shift = fine (30 %), Space = dead-man (hold),\n"
+         "      E = e-stop toggle, T = tie, R = release, Esc = quit.\n"
+         "Exit: 0 done, 1 bad file, 2 bad arguments, 3 LCM or window could not be opened,\n"
+         "      4 plan failed, 5 plan did not finish (duration elapsed or interrupted).\n";
+}
+
+bool ParseOptions(int argc, const char* const* argv, ConsoleOptions* o, std::string* error) {
+  *o = ConsoleOptions();
+  auto fail = [error](const std::string& text) {
+    *error = text;
+    return false;
+  };
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&](std::string* out) {
+      if (i + 1 >= argc) return false;
+      *out = argv[++i];
+      return true;
+    };
+    std::string v;
+    const bool takes_value = a == "--crane" || a == "--station" || a == "--lcm-url" ||
+                             a == "--mapping" || a == "--script" || a == "--scenario" ||
+                             a == "--duration-s" || a == "--summary" || a == "--screenshot" ||
+                             a == "--window";
+    if (takes_value && !value(&v)) return fail(a + " needs a value");
+    if (a == "--crane") {
+      if (v == "main") {
+        o->crane_index = 0;
+      } else if (v == "tail") {
+        o->crane_index = 1;
+      } else {
+        return fail("--crane '" + v + "': expected main or tail");
+      }
+      o->crane_name = v;
+    } else if (a == "--station") {
+      if (v.empty() || v.size() > 64) return fail("--station: expected 1 to 64 characters");
+      o->station_id = v;
+    } else if (a == "--lcm-url") {
+      o->lcm_url = v;
+    } else if (a == "--mapping") {
+      o->mapping_file = v;
+      o->mapping_explicit = true;
+    } else if (a == "--headless") {
+      o->headless = true;
+    } else if (a == "--script") {
+      o->script_file = v;
+    } else if (a == "--scenario") {
+      o->scenario_file = v;
+    } else if (a == "--duration-s") {
+      char* end = nullptr;
+      o->duration_s = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0' || !std::isfinite(o->duration_s) ||
+          o->duration_s < 0.0 || o->duration_s > 1e6) {
+        return fail("--duration-s '" + v + "': expected seconds in [0, 1e6]");
+      }
+    } else if (a == "--summary") {
+      o->summary_file = v;
+    } else if (a == "--screenshot") {
+      o->screenshot_file = v;
+    } else if (a == "--window") {
+      int w = 0, h = 0;
+      char tail = 0;
+      if (std::sscanf(v.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 320 || h < 240 ||
+          w > 7680 || h > 4320) {
+        return fail("--window '" + v + "': expected WIDTHxHEIGHT within 320x240 .. 7680x4320");
+      }
+      o->window_width = w;
+      o->window_height = h;
+    } else if (a == "--help" || a == "-h") {
+      o->help = true;
+    } else {
+      return fail("unknown argument '" + a + "'");
+    }
+  }
+  if (o->station_id.empty()) o->station_id = "station-" + o->crane_name;
+  if (!o->script_file.empty() && o->scenario_file.empty()) {
+    return fail("--script needs --scenario (the plan's crane names and axis limits)");
+  }
+  if (o->script_file.empty() && !o->scenario_file.empty()) {
+    return fail("--scenario is only used with --script");
+  }
+  if (o->headless && !o->screenshot_file.empty()) {
+    return fail("--screenshot needs a window (drop --headless)");
+  }
+  return true;
+}
+
+}  // namespace rig::console

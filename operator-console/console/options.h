@@ -1,0 +1,53 @@
+// Command line of operator-console.
+//
+//   operator-console [--crane main|tail] [--station NAME] [--lcm-url URL]
+//                    [--mapping FILE] [--headless] [--script PLAN.yaml --scenario SCENARIO.yaml]
+//                    [--duration-s N] [--summary OUT.json] [--screenshot OUT.png]
+//                    [--window WIDTHxHEIGHT]
+//
+//   --crane       the crane this console drives: main (crane_index 0, default) or tail (1)
+//   --station     station_id in every message; default "station-<crane>"
+//   --lcm-url     LCM URL; default $LCM_DEFAULT_URL, else udpm://239.255.76.67:7667?ttl=0
+//                 (ttl > 1 is refused, see libs/transport/channels.h)
+//   --mapping     gamepad mapping (default configs/input/gamepad.yaml; if that default is
+//                 missing the built-in mapping is used, an explicit file must exist)
+//   --headless    no window: the sticks are neutral, or the script's
+//   --script      a plan (configs/plans/*.yaml) run as the scripted trainee; needs --scenario
+//   --scenario    the scenario the plan was written for (crane names, axis limits)
+//   --duration-s  exit after N s of wall time; 0 (default) = until the plan ends (script),
+//                 the session ends (headless: world state run_state finished / guard) or the
+//                 window is closed
+//   --summary     counters and final crane state as JSON at exit
+//   --screenshot  windowed mode: the last frame as a PNG at exit (for checks and docs)
+//   --window      window size in pixels, default 1280x720
+#pragma once
+
+#include <string>
+
+namespace rig::console {
+
+struct ConsoleOptions {
+  int crane_index = 0;
+  std::string crane_name = "main";
+  std::string station_id;          // filled with the default by ParseOptions
+  std::string lcm_url;             // empty: transport::ResolveLcmUrl default
+  std::string mapping_file = "configs/input/gamepad.yaml";
+  bool mapping_explicit = false;   // --mapping given: a missing file is an error
+  bool headless = false;
+  std::string script_file;
+  std::string scenario_file;
+  double duration_s = 0.0;
+  std::string summary_file;
+  std::string screenshot_file;
+  int window_width = 1280;
+  int window_height = 720;
+  bool help = false;
+};
+
+// Parses argv. Returns false with *error naming the flag and what is allowed.
+bool ParseOptions(int argc, const char* const* argv, ConsoleOptions* options, std::string* error);
+
+// The usage text above, for --help and errors.
+const char* UsageText();
+
+}  // namespace rig::console

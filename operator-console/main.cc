@@ -1,0 +1,112 @@
+// operator-console: one trainee station for one crane. Flags in console/options.h; the loop in
+// console/console_app.h; the window in console/window_ui.h.
+//   operator-console --crane tail --station station-b
+//   operator-console --crane main --headless --script configs/plans/tailing_lift.yaml
+//                    --scenario configs/tailing_lift.yaml --summary out/console-main.json
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include "config/rig_config.h"
+#include "console/console_app.h"
+#include "console/input_mapping.h"
+#include "console/options.h"
+#include "console/window_ui.h"
+#include "transport/channels.h"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+void OnSignal(int) { g_stop.store(true); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace rig::console;
+  ConsoleOptions options;
+  std::string error;
+  if (!ParseOptions(argc, argv, &options, &error)) {
+    std::fprintf(stderr, "operator-console: %s\n%s", error.c_str(), UsageText());
+    return kExitBadArguments;
+  }
+  if (options.help) {
+    std::fputs(UsageText(), stdout);
+    return kExitOk;
+  }
+
+  rig::physics::Scenario scenario;
+  rig::physics::Plan plan;
+  GamepadMapping mapping = DefaultGamepadMapping();
+  const bool scripted = !options.script_file.empty();
+  try {
+    if (scripted) {
+      scenario = rig::config::LoadScenario(options.scenario_file);
+      plan = rig::config::LoadPlan(options.script_file, scenario);
+      if (options.crane_index >= static_cast<int>(scenario.cranes.size())) {
+        std::fprintf(stderr, "operator-console: %s has no crane %d\n",
+                     options.scenario_file.c_str(), options.crane_index);
+        return kExitBadFile;
+      }
+    }
+    if (!options.headless) {
+      if (options.mapping_explicit || std::filesystem::exists(options.mapping_file)) {
+        mapping = LoadGamepadMapping(options.mapping_file);
+      } else {
+        std::fprintf(stderr, "operator-console: %s not found, using the built-in gamepad mapping\n",
+                     options.mapping_file.c_str());
+      }
+    }
+  } catch (const rig::config::ConfigError& e) {
+    std::fprintf(stderr, "operator-console: %s\n", e.what());
+    return kExitBadFile;
+  }
+
+  std::string url;
+  try {
+    url = rig::transport::ResolveLcmUrl(options.lcm_url);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "operator-console: %s\n", e.what());
+    return kExitBadArguments;
+  }
+  lcm::LCM lcm(url);
+  if (!lcm.good()) {
+    std::fprintf(stderr, "operator-console: cannot open LCM at %s\n", url.c_str());
+    return kExitCannotStart;
+  }
+
+  std::unique_ptr<WindowFrontEnd> window;
+  if (!options.headless) {
+    const std::string title = "operator-console - " + options.crane_name + " - " +
+                              options.station_id;
+    window = WindowFrontEnd::Create(options.window_width, options.window_height, title, mapping,
+                                    options.screenshot_file, &error);
+    if (window == nullptr) {
+      std::fprintf(stderr, "operator-console: cannot open the window: %s (use --headless)\n",
+                   error.c_str());
+      return kExitCannotStart;
+    }
+  }
+
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  ConsoleApp app(options, &lcm, window.get(), scripted ? &scenario : nullptr,
+                 scripted ? &plan : nullptr);
+  const RunResult result = app.Run(&g_stop);
+
+  std::fprintf(stderr, "operator-console: %s; received:\n%s\n", result.reason.c_str(),
+               app.subscriber().Summary().c_str());
+  if (!options.summary_file.empty() && !WriteSummary(options.summary_file, result.summary, &error)) {
+    std::fprintf(stderr, "operator-console: %s\n", error.c_str());
+  }
+  if (window != nullptr && !options.screenshot_file.empty()) {
+    if (!window->WriteScreenshot(&error)) {
+      std::fprintf(stderr, "operator-console: screenshot: %s\n", error.c_str());
+    }
+  }
+  return result.exit_code;
+}

@@ -1,0 +1,50 @@
+// The physics library's state as LCM messages: exactly what physics-proc publishes.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "crane_msgs/lcmt_alarm.hpp"
+#include "crane_msgs/lcmt_scene_description.hpp"
+#include "crane_msgs/lcmt_world_state.hpp"
+#include "physics/simulation.h"
+
+namespace rig::physics_proc {
+
+// Control status of one crane as the link layer sees it (lcmt_crane_state.control_state).
+struct CraneLinkStatus {
+  int8_t control_state = 1;   // 0 running, 1 held, 2 e-stop
+  std::string owner_station;  // empty if nobody owns the crane
+};
+
+// World state at the simulation's current time. `alarms` are the active ones (at most 16 used).
+crane_msgs::lcmt_world_state MakeWorldState(const physics::Simulation& sim, double real_time_factor,
+                                            int8_t run_state, const std::vector<CraneLinkStatus>& links,
+                                            const std::vector<crane_msgs::lcmt_alarm>& alarms);
+
+// The static site in chunks of at most `elements_per_chunk` steel members (every chunk also
+// carries the cranes, load, saddles and foundation). At least one chunk even with no steel.
+std::vector<crane_msgs::lcmt_scene_description> MakeSceneDescription(const physics::Scenario& scenario,
+                                                                     int elements_per_chunk = 1500);
+
+// A collision event as an alarm (code 4).
+crane_msgs::lcmt_alarm MakeCollisionAlarm(const physics::CollisionEvent& event,
+                                          const std::vector<std::string>& crane_names);
+
+// Any other alarm.
+crane_msgs::lcmt_alarm MakeAlarm(double time_s, int8_t code, int8_t severity, int8_t crane_index,
+                                 const std::string& text, float value = 0.0f);
+
+// Alarm codes of lcmt_alarm.
+enum AlarmCode : int8_t {
+  kAlarmLmiWarning = 1,
+  kAlarmLmiBlock = 2,
+  kAlarmTandem = 3,
+  kAlarmCollision = 4,
+  kAlarmLinkLost = 5,
+  kAlarmEStop = 6,
+  kAlarmGuard = 7,
+  kAlarmRigging = 8,
+};
+
+}  // namespace rig::physics_proc

@@ -1,0 +1,12 @@
+# operator-console tests: the rig_console library only (no SDL window, no network: the loop test
+# uses LCM's in-process memq:// provider).
+rig_add_test(operator_console_input_mapping_test
+  SOURCES input_mapping_test.cc LIBS rig_console)
+rig_add_test(operator_console_command_builder_test
+  SOURCES command_builder_test.cc LIBS rig_console)
+rig_add_test(operator_console_model_test
+  SOURCES console_model_test.cc LIBS rig_console)
+rig_add_test(operator_console_plan_world_test
+  SOURCES console_plan_world_test.cc LIBS rig_console)
+rig_add_test(operator_console_app_test
+  SOURCES console_app_test.cc LIBS rig_console)

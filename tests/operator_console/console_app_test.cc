@@ -1,0 +1,275 @@
+// ConsoleApp end to end over LCM's in-process memq:// provider (no network): the test plays
+// physics from the loop hook and records what the console publishes. Real time, a few seconds
+// per test; every loop is bounded by --duration-s.
+#include "console/console_app.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "crane_msgs/lcmt_heartbeat.hpp"
+#include "test_world.h"
+#include "transport/channels.h"
+#include "transport/safe_decode.h"
+
+namespace rig::console {
+namespace {
+
+constexpr int64_t kS = 1000000;
+
+struct Recorded {
+  int64_t at_us;  // since the first loop
+  crane_msgs::lcmt_operator_command command;
+};
+
+// Fake physics and a recorder on the app's own LCM instance.
+class ConsoleAppTest : public ::testing::Test {
+ protected:
+  ConsoleAppTest() : lcm_("memq://") {
+    lcm_.subscribeFunction(transport::kOperatorCommandChannel, &ConsoleAppTest::OnCommand, this);
+    lcm_.subscribeFunction(transport::kHeartbeatChannel, &ConsoleAppTest::OnHeartbeat, this);
+  }
+
+  static void OnCommand(const lcm::ReceiveBuffer* buffer, const std::string&, ConsoleAppTest* self) {
+    crane_msgs::lcmt_operator_command m;
+    std::string detail;
+    // The console's own messages must pass the same checks physics applies.
+    ASSERT_EQ(transport::SafeDecode(buffer->data, buffer->data_size, &m, &detail),
+              transport::DecodeError::kOk)
+        << detail;
+    self->commands_.push_back({self->now_ - self->start_, m});
+  }
+  static void OnHeartbeat(const lcm::ReceiveBuffer* buffer, const std::string&,
+                          ConsoleAppTest* self) {
+    crane_msgs::lcmt_heartbeat m;
+    if (transport::SafeDecode(buffer->data, buffer->data_size, &m, nullptr) ==
+            transport::DecodeError::kOk &&
+        m.process == "operator-console") {
+      self->heartbeats_.push_back(m);
+    }
+  }
+
+  // Publishes a world state every 1/60 s of loop time while `physics_until_s` is not passed;
+  // sim time = loop time.
+  void Attach(ConsoleApp* app, double physics_until_s) {
+    app->on_loop = [this, physics_until_s](int64_t now_us) {
+      if (start_ == 0) start_ = now_us;
+      now_ = now_us;
+      const double t = static_cast<double>(now_us - start_) * 1e-6;
+      if (t < physics_until_s && now_us >= next_world_us_) {
+        world_.utime = static_cast<int64_t>(t * 1e6);
+        if (on_world) on_world(t, &world_);
+        lcm_.publish(transport::kWorldStateChannel, &world_);
+        next_world_us_ = now_us + kS / 60;
+      }
+    };
+  }
+
+  ConsoleOptions Options(int crane, double duration_s) {
+    ConsoleOptions o;
+    o.crane_index = crane;
+    o.crane_name = crane == 0 ? "main" : "tail";
+    o.station_id = crane == 0 ? "station-a" : "station-b";
+    o.headless = true;
+    o.duration_s = duration_s;
+    return o;
+  }
+
+  lcm::LCM lcm_;
+  crane_msgs::lcmt_world_state world_ = testing::WorldState(0.0);
+  std::function<void(double t, crane_msgs::lcmt_world_state*)> on_world;
+  std::vector<Recorded> commands_;
+  std::vector<crane_msgs::lcmt_heartbeat> heartbeats_;
+  int64_t start_ = 0, now_ = 0, next_world_us_ = 0;
+};
+
+// Holds hoist up at 0.7 with the dead-man; counts frames.
+class HoldingFrontEnd : public FrontEnd {
+ public:
+  bool Poll(StickInput* input) override {
+    input->sticks.hoist_up = 0.7;
+    input->dead_man = true;
+    return true;
+  }
+  void Draw(const FrameView& view) override {
+    ++frames;
+    last_banners = view.banners;
+  }
+  int frames = 0;
+  std::vector<Banner> last_banners;
+};
+
+TEST_F(ConsoleAppTest, FiftyHertzCommandsAndNeutralSticksOnceThePhysicsLinkIsLost) {
+  HoldingFrontEnd front_end;
+  ConsoleApp app(Options(1, 2.5), &lcm_, &front_end, nullptr, nullptr);
+  Attach(&app, 1.0);  // physics goes quiet after 1 s: the link is lost at about 2 s
+  const RunResult result = app.Run(nullptr);
+  EXPECT_EQ(result.exit_code, kExitOk);
+  EXPECT_EQ(result.reason, "duration elapsed");
+
+  ASSERT_GT(commands_.size(), 110u);  // 50 Hz for 2.5 s = 125, plus the final neutral one
+  ASSERT_LT(commands_.size(), 135u);
+  int64_t previous = -1;
+  int moving_before_loss = 0, neutral_after_loss = 0, after_loss = 0;
+  for (const Recorded& r : commands_) {
+    EXPECT_GT(r.command.sequence, previous);
+    previous = r.command.sequence;
+    EXPECT_EQ(r.command.station_id, "station-b");
+    EXPECT_EQ(r.command.crane_index, 1);
+    EXPECT_EQ(r.command.claim, 1);
+    if (r.at_us > 100000 && r.at_us < 900000 && r.command.hoist_up == 0.7f) ++moving_before_loss;
+    if (r.at_us > 2100000) {
+      ++after_loss;
+      if (r.command.hoist_up == 0.0f) ++neutral_after_loss;
+    }
+  }
+  EXPECT_GT(moving_before_loss, 35);
+  EXPECT_GT(after_loss, 10);
+  EXPECT_EQ(neutral_after_loss, after_loss);
+  EXPECT_EQ(commands_.back().command.dead_man, 0);  // the shutdown message
+
+  EXPECT_GE(heartbeats_.size(), 5u);
+  ASSERT_FALSE(heartbeats_.empty());
+  EXPECT_EQ(heartbeats_.back().station_id, "station-b");
+  EXPECT_EQ(heartbeats_.back().crane_index, 1);
+  EXPECT_NEAR(heartbeats_.back().rate_hz, 50.0, 5.0);
+
+  EXPECT_GT(front_end.frames, 100);
+  ASSERT_FALSE(front_end.last_banners.empty());
+  EXPECT_EQ(front_end.last_banners.front().text.rfind("PHYSICS LINK LOST", 0), 0u);
+
+  const nlohmann::json& s = result.summary;
+  EXPECT_EQ(s["physics_link_losses"], 1);
+  EXPECT_EQ(s["physics_link_at_exit"], "lost");
+  EXPECT_NEAR(s["world_states_received"].get<double>(), 60.0, 8.0);
+  EXPECT_EQ(s["commands_sent"].get<size_t>(), commands_.size());
+  EXPECT_EQ(s["final_crane_state"]["name"], "tail");
+  EXPECT_EQ(s["rejected_packets"], 0);
+}
+
+TEST_F(ConsoleAppTest, HostilePacketsAreCountedAndDoNotStopTheConsole) {
+  ConsoleApp app(Options(0, 1.0), &lcm_, nullptr, nullptr, nullptr);
+  Attach(&app, 1.0);
+  const auto previous = app.on_loop;
+  int sent = 0;
+  app.on_loop = [&](int64_t now_us) {
+    previous(now_us);
+    if (sent < 20) {
+      std::vector<uint8_t> garbage(300, 0xff);  // a negative count right after the fingerprint
+      const int64_t hash = crane_msgs::lcmt_world_state::getHash();
+      for (int i = 0; i < 8; ++i) garbage[i] = static_cast<uint8_t>(hash >> (56 - 8 * i));
+      lcm_.publish(transport::kWorldStateChannel, garbage.data(),
+                   static_cast<unsigned>(garbage.size()));
+      ++sent;
+    }
+  };
+  const RunResult result = app.Run(nullptr);
+  EXPECT_EQ(result.exit_code, kExitOk);
+  EXPECT_EQ(result.summary["rejected_packets"], 20);
+  EXPECT_EQ(result.summary["channels"]["world_state"]["rejected"], 20);
+  EXPECT_GT(result.summary["world_states_received"].get<int>(), 40);
+  EXPECT_EQ(result.summary["physics_link_losses"], 0);
+}
+
+TEST_F(ConsoleAppTest, HeadlessConsoleEndsWithTheSession) {
+  ConsoleApp app(Options(0, 5.0), &lcm_, nullptr, nullptr, nullptr);
+  on_world = [](double t, crane_msgs::lcmt_world_state* w) { w->run_state = t > 0.3 ? 2 : 0; };
+  Attach(&app, 5.0);
+  const auto start = std::chrono::steady_clock::now();
+  const RunResult result = app.Run(nullptr);
+  EXPECT_EQ(result.exit_code, kExitOk);
+  EXPECT_EQ(result.reason, "session finished");
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
+}
+
+// A plan for both cranes: the main console publishes only the main crane's part.
+physics::Plan ScriptedPlan() {
+  physics::Plan plan;
+  plan.name = "short";
+  plan.source_file = "short-plan";
+  physics::PlanStep drive;
+  drive.line = 1;
+  drive.at_s = 0.2;
+  drive.crane = "main";
+  drive.action = physics::PlanAction::kDrive;
+  drive.sticks.hoist_up = 0.5;
+  physics::PlanStep drive_tail = drive;
+  drive_tail.line = 2;
+  drive_tail.crane = "tail";
+  drive_tail.sticks.hoist_up = -0.9;
+  physics::PlanStep tie;
+  tie.line = 3;
+  tie.at_s = 0.5;
+  tie.crane = "main";
+  tie.action = physics::PlanAction::kTie;
+  physics::PlanStep end;
+  end.line = 4;
+  end.at_s = 1.0;
+  end.action = physics::PlanAction::kEnd;
+  plan.steps = {drive, drive_tail, tie, end};
+  return plan;
+}
+
+TEST_F(ConsoleAppTest, ScriptRunsItsOwnCraneAndExitsAfterOneNeutralSecond) {
+  const physics::Scenario scenario = testing::TwoCraneScenario();
+  const physics::Plan plan = ScriptedPlan();
+  ConsoleApp app(Options(0, 10.0), &lcm_, nullptr, &scenario, &plan);
+  Attach(&app, 10.0);
+  const RunResult result = app.Run(nullptr);
+  EXPECT_EQ(result.exit_code, kExitOk) << result.reason;
+  EXPECT_EQ(result.reason, "plan finished");
+  int driving = 0, tie = 0, neutral_after_end = 0, after_end = 0;
+  for (const Recorded& r : commands_) {
+    EXPECT_EQ(r.command.crane_index, 0);
+    EXPECT_NE(r.command.hoist_up, -0.9f);  // never the tail's stick
+    if (r.command.hoist_up == 0.5f) ++driving;
+    if (r.command.rigging_tie) ++tie;
+    if (r.at_us > 1100000 && r.at_us < 1900000) {
+      ++after_end;
+      if (r.command.hoist_up == 0.0f && r.command.dead_man) ++neutral_after_end;
+    }
+  }
+  EXPECT_NEAR(driving, 40, 6);  // 0.2 s .. 1.0 s at 50 Hz
+  EXPECT_NEAR(tie, 25, 3);      // the 0.5 s pulse
+  EXPECT_GT(after_end, 30);
+  EXPECT_EQ(neutral_after_end, after_end);
+  const double wall = result.summary["wall_time_s"].get<double>();
+  EXPECT_GT(wall, 1.9);
+  EXPECT_LT(wall, 2.5);
+  EXPECT_EQ(result.summary["plan"]["finished"], true);
+  EXPECT_EQ(result.summary["plan"]["log"].size(), 4u);
+}
+
+TEST_F(ConsoleAppTest, ScriptFailureExitsFourWithTheReason) {
+  const physics::Scenario scenario = testing::TwoCraneScenario();
+  physics::Plan plan;
+  plan.name = "never";
+  physics::PlanStep wait;
+  wait.line = 7;
+  wait.condition = physics::PlanCondition::kTiltAbove;
+  wait.condition_value = 80.0;  // the world state's load stays at 40 deg
+  wait.timeout_s = 0.3;
+  plan.steps = {wait};
+  ConsoleApp app(Options(1, 10.0), &lcm_, nullptr, &scenario, &plan);
+  Attach(&app, 10.0);
+  const RunResult result = app.Run(nullptr);
+  EXPECT_EQ(result.exit_code, kExitPlanFailed);
+  EXPECT_EQ(result.reason.rfind("plan failed: line 7: condition not met within", 0), 0u)
+      << result.reason;
+  EXPECT_EQ(result.summary["plan"]["failed"], true);
+}
+
+TEST_F(ConsoleAppTest, ScriptCutShortByTheDurationIsUnfinished) {
+  const physics::Scenario scenario = testing::TwoCraneScenario();
+  const physics::Plan plan = ScriptedPlan();
+  ConsoleApp app(Options(0, 0.4), &lcm_, nullptr, &scenario, &plan);
+  Attach(&app, 10.0);
+  const RunResult result = app.Run(nullptr);
+  EXPECT_EQ(result.exit_code, kExitPlanUnfinished);
+  EXPECT_EQ(result.reason, "duration elapsed");
+}
+
+}  // namespace
+}  // namespace rig::console

@@ -1,0 +1,173 @@
+// Physics link states, the banners a trainee sees, and the display figures.
+#include "console/console_model.h"
+
+#include <gtest/gtest.h>
+
+#include "console/crane_figures.h"
+#include "crane/crane_params.h"
+#include "test_world.h"
+
+namespace rig::console {
+namespace {
+
+using testing::WorldState;
+
+constexpr int64_t kS = 1000000;
+
+bool HasBanner(const std::vector<Banner>& banners, Level level, const std::string& start) {
+  for (const Banner& b : banners) {
+    if (b.level == level && b.text.rfind(start, 0) == 0) return true;
+  }
+  return false;
+}
+
+std::string All(const std::vector<Banner>& banners) {
+  std::string out;
+  for (const Banner& b : banners) out += b.text + "\n";
+  return out;
+}
+
+TEST(ConsoleModelTest, LinkWaitsThenGoesUpThenIsLostAfterOneSecond) {
+  ConsoleModel m(0, "station-a");
+  m.Tick(5 * kS);
+  EXPECT_EQ(m.link(), LinkState::kWaiting);
+  EXPECT_EQ(m.world(), nullptr);
+  EXPECT_TRUE(HasBanner(m.Banners({}, 5 * kS), Level::kDanger, "NO PHYSICS LINK"));
+  m.OnWorldState(WorldState(1.0), 10 * kS);
+  m.Tick(10 * kS + 999999);
+  EXPECT_EQ(m.link(), LinkState::kUp);
+  m.Tick(11 * kS + 1);
+  EXPECT_EQ(m.link(), LinkState::kLost);
+  EXPECT_EQ(m.link_losses(), 1);
+  const auto banners = m.Banners({}, 12 * kS + 500000);
+  ASSERT_FALSE(banners.empty());
+  EXPECT_EQ(banners.front().level, Level::kDanger);
+  EXPECT_EQ(banners.front().text,
+            "PHYSICS LINK LOST - no world state for 2.5 s - sticks sent neutral");
+  m.Tick(13 * kS);
+  EXPECT_EQ(m.link_losses(), 1);  // one loss, however long
+  m.OnWorldState(WorldState(2.0), 14 * kS);
+  EXPECT_EQ(m.link(), LinkState::kUp);
+  m.Tick(16 * kS);
+  EXPECT_EQ(m.link_losses(), 2);
+  EXPECT_EQ(m.world_states_received(), 2);
+}
+
+TEST(ConsoleModelTest, OwnAndPartnerCranesByIndexNotPosition) {
+  ConsoleModel m(1, "station-b");
+  auto w = WorldState(1.0);
+  std::swap(w.cranes[0], w.cranes[1]);  // tail first
+  m.OnWorldState(w, 0);
+  ASSERT_NE(m.own_crane(), nullptr);
+  EXPECT_EQ(m.own_crane()->name, "tail");
+  ASSERT_NE(m.partner_crane(), nullptr);
+  EXPECT_EQ(m.partner_crane()->name, "main");
+  w.cranes.resize(1);
+  w.num_cranes = 1;  // only the tail
+  m.OnWorldState(w, 0);
+  EXPECT_EQ(m.partner_crane(), nullptr);
+}
+
+TEST(ConsoleModelTest, HeldAndEStopBanners) {
+  ConsoleModel m(0, "station-a");
+  auto w = WorldState(1.0);
+  w.cranes[0].owner_station = "station-a";
+  w.cranes[0].control_state = 1;
+  m.OnWorldState(w, 0);
+  LocalControls local;
+  local.dead_man = true;
+  auto banners = m.Banners(local, 0);
+  EXPECT_TRUE(HasBanner(banners, Level::kWarning, "HELD - release sticks to neutral to re-arm"))
+      << All(banners);
+  local.dead_man = false;
+  EXPECT_TRUE(HasBanner(m.Banners(local, 0), Level::kWarning,
+                        "HELD - release sticks to neutral and hold the dead-man to re-arm"));
+  w.cranes[0].control_state = 2;
+  m.OnWorldState(w, 0);
+  EXPECT_TRUE(HasBanner(m.Banners(local, 0), Level::kDanger, "E-STOP latched"));
+  local.e_stop = true;
+  banners = m.Banners(local, 0);
+  EXPECT_TRUE(HasBanner(banners, Level::kDanger, "E-STOP REQUESTED")) << All(banners);
+  EXPECT_FALSE(HasBanner(banners, Level::kDanger, "E-STOP latched")) << All(banners);
+}
+
+TEST(ConsoleModelTest, AnotherStationOwningTheCraneIsAWarning) {
+  ConsoleModel m(0, "station-a");
+  auto w = WorldState(1.0);
+  w.cranes[0].owner_station = "station-x";
+  w.cranes[0].control_state = 1;
+  m.OnWorldState(w, 0);
+  EXPECT_TRUE(m.owned_by_other());
+  const auto banners = m.Banners({}, 0);
+  EXPECT_TRUE(HasBanner(banners, Level::kWarning,
+                        "Crane owned by station 'station-x' - this console's commands are ignored"))
+      << All(banners);
+  EXPECT_FALSE(HasBanner(banners, Level::kWarning, "HELD")) << All(banners);  // not ours to re-arm
+  w.cranes[0].owner_station = "";
+  m.OnWorldState(w, 0);
+  EXPECT_FALSE(m.owned_by_other());
+}
+
+TEST(ConsoleModelTest, DeadManHintOnlyForAHumanOnARunningCrane) {
+  ConsoleModel m(0, "station-a");
+  auto w = WorldState(1.0);
+  w.cranes[0].owner_station = "station-a";
+  m.OnWorldState(w, 0);
+  EXPECT_TRUE(HasBanner(m.Banners({}, 0), Level::kInfo, "Hold SPACE"));
+  LocalControls scripted;
+  scripted.scripted = true;
+  EXPECT_TRUE(m.Banners(scripted, 0).empty()) << All(m.Banners(scripted, 0));
+}
+
+TEST(ConsoleModelTest, EventsAreKeptNewestFirstAndBounded) {
+  ConsoleModel m(0, "station-a");
+  for (int i = 0; i < 40; ++i) {
+    crane_msgs::lcmt_alarm a{};
+    a.code = 4;
+    a.text = "event " + std::to_string(i);
+    m.OnEvent(a, i);
+  }
+  ASSERT_EQ(m.events().size(), ConsoleModel::kMaxEvents);
+  EXPECT_EQ(m.events().front().alarm.text, "event 39");
+  EXPECT_EQ(m.events().back().alarm.text, "event 8");
+  EXPECT_EQ(m.events_received(), 40);
+}
+
+TEST(CraneFiguresTest, LmiColourThresholds) {
+  EXPECT_EQ(LmiLevel(0.0), Level::kOk);
+  EXPECT_EQ(LmiLevel(89.99), Level::kOk);
+  EXPECT_EQ(LmiLevel(90.0), Level::kWarning);
+  EXPECT_EQ(LmiLevel(99.99), Level::kWarning);
+  EXPECT_EQ(LmiLevel(100.0), Level::kDanger);
+  EXPECT_EQ(LmiLevel(250.0), Level::kDanger);
+}
+
+TEST(CraneFiguresTest, BlockedMotionsInOperatorWords) {
+  using crane::BlockBit;
+  EXPECT_EQ(BlockedMotions(0), "");
+  // At 100 %: hoist up (rope shortens, axis -), boom down (luff +), travel forward.
+  const auto mask = static_cast<int32_t>(BlockBit(crane::kHoist, -1) | BlockBit(crane::kLuff, 1) |
+                                         BlockBit(crane::kTravel, 1));
+  EXPECT_EQ(BlockedMotions(mask), "travel forward, boom down, hoist up");
+  EXPECT_EQ(BlockedMotions(static_cast<int32_t>(BlockBit(crane::kSlew, -1))), "slew right");
+}
+
+TEST(CraneFiguresTest, UnitsAtTheEdge) {
+  const auto c = testing::CraneState(1, "tail");  // 200 t at the hook, 200 t rated
+  const CraneFigures f = FiguresOf(c);
+  EXPECT_NEAR(f.hook_load_t, 200.0, 1e-9);
+  EXPECT_NEAR(f.rated_capacity_t, 200.0, 1e-9);
+  EXPECT_EQ(f.lmi_level, Level::kDanger);
+  EXPECT_NEAR(f.boom_angle_deg, 57.29577951308232, 1e-9);
+  EXPECT_NEAR(f.slew_deg, 0.5 * 57.29577951308232, 1e-9);
+  EXPECT_NEAR(f.cable_angle_deg, 0.02 * 57.29577951308232, 1e-9);
+  EXPECT_EQ(f.travel_m, 3.0);
+  const LoadFigures l = LoadFiguresOf(WorldState(1.0));
+  EXPECT_NEAR(l.tilt_deg, 0.7 * 57.29577951308232, 1e-9);
+  EXPECT_EQ(l.clearance_m, 1.25);
+  EXPECT_EQ(l.speed_m_s, 0.12);
+  EXPECT_NEAR(l.supported_pct, 35.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace rig::console

@@ -1,0 +1,97 @@
+// Live input end to end: the test publishes a make-test-log replay on LCM (udpm, ttl 0, its own
+// port) at its recorded pace while render-proc --headless listens, takes a screenshot at
+// sim time 2 s and publishes heartbeats. Skipped where UDP multicast does not loop back.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <lcm/lcm-cpp.hpp>
+#include <string>
+#include <thread>
+
+#include "crane_msgs/lcmt_heartbeat.hpp"
+
+namespace {
+
+const std::string kOut = RENDER_TEST_OUT_DIR;
+const std::string kTag = std::to_string(getpid());
+// A port of its own so that a rig running on the same host is not disturbed.
+const std::string kUrl = "udpm://239.255.76.67:" + std::to_string(17000 + getpid() % 1000) + "?ttl=0";
+
+struct HeartbeatCounter {
+  int count = 0;
+  int64_t rejected = -1;
+  void Handle(const lcm::ReceiveBuffer*, const std::string&, const crane_msgs::lcmt_heartbeat* hb) {
+    if (hb->process == "render-proc") {
+      ++count;
+      rejected = hb->rejected_packets;
+    }
+  }
+};
+
+bool MulticastLoopsBack(lcm::LCM* lcm) {
+  int received = 0;
+  auto* sub = lcm->subscribeFunction<int*>(
+      "probe", [](const lcm::ReceiveBuffer*, const std::string&, int* n) { ++*n; }, &received);
+  const uint8_t byte = 0;
+  for (int i = 0; i < 5 && received == 0; ++i) {
+    lcm->publish("probe", &byte, 1);
+    lcm->handleTimeout(200);
+  }
+  lcm->unsubscribe(sub);
+  return received > 0;
+}
+
+TEST(LiveTest, ScreenshotFromLiveStatesAndHeartbeats) {
+  lcm::LCM lcm(kUrl);
+  if (!lcm.good() || !MulticastLoopsBack(&lcm)) GTEST_SKIP() << "no multicast loopback for " << kUrl;
+  const std::string log = kOut + "/live_" + kTag + ".lcm";
+  const std::string png = kOut + "/live.png";
+  std::remove(png.c_str());
+  ASSERT_EQ(std::system((std::string(MAKE_TEST_LOG_BIN) + " --out " + log + " 2>/dev/null").c_str()), 0);
+  HeartbeatCounter heartbeats;
+  lcm.subscribe("heartbeat", &HeartbeatCounter::Handle, &heartbeats);
+
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    execl(RENDER_PROC_BIN, RENDER_PROC_BIN, "--headless", "--lcm-url", kUrl.c_str(), "--screenshot", png.c_str(),
+          "--at", "2.0", "--timeout-s", "20", "--width", "320", "--height", "180", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let it subscribe
+  // A malformed packet first: it must be counted and survived.
+  const std::string junk(64, '\x5a');
+  lcm.publish("world_state", junk.data(), static_cast<unsigned>(junk.size()));
+  lcm::LogFile replay(log, "r");
+  ASSERT_TRUE(replay.good());
+  const auto start = std::chrono::steady_clock::now();
+  int64_t first_timestamp = -1;
+  int status = 0;
+  bool exited = false;
+  while (const lcm::LogEvent* event = replay.readNextEvent()) {
+    if (first_timestamp < 0) first_timestamp = event->timestamp;
+    std::this_thread::sleep_until(start + std::chrono::microseconds(event->timestamp - first_timestamp));
+    lcm.publish(event->channel, event->data, static_cast<unsigned>(event->datalen));
+    lcm.handleTimeout(0);
+    if (waitpid(child, &status, WNOHANG) == child) {
+      exited = true;
+      break;
+    }
+  }
+  if (!exited) waitpid(child, &status, 0);
+  while (lcm.handleTimeout(50) > 0) {
+  }
+  std::remove(log.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  FILE* f = std::fopen(png.c_str(), "rb");
+  ASSERT_NE(f, nullptr) << "no screenshot written";
+  std::fclose(f);
+  EXPECT_GE(heartbeats.count, 2);  // 2 Hz for the ~2 s it ran
+  EXPECT_GE(heartbeats.rejected, 1);
+}
+
+}  // namespace

@@ -1,0 +1,441 @@
+#!/usr/bin/env python3
+"""rig_launcher.py: one command for a whole training session of the dual-crane rig.
+
+Starts, watches and stops the rig's processes and leaves one folder with everything the
+session produced:
+
+    lcm-logger        records every channel to OUT/session.lcmlog          (roles all, physics)
+    physics-proc      the real-time physics service -> OUT/physics_summary.json  (all, physics)
+    operator-console  main crane at station-a, tail crane at station-b
+                      -> OUT/console_<station>.json                         (all, station-x)
+    render-proc       one per station (cab camera of its crane)             (all, station-x)
+
+Network: by default the launcher re-executes itself inside a private network namespace
+(tools/netns/run_private.sh: loopback only, multicast routed on lo) and all traffic uses
+udpm://239.255.76.67:7667?ttl=0 there: nothing can reach a real interface. With --lcm-url it
+joins that network as given (ttl must be 0 or 1); this is how separate station machines, or
+the namespaces of tools/netns/lan.sh, run one role each (--role physics | station-a | station-b).
+
+Display: with $DISPLAY set and no --headless, consoles and renderers open windows (consoles
+without a script unless --scripted), and the sim runs in real time (--time-scale 1). Otherwise
+headless: scripted trainees run configs/plans/tailing_lift.yaml, the sim runs 8x faster than
+the wall clock, each station's renderer takes one live screenshot (sim t = 150 s, mid-tail),
+and at the end render-proc replays the recorded log for screenshots from the orbit and both cab
+cameras: lying (t = 5 s), mid-tail (150 s), vertical just before the slew and set down at the
+end (times found in the log's world states).
+
+The session ends when physics-proc exits (the lift ended: it stops by itself a few sim seconds
+after the vessel stands on its foundation) or, for a station role, when its console exits; on
+Ctrl-C / SIGTERM; when a console fails its plan; when the log stops growing (a stalled rig);
+or at --timeout-s (default 240 s wall, screenshots included). Stopping: SIGINT to consoles and
+renderers, then physics-proc (so that it writes its summary), then lcm-logger; each group gets
+5 s before SIGKILL. A second Ctrl-C skips the waiting.
+
+Exit status: 0 only if physics-proc reports lift_ended and exploded=false (roles all and
+physics) or the console's plan ended with exit 0 (station roles); 1 otherwise; 2 on bad
+arguments. Python 3 standard library only.
+"""
+import argparse
+import datetime
+import json
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+import rig_lcmlog  # noqa: E402  (tools/rig_lcmlog.py)
+
+PRIVATE_URL = "udpm://239.255.76.67:7667?ttl=0"
+STATIONS = {  # station -> (crane, render camera)
+    "station-a": ("main", "cab-main"),
+    "station-b": ("tail", "cab-tail"),
+}
+LIVE_SCREENSHOT_AT_S = 150.0  # mid-tail: the vessel at roughly 45 degrees
+REPLAY_CAMERAS = ("orbit", "cab-main", "cab-tail")
+STOP_GRACE_S = 5.0            # SIGINT -> SIGKILL
+POLL_S = 0.1
+STALL_S = 15.0                # log not growing this long while physics runs: stalled
+CONSOLE_GRACE_S = 20.0        # after physics ended, consoles get this long to end their plans
+PHYSICS_GRACE_S = 15.0        # after both consoles ended, physics gets this long to end the lift
+
+
+class Launcher:
+    def __init__(self, args):
+        self.args = args
+        self.out = args.out
+        self.children = []          # Child, in start order
+        self.stop_reason = None
+        self.signals = 0
+        self.start = time.monotonic()
+        self.deadline = self.start + args.timeout_s
+        self.log_file = None
+
+    # ------------------------------------------------------------ logging
+
+    def log(self, text):
+        line = f"[{time.monotonic() - self.start:7.2f} s] {text}"
+        print(line, flush=True)
+        if self.log_file:
+            self.log_file.write(line + "\n")
+            self.log_file.flush()
+
+    # ------------------------------------------------------------ processes
+
+    def spawn(self, name, argv, group):
+        """Starts one child in its own session (a terminal's Ctrl-C reaches only the launcher,
+        which then stops the children in order). Output goes to OUT/<name>.log."""
+        out = open(os.path.join(self.out, name + ".log"), "wb")
+        self.log(f"start {name}: {' '.join(argv)}")
+        proc = subprocess.Popen(argv, stdin=subprocess.DEVNULL, stdout=out, stderr=subprocess.STDOUT,
+                                start_new_session=True, cwd=REPO)
+        out.close()
+        child = Child(name, argv, proc, group)
+        self.children.append(child)
+        return child
+
+    def stop_group(self, group):
+        procs = [c for c in self.children if c.group == group and c.proc.poll() is None]
+        if not procs:
+            return
+        for c in procs:
+            self.log(f"stop {c.name} (SIGINT)")
+            c.stopped_by_us = True
+            try:
+                c.proc.send_signal(signal.SIGINT)
+            except ProcessLookupError:
+                pass
+        end = time.monotonic() + (STOP_GRACE_S if self.signals < 2 else 0.0)
+        while time.monotonic() < end and any(c.proc.poll() is None for c in procs):
+            time.sleep(0.05)
+        for c in procs:
+            if c.proc.poll() is None:
+                self.log(f"{c.name} still running after {STOP_GRACE_S:.0f} s: SIGKILL")
+                c.proc.kill()
+                c.proc.wait()
+
+    def stop_all(self):
+        for group in ("station", "physics", "logger"):
+            if group == "logger":
+                time.sleep(0.3)  # let the last messages reach the logger
+            self.stop_group(group)
+        for c in self.children:
+            if c.reported is False:
+                c.reported = True
+                self.log(f"{c.name} exited with {c.proc.returncode}")
+
+    def on_signal(self, signum, _frame):
+        self.signals += 1
+        if self.stop_reason is None:
+            self.stop_reason = f"signal {signal.Signals(signum).name}"
+
+    # ------------------------------------------------------------ commands
+
+    def binary(self, relpath):
+        path = os.path.join(self.args.build_dir, relpath)
+        if not os.access(path, os.X_OK):
+            raise SystemExit(f"rig_launcher: {path} is not built (cmake --build {self.args.build_dir})")
+        return path
+
+    def physics_argv(self):
+        a = self.args
+        return [self.binary("physics-proc/physics-proc"), "--scenario", a.scenario, "--lcm-url", a.lcm_url,
+                "--watchdog-ms", str(a.watchdog_ms), "--time-scale", str(a.time_scale),
+                "--end-after-set-down-s", str(a.end_after_set_down_s),
+                "--summary", os.path.join(self.out, "physics_summary.json"), "--station", "physics"]
+
+    def console_argv(self, station):
+        a = self.args
+        crane, _ = STATIONS[station]
+        argv = [self.binary("operator-console/operator-console"), "--crane", crane, "--station", station,
+                "--lcm-url", a.lcm_url, "--scenario", a.scenario,
+                "--summary", os.path.join(self.out, f"console_{station}.json")]
+        if a.headless:
+            argv += ["--headless", "--script", a.plan, "--duration-s", str(int(a.timeout_s))]
+        elif a.scripted:
+            argv += ["--script", a.plan]
+        return argv
+
+    def render_argv(self, station):
+        a = self.args
+        _, camera = STATIONS[station]
+        argv = [self.binary("render-proc/render-proc"), "--lcm-url", a.lcm_url, "--camera", camera]
+        if a.headless:
+            shot = os.path.join(self.out, f"live_{station}_{camera}_t{LIVE_SCREENSHOT_AT_S:.0f}.png")
+            argv += ["--headless", "--screenshot", shot, "--at", str(LIVE_SCREENSHOT_AT_S),
+                     "--timeout-s", str(int(a.timeout_s)), "--width", "960", "--height", "540"]
+        return argv
+
+    def logger_argv(self):
+        lcm_logger = shutil.which("lcm-logger")
+        if not lcm_logger:
+            raise SystemExit("rig_launcher: lcm-logger not found (Debian package liblcm-bin)")
+        return [lcm_logger, f"--lcm-url={self.args.lcm_url}", "-q", os.path.join(self.out, "session.lcmlog")]
+
+    def plan_commands(self):
+        """(name, argv, group) in start order: the logger first so that it records everything."""
+        role = self.args.role
+        cmds = []
+        if role in ("all", "physics"):
+            cmds.append(("lcm-logger", self.logger_argv(), "logger"))
+            cmds.append(("physics-proc", self.physics_argv(), "physics"))
+        for station in STATIONS:
+            if role in ("all", station):
+                cmds.append((f"console_{station}", self.console_argv(station), "station"))
+                if not self.args.no_render:
+                    cmds.append((f"render_{station}", self.render_argv(station), "station"))
+        return cmds
+
+    # ------------------------------------------------------------ watching
+
+    def child(self, name):
+        return next((c for c in self.children if c.name == name), None)
+
+    def watch(self):
+        physics = self.child("physics-proc")
+        logger = self.child("lcm-logger")
+        consoles = [c for c in self.children if c.name.startswith("console_")]
+        log_path = os.path.join(self.out, "session.lcmlog")
+        last_size, last_growth = -1, time.monotonic()
+        physics_ended_at = consoles_ended_at = None
+        while self.stop_reason is None:
+            now = time.monotonic()
+            if now > self.deadline:
+                self.stop_reason = f"timeout ({self.args.timeout_s:.0f} s)"
+                break
+            for c in self.children:
+                rc = c.proc.poll()
+                if rc is not None and c.reported is False:
+                    c.reported = True
+                    self.log(f"{c.name} exited with {rc}")
+            if physics is not None and physics.proc.poll() is not None:
+                if physics_ended_at is None:
+                    physics_ended_at = now
+                if all(c.proc.poll() is not None for c in consoles) or now - physics_ended_at > CONSOLE_GRACE_S:
+                    self.stop_reason = f"physics-proc ended ({physics.proc.returncode})"
+                    break
+            for c in consoles:
+                rc = c.proc.poll()
+                if rc is not None and rc != 0 and physics_ended_at is None:
+                    self.stop_reason = f"{c.name} failed ({rc})"
+                if rc == 0 and not self.args.headless and not self.args.scripted and physics is not None:
+                    self.stop_reason = f"{c.name} closed by its operator"
+            if self.stop_reason:
+                break
+            if consoles and all(c.proc.poll() is not None for c in consoles):
+                if physics is None:
+                    self.stop_reason = "console ended"
+                    break
+                consoles_ended_at = consoles_ended_at or now
+                if now - consoles_ended_at > PHYSICS_GRACE_S:
+                    self.stop_reason = "consoles ended their plans; physics-proc did not end the lift"
+                    break
+            if logger is not None and physics is not None and physics.proc.poll() is None:
+                size = os.path.getsize(log_path) if os.path.exists(log_path) else 0
+                if size != last_size:
+                    last_size, last_growth = size, now
+                elif now - last_growth > STALL_S:
+                    self.stop_reason = f"stalled: {log_path} did not grow for {STALL_S:.0f} s"
+                    break
+            time.sleep(POLL_S)
+        self.log(f"session ends: {self.stop_reason}")
+
+    # ------------------------------------------------------------ after the session
+
+    def screenshots(self):
+        log_path = os.path.join(self.out, "session.lcmlog")
+        if not os.path.exists(log_path) or os.path.getsize(log_path) == 0:
+            self.log("no session log: no screenshots")
+            return []
+        try:
+            line = rig_lcmlog.timeline(log_path, rig_lcmlog.Decoder())
+        except (OSError, ValueError) as e:
+            self.log(f"cannot read {log_path}: {e}")
+            return []
+        self.log(f"timeline (sim s): {json.dumps(line)}")
+        with open(os.path.join(self.out, "timeline.json"), "w") as f:
+            json.dump(line, f, indent=1)
+        if line["first"] is None:
+            return []
+        first, last = line["first"], line["last"]
+        times = [("lying", 5.0), ("mid-tail", 150.0)]
+        if line["before_slew"] is not None:
+            times.append(("vertical", line["before_slew"]))
+        times.append(("set-down", last - 0.5))
+        render = self.binary("render-proc/render-proc")
+        shots = []
+        for label, t in times:
+            t = min(max(t, first + 0.2), last - 0.2)
+            for camera in REPLAY_CAMERAS:
+                remaining = self.deadline - time.monotonic()
+                if remaining < 5:
+                    self.log(f"out of time (--timeout-s): screenshot {label} {camera} skipped")
+                    continue
+                png = os.path.join(self.out, f"shot_{camera}_{t:.0f}.png")
+                argv = [render, "--log", log_path, "--headless", "--screenshot", png, "--at", f"{t:.3f}",
+                        "--camera", camera, "--timeout-s", str(int(min(60, remaining)))]
+                try:
+                    r = subprocess.run(argv, stdin=subprocess.DEVNULL, capture_output=True, text=True,
+                                       timeout=min(90, remaining), cwd=REPO)
+                    ok = r.returncode == 0 and os.path.exists(png)
+                    detail = r.stderr.strip().splitlines()[-1:] if r.stderr else []
+                except subprocess.TimeoutExpired:
+                    ok, detail = False, ["timed out"]
+                self.log(f"screenshot {label} t={t:.1f} s {camera}: {'ok ' + png if ok else 'FAILED'} "
+                         f"{' '.join(detail)}")
+                if ok:
+                    shots.append(png)
+        return shots
+
+    def report(self):
+        """Prints the human summary; returns the exit status."""
+        summary_path = os.path.join(self.out, "physics_summary.json")
+        result = {"stop_reason": self.stop_reason, "role": self.args.role, "out": self.out,
+                  "children": {c.name: c.proc.returncode for c in self.children}}
+        ok = True
+        if self.args.role in ("all", "physics"):
+            try:
+                s = json.load(open(summary_path))
+            except (OSError, ValueError) as e:
+                self.log(f"no physics summary ({e})")
+                s = None
+            if s is None:
+                ok = False
+            else:
+                ended, exploded = bool(s.get("lift_ended")), bool(s.get("exploded"))
+                ok = ended and not exploded
+                load = s.get("load", {})
+                self.log(f"lift {'COMPLETED' if ended else 'NOT completed'}: {s.get('sim_time_s', 0):.1f} s sim in "
+                         f"{s.get('wall_time_s', 0):.1f} s wall (time scale {s.get('time_scale', '?')}), "
+                         f"exploded={exploded}, collisions {s.get('collisions')}")
+                self.log(f"  load: final tilt {load.get('final_tilt_deg', float('nan')):.2f} deg, "
+                         f"set-down error {load.get('set_down_error_m', float('nan')):.3f} m")
+                for c in s.get("cranes", []):
+                    self.log(f"  {c.get('name'):>5}: peak {c.get('max_capacity_pct', 0):.1f} % of chart "
+                             f"({c.get('max_hook_load_kN', 0):.0f} kN), released at {c.get('released_at_s', 0):.1f} s")
+                self.log(f"  link losses {s.get('link_losses')}, overruns {s.get('overruns')}, "
+                         f"rejected packets {s.get('rejected_packets')}, commands rejected {s.get('commands_rejected')}")
+                result["physics"] = {"lift_ended": ended, "exploded": exploded,
+                                     "final_tilt_deg": load.get("final_tilt_deg"),
+                                     "set_down_error_m": load.get("set_down_error_m")}
+        for station in STATIONS:
+            c = self.child(f"console_{station}")
+            if c is None:
+                continue
+            self.log(f"  {station} console exited with {c.proc.returncode}")
+            if self.args.role == station and c.proc.returncode != 0:
+                ok = False
+        result["ok"] = ok
+        with open(os.path.join(self.out, "launcher_summary.json"), "w") as f:
+            json.dump(result, f, indent=1)
+        self.log(f"session {'OK' if ok else 'FAILED'}; everything is in {self.out}/")
+        return 0 if ok else 1
+
+    def run(self):
+        os.makedirs(self.out, exist_ok=True)
+        self.log_file = open(os.path.join(self.out, "launcher.log"), "a")
+        a = self.args
+        self.log(f"rig_launcher: role {a.role}, {'headless' if a.headless else 'windowed'}, url {a.lcm_url}"
+                 f"{' (private network namespace)' if a.private_netns_inner else ''}, time scale {a.time_scale}")
+        for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
+            signal.signal(sig, self.on_signal)
+        try:
+            for name, argv, group in self.plan_commands():
+                if self.stop_reason:
+                    break
+                self.spawn(name, argv, group)
+                if group == "logger":
+                    time.sleep(0.3)  # subscribed before the first message
+            self.watch()
+        finally:
+            self.stop_all()
+        if a.headless and a.role in ("all", "physics") and not a.no_screenshots:
+            self.screenshots()
+        return self.report()
+
+
+class Child:
+    def __init__(self, name, argv, proc, group):
+        self.name, self.argv, self.proc, self.group = name, argv, proc, group
+        self.stopped_by_us = False
+        self.reported = False
+
+
+def url_ttl(url):
+    m = re.search(r"[?&]ttl=(\d+)", url)
+    return int(m.group(1)) if m else 0  # LCM's udpm default ttl is 0
+
+
+def parse_args(argv):
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                epilog="See the header of tools/rig_launcher.py for the details.")
+    p.add_argument("--role", choices=("all", "physics", "station-a", "station-b"), default="all")
+    p.add_argument("--lcm-url", help="join this LCM network (ttl 0 or 1) instead of a private namespace")
+    p.add_argument("--headless", action="store_true", help="no windows even with $DISPLAY")
+    p.add_argument("--scripted", action="store_true", help="windowed consoles run the plan too")
+    p.add_argument("--time-scale", type=float, help="sim seconds per wall second (8 headless, 1 windowed)")
+    p.add_argument("--timeout-s", type=float, default=240.0, help="bound on the whole run, wall seconds")
+    p.add_argument("--out", help="session folder (default out/session-<timestamp>)")
+    p.add_argument("--build-dir", default=os.environ.get("RIG_BUILD_DIR", os.path.join(REPO, "build")))
+    p.add_argument("--scenario", default="configs/tailing_lift.yaml")
+    p.add_argument("--plan", default="configs/plans/tailing_lift.yaml")
+    p.add_argument("--watchdog-ms", type=float, default=500.0)
+    p.add_argument("--end-after-set-down-s", type=float, default=5.0,
+                   help="physics-proc ends the lift this long (sim) after the vessel stands set down")
+    p.add_argument("--no-render", action="store_true", help="start no render-proc")
+    p.add_argument("--no-screenshots", action="store_true", help="no replay screenshots at the end")
+    p.add_argument("--dry-run", action="store_true", help="print the commands and exit")
+    p.add_argument("--private-netns-inner", action="store_true", help=argparse.SUPPRESS)
+    a = p.parse_args(argv)
+    if not a.headless and not os.environ.get("DISPLAY"):
+        a.headless = True
+    if a.time_scale is None:
+        a.time_scale = 8.0 if a.headless else 1.0
+    if not (0.01 <= a.time_scale <= 100):
+        p.error("--time-scale must be in [0.01, 100]")
+    if a.timeout_s <= 0:
+        p.error("--timeout-s must be > 0")
+    if a.lcm_url is not None and url_ttl(a.lcm_url) > 1:
+        p.error(f"--lcm-url {a.lcm_url}: ttl must be 0 or 1 (the rig stays on its own LAN)")
+    a.build_dir = os.path.abspath(a.build_dir)
+    for name in ("scenario", "plan"):
+        path = getattr(a, name)
+        if not os.path.isabs(path) and not os.path.exists(path) and os.path.exists(os.path.join(REPO, path)):
+            setattr(a, name, os.path.join(REPO, path))
+        setattr(a, name, os.path.abspath(getattr(a, name)))
+    if a.out is None:
+        stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
+        a.out = os.path.join(REPO, "out", f"session-{stamp}")
+    a.out = os.path.abspath(a.out)
+    return a
+
+
+def main(argv):
+    args = parse_args(argv)
+    if args.lcm_url is None and not args.dry_run:
+        # Re-exec inside a private network namespace; the launcher keeps its pid (unshare
+        # without --fork), so Ctrl-C and SIGTERM still reach it.
+        runner = os.path.join(HERE, "netns", "run_private.sh")
+        inner = [sys.executable, os.path.abspath(__file__)] + argv + [
+            "--lcm-url", PRIVATE_URL, "--private-netns-inner", "--out", args.out]
+        if args.headless and "--headless" not in argv:
+            inner.append("--headless")
+        sys.stdout.flush()
+        os.execv(runner, [runner] + inner)
+    if args.lcm_url is None:
+        args.lcm_url = PRIVATE_URL
+    launcher = Launcher(args)
+    if args.dry_run:
+        for name, cmd, _ in launcher.plan_commands():
+            print(f"{name}: {' '.join(cmd)}")
+        return 0
+    return launcher.run()
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,415 @@
+#!/usr/bin/env python3
+"""rig_lcmlog.py: read lcm-logger files and decode the rig's crane_msgs types, stdlib only.
+
+Used by tools/rig_launcher.py (screenshot times) and tests/integration (assertions on the
+recorded session). The message layouts are read from lcmtypes/*.lcm at run time, so a field
+added there is picked up without editing this file; each type's fingerprint is computed the
+way lcm-gen computes it (checked against the generated headers: see `selftest`), so packets of
+another type or with a wrong fingerprint are told apart from the rig's own, and a body that
+does not decode to exactly its length is dropped (the log of a hostile-packet drill holds many).
+
+lcm-logger file format: a sequence of events, all big-endian:
+    uint32 sync 0xEDA1DA01, int64 event number, int64 timestamp (wall, microseconds),
+    int32 channel length, int32 data length, channel bytes, data bytes.
+LCM encoding: 8-byte fingerprint, then the fields in order; integers and IEEE floats
+big-endian, boolean as int8, string as int32 length (including the NUL) + bytes + NUL, nested
+structs without their own fingerprint.
+
+Command line (each prints JSON on stdout):
+    rig_lcmlog.py summary LOG          channels, counts, heartbeat senders, command stations
+    rig_lcmlog.py timeline LOG         sim times of the lift's phases (for screenshots)
+    rig_lcmlog.py hold-latency LOG --station S --crane-index N
+                                       last command of S -> first world_state with that crane
+                                       held (control_state 1), both as logged (wall)
+    rig_lcmlog.py owners LOG --crane-index N    owner_station values seen in world states
+    rig_lcmlog.py selftest [HEADER_DIR] fingerprints vs the generated C++ headers
+"""
+import argparse
+import collections
+import glob
+import json
+import math
+import os
+import re
+import struct
+import sys
+
+SYNC = 0xEDA1DA01
+EVENT_HEADER = struct.Struct(">IqqII")  # sync, event number, timestamp us, channel len, data len
+MAX_FIELD_BYTES = 1 << 24  # a sane bound for one logged event (LCM's own limit is far lower)
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+DEFAULT_LCMTYPES = os.path.join(HERE, "..", "lcmtypes")
+
+# channel -> message type (libs/transport/channels.h)
+CHANNEL_TYPES = {
+    "world_state": "lcmt_world_state",
+    "scene_description": "lcmt_scene_description",
+    "operator_command": "lcmt_operator_command",
+    "events": "lcmt_alarm",
+    "heartbeat": "lcmt_heartbeat",
+}
+
+PRIMITIVES = {
+    "int8_t": struct.Struct(">b"), "int16_t": struct.Struct(">h"), "int32_t": struct.Struct(">i"),
+    "int64_t": struct.Struct(">q"), "byte": struct.Struct(">B"), "boolean": struct.Struct(">b"),
+    "float": struct.Struct(">f"), "double": struct.Struct(">d"),
+}
+
+
+# ---------------------------------------------------------------- log file
+
+def read_log(path, channels=None):
+    """Yields (timestamp_us, channel, data) for every event of an lcm-logger file.
+
+    A truncated last event (the logger killed mid-write) ends the iteration quietly; a bad sync
+    word raises ValueError naming the offset.
+    """
+    with open(path, "rb") as f:
+        offset = 0
+        while True:
+            head = f.read(EVENT_HEADER.size)
+            if len(head) < EVENT_HEADER.size:
+                return
+            sync, _number, utime, clen, dlen = EVENT_HEADER.unpack(head)
+            if sync != SYNC:
+                raise ValueError(f"{path}: bad sync word 0x{sync:08x} at byte {offset}")
+            if clen > 4096 or dlen > MAX_FIELD_BYTES:
+                raise ValueError(f"{path}: implausible event sizes {clen}/{dlen} at byte {offset}")
+            channel = f.read(clen)
+            data = f.read(dlen)
+            if len(channel) < clen or len(data) < dlen:
+                return
+            offset += EVENT_HEADER.size + clen + dlen
+            name = channel.decode("utf-8", "replace")
+            if channels is None or name in channels:
+                yield utime, name, data
+
+
+# ---------------------------------------------------------------- .lcm files
+
+class Member:
+    def __init__(self, type_name, name, dims):
+        self.type_name = type_name  # primitive name or struct name without package
+        self.name = name
+        self.dims = dims            # list of (mode, size): mode 0 const (size int text), 1 var
+
+
+def _strip_comments(text):
+    text = re.sub(r"/\*.*?\*/", " ", text, flags=re.S)
+    return re.sub(r"//[^\n]*", " ", text)
+
+
+def parse_lcm_dir(directory=DEFAULT_LCMTYPES):
+    """{struct name: [Member]} from every .lcm file of directory (the subset of the LCM language
+    the rig uses: one package, structs of primitives, strings, nested structs, arrays)."""
+    types = {}
+    for path in sorted(glob.glob(os.path.join(directory, "*.lcm"))):
+        text = _strip_comments(open(path).read())
+        for m in re.finditer(r"struct\s+(\w+)\s*\{(.*?)\}", text, flags=re.S):
+            members = []
+            for decl in m.group(2).split(";"):
+                decl = decl.strip()
+                if not decl:
+                    continue
+                if decl.startswith("const "):
+                    continue
+                dm = re.match(r"([\w.]+)\s+(\w+)\s*((?:\[\s*\w+\s*\]\s*)*)$", decl)
+                if not dm:
+                    raise ValueError(f"{path}: cannot parse member '{decl}'")
+                type_name = dm.group(1).split(".")[-1]
+                dims = []
+                for size in re.findall(r"\[\s*(\w+)\s*\]", dm.group(3)):
+                    dims.append((0 if size.isdigit() else 1, size))
+                members.append(Member(type_name, dm.group(2), dims))
+            types[m.group(1)] = members
+    if not types:
+        raise ValueError(f"no .lcm structs under {directory}")
+    return types
+
+
+# ---------------------------------------------------------------- fingerprints (as lcm-gen)
+
+def _s64(v):
+    v &= (1 << 64) - 1
+    return v - (1 << 64) if v >> 63 else v
+
+
+def _hash_update(v, c):
+    return _s64(((v << 8) ^ (v >> 55)) + c)  # v is signed: >> is arithmetic, as in lcmgen.c
+
+
+def _hash_string(v, s):
+    v = _hash_update(v, len(s))
+    for ch in s.encode():
+        v = _hash_update(v, ch if ch < 128 else ch - 256)
+    return v
+
+
+def base_hash(members):
+    v = 0x12345678
+    for m in members:
+        v = _hash_string(v, m.name)
+        if m.type_name in PRIMITIVES or m.type_name == "string":
+            v = _hash_string(v, m.type_name)
+        v = _hash_update(v, len(m.dims))
+        for mode, size in m.dims:
+            v = _hash_update(v, mode)
+            v = _hash_string(v, size)
+    return v
+
+
+def fingerprint(types, name, parents=()):
+    """The 64-bit fingerprint of struct `name` as unsigned int (getHash() of the C++ code)."""
+    if name in parents:
+        return 0
+    h = base_hash(types[name]) & ((1 << 64) - 1)
+    seen = []
+    for m in types[name]:
+        if m.type_name in types and m.type_name not in seen:
+            seen.append(m.type_name)
+    for child in seen:
+        h = (h + fingerprint(types, child, parents + (name,))) & ((1 << 64) - 1)
+    return ((h << 1) + ((h >> 63) & 1)) & ((1 << 64) - 1)
+
+
+# ---------------------------------------------------------------- decoding
+
+class DecodeError(Exception):
+    pass
+
+
+class Decoder:
+    """Decodes the rig's types from the .lcm definitions. decode(type, data) -> dict, or
+    raises DecodeError (wrong fingerprint, short or long body, absurd counts, bad string)."""
+
+    MAX_COUNT = 100000
+
+    def __init__(self, lcmtypes_dir=DEFAULT_LCMTYPES):
+        self.types = parse_lcm_dir(lcmtypes_dir)
+        self.fingerprints = {n: fingerprint(self.types, n) for n in self.types}
+
+    def decode(self, type_name, data):
+        if len(data) < 8:
+            raise DecodeError("shorter than a fingerprint")
+        (fp,) = struct.unpack_from(">Q", data, 0)
+        if fp != self.fingerprints[type_name]:
+            raise DecodeError(f"fingerprint 0x{fp:016x} is not {type_name}")
+        value, pos = self._struct(type_name, data, 8)
+        if pos != len(data):
+            raise DecodeError(f"{len(data) - pos} trailing bytes")
+        return value
+
+    def decode_channel(self, channel, data):
+        """The message of a rig channel, or None if it is not a valid one of its type."""
+        type_name = CHANNEL_TYPES.get(channel)
+        if type_name is None:
+            return None
+        try:
+            return self.decode(type_name, data)
+        except (DecodeError, struct.error, UnicodeDecodeError, OverflowError):
+            return None
+
+    def _struct(self, name, data, pos):
+        out = {}
+        for m in self.types[name]:
+            out[m.name], pos = self._member(m, out, data, pos, 0)
+        return out, pos
+
+    def _member(self, m, fields, data, pos, dim):
+        if dim < len(m.dims):
+            mode, size = m.dims[dim]
+            n = int(size) if mode == 0 else fields.get(size)
+            if not isinstance(n, int) or n < 0 or n > self.MAX_COUNT:
+                raise DecodeError(f"bad count {n} for {m.name}")
+            items = []
+            for _ in range(n):
+                v, pos = self._member(m, fields, data, pos, dim + 1)
+                items.append(v)
+            return items, pos
+        t = m.type_name
+        if t == "string":
+            (n,) = struct.unpack_from(">i", data, pos)
+            pos += 4
+            if n < 1 or pos + n > len(data) or data[pos + n - 1] != 0:
+                raise DecodeError(f"bad string length {n} for {m.name}")
+            return data[pos:pos + n - 1].decode("utf-8"), pos + n
+        if t in PRIMITIVES:
+            s = PRIMITIVES[t]
+            return s.unpack_from(data, pos)[0], pos + s.size
+        if t in self.types:
+            return self._struct(t, data, pos)
+        raise DecodeError(f"unknown type {t}")
+
+
+def messages(path, decoder, channels=None):
+    """Yields (timestamp_us, channel, message dict) for every valid rig message in the log."""
+    for utime, channel, data in read_log(path, channels):
+        msg = decoder.decode_channel(channel, data)
+        if msg is not None:
+            yield utime, channel, msg
+
+
+# ---------------------------------------------------------------- analyses
+
+def summarize(path, decoder):
+    """Counts per channel (all events and valid ones), heartbeat senders, command stations."""
+    events = collections.Counter()
+    valid = collections.Counter()
+    heartbeats = collections.Counter()
+    commands = collections.Counter()
+    first_us = last_us = None
+    world_sim = [None, None]
+    for utime, channel, data in read_log(path):
+        events[channel] += 1
+        first_us = utime if first_us is None else first_us
+        last_us = utime
+        msg = decoder.decode_channel(channel, data)
+        if msg is None:
+            continue
+        valid[channel] += 1
+        if channel == "heartbeat":
+            heartbeats[f"{msg['process']}/{msg['station_id']}"] += 1
+        elif channel == "operator_command":
+            commands[msg["station_id"]] += 1
+        elif channel == "world_state":
+            t = msg["utime"] * 1e-6
+            world_sim[0] = t if world_sim[0] is None else world_sim[0]
+            world_sim[1] = t
+    return {
+        "events": dict(events), "valid": dict(valid), "heartbeats": dict(heartbeats),
+        "command_stations": dict(commands),
+        "wall_span_s": (last_us - first_us) * 1e-6 if first_us is not None else 0.0,
+        "world_sim_span_s": world_sim,
+    }
+
+
+def timeline(path, decoder):
+    """Sim times of the lift's phases, from the world states:
+    first/last: first and last world state; vertical: first tilt above 88 deg;
+    before_slew: the last world state before the main crane's slew starts after vertical
+    (|slew rate| > 0.002 rad/s), else the last vertical one; set_down: first time the load stands
+    (tilt > 80 deg) with more than 90 % of its weight on supports; released: tail's rigging 0."""
+    out = {"first": None, "last": None, "vertical": None, "before_slew": None,
+           "set_down": None, "released": None, "max_tilt_deg": 0.0}
+    last_vertical_still = None
+    slewing_seen = False
+    for _, _, ws in messages(path, decoder, {"world_state"}):
+        t = ws["utime"] * 1e-6
+        tilt = math.degrees(ws["load_tilt_rad"])
+        if not math.isfinite(t) or not math.isfinite(tilt):
+            continue
+        out["first"] = t if out["first"] is None else out["first"]
+        out["last"] = t
+        out["max_tilt_deg"] = max(out["max_tilt_deg"], tilt)
+        cranes = {c["crane_index"]: c for c in ws["cranes"]}
+        main, tail = cranes.get(0), cranes.get(1)
+        if tilt > 88.0 and out["vertical"] is None:
+            out["vertical"] = t
+        if out["vertical"] is not None and main is not None and not slewing_seen:
+            if abs(main["slew_rate_rad_s"]) > 0.002:
+                slewing_seen = True
+                out["before_slew"] = last_vertical_still
+            else:
+                last_vertical_still = t
+        if tail is not None and out["vertical"] is not None and out["released"] is None:
+            if tail["rigging_attached"] == 0:
+                out["released"] = t
+        if out["set_down"] is None and tilt > 80.0 and ws["load_supported_fraction"] > 0.9:
+            out["set_down"] = t
+    if out["before_slew"] is None:
+        out["before_slew"] = last_vertical_still
+    return out
+
+
+def hold_latency(path, decoder, station, crane_index):
+    """Last operator_command of `station` and the first world_state after it in which crane
+    `crane_index` is held (control_state 1), by the logger's wall timestamps."""
+    last_cmd_us = None
+    for utime, _, cmd in messages(path, decoder, {"operator_command"}):
+        if cmd["station_id"] == station:
+            last_cmd_us = utime
+    if last_cmd_us is None:
+        return {"error": f"no operator_command from {station}"}
+    out = {"last_command_us": last_cmd_us, "held_us": None, "held_sim_s": None}
+    for utime, _, ws in messages(path, decoder, {"world_state"}):
+        if utime <= last_cmd_us:
+            continue
+        for c in ws["cranes"]:
+            if c["crane_index"] == crane_index and c["control_state"] == 1:
+                out["held_us"] = utime
+                out["held_sim_s"] = ws["utime"] * 1e-6
+                out["latency_s"] = (utime - last_cmd_us) * 1e-6
+                return out
+    out["error"] = "crane never held after the last command"
+    return out
+
+
+def owners(path, decoder, crane_index):
+    """{owner_station: number of world states} for one crane."""
+    seen = collections.Counter()
+    for _, _, ws in messages(path, decoder, {"world_state"}):
+        for c in ws["cranes"]:
+            if c["crane_index"] == crane_index:
+                seen[c["owner_station"]] += 1
+    return dict(seen)
+
+
+def selftest(header_dir, decoder):
+    """Compares each computed base hash with the constant lcm-gen wrote into the header."""
+    result = {}
+    ok = True
+    for name, members in decoder.types.items():
+        path = os.path.join(header_dir, name + ".hpp")
+        if not os.path.exists(path):
+            continue
+        m = re.search(r"uint64_t hash = (0x[0-9a-f]+)LL", open(path).read())
+        if not m:
+            continue
+        expected = int(m.group(1), 16)
+        got = base_hash(members) & ((1 << 64) - 1)
+        result[name] = expected == got
+        ok = ok and expected == got
+    return ok, result
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--lcmtypes", default=DEFAULT_LCMTYPES, help="folder of the .lcm files")
+    sub = p.add_subparsers(dest="command", required=True)
+    for name in ("summary", "timeline"):
+        sub.add_parser(name).add_argument("log")
+    h = sub.add_parser("hold-latency")
+    h.add_argument("log")
+    h.add_argument("--station", required=True)
+    h.add_argument("--crane-index", type=int, default=0)
+    o = sub.add_parser("owners")
+    o.add_argument("log")
+    o.add_argument("--crane-index", type=int, default=0)
+    s = sub.add_parser("selftest")
+    s.add_argument("header_dir", nargs="?")
+    args = p.parse_args(argv)
+    decoder = Decoder(args.lcmtypes)
+    if args.command == "summary":
+        out = summarize(args.log, decoder)
+    elif args.command == "timeline":
+        out = timeline(args.log, decoder)
+    elif args.command == "hold-latency":
+        out = hold_latency(args.log, decoder, args.station, args.crane_index)
+    elif args.command == "owners":
+        out = owners(args.log, decoder, args.crane_index)
+    else:
+        header_dir = args.header_dir or next(iter(sorted(glob.glob(
+            os.path.join(HERE, "..", "build*", "lcmtypes", "include", "crane_msgs")))), None)
+        if header_dir is None:
+            print("selftest: no generated headers found; pass HEADER_DIR", file=sys.stderr)
+            return 2
+        ok, out = selftest(header_dir, decoder)
+        print(json.dumps(out, indent=1))
+        return 0 if ok and out else 1
+    print(json.dumps(out, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
