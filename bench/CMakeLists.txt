@@ -7,3 +7,8 @@ target_link_libraries(broad_phase_bench PRIVATE rig_physics benchmark::benchmark
 add_executable(rig_step_bench rig_step_bench.cc)
 target_link_libraries(rig_step_bench PRIVATE rig_config benchmark::benchmark)
 target_compile_definitions(rig_step_bench PRIVATE RIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Input -> physics -> world_state latency of a running physics-proc, and the raw LCM round trip
+# as its baseline; run by bench/latency_bench.sh in a private network namespace.
+add_executable(latency_probe latency_probe.cc)
+target_link_libraries(latency_probe PRIVATE rig_transport lcmtypes)

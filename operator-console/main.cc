@@ -7,9 +7,8 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <memory>
-
 #include <lcm/lcm-cpp.hpp>
+#include <memory>
 
 #include "config/rig_config.h"
 #include "console/console_app.h"
@@ -48,8 +47,8 @@ int main(int argc, char** argv) {
       scenario = rig::config::LoadScenario(options.scenario_file);
       plan = rig::config::LoadPlan(options.script_file, scenario);
       if (options.crane_index >= static_cast<int>(scenario.cranes.size())) {
-        std::fprintf(stderr, "operator-console: %s has no crane %d\n",
-                     options.scenario_file.c_str(), options.crane_index);
+        std::fprintf(stderr, "operator-console: %s has no crane %d\n", options.scenario_file.c_str(),
+                     options.crane_index);
         return kExitBadFile;
       }
     }
@@ -81,21 +80,18 @@ int main(int argc, char** argv) {
 
   std::unique_ptr<WindowFrontEnd> window;
   if (!options.headless) {
-    const std::string title = "operator-console - " + options.crane_name + " - " +
-                              options.station_id;
+    const std::string title = "operator-console - " + options.crane_name + " - " + options.station_id;
     window = WindowFrontEnd::Create(options.window_width, options.window_height, title, mapping,
                                     options.screenshot_file, &error);
     if (window == nullptr) {
-      std::fprintf(stderr, "operator-console: cannot open the window: %s (use --headless)\n",
-                   error.c_str());
+      std::fprintf(stderr, "operator-console: cannot open the window: %s (use --headless)\n", error.c_str());
       return kExitCannotStart;
     }
   }
 
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
-  ConsoleApp app(options, &lcm, window.get(), scripted ? &scenario : nullptr,
-                 scripted ? &plan : nullptr);
+  ConsoleApp app(options, &lcm, window.get(), scripted ? &scenario : nullptr, scripted ? &plan : nullptr);
   const RunResult result = app.Run(&g_stop);
 
   std::fprintf(stderr, "operator-console: %s; received:\n%s\n", result.reason.c_str(),

@@ -92,7 +92,7 @@ nlohmann::json RunRealtime(physics::Simulation* sim, const RealtimeOptions& opti
   auto publish_events = [&] {
     for (LinkEvent& e : links.TakeEvents()) {
       std::fprintf(stderr, "physics-proc: %s\n", e.text.c_str());
-      crane_msgs::lcmt_alarm a = MakeAlarm(sim->time_s(), e.alarm ? e.code : kAlarmRigging, e.alarm ? 2 : 0,
+      crane_msgs::lcmt_alarm a = MakeAlarm(sim->time_s(), e.alarm ? e.code : static_cast<int8_t>(kAlarmRigging), e.alarm ? 2 : 0,
                                            static_cast<int8_t>(e.crane), e.text);
       lcm.publish(transport::kEventsChannel, &a);
     }

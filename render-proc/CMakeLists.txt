@@ -28,7 +28,7 @@ target_link_libraries(rig_render
   PRIVATE OpenGL::OpenGL OpenGL::EGL SDL2::SDL2)
 if(TARGET rig_transport)
   target_link_libraries(rig_render PRIVATE rig_transport)
-  target_compile_definitions(rig_render PRIVATE RIG_RENDER_HAVE_SAFE_DECODE=1)
+  target_compile_definitions(rig_render PRIVATE RIG_RENDER_HAVE_TRANSPORT=1)
 endif()
 
 add_executable(render-proc main.cc)

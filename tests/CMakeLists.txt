@@ -15,4 +15,5 @@ add_subdirectory(transport)
 if(RIG_BUILD_GUI)
   add_subdirectory(render)
   add_subdirectory(operator_console)
+  add_subdirectory(integration)  # needs operator-console and render-proc
 endif()

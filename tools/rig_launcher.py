@@ -25,15 +25,17 @@ cameras: lying (t = 5 s), mid-tail (150 s), vertical just before the slew and se
 end (times found in the log's world states).
 
 The session ends when physics-proc exits (the lift ended: it stops by itself a few sim seconds
-after the vessel stands on its foundation) or, for a station role, when its console exits; on
+after the vessel stands on its foundation) or, for a station role, when its console exits or
+physics-proc's heartbeats stop for 3 s (the launcher listens to the heartbeat channel); on
 Ctrl-C / SIGTERM; when a console fails its plan; when the log stops growing (a stalled rig);
-or at --timeout-s (default 240 s wall, screenshots included). Stopping: SIGINT to consoles and
+or at --timeout-s (default 240 s wall headless, screenshots included; 1800 s windowed). Stopping: SIGINT to consoles and
 renderers, then physics-proc (so that it writes its summary), then lcm-logger; each group gets
 5 s before SIGKILL. A second Ctrl-C skips the waiting.
 
 Exit status: 0 only if physics-proc reports lift_ended and exploded=false (roles all and
-physics) or the console's plan ended with exit 0 (station roles); 1 otherwise; 2 on bad
-arguments. Python 3 standard library only.
+physics) or, for a station role, the console's plan ended (exit 0) or had not failed when the
+session's physics-proc went away; 1 otherwise; 2 on bad arguments. Python 3 standard library
+only.
 """
 import argparse
 import datetime
@@ -42,6 +44,8 @@ import os
 import re
 import shutil
 import signal
+import socket
+import struct
 import subprocess
 import sys
 import time
@@ -61,8 +65,56 @@ REPLAY_CAMERAS = ("orbit", "cab-main", "cab-tail")
 STOP_GRACE_S = 5.0            # SIGINT -> SIGKILL
 POLL_S = 0.1
 STALL_S = 15.0                # log not growing this long while physics runs: stalled
-CONSOLE_GRACE_S = 20.0        # after physics ended, consoles get this long to end their plans
+# After physics-proc ended, consoles get this long to end their plans: without world states a
+# plan cannot progress, and physics may end the lift just before a plan's final settle wait.
+CONSOLE_GRACE_S = 3.0
 PHYSICS_GRACE_S = 15.0        # after both consoles ended, physics gets this long to end the lift
+
+
+PHYSICS_SILENT_S = 3.0        # station roles: physics-proc heartbeats stopped this long: it is gone
+
+
+class HeartbeatWatch:
+    """Listens (receive only) to the heartbeat channel of a udpm LCM network, so that a station
+    launcher, which has no physics-proc of its own to wait for, sees when the session is over.
+    LCM's small-message datagram: uint32 magic "LC02", uint32 sequence, channel name + NUL,
+    payload. Heartbeats are small; fragmented ("LC03") datagrams are other channels and ignored."""
+
+    def __init__(self, url, decoder):
+        m = re.match(r"udpm://([0-9.]+):(\d+)", url)
+        if not m:
+            raise ValueError(f"not a udpm URL: {url}")
+        group, port = m.group(1), int(m.group(2))
+        self.decoder = decoder
+        self.last_seen = {}  # "process/station" -> time.monotonic()
+        self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM, socket.IPPROTO_UDP)
+        self.sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        if hasattr(socket, "SO_REUSEPORT"):
+            self.sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEPORT, 1)
+        self.sock.bind(("", port))
+        membership = struct.pack("4s4s", socket.inet_aton(group), socket.inet_aton("0.0.0.0"))
+        self.sock.setsockopt(socket.IPPROTO_IP, socket.IP_ADD_MEMBERSHIP, membership)
+        self.sock.setblocking(False)
+
+    def poll(self, max_datagrams=2000):
+        for _ in range(max_datagrams):
+            try:
+                data = self.sock.recv(65536)
+            except (BlockingIOError, InterruptedError):
+                return
+            if len(data) < 9 or data[:4] != b"LC02":
+                continue
+            end = data.find(b"\0", 8)
+            if end < 0 or data[8:end] != b"heartbeat":
+                continue
+            msg = self.decoder.decode_channel("heartbeat", data[end + 1:])
+            if msg is not None:
+                self.last_seen[f"{msg['process']}/{msg['station_id']}"] = time.monotonic()
+
+    def physics_silent_s(self):
+        """Seconds since the last physics-proc heartbeat; None if none was ever seen."""
+        seen = [t for k, t in self.last_seen.items() if k.startswith("physics-proc/")]
+        return time.monotonic() - max(seen) if seen else None
 
 
 class Launcher:
@@ -75,6 +127,7 @@ class Launcher:
         self.start = time.monotonic()
         self.deadline = self.start + args.timeout_s
         self.log_file = None
+        self.physics_gone = False   # station roles: the session's physics-proc stopped
 
     # ------------------------------------------------------------ logging
 
@@ -178,17 +231,21 @@ class Launcher:
         return [lcm_logger, f"--lcm-url={self.args.lcm_url}", "-q", os.path.join(self.out, "session.lcmlog")]
 
     def plan_commands(self):
-        """(name, argv, group) in start order: the logger first so that it records everything."""
+        """(name, argv, group) in start order: the logger first so that it records everything,
+        physics-proc last so that every station sees the first world states. (A scripted console
+        that joins after the plan's first relative goto, at sim 2 s, follows its partner's goto
+        from another starting point and its plan-wide `reached` wait never comes true.)"""
         role = self.args.role
         cmds = []
         if role in ("all", "physics"):
             cmds.append(("lcm-logger", self.logger_argv(), "logger"))
-            cmds.append(("physics-proc", self.physics_argv(), "physics"))
         for station in STATIONS:
             if role in ("all", station):
                 cmds.append((f"console_{station}", self.console_argv(station), "station"))
                 if not self.args.no_render:
                     cmds.append((f"render_{station}", self.render_argv(station), "station"))
+        if role in ("all", "physics"):
+            cmds.append(("physics-proc", self.physics_argv(), "physics"))
         return cmds
 
     # ------------------------------------------------------------ watching
@@ -203,7 +260,20 @@ class Launcher:
         log_path = os.path.join(self.out, "session.lcmlog")
         last_size, last_growth = -1, time.monotonic()
         physics_ended_at = consoles_ended_at = None
+        watch = None
+        if physics is None and consoles:
+            try:
+                watch = HeartbeatWatch(self.args.lcm_url, rig_lcmlog.Decoder())
+            except (OSError, ValueError) as e:
+                self.log(f"cannot watch heartbeats ({e}): the session ends with the console or --timeout-s")
         while self.stop_reason is None:
+            if watch is not None:
+                watch.poll()
+                silent = watch.physics_silent_s()
+                if silent is not None and silent > PHYSICS_SILENT_S:
+                    self.physics_gone = True
+                    self.stop_reason = f"physics-proc gone (no heartbeat for {PHYSICS_SILENT_S:.0f} s)"
+                    break
             now = time.monotonic()
             if now > self.deadline:
                 self.stop_reason = f"timeout ({self.args.timeout_s:.0f} s)"
@@ -327,9 +397,21 @@ class Launcher:
             c = self.child(f"console_{station}")
             if c is None:
                 continue
-            self.log(f"  {station} console exited with {c.proc.returncode}")
-            if self.args.role == station and c.proc.returncode != 0:
-                ok = False
+            detail = ""
+            cs = {}
+            try:
+                cs = json.load(open(os.path.join(self.out, f"console_{station}.json")))
+                plan = cs.get("plan") or {}
+                detail = (f" ({cs.get('exit_reason')}; plan step {plan.get('next_step')}/{plan.get('steps')}, "
+                          f"rejected packets {cs.get('rejected_packets')})")
+            except (OSError, ValueError):
+                pass
+            self.log(f"  {station} console exited with {c.proc.returncode}{detail}")
+            if self.args.role == station:
+                # A plan may still wait for its final settle when physics-proc ends the lift.
+                plan = cs.get("plan") or {}
+                ended_with_physics = self.physics_gone and plan and not plan.get("failed", True)
+                ok = c.proc.returncode == 0 or bool(ended_with_physics)
         result["ok"] = ok
         with open(os.path.join(self.out, "launcher_summary.json"), "w") as f:
             json.dump(result, f, indent=1)
@@ -348,9 +430,9 @@ class Launcher:
             for name, argv, group in self.plan_commands():
                 if self.stop_reason:
                     break
+                if group == "physics" and len(self.children) > 1:
+                    time.sleep(1.5)  # the stations and the logger subscribe first
                 self.spawn(name, argv, group)
-                if group == "logger":
-                    time.sleep(0.3)  # subscribed before the first message
             self.watch()
         finally:
             self.stop_all()
@@ -379,13 +461,19 @@ def parse_args(argv):
     p.add_argument("--headless", action="store_true", help="no windows even with $DISPLAY")
     p.add_argument("--scripted", action="store_true", help="windowed consoles run the plan too")
     p.add_argument("--time-scale", type=float, help="sim seconds per wall second (8 headless, 1 windowed)")
-    p.add_argument("--timeout-s", type=float, default=240.0, help="bound on the whole run, wall seconds")
+    p.add_argument("--timeout-s", type=float,
+                   help="bound on the whole run, wall seconds (240 headless; 1800 windowed, where the "
+                        "lift runs in real time, ~7 min)")
     p.add_argument("--out", help="session folder (default out/session-<timestamp>)")
     p.add_argument("--build-dir", default=os.environ.get("RIG_BUILD_DIR", os.path.join(REPO, "build")))
     p.add_argument("--scenario", default="configs/tailing_lift.yaml")
     p.add_argument("--plan", default="configs/plans/tailing_lift.yaml")
     p.add_argument("--watchdog-ms", type=float, default=500.0)
-    p.add_argument("--end-after-set-down-s", type=float, default=5.0,
+    # 1 s, not longer: physics-proc counts the vessel as standing while more than 90 % of its
+    # weight is on supports, and after the plan's last stop the vessel rocks on its foundation
+    # with the main rope just taut, so that share flickers (0.4 .. 1.0) and runs of "standing"
+    # last 0.1 .. 2 s (measured from a session log); a 5 s window was never met.
+    p.add_argument("--end-after-set-down-s", type=float, default=1.0,
                    help="physics-proc ends the lift this long (sim) after the vessel stands set down")
     p.add_argument("--no-render", action="store_true", help="start no render-proc")
     p.add_argument("--no-screenshots", action="store_true", help="no replay screenshots at the end")
@@ -396,6 +484,8 @@ def parse_args(argv):
         a.headless = True
     if a.time_scale is None:
         a.time_scale = 8.0 if a.headless else 1.0
+    if a.timeout_s is None:
+        a.timeout_s = 240.0 if a.headless else 1800.0
     if not (0.01 <= a.time_scale <= 100):
         p.error("--time-scale must be in [0.01, 100]")
     if a.timeout_s <= 0:

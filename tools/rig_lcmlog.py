@@ -21,7 +21,11 @@ Command line (each prints JSON on stdout):
     rig_lcmlog.py hold-latency LOG --station S --crane-index N
                                        last command of S -> first world_state with that crane
                                        held (control_state 1), both as logged (wall)
+                                       [--before-us US] (only commands logged before US)
     rig_lcmlog.py owners LOG --crane-index N    owner_station values seen in world states
+    rig_lcmlog.py wait-sim LOG T [--timeout-s S]
+                                       follow a log being written until sim time T; exit 1
+                                       if not reached within S seconds
     rig_lcmlog.py selftest [HEADER_DIR] fingerprints vs the generated C++ headers
 """
 import argparse
@@ -242,6 +246,42 @@ class Decoder:
         raise DecodeError(f"unknown type {t}")
 
 
+def wait_for_sim_time(path, decoder, target_s, timeout_s, poll_s=0.1):
+    """Follows a log that lcm-logger is still writing until a world_state with sim time >=
+    target_s is in it. Returns (sim time of that world state or the latest one seen, reached)."""
+    import time
+    deadline = time.monotonic() + timeout_s
+    offset, latest = 0, None
+    while True:
+        if os.path.exists(path):
+            with open(path, "rb") as f:
+                f.seek(offset)
+                while True:
+                    head = f.read(EVENT_HEADER.size)
+                    if len(head) < EVENT_HEADER.size:
+                        break
+                    sync, _n, _utime, clen, dlen = EVENT_HEADER.unpack(head)
+                    if sync != SYNC or clen > 4096 or dlen > MAX_FIELD_BYTES:
+                        raise ValueError(f"{path}: bad event at byte {offset}")
+                    body = f.read(clen + dlen)
+                    if len(body) < clen + dlen:
+                        break  # the logger is mid-write: read this event again next time
+                    offset += EVENT_HEADER.size + clen + dlen
+                    channel = body[:clen].decode("utf-8", "replace")
+                    if channel != "world_state":
+                        continue
+                    msg = decoder.decode_channel(channel, body[clen:])
+                    if msg is None:
+                        continue
+                    t = msg["utime"] * 1e-6
+                    latest = t if latest is None else max(latest, t)
+                    if t >= target_s:
+                        return t, True
+        if time.monotonic() > deadline:
+            return latest, False
+        time.sleep(poll_s)
+
+
 def messages(path, decoder, channels=None):
     """Yields (timestamp_us, channel, message dict) for every valid rig message in the log."""
     for utime, channel, data in read_log(path, channels):
@@ -294,11 +334,17 @@ def timeline(path, decoder):
            "set_down": None, "released": None, "max_tilt_deg": 0.0}
     last_vertical_still = None
     slewing_seen = False
+    previous = None
     for _, _, ws in messages(path, decoder, {"world_state"}):
         t = ws["utime"] * 1e-6
         tilt = math.degrees(ws["load_tilt_rad"])
         if not math.isfinite(t) or not math.isfinite(tilt):
             continue
+        # A hostile-packet drill logs well-formed world states of its own (NaN poses, samples):
+        # keep only those that continue physics-proc's sim clock.
+        if previous is not None and not (previous <= t < previous + 30.0):
+            continue
+        previous = t
         out["first"] = t if out["first"] is None else out["first"]
         out["last"] = t
         out["max_tilt_deg"] = max(out["max_tilt_deg"], tilt)
@@ -322,12 +368,13 @@ def timeline(path, decoder):
     return out
 
 
-def hold_latency(path, decoder, station, crane_index):
-    """Last operator_command of `station` and the first world_state after it in which crane
-    `crane_index` is held (control_state 1), by the logger's wall timestamps."""
+def hold_latency(path, decoder, station, crane_index, before_us=None):
+    """Last operator_command of `station` (logged before `before_us`, wall microseconds, if
+    given: a console restarted later sends again) and the first world_state after it in which
+    crane `crane_index` is held (control_state 1), by the logger's wall timestamps."""
     last_cmd_us = None
     for utime, _, cmd in messages(path, decoder, {"operator_command"}):
-        if cmd["station_id"] == station:
+        if cmd["station_id"] == station and (before_us is None or utime < before_us):
             last_cmd_us = utime
     if last_cmd_us is None:
         return {"error": f"no operator_command from {station}"}
@@ -383,9 +430,14 @@ def main(argv=None):
     h.add_argument("log")
     h.add_argument("--station", required=True)
     h.add_argument("--crane-index", type=int, default=0)
+    h.add_argument("--before-us", type=int)
     o = sub.add_parser("owners")
     o.add_argument("log")
     o.add_argument("--crane-index", type=int, default=0)
+    w = sub.add_parser("wait-sim")
+    w.add_argument("log")
+    w.add_argument("sim_time_s", type=float)
+    w.add_argument("--timeout-s", type=float, default=60.0)
     s = sub.add_parser("selftest")
     s.add_argument("header_dir", nargs="?")
     args = p.parse_args(argv)
@@ -395,7 +447,11 @@ def main(argv=None):
     elif args.command == "timeline":
         out = timeline(args.log, decoder)
     elif args.command == "hold-latency":
-        out = hold_latency(args.log, decoder, args.station, args.crane_index)
+        out = hold_latency(args.log, decoder, args.station, args.crane_index, args.before_us)
+    elif args.command == "wait-sim":
+        t, reached = wait_for_sim_time(args.log, decoder, args.sim_time_s, args.timeout_s)
+        print(json.dumps({"sim_time_s": t, "reached": reached}))
+        return 0 if reached else 1
     elif args.command == "owners":
         out = owners(args.log, decoder, args.crane_index)
     else:

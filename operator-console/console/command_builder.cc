@@ -23,12 +23,10 @@ crane_msgs::lcmt_operator_command CommandBuilder::Base(int64_t utime_us) {
   return m;
 }
 
-crane_msgs::lcmt_operator_command CommandBuilder::Neutral(int64_t utime_us) {
-  return Base(utime_us);
-}
+crane_msgs::lcmt_operator_command CommandBuilder::Neutral(int64_t utime_us) { return Base(utime_us); }
 
-crane_msgs::lcmt_operator_command CommandBuilder::Next(const StickInput& input, bool link_ok,
-                                                       int64_t utime_us, int64_t now_us) {
+crane_msgs::lcmt_operator_command CommandBuilder::Next(const StickInput& input, bool link_ok, int64_t utime_us,
+                                                       int64_t now_us) {
   const auto pulse_us = static_cast<int64_t>(settings_.pulse_s * 1e6);
   // Rigging requests made blind (no world state to see the load by) are dropped.
   if (input.tie && link_ok) tie_until_us_ = now_us + pulse_us;

@@ -50,8 +50,7 @@ class CommandBuilder {
   // The next message. `link_ok`: the physics link is up. utime_us: wall clock (goes into the
   // message); now_us: the monotonic clock that times the pulses. Sticks are sanitised
   // (NaN -> 0, clamped to -1..1) so that physics never rejects the console's own message.
-  crane_msgs::lcmt_operator_command Next(const StickInput& input, bool link_ok, int64_t utime_us,
-                                         int64_t now_us);
+  crane_msgs::lcmt_operator_command Next(const StickInput& input, bool link_ok, int64_t utime_us, int64_t now_us);
 
   // A message with every stick neutral, the dead-man released, no requests: what the console
   // sends while it shuts down.

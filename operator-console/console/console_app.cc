@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <stdexcept>
 
 #include "crane_msgs/lcmt_heartbeat.hpp"
 #include "transport/channels.h"
@@ -12,16 +14,17 @@ namespace rig::console {
 namespace {
 
 int64_t SteadyNowUs() {
-  return std::chrono::duration_cast<std::chrono::microseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
+  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now().time_since_epoch())
       .count();
 }
 
 int64_t WallNowUs() {
-  return std::chrono::duration_cast<std::chrono::microseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
+  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
       .count();
 }
+
+// A plan that first sees the session this much after its first step started late.
+constexpr double kLateStartS = 0.5;
 
 int64_t Us(double seconds) { return static_cast<int64_t>(std::llround(seconds * 1e6)); }
 
@@ -57,8 +60,7 @@ nlohmann::json CraneJson(const crane_msgs::lcmt_crane_state& c) {
 }  // namespace
 
 ConsoleApp::ConsoleApp(const ConsoleOptions& options, lcm::LCM* lcm, FrontEnd* front_end,
-                       const physics::Scenario* scenario, const physics::Plan* plan,
-                       ConsoleAppSettings settings)
+                       const physics::Scenario* scenario, const physics::Plan* plan, ConsoleAppSettings settings)
     : options_(options),
       lcm_(lcm),
       front_end_(front_end),
@@ -79,52 +81,115 @@ ConsoleApp::ConsoleApp(const ConsoleOptions& options, lcm::LCM* lcm, FrontEnd* f
       [this](const crane_msgs::lcmt_world_state& m, const lcm::ReceiveBuffer&) { OnWorldState(m); });
   subscriber_->Subscribe<crane_msgs::lcmt_alarm>(
       transport::kEventsChannel,
-      [this](const crane_msgs::lcmt_alarm& m, const lcm::ReceiveBuffer&) {
-        model_.OnEvent(m, SteadyNowUs());
-      });
+      [this](const crane_msgs::lcmt_alarm& m, const lcm::ReceiveBuffer&) { model_.OnEvent(m, SteadyNowUs()); });
   subscriber_->Subscribe<crane_msgs::lcmt_heartbeat>(
       transport::kHeartbeatChannel,
-      [this](const crane_msgs::lcmt_heartbeat& m, const lcm::ReceiveBuffer&) {
-        model_.OnHeartbeat(m, SteadyNowUs());
-      });
+      [this](const crane_msgs::lcmt_heartbeat& m, const lcm::ReceiveBuffer&) { model_.OnHeartbeat(m, SteadyNowUs()); });
 }
 
-ConsoleApp::~ConsoleApp() = default;
+ConsoleApp::~ConsoleApp() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    thread_stop_ = true;
+  }
+  wake_.notify_all();
+  if (command_thread_.joinable()) command_thread_.join();
+}
 
 void ConsoleApp::OnWorldState(const crane_msgs::lcmt_world_state& world) {
-  model_.OnWorldState(world, SteadyNowUs());
+  const int64_t now = SteadyNowUs();
+  model_.OnWorldState(world, now);
   if (runner_ == nullptr || plan_done_) return;
+  if (!plan_world_->has_world_state() && !plan_->steps.empty() &&
+      static_cast<double>(world.utime) * 1e-6 > plan_->steps.front().at_s + kLateStartS) {
+    // Relative gotos take their targets from the joints when a step is applied; a console that
+    // applies them later than its partner's console disagrees with it about the partner's target
+    // (and a `reached` on both cranes may never come). Both consoles must see the plan start.
+    std::fprintf(stderr,
+                 "operator-console: warning: the plan starts late, at t = %.1f s of the session "
+                 "(first step at %.1f s); start both consoles before physics runs\n",
+                 static_cast<double>(world.utime) * 1e-6, plan_->steps.front().at_s);
+  }
   plan_world_->SetWorldState(world);
   if (!runner_->Update(plan_world_.get())) plan_done_ = true;
-  pending_tie_ |= plan_world_->TakeTieRequest();
-  pending_release_ |= plan_world_->TakeReleaseRequest();
+  Refresh(now, false);  // the new sticks go out with the next command, not a loop later
 }
 
-void ConsoleApp::PublishCommand(int64_t now_us, bool neutral) {
-  StickInput input = input_;
+void ConsoleApp::Refresh(int64_t now_us, bool neutral) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Shared& s = shared_;
+  const StickInput before = s.input;
   if (runner_ != nullptr) {
-    input.sticks = plan_world_->own_command();
-    input.dead_man = true;
+    s.input.sticks = plan_world_->own_command();
+    s.input.dead_man = true;
+    s.input.e_stop = input_.e_stop;  // a window still has its e-stop
+    s.input.tie |= plan_world_->TakeTieRequest();
+    s.input.release |= plan_world_->TakeReleaseRequest();
+  } else {
+    s.input.sticks = input_.sticks;
+    s.input.dead_man = input_.dead_man;
+    s.input.e_stop = input_.e_stop;
+    s.input.tie |= input_.tie;
+    s.input.release |= input_.release;
   }
-  input.tie = pending_tie_;
-  input.release = pending_release_;
-  pending_tie_ = pending_release_ = false;
-  if (neutral) {
-    input.sticks = crane::OperatorCommand();
-    input.tie = input.release = false;
+  input_.tie = input_.release = false;
+  s.link_ok = model_.link_ok();
+  s.neutral = s.neutral || neutral;
+  s.refreshed_us = now_us;
+  if (s.input.dead_man != before.dead_man || s.input.e_stop != before.e_stop || (s.input.tie && !before.tie) ||
+      (s.input.release && !before.release)) {
+    s.send_now = true;
+    wake_.notify_all();
   }
-  last_command_ = builder_.Next(input, model_.link_ok(), WallNowUs(), now_us);
-  if (lcm_->publish(transport::kOperatorCommandChannel, &last_command_) != 0) ++publish_failures_;
-  ++rate_window_commands_;
+}
+
+void ConsoleApp::CommandThread() {
+  const int64_t period_us = Us(settings_.command_period_s);
+  const int64_t stale_us = Us(settings_.input_stale_s);
+  std::unique_lock<std::mutex> lock(mutex_);
+  int64_t next = SteadyNowUs();
+  while (!thread_stop_) {
+    const std::chrono::steady_clock::time_point due{std::chrono::microseconds(next)};
+    wake_.wait_until(lock, due, [this] { return thread_stop_ || shared_.send_now; });
+    if (thread_stop_) break;
+    const int64_t now = SteadyNowUs();
+    const bool early = now < next;  // a button changed: an extra message, the ticks stay put
+    shared_.send_now = false;
+    StickInput input = shared_.input;
+    bool link_ok = shared_.link_ok;
+    shared_.input.tie = shared_.input.release = false;  // requests are sent once (then pulsed)
+    if (shared_.neutral) {
+      input.sticks = crane::OperatorCommand();
+      input.tie = input.release = false;
+    }
+    if (now - shared_.refreshed_us > stale_us) {  // the loop is stuck: nobody watches the sticks
+      input = StickInput();
+      input.e_stop = shared_.input.e_stop;
+      link_ok = false;
+    }
+    const crane_msgs::lcmt_operator_command message = builder_.Next(input, link_ok, WallNowUs(), now);
+    shared_.last_command = message;
+    ++shared_.commands_in_window;
+    lock.unlock();
+    if (lcm_->publish(transport::kOperatorCommandChannel, &message) != 0) ++publish_failures_;
+    lock.lock();
+    if (early) continue;
+    next += period_us;
+    if (next < now) next = now + period_us;  // after a stall: no burst of catch-up messages
+  }
 }
 
 void ConsoleApp::PublishHeartbeat(int64_t now_us) {
+  int64_t commands = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    commands = shared_.commands_in_window;
+    shared_.commands_in_window = 0;
+  }
   if (rate_window_start_us_ > 0 && now_us > rate_window_start_us_) {
-    command_rate_hz_ = static_cast<double>(rate_window_commands_) * 1e6 /
-                       static_cast<double>(now_us - rate_window_start_us_);
+    command_rate_hz_ = static_cast<double>(commands) * 1e6 / static_cast<double>(now_us - rate_window_start_us_);
   }
   rate_window_start_us_ = now_us;
-  rate_window_commands_ = 0;
   crane_msgs::lcmt_heartbeat hb{};
   hb.utime = WallNowUs();
   hb.process = "operator-console";
@@ -152,13 +217,18 @@ PlanStatus ConsoleApp::CurrentPlanStatus() const {
 RunResult ConsoleApp::Run(const std::atomic<bool>* stop) {
   RunResult result;
   const int64_t start_us = SteadyNowUs();
-  const int64_t command_us = Us(settings_.command_period_s);
   const int64_t heartbeat_us = Us(settings_.heartbeat_period_s);
   const int64_t frame_us = Us(settings_.frame_period_s);
-  int64_t next_command = start_us, next_heartbeat = start_us, next_frame = start_us;
+  int64_t next_heartbeat = start_us, next_frame = start_us;
   int64_t ending_until = -1;  // plan over: neutral sticks until then
   const bool scripted = runner_ != nullptr;
   auto unfinished = [&]() { return scripted ? kExitPlanUnfinished : kExitOk; };
+  Refresh(start_us, false);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    thread_stop_ = false;
+  }
+  command_thread_ = std::thread([this] { CommandThread(); });
 
   for (;;) {
     const int64_t now = SteadyNowUs();
@@ -168,13 +238,11 @@ RunResult ConsoleApp::Run(const std::atomic<bool>* stop) {
       result = {unfinished(), "stopped by a signal", {}};
       break;
     }
-    if (options_.duration_s > 0.0 && now - start_us >= Us(options_.duration_s) &&
-        ending_until < 0) {
+    if (options_.duration_s > 0.0 && now - start_us >= Us(options_.duration_s) && ending_until < 0) {
       result = {unfinished(), "duration elapsed", {}};
       break;
     }
-    if (!scripted && front_end_ == nullptr && model_.world() != nullptr &&
-        model_.world()->run_state >= 2) {
+    if (!scripted && front_end_ == nullptr && model_.world() != nullptr && model_.world()->run_state >= 2) {
       result = {kExitOk, std::string("session ") + RunStateName(model_.world()->run_state), {}};
       break;
     }
@@ -187,50 +255,58 @@ RunResult ConsoleApp::Run(const std::atomic<bool>* stop) {
       }
       break;
     }
-    if (front_end_ != nullptr) {
-      if (!front_end_->Poll(&input_)) {
-        result = {unfinished(), "window closed", {}};
-        break;
-      }
-      if (!scripted) {  // with a script the plan does the rigging
-        pending_tie_ |= input_.tie;
-        pending_release_ |= input_.release;
-      }
-      input_.tie = input_.release = false;
+    if (front_end_ != nullptr && !front_end_->Poll(&input_)) {
+      result = {unfinished(), "window closed", {}};
+      break;
     }
-    if (now >= next_command) {
-      PublishCommand(now, ending_until >= 0);
-      next_command = std::max(next_command + command_us, now + command_us / 4);
-    }
+    if (scripted) input_.tie = input_.release = false;  // with a script the plan does the rigging
+    Refresh(now, ending_until >= 0);
     if (now >= next_heartbeat) {
       PublishHeartbeat(now);
       next_heartbeat = std::max(next_heartbeat + heartbeat_us, now);
     }
     if (front_end_ != nullptr && now >= next_frame) {
       LocalControls local;
+      crane_msgs::lcmt_operator_command last_command;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        local.awaiting_neutral = builder_.awaiting_neutral();
+        last_command = shared_.last_command;
+      }
       local.e_stop = input_.e_stop;
       local.dead_man = scripted || input_.dead_man;
-      local.awaiting_neutral = builder_.awaiting_neutral();
       local.scripted = scripted;
       const std::vector<Banner> banners = model_.Banners(local, now);
       const PlanStatus plan = CurrentPlanStatus();
       StickInput shown = input_;
       if (scripted) shown.sticks = plan_world_->own_command();
-      const FrameView view{model_,    last_command_,    shown,
-                           banners,   scripted ? &plan : nullptr,
-                           now,       command_rate_hz_, subscriber_->rejected_total()};
+      const FrameView view{model_,
+                           last_command,
+                           shown,
+                           banners,
+                           scripted ? &plan : nullptr,
+                           now,
+                           command_rate_hz_,
+                           subscriber_->rejected_total()};
       front_end_->Draw(view);
       next_frame = std::max(next_frame + frame_us, now);
     }
-    int64_t wake = std::min(next_command, next_heartbeat);
+    int64_t wake = next_heartbeat;
     if (front_end_ != nullptr) wake = std::min(wake, next_frame);
     const int64_t wait_us = std::clamp<int64_t>(wake - SteadyNowUs(), 0, 20000);
     subscriber_->HandleFor(static_cast<int>((wait_us + 999) / 1000));
   }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    thread_stop_ = true;
+  }
+  wake_.notify_all();
+  command_thread_.join();
   // A last neutral message with the dead-man released: physics holds the crane at once instead
   // of waiting for its watchdog.
-  last_command_ = builder_.Neutral(WallNowUs());
-  lcm_->publish(transport::kOperatorCommandChannel, &last_command_);
+  const crane_msgs::lcmt_operator_command last = builder_.Neutral(WallNowUs());
+  if (lcm_->publish(transport::kOperatorCommandChannel, &last) != 0) ++publish_failures_;
+  shared_.last_command = last;
   result.summary = Summary(result, static_cast<double>(SteadyNowUs() - start_us) * 1e-6);
   return result;
 }
@@ -246,29 +322,25 @@ nlohmann::json ConsoleApp::Summary(const RunResult& result, double wall_s) const
   j["wall_time_s"] = wall_s;
   j["commands_sent"] = builder_.sent();
   j["heartbeats_sent"] = heartbeats_sent_;
-  j["publish_failures"] = publish_failures_;
+  j["publish_failures"] = publish_failures_.load();
   j["world_states_received"] = model_.world_states_received();
   j["events_received"] = model_.events_received();
   j["heartbeats_received"] = model_.heartbeats_received();
   j["rejected_packets"] = subscriber_->rejected_total();
   nlohmann::json by_channel = nlohmann::json::object();
-  for (const char* channel : {transport::kWorldStateChannel, transport::kEventsChannel,
-                              transport::kHeartbeatChannel}) {
-    by_channel[channel] = {{"accepted", subscriber_->accepted(channel)},
-                           {"rejected", subscriber_->rejected(channel)}};
+  for (const char* channel : {transport::kWorldStateChannel, transport::kEventsChannel, transport::kHeartbeatChannel}) {
+    by_channel[channel] = {{"accepted", subscriber_->accepted(channel)}, {"rejected", subscriber_->rejected(channel)}};
   }
   j["channels"] = by_channel;
   j["physics_link_losses"] = model_.link_losses();
   j["physics_link_at_exit"] = LinkStateName(model_.link());
   const crane_msgs::lcmt_crane_state* own = model_.own_crane();
   j["final_crane_state"] = own != nullptr ? CraneJson(*own) : nlohmann::json();
-  j["last_sim_time_s"] =
-      model_.world() != nullptr ? static_cast<double>(model_.world()->utime) * 1e-6 : 0.0;
+  j["last_sim_time_s"] = model_.world() != nullptr ? static_cast<double>(model_.world()->utime) * 1e-6 : 0.0;
   if (runner_ != nullptr) {
     const PlanStatus s = CurrentPlanStatus();
-    j["plan"] = {{"file", plan_->source_file}, {"name", s.name},     {"steps", s.steps},
-                 {"next_step", s.next_step},   {"finished", s.finished}, {"failed", s.failed},
-                 {"failure", s.failure},       {"log", *s.log}};
+    j["plan"] = {{"file", plan_->source_file}, {"name", s.name},     {"steps", s.steps},     {"next_step", s.next_step},
+                 {"finished", s.finished},     {"failed", s.failed}, {"failure", s.failure}, {"log", *s.log}};
   }
   return j;
 }

@@ -1,9 +1,15 @@
 // The operator console's loop: LCM in (SafeSubscriber only), the operator's or the script's
-// sticks out, at fixed rates on one thread.
+// sticks out.
 //
-// Rates (wall time): lcmt_operator_command on "operator_command" every 20 ms (50 Hz);
-// lcmt_heartbeat on "heartbeat" every 0.5 s (2 Hz); front-end frames at ~60 Hz. Between them the
-// loop waits inside SafeSubscriber::HandleFor, so handlers run on this thread.
+// Threads: the loop thread (the caller of Run) receives, runs the plan, polls and draws the front
+// end and publishes heartbeats; between those it waits inside SafeSubscriber::HandleFor (at most
+// 20 ms), so handlers run on it. A command thread publishes lcmt_operator_command on
+// "operator_command" every 20 ms (50 Hz, wall time) from the latest input the loop handed over,
+// so that a slow frame (software GL draws a frame in tens of ms) does not slow the command rate,
+// and at once on every change of a button (dead-man, e-stop, tie, release).
+// If the loop has not handed over fresh input for input_stale_s, the command thread sends
+// neutral sticks with the dead-man released: a frozen UI must not keep a crane moving.
+// Heartbeats (lcmt_heartbeat on "heartbeat") every 0.5 s (2 Hz); front-end frames at 30 Hz.
 //
 // Scripted trainee (plan and scenario given): the whole plan runs in a physics::PlanRunner on a
 // ConsolePlanWorld, one runner.Update per received world state, so conditions on the partner
@@ -11,20 +17,21 @@
 // the dead-man held. When the plan ends the console sends neutral sticks for 1 s and returns 0;
 // when it fails, the same and 4 with the failure text.
 //
-// Parameters: ConsoleAppSettings (defaults below). Not thread-safe apart from `stop`, which a
-// signal handler may set.
+// Parameters: ConsoleAppSettings (defaults below). Call Run from one thread; `stop` may be set
+// from a signal handler.
 #pragma once
 
-#include <lcm/lcm-cpp.hpp>
-
 #include <atomic>
+#include <condition_variable>
 #include <cstdint>
 #include <functional>
+#include <lcm/lcm-cpp.hpp>
 #include <memory>
-#include <string>
-#include <vector>
-
+#include <mutex>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+#include <vector>
 
 #include "console/command_builder.h"
 #include "console/console_model.h"
@@ -41,17 +48,18 @@ enum ExitCode : int {
   kExitOk = 0,
   kExitBadFile = 1,
   kExitBadArguments = 2,
-  kExitCannotStart = 3,      // LCM or the window could not be opened
+  kExitCannotStart = 3,  // LCM or the window could not be opened
   kExitPlanFailed = 4,
-  kExitPlanUnfinished = 5,   // duration elapsed, window closed or signal before the plan ended
+  kExitPlanUnfinished = 5,  // duration elapsed, window closed or signal before the plan ended
 };
 
 struct ConsoleAppSettings {
   double command_period_s = 0.02;    // 50 Hz operator commands
   double heartbeat_period_s = 0.5;   // 2 Hz heartbeats
-  double frame_period_s = 1.0 / 60;  // front-end frames
+  double frame_period_s = 1.0 / 30;  // front-end frames: 30 Hz reads well and spares software GL
   double link_timeout_s = 1.0;       // no world state this long: physics link lost
   double end_neutral_s = 1.0;        // neutral sticks after the plan ends, before exiting
+  double input_stale_s = 0.25;       // loop silent this long: the command thread sends neutral
 };
 
 struct PlanStatus {
@@ -70,9 +78,9 @@ struct FrameView {
   const crane_msgs::lcmt_operator_command& last_command;
   const StickInput& input;
   const std::vector<Banner>& banners;
-  const PlanStatus* plan;        // null without a script
-  int64_t now_us;                // monotonic clock of the model
-  double command_rate_hz;        // measured over the last heartbeat period
+  const PlanStatus* plan;  // null without a script
+  int64_t now_us;          // monotonic clock of the model
+  double command_rate_hz;  // measured over the last heartbeat period
   int64_t rejected_packets;
 };
 
@@ -88,17 +96,16 @@ class FrontEnd {
 
 struct RunResult {
   int exit_code = kExitOk;
-  std::string reason;        // "plan finished", "plan failed: ...", "duration", ...
-  nlohmann::json summary;    // see ConsoleApp::Summary
+  std::string reason;      // "plan finished", "plan failed: ...", "duration", ...
+  nlohmann::json summary;  // see ConsoleApp::Summary
 };
 
 class ConsoleApp {
  public:
   // Borrows everything; all must outlive the app. lcm must be good(). front_end may be null
   // (headless). scenario and plan: both null, or both set (scripted trainee).
-  ConsoleApp(const ConsoleOptions& options, lcm::LCM* lcm, FrontEnd* front_end,
-             const physics::Scenario* scenario, const physics::Plan* plan,
-             ConsoleAppSettings settings = ConsoleAppSettings());
+  ConsoleApp(const ConsoleOptions& options, lcm::LCM* lcm, FrontEnd* front_end, const physics::Scenario* scenario,
+             const physics::Plan* plan, ConsoleAppSettings settings = ConsoleAppSettings());
   ~ConsoleApp();
 
   // Runs until the plan ends, the duration elapses, the session ends (headless without a
@@ -112,8 +119,21 @@ class ConsoleApp {
   const transport::SafeSubscriber& subscriber() const { return *subscriber_; }
 
  private:
+  // What the loop hands to the command thread (guarded by mutex_).
+  struct Shared {
+    StickInput input;          // sticks, dead-man, e-stop; tie / release: pending requests
+    bool link_ok = false;      // physics link up
+    bool neutral = false;      // the plan is over: neutral sticks until exit
+    int64_t refreshed_us = 0;  // when the loop last handed input over (monotonic)
+    bool send_now = false;     // a button changed: send before the next 20 ms tick
+    crane_msgs::lcmt_operator_command last_command{};
+    int64_t commands_in_window = 0;  // since the last heartbeat
+  };
+
   void OnWorldState(const crane_msgs::lcmt_world_state& world);
-  void PublishCommand(int64_t now_us, bool neutral);
+  // Hands the loop's current input, link state and plan sticks to the command thread.
+  void Refresh(int64_t now_us, bool neutral);
+  void CommandThread();
   void PublishHeartbeat(int64_t now_us);
   PlanStatus CurrentPlanStatus() const;
   nlohmann::json Summary(const RunResult& result, double wall_s) const;
@@ -124,20 +144,23 @@ class ConsoleApp {
   const physics::Plan* plan_;
   ConsoleAppSettings settings_;
   ConsoleModel model_;
-  CommandBuilder builder_;
   std::unique_ptr<transport::SafeSubscriber> subscriber_;
   std::unique_ptr<ConsolePlanWorld> plan_world_;
   std::unique_ptr<physics::PlanRunner> runner_;
   bool plan_done_ = false;
+  StickInput input_;  // the front end's, loop thread only
 
-  StickInput input_;
-  bool pending_tie_ = false, pending_release_ = false;
-  crane_msgs::lcmt_operator_command last_command_{};
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  bool thread_stop_ = false;  // guarded by mutex_
+  Shared shared_;             // guarded by mutex_
+  CommandBuilder builder_;    // guarded by mutex_ while the command thread runs
+  std::thread command_thread_;
+
   int64_t heartbeats_sent_ = 0;
-  int64_t publish_failures_ = 0;
+  std::atomic<int64_t> publish_failures_{0};
   double command_rate_hz_ = 0.0;
   int64_t rate_window_start_us_ = 0;
-  int64_t rate_window_commands_ = 0;
 };
 
 // Writes `summary` to `path` (2-space JSON). False with *error on failure.

@@ -6,9 +6,12 @@ namespace rig::console {
 
 const char* LinkStateName(LinkState state) {
   switch (state) {
-    case LinkState::kWaiting: return "waiting";
-    case LinkState::kUp: return "up";
-    case LinkState::kLost: return "lost";
+    case LinkState::kWaiting:
+      return "waiting";
+    case LinkState::kUp:
+      return "up";
+    case LinkState::kLost:
+      return "lost";
   }
   return "?";
 }
@@ -58,9 +61,7 @@ const crane_msgs::lcmt_crane_state* ConsoleModel::CraneWithIndex(int index) cons
   return nullptr;
 }
 
-const crane_msgs::lcmt_crane_state* ConsoleModel::own_crane() const {
-  return CraneWithIndex(own_crane_);
-}
+const crane_msgs::lcmt_crane_state* ConsoleModel::own_crane() const { return CraneWithIndex(own_crane_); }
 
 const crane_msgs::lcmt_crane_state* ConsoleModel::partner_crane() const {
   return CraneWithIndex(own_crane_ == 0 ? 1 : 0);
@@ -77,8 +78,7 @@ std::vector<Banner> ConsoleModel::Banners(const LocalControls& local, int64_t no
   if (link_ == LinkState::kWaiting) {
     danger.push_back({Level::kDanger, "NO PHYSICS LINK - waiting for the first world state"});
   } else if (link_ == LinkState::kLost) {
-    std::snprintf(text, sizeof text,
-                  "PHYSICS LINK LOST - no world state for %.1f s - sticks sent neutral",
+    std::snprintf(text, sizeof text, "PHYSICS LINK LOST - no world state for %.1f s - sticks sent neutral",
                   world_state_age_s(now_us));
     danger.push_back({Level::kDanger, text});
   }
@@ -100,13 +100,11 @@ std::vector<Banner> ConsoleModel::Banners(const LocalControls& local, int64_t no
   const bool others = owned_by_other();
   if (own != nullptr && !others) {
     if (own->control_state == 2 && !local.e_stop) {
-      danger.push_back({Level::kDanger,
-                        "E-STOP latched - release sticks to neutral with the dead-man held to re-arm"});
+      danger.push_back({Level::kDanger, "E-STOP latched - release sticks to neutral with the dead-man held to re-arm"});
     } else if (own->control_state == 1 && !local.e_stop) {
-      warning.push_back({Level::kWarning,
-                         local.dead_man || local.scripted
-                             ? "HELD - release sticks to neutral to re-arm"
-                             : "HELD - release sticks to neutral and hold the dead-man to re-arm"});
+      warning.push_back({Level::kWarning, local.dead_man || local.scripted
+                                              ? "HELD - release sticks to neutral to re-arm"
+                                              : "HELD - release sticks to neutral and hold the dead-man to re-arm"});
     }
     if (own->lmi_state == 2) {
       danger.push_back({Level::kDanger, "LMI LIMIT - blocked: " + BlockedMotions(own->lmi_blocked_mask)});
@@ -118,14 +116,13 @@ std::vector<Banner> ConsoleModel::Banners(const LocalControls& local, int64_t no
     }
   }
   if (others) {
-    warning.push_back({Level::kWarning, "Crane owned by station '" + own->owner_station +
-                                            "' - this console's commands are ignored"});
+    warning.push_back(
+        {Level::kWarning, "Crane owned by station '" + own->owner_station + "' - this console's commands are ignored"});
   }
   if (local.awaiting_neutral) {
     warning.push_back({Level::kWarning, "LINK RESTORED - return every stick to neutral"});
   }
-  if (!local.scripted && !local.dead_man && link_ok() && own != nullptr && !others &&
-      own->control_state == 0) {
+  if (!local.scripted && !local.dead_man && link_ok() && own != nullptr && !others && own->control_state == 0) {
     info.push_back({Level::kInfo, "Hold SPACE (dead-man) to move the crane"});
   }
   std::vector<Banner> out;

@@ -36,7 +36,7 @@ struct LocalControls {
 };
 
 struct EventEntry {
-  int64_t received_us = 0;        // the caller's clock
+  int64_t received_us = 0;  // the caller's clock
   crane_msgs::lcmt_alarm alarm;
 };
 

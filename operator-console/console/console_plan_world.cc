@@ -12,9 +12,8 @@ Eigen::Vector3d Vector(const double v[3]) { return Eigen::Vector3d(v[0], v[1], v
 ConsolePlanWorld::ConsolePlanWorld(const physics::Scenario& scenario, int own_crane)
     : scenario_(scenario), own_crane_(own_crane) {
   if (own_crane < 0 || own_crane >= static_cast<int>(scenario.cranes.size())) {
-    throw std::invalid_argument("ConsolePlanWorld: crane index " + std::to_string(own_crane) +
-                                " is not in scenario " + scenario.source_file + " (" +
-                                std::to_string(scenario.cranes.size()) + " cranes)");
+    throw std::invalid_argument("ConsolePlanWorld: crane index " + std::to_string(own_crane) + " is not in scenario " +
+                                scenario.source_file + " (" + std::to_string(scenario.cranes.size()) + " cranes)");
   }
 }
 

@@ -38,33 +38,48 @@ std::string BlockedMotions(int32_t mask) {
 
 const char* ControlStateName(int control_state) {
   switch (control_state) {
-    case 0: return "running";
-    case 1: return "held";
-    case 2: return "e-stop";
+    case 0:
+      return "running";
+    case 1:
+      return "held";
+    case 2:
+      return "e-stop";
   }
   return "?";
 }
 
 const char* RunStateName(int run_state) {
   switch (run_state) {
-    case 0: return "running";
-    case 1: return "paused";
-    case 2: return "finished";
-    case 3: return "stopped by the guard";
+    case 0:
+      return "running";
+    case 1:
+      return "paused";
+    case 2:
+      return "finished";
+    case 3:
+      return "stopped by the guard";
   }
   return "?";
 }
 
 const char* AlarmCodeName(int code) {
   switch (code) {
-    case 1: return "LMI warning";
-    case 2: return "LMI block";
-    case 3: return "tandem";
-    case 4: return "collision";
-    case 5: return "link lost";
-    case 6: return "e-stop";
-    case 7: return "guard";
-    case 8: return "rigging";
+    case 1:
+      return "LMI warning";
+    case 2:
+      return "LMI block";
+    case 3:
+      return "tandem";
+    case 4:
+      return "collision";
+    case 5:
+      return "link lost";
+    case 6:
+      return "e-stop";
+    case 7:
+      return "guard";
+    case 8:
+      return "rigging";
   }
   return "?";
 }

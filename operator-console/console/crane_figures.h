@@ -32,16 +32,16 @@ const char* AlarmCodeName(int code);
 struct CraneFigures {
   std::string name;
   int crane_index = 0;
-  double boom_angle_deg = 0.0;    // above the horizontal
+  double boom_angle_deg = 0.0;  // above the horizontal
   double working_radius_m = 0.0;
   double rope_length_m = 0.0;     // hoist rope paid out
   double hook_load_t = 0.0;       // rope tension at the tip / g, tonnes (1000 kg)
   double rated_capacity_t = 0.0;  // load chart at the working radius, tonnes
   double capacity_pct = 0.0;
   Level lmi_level = Level::kOk;
-  std::string blocked;            // BlockedMotions()
+  std::string blocked;  // BlockedMotions()
   bool tandem_ok = true;
-  double cable_angle_deg = 0.0;   // hoist line from vertical
+  double cable_angle_deg = 0.0;  // hoist line from vertical
   double travel_m = 0.0;
   double slew_deg = 0.0;
   int rigging_attached = 0;
@@ -52,10 +52,10 @@ struct CraneFigures {
 CraneFigures FiguresOf(const crane_msgs::lcmt_crane_state& crane);
 
 struct LoadFigures {
-  double tilt_deg = 0.0;          // load axis above the horizontal
-  double clearance_m = 0.0;       // lowest point above the ground
-  double speed_m_s = 0.0;         // centre of mass
-  double supported_pct = 0.0;     // weight on supports rather than slings
+  double tilt_deg = 0.0;       // load axis above the horizontal
+  double clearance_m = 0.0;    // lowest point above the ground
+  double speed_m_s = 0.0;      // centre of mass
+  double supported_pct = 0.0;  // weight on supports rather than slings
 };
 
 LoadFigures LoadFiguresOf(const crane_msgs::lcmt_world_state& world);

@@ -16,19 +16,20 @@ std::string Joined(const std::vector<std::string>& names) {
   return out;
 }
 
-void ReadAxis(config::MapReader* axes, const char* stick, AxisBinding* out) {
-  if (!axes->Has(stick)) return;
+// Returns the line of the axis's entry, or -1 if the file does not bind it.
+int ReadAxis(config::MapReader* axes, const char* stick, AxisBinding* out) {
+  if (!axes->Has(stick)) return -1;
   config::MapReader a = axes->Map(stick);
   a.String("control", &out->control, true);
   if (!Contains(GamepadAxisNames(), out->control)) {
-    a.Fail("control", "unknown gamepad axis '" + out->control + "' (allowed: " +
-                          Joined(GamepadAxisNames()) + ")");
+    a.Fail("control", "unknown gamepad axis '" + out->control + "' (allowed: " + Joined(GamepadAxisNames()) + ")");
   }
   a.Integer("sign", &out->sign, -1, 1);
   if (out->sign == 0) a.Fail("sign", "expected 1 or -1");
   a.Number("deadzone", &out->shaping.deadzone, 0.0, 0.9);
   a.Number("expo", &out->shaping.expo, 0.0, 1.0);
   a.Finish();
+  return a.line();
 }
 
 // Reads one button name; `used` collects the names taken so far (axes included) with the key
@@ -41,8 +42,7 @@ void ReadButton(config::MapReader* buttons, const char* key, bool required, std:
   }
   buttons->String(key, out, required);
   if (!Contains(GamepadButtonNames(), *out)) {
-    buttons->Fail(key, "unknown gamepad button '" + *out + "' (allowed: " +
-                           Joined(GamepadButtonNames()) + ")");
+    buttons->Fail(key, "unknown gamepad button '" + *out + "' (allowed: " + Joined(GamepadButtonNames()) + ")");
   }
   for (const auto& [name, owner] : *used) {
     if (name == *out) buttons->Fail(key, "'" + *out + "' is already bound to " + owner);
@@ -66,25 +66,41 @@ double ShapeAxis(double raw, const AxisShaping& shaping) {
 
 const char* CraneStickName(int stick) {
   switch (stick) {
-    case kTravelForward: return "travel_forward";
-    case kSlewLeft: return "slew_left";
-    case kBoomUp: return "boom_up";
-    case kHoistUp: return "hoist_up";
+    case kTravelForward:
+      return "travel_forward";
+    case kSlewLeft:
+      return "slew_left";
+    case kBoomUp:
+      return "boom_up";
+    case kHoistUp:
+      return "hoist_up";
   }
   return "?";
 }
 
 const std::vector<std::string>& GamepadAxisNames() {
-  static const std::vector<std::string> names = {"leftx",  "lefty",       "rightx",
-                                                 "righty", "lefttrigger", "righttrigger"};
+  static const std::vector<std::string> names = {"leftx", "lefty", "rightx", "righty", "lefttrigger", "righttrigger"};
   return names;
 }
 
 const std::vector<std::string>& GamepadButtonNames() {
-  static const std::vector<std::string> names = {
-      "a",         "b",          "x",            "y",           "back",        "guide",
-      "start",     "leftstick",  "rightstick",   "leftshoulder", "rightshoulder", "dpup",
-      "dpdown",    "dpleft",     "dpright",      "lefttrigger", "righttrigger"};
+  static const std::vector<std::string> names = {"a",
+                                                 "b",
+                                                 "x",
+                                                 "y",
+                                                 "back",
+                                                 "guide",
+                                                 "start",
+                                                 "leftstick",
+                                                 "rightstick",
+                                                 "leftshoulder",
+                                                 "rightshoulder",
+                                                 "dpup",
+                                                 "dpdown",
+                                                 "dpleft",
+                                                 "dpright",
+                                                 "lefttrigger",
+                                                 "righttrigger"};
   return names;
 }
 
@@ -109,18 +125,22 @@ GamepadMapping ParseGamepadMapping(const YAML::Node& root_node, const std::strin
   std::vector<std::pair<std::string, std::string>> used;  // control name, key that took it
   if (pad.Has("axes")) {
     config::MapReader axes = pad.Map("axes");
+    std::vector<std::pair<int, int>> in_file_order;  // line, stick
     for (int s = 0; s < kCraneStickCount; ++s) {
-      ReadAxis(&axes, CraneStickName(s), &m.axes[s]);
-      if (m.axes[s].control.empty()) continue;
+      const int line = ReadAxis(&axes, CraneStickName(s), &m.axes[s]);
+      if (line >= 0) in_file_order.emplace_back(line, s);
+    }
+    axes.Finish();
+    // A control bound twice is reported where it is bound the second time.
+    std::sort(in_file_order.begin(), in_file_order.end());
+    for (const auto& [line, s] : in_file_order) {
       for (const auto& [name, owner] : used) {
         if (name == m.axes[s].control) {
-          axes.Fail(CraneStickName(s),
-                    "control '" + name + "' is already bound to " + owner);
+          axes.Fail(CraneStickName(s), "control '" + name + "' is already bound to " + owner);
         }
       }
       used.emplace_back(m.axes[s].control, axes.KeyPath(CraneStickName(s)));
     }
-    axes.Finish();
   }
   config::MapReader buttons = pad.Map("buttons");
   ReadButton(&buttons, "dead_man", true, &m.dead_man, &used);

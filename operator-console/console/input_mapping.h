@@ -58,11 +58,11 @@ struct AxisBinding {
 };
 
 struct GamepadMapping {
-  std::string source_file;                   // for messages; empty for the built-in default
-  AxisBinding axes[kCraneStickCount];        // indexed by CraneStick
-  std::string dead_man = "rightshoulder";    // SDL button names (or lefttrigger/righttrigger)
+  std::string source_file;                 // for messages; empty for the built-in default
+  AxisBinding axes[kCraneStickCount];      // indexed by CraneStick
+  std::string dead_man = "rightshoulder";  // SDL button names (or lefttrigger/righttrigger)
   std::string e_stop = "back";
-  std::string tie;                           // empty: not on the gamepad
+  std::string tie;  // empty: not on the gamepad
   std::string release;
 };
 

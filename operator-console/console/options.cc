@@ -33,10 +33,9 @@ bool ParseOptions(int argc, const char* const* argv, ConsoleOptions* o, std::str
       return true;
     };
     std::string v;
-    const bool takes_value = a == "--crane" || a == "--station" || a == "--lcm-url" ||
-                             a == "--mapping" || a == "--script" || a == "--scenario" ||
-                             a == "--duration-s" || a == "--summary" || a == "--screenshot" ||
-                             a == "--window";
+    const bool takes_value = a == "--crane" || a == "--station" || a == "--lcm-url" || a == "--mapping" ||
+                             a == "--script" || a == "--scenario" || a == "--duration-s" || a == "--summary" ||
+                             a == "--screenshot" || a == "--window";
     if (takes_value && !value(&v)) return fail(a + " needs a value");
     if (a == "--crane") {
       if (v == "main") {
@@ -64,8 +63,8 @@ bool ParseOptions(int argc, const char* const* argv, ConsoleOptions* o, std::str
     } else if (a == "--duration-s") {
       char* end = nullptr;
       o->duration_s = std::strtod(v.c_str(), &end);
-      if (end == v.c_str() || *end != '\0' || !std::isfinite(o->duration_s) ||
-          o->duration_s < 0.0 || o->duration_s > 1e6) {
+      if (end == v.c_str() || *end != '\0' || !std::isfinite(o->duration_s) || o->duration_s < 0.0 ||
+          o->duration_s > 1e6) {
         return fail("--duration-s '" + v + "': expected seconds in [0, 1e6]");
       }
     } else if (a == "--summary") {
@@ -75,8 +74,7 @@ bool ParseOptions(int argc, const char* const* argv, ConsoleOptions* o, std::str
     } else if (a == "--window") {
       int w = 0, h = 0;
       char tail = 0;
-      if (std::sscanf(v.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 320 || h < 240 ||
-          w > 7680 || h > 4320) {
+      if (std::sscanf(v.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 320 || h < 240 || w > 7680 || h > 4320) {
         return fail("--window '" + v + "': expected WIDTHxHEIGHT within 320x240 .. 7680x4320");
       }
       o->window_width = w;

@@ -29,10 +29,10 @@ namespace rig::console {
 struct ConsoleOptions {
   int crane_index = 0;
   std::string crane_name = "main";
-  std::string station_id;          // filled with the default by ParseOptions
-  std::string lcm_url;             // empty: transport::ResolveLcmUrl default
+  std::string station_id;  // filled with the default by ParseOptions
+  std::string lcm_url;     // empty: transport::ResolveLcmUrl default
   std::string mapping_file = "configs/input/gamepad.yaml";
-  bool mapping_explicit = false;   // --mapping given: a missing file is an error
+  bool mapping_explicit = false;  // --mapping given: a missing file is an error
   bool headless = false;
   std::string script_file;
   std::string scenario_file;

@@ -17,17 +17,21 @@ const ImVec4 kWhite(1.0f, 1.0f, 1.0f, 1.0f);
 
 ImVec4 ColourOf(Level level) {
   switch (level) {
-    case Level::kOk: return kGreen;
-    case Level::kInfo: return kGrey;
-    case Level::kWarning: return kAmber;
-    case Level::kDanger: return kRed;
+    case Level::kOk:
+      return kGreen;
+    case Level::kInfo:
+      return kGrey;
+    case Level::kWarning:
+      return kAmber;
+    case Level::kDanger:
+      return kRed;
   }
   return kGrey;
 }
 
-constexpr ImGuiWindowFlags kPanelFlags =
-    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing;
+constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                         ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
+                                         ImGuiWindowFlags_NoFocusOnAppearing;
 
 bool BeginPanel(const char* title, float x, float y, float w, float h) {
   ImGui::SetNextWindowPos(ImVec2(x, y));
@@ -71,8 +75,8 @@ void LmiBar(const CraneFigures& f, float height) {
   ImDrawList* draw = ImGui::GetWindowDrawList();
   for (double mark : {90.0, 100.0}) {
     const float x = origin.x + width * static_cast<float>(mark / 120.0);
-    draw->AddLine(ImVec2(x, origin.y), ImVec2(x, origin.y + height),
-                  ImGui::GetColorU32(mark < 100.0 ? kAmber : kRed), 2.0f);
+    draw->AddLine(ImVec2(x, origin.y), ImVec2(x, origin.y + height), ImGui::GetColorU32(mark < 100.0 ? kAmber : kRed),
+                  2.0f);
   }
 }
 
@@ -106,17 +110,15 @@ void Banners(const FrameView& v, float width) {
   ImGui::SetNextWindowPos(ImVec2(0, 0));
   ImGui::SetNextWindowSize(ImVec2(width, height));
   ImGui::SetNextWindowBgAlpha(0.95f);
-  ImGui::Begin("##banners", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar);
+  ImGui::Begin("##banners", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
   ImDrawList* draw = ImGui::GetWindowDrawList();
   for (const Banner& b : v.banners) {
     const ImVec2 p = ImGui::GetCursorScreenPos();
     const float w = ImGui::GetContentRegionAvail().x;
-    draw->AddRectFilled(p, ImVec2(p.x + w, p.y + row - 4.0f), ImGui::GetColorU32(ColourOf(b.level)),
-                        4.0f);
+    draw->AddRectFilled(p, ImVec2(p.x + w, p.y + row - 4.0f), ImGui::GetColorU32(ColourOf(b.level)), 4.0f);
     ImGui::SetCursorScreenPos(ImVec2(p.x + 10.0f, p.y + 0.2f * row));
     ImGui::SetWindowFontScale(b.level == Level::kDanger ? 1.5f : 1.25f);
-    ImGui::TextColored(b.level == Level::kWarning ? ImVec4(0, 0, 0, 1) : kWhite, "%s",
-                       b.text.c_str());
+    ImGui::TextColored(b.level == Level::kWarning ? ImVec4(0, 0, 0, 1) : kWhite, "%s", b.text.c_str());
     ImGui::SetWindowFontScale(1.0f);
     ImGui::SetCursorScreenPos(ImVec2(p.x, p.y + row));
   }
@@ -125,8 +127,7 @@ void Banners(const FrameView& v, float width) {
 
 void OwnCranePanel(const FrameView& v, float x, float y, float w, float h) {
   char title[96];
-  std::snprintf(title, sizeof title, "Own crane - %s###own",
-                v.model.station_id().c_str());
+  std::snprintf(title, sizeof title, "Own crane - %s###own", v.model.station_id().c_str());
   if (BeginPanel(title, x, y, w, h)) {
     const crane_msgs::lcmt_crane_state* own = v.model.own_crane();
     if (own == nullptr) {
@@ -179,11 +180,21 @@ void LoadPanel(const FrameView& v, float x, float y, float w, float h) {
   ImGui::End();
 }
 
+// A stick from -1 to +1: filled from the centre (neutral) toward the value.
 void StickBar(const char* label, float value) {
-  char overlay[32];
-  std::snprintf(overlay, sizeof overlay, "%s %+.2f", label, value);
-  // Centre = neutral: a bar from 0 to 1 with the value mapped from -1..1.
-  ImGui::ProgressBar(0.5f + 0.5f * std::clamp(value, -1.0f, 1.0f), ImVec2(-1, 0), overlay);
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  const float w = ImGui::GetContentRegionAvail().x;
+  const float h = ImGui::GetFrameHeight();
+  const float mid = p.x + 0.5f * w;
+  const float end = mid + 0.5f * w * std::clamp(value, -1.0f, 1.0f);
+  draw->AddRectFilled(p, ImVec2(p.x + w, p.y + h), ImGui::GetColorU32(ImGuiCol_FrameBg), 3.0f);
+  draw->AddRectFilled(ImVec2(std::min(mid, end), p.y), ImVec2(std::max(mid, end), p.y + h), ImGui::GetColorU32(kAmber));
+  draw->AddLine(ImVec2(mid, p.y), ImVec2(mid, p.y + h), ImGui::GetColorU32(kWhite), 1.0f);
+  char text[48];
+  std::snprintf(text, sizeof text, "%s %+.2f", label, value);
+  draw->AddText(ImVec2(p.x + 6.0f, p.y + ImGui::GetStyle().FramePadding.y), ImGui::GetColorU32(kWhite), text);
+  ImGui::Dummy(ImVec2(w, h));
 }
 
 void LinkAndSticksPanel(const FrameView& v, float x, float y, float w, float h) {
@@ -220,8 +231,8 @@ void LinkAndSticksPanel(const FrameView& v, float x, float y, float w, float h) 
     ImGui::Text("  seq %lld", static_cast<long long>(c.sequence));
     if (v.plan != nullptr) {
       ImGui::Separator();
-      ImGui::Text("Script '%s': step %zu of %zu%s", v.plan->name.c_str(), v.plan->next_step,
-                  v.plan->steps, v.plan->finished ? " (finished)" : "");
+      ImGui::Text("Script '%s': step %zu of %zu%s", v.plan->name.c_str(), v.plan->next_step, v.plan->steps,
+                  v.plan->finished ? " (finished)" : "");
       if (v.plan->failed) ImGui::TextColored(kRed, "FAILED: %s", v.plan->failure.c_str());
       if (v.plan->log != nullptr && !v.plan->log->empty()) {
         ImGui::TextWrapped("%s", v.plan->log->back().c_str());
@@ -237,8 +248,8 @@ void EventsPanel(const FrameView& v, float x, float y, float w, float h) {
     for (const EventEntry& e : v.model.events()) {
       const auto& a = e.alarm;
       const ImVec4 colour = a.severity >= 2 ? kRed : (a.severity == 1 ? kAmber : kWhite);
-      ImGui::TextColored(colour, "%7.1f s  %-11s %s", static_cast<double>(a.utime) * 1e-6,
-                         AlarmCodeName(a.code), a.text.c_str());
+      ImGui::TextColored(colour, "%7.1f s  %-11s %s", static_cast<double>(a.utime) * 1e-6, AlarmCodeName(a.code),
+                         a.text.c_str());
     }
     // Active alarms carried in the world state.
     const crane_msgs::lcmt_world_state* world = v.model.world();
@@ -246,8 +257,7 @@ void EventsPanel(const FrameView& v, float x, float y, float w, float h) {
       ImGui::Separator();
       ImGui::TextUnformatted("Active:");
       for (const auto& a : world->alarms) {
-        ImGui::TextColored(a.severity >= 2 ? kRed : kAmber, "%-11s %s", AlarmCodeName(a.code),
-                           a.text.c_str());
+        ImGui::TextColored(a.severity >= 2 ? kRed : kAmber, "%-11s %s", AlarmCodeName(a.code), a.text.c_str());
       }
     }
   }

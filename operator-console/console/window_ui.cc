@@ -15,9 +15,9 @@
 namespace rig::console {
 namespace {
 
-constexpr float kFineScale = 0.3f;               // Shift held: sticks at 30 %
-constexpr int16_t kTriggerPressed = 16384;       // a trigger used as a button: half travel
-constexpr double kCapturePeriodS = 0.5;          // screenshot read-back period
+constexpr float kFineScale = 0.3f;          // Shift held: sticks at 30 %
+constexpr int16_t kTriggerPressed = 16384;  // a trigger used as a button: half travel
+constexpr double kCapturePeriodS = 0.5;     // screenshot read-back period
 
 // The few GL entry points used outside ImGui's backend, fetched from the context (the backend
 // has its own loader), so that the console does not link libGL itself.
@@ -38,8 +38,7 @@ struct Gl {
 };
 
 double SteadyNowS() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 }  // namespace
@@ -113,11 +112,9 @@ struct WindowFrontEnd::Impl {
 WindowFrontEnd::WindowFrontEnd(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 WindowFrontEnd::~WindowFrontEnd() = default;
 
-std::unique_ptr<WindowFrontEnd> WindowFrontEnd::Create(int width, int height,
-                                                       const std::string& title,
+std::unique_ptr<WindowFrontEnd> WindowFrontEnd::Create(int width, int height, const std::string& title,
                                                        const GamepadMapping& mapping,
-                                                       const std::string& screenshot_file,
-                                                       std::string* error) {
+                                                       const std::string& screenshot_file, std::string* error) {
   if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_GAMECONTROLLER) != 0) {
     *error = std::string("SDL_Init: ") + SDL_GetError();
     return nullptr;
@@ -134,8 +131,7 @@ std::unique_ptr<WindowFrontEnd> WindowFrontEnd::Create(int width, int height,
   SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
   SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 3);
   SDL_GL_SetAttribute(SDL_GL_DOUBLEBUFFER, 1);
-  impl->window = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED,
-                                  width, height,
+  impl->window = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, width, height,
                                   SDL_WINDOW_OPENGL | SDL_WINDOW_RESIZABLE | SDL_WINDOW_ALLOW_HIGHDPI);
   if (impl->window == nullptr) {
     *error = std::string("SDL_CreateWindow: ") + SDL_GetError();
@@ -185,19 +181,27 @@ bool WindowFrontEnd::Poll(StickInput* input) {
       case SDL_KEYDOWN:
         if (event.key.repeat != 0) break;
         switch (event.key.keysym.sym) {
-          case SDLK_ESCAPE: quit = true; break;
-          case SDLK_e: m.e_stop = !m.e_stop; break;
-          case SDLK_t: input->tie = true; break;
-          case SDLK_r: input->release = true; break;
-          default: break;
+          case SDLK_ESCAPE:
+            quit = true;
+            break;
+          case SDLK_e:
+            m.e_stop = !m.e_stop;
+            break;
+          case SDLK_t:
+            input->tie = true;
+            break;
+          case SDLK_r:
+            input->release = true;
+            break;
+          default:
+            break;
         }
         break;
       case SDL_CONTROLLERDEVICEADDED:
         m.OpenFirstPad();
         break;
       case SDL_CONTROLLERDEVICEREMOVED:
-        if (m.pad != nullptr &&
-            event.cdevice.which == SDL_JoystickInstanceID(SDL_GameControllerGetJoystick(m.pad))) {
+        if (m.pad != nullptr && event.cdevice.which == SDL_JoystickInstanceID(SDL_GameControllerGetJoystick(m.pad))) {
           SDL_GameControllerClose(m.pad);
           m.pad = nullptr;
           m.OpenFirstPad();
@@ -212,10 +216,9 @@ bool WindowFrontEnd::Poll(StickInput* input) {
   auto key_axis = [&](SDL_Scancode plus, SDL_Scancode minus) {
     return scale * static_cast<float>((keys[plus] ? 1 : 0) - (keys[minus] ? 1 : 0));
   };
-  double stick[kCraneStickCount] = {key_axis(SDL_SCANCODE_RIGHT, SDL_SCANCODE_LEFT),
-                                    key_axis(SDL_SCANCODE_A, SDL_SCANCODE_D),
-                                    key_axis(SDL_SCANCODE_UP, SDL_SCANCODE_DOWN),
-                                    key_axis(SDL_SCANCODE_W, SDL_SCANCODE_S)};
+  double stick[kCraneStickCount] = {
+      key_axis(SDL_SCANCODE_RIGHT, SDL_SCANCODE_LEFT), key_axis(SDL_SCANCODE_A, SDL_SCANCODE_D),
+      key_axis(SDL_SCANCODE_UP, SDL_SCANCODE_DOWN), key_axis(SDL_SCANCODE_W, SDL_SCANCODE_S)};
   if (m.pad != nullptr) {
     for (int s = 0; s < kCraneStickCount; ++s) {
       if (m.axes[s] == SDL_CONTROLLER_AXIS_INVALID) continue;
@@ -267,8 +270,8 @@ bool WindowFrontEnd::WriteScreenshot(std::string* error) const {
     *error = "no frame was captured";
     return false;
   }
-  if (stbi_write_png(m.screenshot_file.c_str(), m.capture_width, m.capture_height, 3,
-                     m.capture.data(), m.capture_width * 3) == 0) {
+  if (stbi_write_png(m.screenshot_file.c_str(), m.capture_width, m.capture_height, 3, m.capture.data(),
+                     m.capture_width * 3) == 0) {
     *error = "cannot write " + m.screenshot_file;
     return false;
   }

@@ -25,8 +25,7 @@ class WindowFrontEnd : public FrontEnd {
   // screenshot_file: if not empty, the frame is read back every 0.5 s and the last one is
   // written there as a PNG by WriteScreenshot().
   static std::unique_ptr<WindowFrontEnd> Create(int width, int height, const std::string& title,
-                                                const GamepadMapping& mapping,
-                                                const std::string& screenshot_file,
+                                                const GamepadMapping& mapping, const std::string& screenshot_file,
                                                 std::string* error);
   ~WindowFrontEnd() override;
 

@@ -63,7 +63,9 @@ struct Session {
 
 void SyncScene(Session* s) {
   const SceneAssembler& scene = s->feed.scene();
-  if (scene.generation() == s->uploaded_generation) return;
+  if (scene.generation() == s->uploaded_generation) {
+    return;
+  }
   StaticSceneMesh mesh;
   BuildStaticSceneMesh(scene.site(), scene.members(), s->options.chunk_members, &mesh);
   s->renderer->UploadStatic(mesh);
@@ -221,7 +223,9 @@ void ApplyInput(Session* s, const InputEvents& in, double dt_s) {
     }
     s->orbit.yaw_rad -= in.drag_dx_px * kOrbitDragRad_px;
     s->orbit.pitch_rad = std::clamp(s->orbit.pitch_rad + in.drag_dy_px * kOrbitDragRad_px, -0.2f, 1.5f);
-    if (in.wheel != 0.0f) s->orbit.distance_m *= std::pow(0.9f, in.wheel);
+    if (in.wheel != 0.0f) {
+      s->orbit.distance_m *= std::pow(0.9f, in.wheel);
+    }
   }
 }
 
@@ -232,7 +236,9 @@ void ApplyInput(Session* s, const InputEvents& in, double dt_s) {
 class FrameClock {
  public:
   ~FrameClock() {
-    if (pending_) glDeleteSync(pending_);
+    if (pending_) {
+      glDeleteSync(pending_);
+    }
   }
   // Call after EndFrame. Returns the seconds since the previous completed frame (0 at first).
   double FrameDone() {
@@ -243,7 +249,9 @@ class FrameClock {
       glClientWaitSync(pending_, GL_SYNC_FLUSH_COMMANDS_BIT, 2000000000ull);
       glDeleteSync(pending_);
       const Clock::time_point now = Clock::now();
-      if (last_.time_since_epoch().count() != 0) dt = Seconds(now - last_);
+      if (last_.time_since_epoch().count() != 0) {
+        dt = Seconds(now - last_);
+      }
       last_ = now;
     }
     pending_ = fence;
@@ -263,7 +271,9 @@ void PrintBench(const Session& s, const std::vector<double>& frame_s, double wal
   // 1 % low: the mean frame time of the slowest 1 % of frames, as a rate.
   const size_t worst = std::max<size_t>(1, n / 100);
   double worst_sum = 0.0;
-  for (size_t i = n - worst; i < n; ++i) worst_sum += sorted[i];
+  for (size_t i = n - worst; i < n; ++i) {
+    worst_sum += sorted[i];
+  }
   const double avg_fps = n > 0 ? n / wall_s : 0.0;
   const double low_fps = n > 0 ? worst / worst_sum : 0.0;
   const double median_ms = n > 0 ? 1e3 * sorted[n / 2] : 0.0;
@@ -316,10 +326,14 @@ int RunLoop(Session* s) {
     const Clock::time_point now = Clock::now();
     const double dt_s = Seconds(now - last_frame);
     last_frame = now;
-    if (dt_s > 0.0) rate_hz = 0.95 * rate_hz + 0.05 / dt_s;
+    if (dt_s > 0.0) {
+      rate_hz = 0.95 * rate_hz + 0.05 / dt_s;
+    }
     InputEvents input;
     s->context->PollInput(&input);
-    if (input.quit) break;
+    if (input.quit) {
+      break;
+    }
     ApplyInput(s, input, dt_s);
 
     int64_t render_utime = 0;
@@ -349,12 +363,16 @@ int RunLoop(Session* s) {
           LiveRenderTime(states.latest_utime(), states.state_interval_us(), since_s, s->feed.real_time_factor());
     }
     SyncScene(s);
-    if (!states.Sample(render_utime, &s->sampled)) s->sampled = RenderState();
+    if (!states.Sample(render_utime, &s->sampled)) {
+      s->sampled = RenderState();
+    }
     DrawFrame(s, s->sampled);
     s->context->EndFrame();
     const double frame_time = frame_clock.FrameDone();
     if (!bench) {
-      if (s->context->headless()) std::this_thread::sleep_for(std::chrono::milliseconds(15));
+      if (s->context->headless()) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(15));
+      }
       continue;
     }
     if (frame == kBenchWarmupFrames) {
@@ -371,7 +389,9 @@ int RunLoop(Session* s) {
       if (elapsed >= o.bench_s) {
         if (!o.bench_times_file.empty()) {
           if (FILE* f = std::fopen(o.bench_times_file.c_str(), "w")) {
-            for (double t : frame_s) std::fprintf(f, "%.6f\n", t);
+            for (double t : frame_s) {
+              std::fprintf(f, "%.6f\n", t);
+            }
             std::fclose(f);
           }
         }
@@ -389,8 +409,12 @@ int RunLoop(Session* s) {
 int RunRenderProc(const Options& options) {
   Session session;
   session.options = options;
-  if (!Setup(&session)) return kExitSetup;
-  if (!options.screenshot_file.empty()) return RunScreenshot(&session);
+  if (!Setup(&session)) {
+    return kExitSetup;
+  }
+  if (!options.screenshot_file.empty()) {
+    return RunScreenshot(&session);
+  }
   return RunLoop(&session);
 }
 

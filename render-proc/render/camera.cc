@@ -84,14 +84,20 @@ CameraPose ComputeCameraPose(CameraMode mode, const OrbitSettings& orbit, const 
     pose.near_m = 0.3f;
     return pose;
   }
-  if (mode == CameraMode::kOrbit) return OrbitPose(orbit, site);
+  if (mode == CameraMode::kOrbit) {
+    return OrbitPose(orbit, site);
+  }
 
   const int crane_index = (mode == CameraMode::kCabMain || mode == CameraMode::kHookMain) ? 0 : 1;
   const CraneView* crane = state.FindCrane(crane_index);
-  if (!crane) return OrbitPose(orbit, site);
+  if (!crane) {
+    return OrbitPose(orbit, site);
+  }
   static const CraneDrawParams kDefaults;
   const CraneDrawParams* params = site.Crane(crane_index);
-  if (!params) params = &kDefaults;
+  if (!params) {
+    params = &kDefaults;
+  }
   const Eigen::Vector3f boom_dir = BoomDirectionHorizontal(*crane);
   const Eigen::Vector3f hook = ToFloat(crane->hook_world_m);
   CameraPose pose;
@@ -119,7 +125,9 @@ CameraPose ComputeCameraPose(CameraMode mode, const OrbitSettings& orbit, const 
 Eigen::Matrix4f LookAtMatrix(const Eigen::Vector3f& eye_m, const Eigen::Vector3f& forward, const Eigen::Vector3f& up) {
   const Eigen::Vector3f f = forward.normalized();
   Eigen::Vector3f s = f.cross(up);
-  if (s.norm() < 1e-6f) s = f.cross(std::abs(f.z()) < 0.9f ? Eigen::Vector3f::UnitZ() : Eigen::Vector3f::UnitX());
+  if (s.norm() < 1e-6f) {
+    s = f.cross(std::abs(f.z()) < 0.9f ? Eigen::Vector3f::UnitZ() : Eigen::Vector3f::UnitX());
+  }
   s.normalize();
   const Eigen::Vector3f u = s.cross(f);
   Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
@@ -152,7 +160,9 @@ Frustum Frustum::FromViewProjection(const Eigen::Matrix4f& m) {
   frustum.planes_[3] = r3 - r1;  // top
   frustum.planes_[4] = r3 + r2;  // near
   frustum.planes_[5] = r3 - r2;  // far
-  for (Eigen::Vector4f& p : frustum.planes_) p /= p.head<3>().norm();
+  for (Eigen::Vector4f& p : frustum.planes_) {
+    p /= p.head<3>().norm();
+  }
   return frustum;
 }
 
@@ -162,7 +172,9 @@ bool Frustum::IntersectsAabb(const Aabb3f& box) const {
     const Eigen::Vector3f corner((p.x() >= 0 ? box.max_m.x() : box.min_m.x()),
                                  (p.y() >= 0 ? box.max_m.y() : box.min_m.y()),
                                  (p.z() >= 0 ? box.max_m.z() : box.min_m.z()));
-    if (p.head<3>().dot(corner) + p.w() < 0.0f) return false;
+    if (p.head<3>().dot(corner) + p.w() < 0.0f) {
+      return false;
+    }
   }
   return true;
 }

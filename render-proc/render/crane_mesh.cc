@@ -31,22 +31,30 @@ Eigen::Matrix3f YawFrame(const Vector3f& forward) {
 }
 
 bool ParseIndex(const std::string& text, int* value) {
-  if (text.empty() || text.size() > 9) return false;
+  if (text.empty() || text.size() > 9) {
+    return false;
+  }
   for (char c : text) {
-    if (c < '0' || c > '9') return false;
+    if (c < '0' || c > '9') {
+      return false;
+    }
   }
   *value = std::atoi(text.c_str());
   return true;
 }
 
 void MarkObject(const std::string& name, const RenderState& state, const SiteInfo& site, Highlights* out) {
-  if (name.empty()) return;
+  if (name.empty()) {
+    return;
+  }
   const size_t slash = name.find('/');
   const std::string head = name.substr(0, slash);
   const std::string tail = slash == std::string::npos ? "" : name.substr(slash + 1);
   int index = 0;
   if (head == "steel") {
-    if (ParseIndex(tail, &index)) out->steel_ids.push_back(index);
+    if (ParseIndex(tail, &index)) {
+      out->steel_ids.push_back(index);
+    }
     return;
   }
   if (head == "load" || head == "vessel") {
@@ -58,17 +66,25 @@ void MarkObject(const std::string& name, const RenderState& state, const SiteInf
     return;
   }
   if (head == "saddle") {
-    if (ParseIndex(tail, &index)) out->saddles.push_back(index);
+    if (ParseIndex(tail, &index)) {
+      out->saddles.push_back(index);
+    }
     return;
   }
   int crane_index = -1;
   for (const CraneView& c : state.cranes) {
-    if (c.name == head) crane_index = c.crane_index;
+    if (c.name == head) {
+      crane_index = c.crane_index;
+    }
   }
   for (size_t i = 0; crane_index < 0 && i < site.cranes.size(); ++i) {
-    if (site.cranes[i].name == head) crane_index = static_cast<int>(i);
+    if (site.cranes[i].name == head) {
+      crane_index = static_cast<int>(i);
+    }
   }
-  if (crane_index < 0 || crane_index >= 64) return;
+  if (crane_index < 0 || crane_index >= 64) {
+    return;
+  }
   if (out->cranes.size() <= static_cast<size_t>(crane_index)) {
     out->cranes.resize(static_cast<size_t>(crane_index) + 1);
   }
@@ -87,7 +103,9 @@ void MarkObject(const std::string& name, const RenderState& state, const SiteInf
 }
 
 CraneHighlight HighlightFor(const Highlights& h, int crane_index) {
-  if (crane_index < 0 || static_cast<size_t>(crane_index) >= h.cranes.size()) return {};
+  if (crane_index < 0 || static_cast<size_t>(crane_index) >= h.cranes.size()) {
+    return {};
+  }
   return h.cranes[static_cast<size_t>(crane_index)];
 }
 
@@ -95,8 +113,12 @@ CraneHighlight HighlightFor(const Highlights& h, int crane_index) {
 // widest over the middle, tapering to the tip head.
 float BoomHalfSection(float x, float boom_length_m) {
   const float full = std::clamp(0.018f * boom_length_m, 0.7f, 1.2f);
-  if (x < 0.12f) return full * (0.6f + 0.4f * x / 0.12f);
-  if (x > 0.8f) return full * (1.0f - 0.55f * (x - 0.8f) / 0.2f);
+  if (x < 0.12f) {
+    return full * (0.6f + 0.4f * x / 0.12f);
+  }
+  if (x > 0.8f) {
+    return full * (1.0f - 0.55f * (x - 0.8f) / 0.2f);
+  }
   return full;
 }
 
@@ -104,10 +126,14 @@ void AppendBoom(const Vector3f& foot, const Vector3f& tip, const Vector3f& boom_
                 const Rgb& colour, DynamicGeometry* out) {
   const Vector3f axis = tip - foot;
   const float length = axis.norm();
-  if (length < 1.0f) return;
+  if (length < 1.0f) {
+    return;
+  }
   const Vector3f u = axis / length;
   Vector3f lateral = u.cross(Vector3f::UnitZ());
-  if (lateral.norm() < 1e-3f) lateral = boom_dir_h.cross(Vector3f::UnitZ());
+  if (lateral.norm() < 1e-3f) {
+    lateral = boom_dir_h.cross(Vector3f::UnitZ());
+  }
   lateral.normalize();
   const Vector3f normal = lateral.cross(u);  // in the luffing plane, perpendicular to the boom
   const float corner_sign[4][2] = {{1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
@@ -128,8 +154,12 @@ void AppendBoom(const Vector3f& foot, const Vector3f& tip, const Vector3f& boom_
   const Rgb lacing = Darken(colour, 0.75f);
   for (int k = 0; k <= panels; ++k) {
     const float x0 = static_cast<float>(k) / panels;
-    for (int c = 0; c < 4; ++c) AppendLine(corner(x0, c), corner(x0, (c + 1) % 4), lacing, &out->lines);
-    if (k == panels) break;
+    for (int c = 0; c < 4; ++c) {
+      AppendLine(corner(x0, c), corner(x0, (c + 1) % 4), lacing, &out->lines);
+    }
+    if (k == panels) {
+      break;
+    }
     const float x1 = static_cast<float>(k + 1) / panels;
     for (int c = 0; c < 4; ++c) {
       const int a = (k % 2 == 0) ? c : (c + 1) % 4;
@@ -147,7 +177,9 @@ void AppendBoom(const Vector3f& foot, const Vector3f& tip, const Vector3f& boom_
 
 const BodyView* FindBody(const RenderState& state, BodyKind kind, int crane_index) {
   for (const BodyView& b : state.bodies) {
-    if (b.kind == kind && b.crane_index == crane_index) return &b;
+    if (b.kind == kind && b.crane_index == crane_index) {
+      return &b;
+    }
   }
   return nullptr;
 }
@@ -279,7 +311,9 @@ void AppendRigging(const RenderState& state, const SiteInfo& site, const CraneVi
     tops[1] = centre - spreader_x * (0.5f * p.spreader_length_m);
     top_count = 2;
   }
-  if (!load || crane.rigging_attached <= 0) return;
+  if (!load || crane.rigging_attached <= 0) {
+    return;
+  }
   // Slings to the load end nearest this crane's rigging (main: top lugs, tail: tailing lug).
   const Eigen::Matrix3f load_axes = load->orientation.cast<float>().toRotationMatrix();
   const Vector3f axis = load_axes.col(2);  // load frame: z along the vessel axis
@@ -302,9 +336,13 @@ void AppendRigging(const RenderState& state, const SiteInfo& site, const CraneVi
 }  // namespace
 
 bool Highlights::any() const {
-  if (!steel_ids.empty() || load || foundation || !saddles.empty()) return true;
+  if (!steel_ids.empty() || load || foundation || !saddles.empty()) {
+    return true;
+  }
   for (const CraneHighlight& c : cranes) {
-    if (c.body || c.boom || c.rope || c.hook || c.spreader) return true;
+    if (c.body || c.boom || c.rope || c.hook || c.spreader) {
+      return true;
+    }
   }
   return false;
 }
@@ -316,7 +354,9 @@ void CollectHighlights(const RenderState& state, const SiteInfo& site, Highlight
   out->load = out->foundation = false;
   constexpr int kCollisionCode = 4;
   for (const AlarmView& alarm : state.alarms) {
-    if (alarm.code != kCollisionCode) continue;
+    if (alarm.code != kCollisionCode) {
+      continue;
+    }
     MarkObject(alarm.object_a, state, site, out);
     MarkObject(alarm.object_b, state, site, out);
   }
@@ -327,7 +367,9 @@ void CollectHighlights(const RenderState& state, const SiteInfo& site, Highlight
 Eigen::Vector3f BoomDirectionHorizontal(const CraneView& crane) {
   Vector3f d = F(crane.boom_tip_world_m - crane.base_world_m);
   d.z() = 0.0f;
-  if (d.norm() > 0.05f) return d.normalized();
+  if (d.norm() > 0.05f) {
+    return d.normalized();
+  }
   const double a = crane.heading_rad + crane.slew_rad;  // Eq. 2: tip at -(c12, s12) * radius
   return Vector3f(static_cast<float>(-std::cos(a)), static_cast<float>(-std::sin(a)), 0.0f);
 }
@@ -350,16 +392,22 @@ void BuildDynamicGeometry(const SiteInfo& site, const std::vector<SteelMember>& 
   const BodyView* load = FindBody(state, BodyKind::kLoad, -1);
   if (!load) {
     for (const BodyView& b : state.bodies) {
-      if (b.kind == BodyKind::kLoad) load = &b;
+      if (b.kind == BodyKind::kLoad) {
+        load = &b;
+      }
     }
   }
   for (const CraneView& crane : state.cranes) {
     static const CraneDrawParams kDefaults;
     const CraneDrawParams* p = site.Crane(crane.crane_index);
-    if (!p) p = &kDefaults;
+    if (!p) {
+      p = &kDefaults;
+    }
     const CraneHighlight hl = HighlightFor(highlights, crane.crane_index);
     Rgb colour = crane.crane_index == 0 ? palette::kMainCrane : palette::kTailCrane;
-    if (crane.lmi_state >= 2) colour = palette::Mix(colour, palette::kLmiTint, palette::kLmiTintAmount);
+    if (crane.lmi_state >= 2) {
+      colour = palette::Mix(colour, palette::kLmiTint, palette::kLmiTintAmount);
+    }
     AppendCraneBody(crane, *p, hl.body ? palette::kCollision : colour, hl.body ? palette::kCollision : palette::kTrack,
                     out);
     const Vector3f boom_dir = BoomDirectionHorizontal(crane);
@@ -375,12 +423,16 @@ void BuildDynamicGeometry(const SiteInfo& site, const std::vector<SteelMember>& 
   for (int id : highlights.steel_ids) {
     auto it = std::lower_bound(members.begin(), members.end(), id,
                                [](const SteelMember& m, int value) { return m.id < value; });
-    if (it == members.end() || it->id != id) continue;
+    if (it == members.end() || it->id != id) {
+      continue;
+    }
     AppendIBeam(it->start_m, it->end_m, it->depth_m, it->width_m, palette::kCollision, &out->highlight,
                 kHighlightInflate_m);
   }
   for (int index : highlights.saddles) {
-    if (index < 0 || static_cast<size_t>(index) >= site.saddles.size()) continue;
+    if (index < 0 || static_cast<size_t>(index) >= site.saddles.size()) {
+      continue;
+    }
     const BoxSite& s = site.saddles[static_cast<size_t>(index)];
     AppendAlignedBox(s.centre_m - 0.5f * s.size_m, s.centre_m + 0.5f * s.size_m, palette::kCollision, &out->highlight);
   }

@@ -1,4 +1,4 @@
-// The one file that decodes packets. With libs/transport available (RIG_RENDER_HAVE_SAFE_DECODE,
+// The one file that decodes packets. With libs/transport available (RIG_RENDER_HAVE_TRANSPORT,
 // set by CMake when the rig_transport target exists) it calls rig::transport::SafeDecode.
 // Otherwise it uses the local guard below.
 // TODO(render): drop the local guard once rig_transport is always built; SafeDecode then covers
@@ -7,21 +7,25 @@
 
 #include "render/decode.h"
 
-#ifdef RIG_RENDER_HAVE_SAFE_DECODE
+#ifdef RIG_RENDER_HAVE_TRANSPORT
 #include "transport/safe_decode.h"
 #endif
 
 namespace rig::render {
 namespace {
 
-#ifdef RIG_RENDER_HAVE_SAFE_DECODE
+#ifdef RIG_RENDER_HAVE_TRANSPORT
 
 template <typename T>
 bool Decode(const void* data, int64_t size, T* out, std::string* why) {
   std::string detail;
   const rig::transport::DecodeError error = rig::transport::SafeDecode(data, size, out, &detail);
-  if (error == rig::transport::DecodeError::kOk) return true;
-  if (why) *why = std::string(rig::transport::DecodeErrorName(error)) + ": " + detail;
+  if (error == rig::transport::DecodeError::kOk) {
+    return true;
+  }
+  if (why) {
+    *why = std::string(rig::transport::DecodeErrorName(error)) + ": " + detail;
+  }
   return false;
 }
 
@@ -111,7 +115,7 @@ bool Decode(const void* data, int64_t size, T* out, std::string* why, int64_t ma
 }  // namespace
 
 bool DecodeOrReject(const void* data, int64_t size, crane_msgs::lcmt_world_state* out, std::string* why) {
-#ifdef RIG_RENDER_HAVE_SAFE_DECODE
+#ifdef RIG_RENDER_HAVE_TRANSPORT
   return Decode(data, size, out, why);
 #else
   return Decode(data, size, out, why, kMaxWorldStateBytes, nullptr);
@@ -119,7 +123,7 @@ bool DecodeOrReject(const void* data, int64_t size, crane_msgs::lcmt_world_state
 }
 
 bool DecodeOrReject(const void* data, int64_t size, crane_msgs::lcmt_scene_description* out, std::string* why) {
-#ifdef RIG_RENDER_HAVE_SAFE_DECODE
+#ifdef RIG_RENDER_HAVE_TRANSPORT
   return Decode(data, size, out, why);
 #else
   return Decode(data, size, out, why, kMaxSceneChunkBytes, &PrecheckScene);

@@ -29,7 +29,9 @@ class HeadlessContext final : public GlContext {
       eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
       eglDestroyContext(display_, context_);
     }
-    if (display_ != EGL_NO_DISPLAY) eglTerminate(display_);
+    if (display_ != EGL_NO_DISPLAY) {
+      eglTerminate(display_);
+    }
   }
 
   bool Create(std::string* error) {
@@ -112,8 +114,12 @@ class HeadlessContext final : public GlContext {
 class WindowContext final : public GlContext {
  public:
   ~WindowContext() override {
-    if (context_) SDL_GL_DeleteContext(context_);
-    if (window_) SDL_DestroyWindow(window_);
+    if (context_) {
+      SDL_GL_DeleteContext(context_);
+    }
+    if (window_) {
+      SDL_DestroyWindow(window_);
+    }
     SDL_QuitSubSystem(SDL_INIT_VIDEO);
   }
 
@@ -169,8 +175,12 @@ class WindowContext final : public GlContext {
           break;
         case SDL_KEYDOWN: {
           const SDL_Keycode key = e.key.keysym.sym;
-          if (key == SDLK_ESCAPE) events->quit = true;
-          if (key >= SDLK_1 && key <= SDLK_6) events->select_camera = static_cast<int>(key - SDLK_1);
+          if (key == SDLK_ESCAPE) {
+            events->quit = true;
+          }
+          if (key >= SDLK_1 && key <= SDLK_6) {
+            events->select_camera = static_cast<int>(key - SDLK_1);
+          }
           break;
         }
         case SDL_MOUSEMOTION:
@@ -201,13 +211,17 @@ class WindowContext final : public GlContext {
 
 std::unique_ptr<GlContext> CreateHeadlessContext(int width, int height, std::string* error) {
   auto context = std::make_unique<HeadlessContext>(width, height);
-  if (!context->Create(error)) return nullptr;
+  if (!context->Create(error)) {
+    return nullptr;
+  }
   return context;
 }
 
 std::unique_ptr<GlContext> CreateWindowContext(int width, int height, bool vsync, std::string* error) {
   auto context = std::make_unique<WindowContext>();
-  if (!context->Create(width, height, vsync, error)) return nullptr;
+  if (!context->Create(width, height, vsync, error)) {
+    return nullptr;
+  }
   return context;
 }
 

@@ -22,13 +22,18 @@ constexpr double kMaxCoordinate_m = 1.0e5;
 // cos(1e-3 rad): closer than this, Slerp uses normalised lerp.
 constexpr double kNlerpCosThreshold = 0.9999995;
 
+// int8_t message fields are small signed numbers (-1 = none), not characters.
+int AsInt(int8_t value) { return value; }  // NOLINT(bugprone-signed-char-misuse)
+
 bool InRange(const Eigen::Vector3d& p) { return p.cwiseAbs().maxCoeff() < kMaxCoordinate_m; }
 
 }  // namespace
 
 const CraneView* RenderState::FindCrane(int crane_index) const {
   for (const CraneView& crane : cranes) {
-    if (crane.crane_index == crane_index) return &crane;
+    if (crane.crane_index == crane_index) {
+      return &crane;
+    }
   }
   return nullptr;
 }
@@ -39,21 +44,25 @@ void ToRenderState(const crane_msgs::lcmt_world_state& message, RenderState* sta
   for (const auto& c : message.cranes) {
     if (!Finite3(c.base_world_m) || !Finite3(c.boom_tip_world_m) || !Finite3(c.hook_world_m) ||
         !std::isfinite(c.heading_rad) || !std::isfinite(c.slew_rad)) {
-      if (stats) ++stats->dropped_cranes;
+      if (stats) {
+        ++stats->dropped_cranes;
+      }
       continue;
     }
     CraneView view;
-    view.crane_index = c.crane_index;
+    view.crane_index = AsInt(c.crane_index);
     view.name = c.name;
     view.base_world_m = Eigen::Vector3d(c.base_world_m[0], c.base_world_m[1], c.base_world_m[2]);
     view.heading_rad = c.heading_rad;
     view.slew_rad = c.slew_rad;
     view.boom_tip_world_m = Eigen::Vector3d(c.boom_tip_world_m[0], c.boom_tip_world_m[1], c.boom_tip_world_m[2]);
     view.hook_world_m = Eigen::Vector3d(c.hook_world_m[0], c.hook_world_m[1], c.hook_world_m[2]);
-    view.lmi_state = c.lmi_state;
-    view.rigging_attached = c.rigging_attached;
+    view.lmi_state = AsInt(c.lmi_state);
+    view.rigging_attached = AsInt(c.rigging_attached);
     if (!InRange(view.base_world_m) || !InRange(view.boom_tip_world_m) || !InRange(view.hook_world_m)) {
-      if (stats) ++stats->dropped_cranes;
+      if (stats) {
+        ++stats->dropped_cranes;
+      }
       continue;
     }
     state->cranes.push_back(std::move(view));
@@ -68,18 +77,20 @@ void ToRenderState(const crane_msgs::lcmt_world_state& message, RenderState* sta
     BodyView view;
     view.position_m = Eigen::Vector3d(b.position_m[0], b.position_m[1], b.position_m[2]);
     if (!finite || norm < 1e-6 || b.kind < 0 || b.kind > 3 || !InRange(view.position_m)) {
-      if (stats) ++stats->dropped_bodies;
+      if (stats) {
+        ++stats->dropped_bodies;
+      }
       continue;
     }
     view.id = b.id;
     view.kind = static_cast<BodyKind>(b.kind);
-    view.crane_index = b.crane_index;
+    view.crane_index = AsInt(b.crane_index);
     view.orientation = Eigen::Quaterniond(orientation.coeffs() / norm);
     state->bodies.push_back(view);
   }
   state->alarms.clear();
   for (const auto& a : message.alarms) {
-    state->alarms.push_back(AlarmView{a.code, a.crane_index, a.object_a, a.object_b});
+    state->alarms.push_back(AlarmView{AsInt(a.code), AsInt(a.crane_index), a.object_a, a.object_b});
   }
   state->load_tilt_rad = std::isfinite(message.load_tilt_rad) ? message.load_tilt_rad : 0.0;
   state->valid = true;
@@ -127,7 +138,9 @@ void InterpolateStates(const RenderState& a, const RenderState& b, double t, Ren
     CraneView& o = out->cranes[i];
     o = cb;
     const CraneView* ca = a.FindCrane(cb.crane_index);
-    if (!ca) continue;
+    if (!ca) {
+      continue;
+    }
     o.base_world_m = Lerp(ca->base_world_m, cb.base_world_m, t);
     o.boom_tip_world_m = Lerp(ca->boom_tip_world_m, cb.boom_tip_world_m, t);
     o.hook_world_m = Lerp(ca->hook_world_m, cb.hook_world_m, t);
@@ -151,14 +164,18 @@ void InterpolateStates(const RenderState& a, const RenderState& b, double t, Ren
         }
       }
     }
-    if (!va || va->kind != vb.kind) continue;
+    if (!va || va->kind != vb.kind) {
+      continue;
+    }
     o.position_m = Lerp(va->position_m, vb.position_m, t);
     o.orientation = Slerp(va->orientation, vb.orientation, t);
   }
 }
 
 bool StateInterpolator::Push(const crane_msgs::lcmt_world_state& message) {
-  if (count_ > 0 && message.utime <= latest_.utime) return false;
+  if (count_ > 0 && message.utime <= latest_.utime) {
+    return false;
+  }
   ToRenderState(message, &scratch_, &stats_);
   // Rotate the three buffers instead of copying: their vectors keep their capacity, so after
   // the first few states pushing allocates nothing.
@@ -174,7 +191,9 @@ void StateInterpolator::Reset() {
 }
 
 bool StateInterpolator::Sample(int64_t render_utime, RenderState* out) const {
-  if (count_ == 0) return false;
+  if (count_ == 0) {
+    return false;
+  }
   if (count_ == 1 || render_utime >= latest_.utime) {
     *out = latest_;
     return true;
@@ -186,7 +205,9 @@ bool StateInterpolator::Sample(int64_t render_utime, RenderState* out) const {
 }
 
 int64_t StateInterpolator::state_interval_us() const {
-  if (count_ < 2) return kDefaultStateInterval_us;
+  if (count_ < 2) {
+    return kDefaultStateInterval_us;
+  }
   return std::clamp(latest_.utime - previous_.utime, kMinStateInterval_us, kMaxStateInterval_us);
 }
 
@@ -195,7 +216,9 @@ int64_t LiveRenderTime(int64_t latest_utime, int64_t state_interval_us, double w
   if (!std::isfinite(real_time_factor) || real_time_factor <= 0.0 || real_time_factor > 100.0) {
     real_time_factor = 1.0;
   }
-  if (!std::isfinite(wall_since_latest_s) || wall_since_latest_s < 0.0) wall_since_latest_s = 0.0;
+  if (!std::isfinite(wall_since_latest_s) || wall_since_latest_s < 0.0) {
+    wall_since_latest_s = 0.0;
+  }
   const int64_t advanced_us = static_cast<int64_t>(wall_since_latest_s * real_time_factor * 1e6);
   return latest_utime - state_interval_us + std::min(advanced_us, state_interval_us);
 }

@@ -13,8 +13,10 @@ namespace rig::render {
 
 class LcmInput {
  public:
-  // url empty = LCM's default (LCM_DEFAULT_URL or udpm). False with *error on failure.
-  bool Start(const std::string& url, SiteFeed* feed, std::string* error);
+  // flag_url empty = the default: with libs/transport the rig's ResolveLcmUrl rules ($LCM_DEFAULT_URL,
+  // else the host-private udpm URL; ttl above 1 refused), else LCM's own default. False with
+  // *error on failure.
+  bool Start(const std::string& flag_url, SiteFeed* feed, std::string* error);
   // Handles every packet that is waiting, waiting at most max_wait_ms for the first one.
   void Poll(int max_wait_ms);
   // Publishes a heartbeat if half a second passed since the last one.

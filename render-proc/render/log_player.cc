@@ -17,7 +17,9 @@ bool LogPlayer::Open(const std::string& path, std::string* error) {
 bool LogPlayer::Rewind(std::string* error) { return Open(path_, error); }
 
 bool LogPlayer::AdvanceTo(int64_t target_utime, SiteFeed* feed) {
-  if (!log_) return false;
+  if (!log_) {
+    return false;
+  }
   while (!feed->states().has_state() || feed->states().latest_utime() < target_utime) {
     const lcm::LogEvent* event = log_->readNextEvent();
     if (!event) {
@@ -30,7 +32,9 @@ bool LogPlayer::AdvanceTo(int64_t target_utime, SiteFeed* feed) {
 }
 
 bool LogPlayer::ReadUntilSceneComplete(SiteFeed* feed) {
-  if (!log_) return false;
+  if (!log_) {
+    return false;
+  }
   while (!feed->scene().complete()) {
     const lcm::LogEvent* event = log_->readNextEvent();
     if (!event) {

@@ -13,7 +13,7 @@ constexpr float kAmbientBase = 0.38f;  // every face
 constexpr float kAmbientSky = 0.22f;   // extra for faces looking up (hemisphere term)
 constexpr float kDiffuse = 0.55f;
 
-uint8_t ToByte(float value) { return static_cast<uint8_t>(std::clamp(value, 0.0f, 1.0f) * 255.0f + 0.5f); }
+uint8_t ToByte(float value) { return static_cast<uint8_t>(std::lround(std::clamp(value, 0.0f, 1.0f) * 255.0f)); }
 
 uint32_t PackScaled(const Rgb& colour, float scale) {
   return static_cast<uint32_t>(ToByte(colour.r * scale)) | (static_cast<uint32_t>(ToByte(colour.g * scale)) << 8) |
@@ -79,7 +79,9 @@ void AppendAlignedBox(const Eigen::Vector3f& min_m, const Eigen::Vector3f& max_m
 bool ComputeMemberFrame(const Eigen::Vector3f& start_m, const Eigen::Vector3f& end_m, MemberFrame* frame) {
   const Eigen::Vector3f axis = end_m - start_m;
   const float length = axis.norm();
-  if (!(length > 1e-6f)) return false;
+  if (!(length > 1e-6f)) {
+    return false;
+  }
   const Eigen::Vector3f u = axis / length;
   // cos 25 deg = 0.906: steeper than that is a column (or a steep brace) and gets its web
   // along world x; projecting z onto a near-vertical axis would be ill-conditioned.
@@ -98,7 +100,9 @@ bool ComputeMemberFrame(const Eigen::Vector3f& start_m, const Eigen::Vector3f& e
 void AppendMemberBox(const Eigen::Vector3f& start_m, const Eigen::Vector3f& end_m, float depth_m, float width_m,
                      const Rgb& colour, MeshBuffer* mesh, float inflate_m) {
   MemberFrame frame;
-  if (!ComputeMemberFrame(start_m, end_m, &frame)) return;
+  if (!ComputeMemberFrame(start_m, end_m, &frame)) {
+    return;
+  }
   AppendBox(frame.centre_m, frame.axes,
             Eigen::Vector3f(0.5f * frame.length_m + inflate_m, 0.5f * depth_m + inflate_m, 0.5f * width_m + inflate_m),
             colour, mesh);
@@ -107,7 +111,9 @@ void AppendMemberBox(const Eigen::Vector3f& start_m, const Eigen::Vector3f& end_
 void AppendIBeam(const Eigen::Vector3f& start_m, const Eigen::Vector3f& end_m, float depth_m, float width_m,
                  const Rgb& colour, MeshBuffer* mesh, float inflate_m) {
   MemberFrame frame;
-  if (!ComputeMemberFrame(start_m, end_m, &frame)) return;
+  if (!ComputeMemberFrame(start_m, end_m, &frame)) {
+    return;
+  }
   const float flange = std::max(kMinFlange_m, kFlangeFraction * depth_m) + inflate_m;
   const float web = std::max(kMinWeb_m, kWebFraction * depth_m) + 2.0f * inflate_m;
   const float half_length = 0.5f * frame.length_m + inflate_m;

@@ -9,7 +9,9 @@ namespace {
 constexpr double kDegToRad = M_PI / 180.0;
 
 bool ParseDouble(const std::string& text, double* value) {
-  if (text.empty()) return false;
+  if (text.empty()) {
+    return false;
+  }
   char* end = nullptr;
   *value = std::strtod(text.c_str(), &end);
   return end && *end == '\0' && std::isfinite(*value);
@@ -48,7 +50,9 @@ bool ParseOptions(int argc, const char* const* argv, Options* o, std::string* er
     double number = 0.0;
     // Parses the value as a number in [lo, hi] or fails naming flag, value and range.
     auto numeric = [&](double lo, double hi) {
-      if (ParseDouble(value, &number) && number >= lo && number <= hi) return true;
+      if (ParseDouble(value, &number) && number >= lo && number <= hi) {
+        return true;
+      }
       *error = flag + " " + value + ": must be a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
       return false;
     };
@@ -59,21 +63,31 @@ bool ParseOptions(int argc, const char* const* argv, Options* o, std::string* er
     } else if (flag == "--screenshot") {
       o->screenshot_file = value;
     } else if (flag == "--at") {
-      if (!numeric(0.0, 1e9)) return false;
+      if (!numeric(0.0, 1e9)) {
+        return false;
+      }
       o->at_s = number;
     } else if (flag == "--timeout-s") {
-      if (!numeric(0.1, 1e6)) return false;
+      if (!numeric(0.1, 1e6)) {
+        return false;
+      }
       o->timeout_s = number;
     } else if (flag == "--bench") {
-      if (!numeric(0.1, 1e5)) return false;
+      if (!numeric(0.1, 1e5)) {
+        return false;
+      }
       o->bench_s = number;
     } else if (flag == "--bench-times") {
       o->bench_times_file = value;
     } else if (flag == "--width") {
-      if (!numeric(16, 8192)) return false;
+      if (!numeric(16, 8192)) {
+        return false;
+      }
       o->width = static_cast<int>(number);
     } else if (flag == "--height") {
-      if (!numeric(16, 8192)) return false;
+      if (!numeric(16, 8192)) {
+        return false;
+      }
       o->height = static_cast<int>(number);
     } else if (flag == "--camera") {
       if (!ParseCameraMode(value, &o->camera)) {
@@ -81,25 +95,39 @@ bool ParseOptions(int argc, const char* const* argv, Options* o, std::string* er
         return false;
       }
     } else if (flag == "--orbit-distance") {
-      if (!numeric(0.0, 1e5)) return false;
+      if (!numeric(0.0, 1e5)) {
+        return false;
+      }
       o->orbit.distance_m = static_cast<float>(number);
     } else if (flag == "--orbit-yaw-deg") {
-      if (!numeric(-3600.0, 3600.0)) return false;
+      if (!numeric(-3600.0, 3600.0)) {
+        return false;
+      }
       o->orbit.yaw_rad = static_cast<float>(number * kDegToRad);
     } else if (flag == "--orbit-pitch-deg") {
-      if (!numeric(-89.0, 89.0)) return false;
+      if (!numeric(-89.0, 89.0)) {
+        return false;
+      }
       o->orbit.pitch_rad = static_cast<float>(number * kDegToRad);
     } else if (flag == "--ibeam-distance") {
-      if (!numeric(0.0, 1e5)) return false;
+      if (!numeric(0.0, 1e5)) {
+        return false;
+      }
       o->ibeam_distance_m = static_cast<float>(number);
     } else if (flag == "--line-below-px") {
-      if (!numeric(0.0, 100.0)) return false;
+      if (!numeric(0.0, 100.0)) {
+        return false;
+      }
       o->line_below_px = static_cast<float>(number);
     } else if (flag == "--chunk-members") {
-      if (!numeric(1, 1e6)) return false;
+      if (!numeric(1, 1e6)) {
+        return false;
+      }
       o->chunk_members = static_cast<int>(number);
     } else if (flag == "--speed") {
-      if (!numeric(0.01, 1000.0)) return false;
+      if (!numeric(0.01, 1000.0)) {
+        return false;
+      }
       o->speed = number;
     } else {
       *error = "unknown flag '" + flag + "'";

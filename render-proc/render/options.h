@@ -1,5 +1,6 @@
 // render-proc's command line. Parameters and defaults:
-//   --lcm-url URL            LCM provider URL; default: LCM's default (LCM_DEFAULT_URL / udpm)
+//   --lcm-url URL            LCM provider URL; default $LCM_DEFAULT_URL, else the rig default
+//                            udpm://239.255.76.67:7667?ttl=0 (ttl above 1 is refused)
 //   --log FILE               replay an lcm-logger file by sim time instead of listening
 //   --screenshot FILE.png    render the state at --at, write a PNG, exit 0
 //   --at SIM_SECONDS         sim time of the screenshot (required with --screenshot)

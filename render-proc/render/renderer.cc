@@ -116,7 +116,9 @@ bool Compile(GLenum type, const char* source, GLuint* shader, std::string* error
   glCompileShader(*shader);
   GLint ok = 0;
   glGetShaderiv(*shader, GL_COMPILE_STATUS, &ok);
-  if (ok) return true;
+  if (ok) {
+    return true;
+  }
   char log[2048] = {0};
   glGetShaderInfoLog(*shader, sizeof(log) - 1, nullptr, log);
   *error = std::string(type == GL_VERTEX_SHADER ? "vertex" : "fragment") + " shader did not compile: " + log;
@@ -140,14 +142,17 @@ bool Link(const char* interpolation, GLuint* program, std::string* error) {
   glDeleteShader(fs);
   GLint ok = 0;
   glGetProgramiv(*program, GL_LINK_STATUS, &ok);
-  if (ok) return true;
+  if (ok) {
+    return true;
+  }
   char log[2048] = {0};
   glGetProgramInfoLog(*program, sizeof(log) - 1, nullptr, log);
   *error = std::string("shader program did not link: ") + log;
   return false;
 }
 
-const void* ByteOffset(size_t bytes) { return reinterpret_cast<const void*>(bytes); }
+// GL takes buffer offsets as pointers.
+const void* ByteOffset(size_t bytes) { return reinterpret_cast<const void*>(bytes); }  // NOLINT
 
 Rgb UnpackRgb(uint32_t rgba) {
   return Rgb{(rgba & 0xFF) / 255.0f, ((rgba >> 8) & 0xFF) / 255.0f, ((rgba >> 16) & 0xFF) / 255.0f};
@@ -159,17 +164,27 @@ Renderer::Renderer(RendererSettings settings) : settings_(settings) {}
 
 Renderer::~Renderer() {
   for (GpuMesh* m : {&sky_, &ibeam_, &box_, &line_steel_, &site_, &ground_, &grid_, &dynamic_, &highlight_, &lines_}) {
-    if (m->vao) glDeleteVertexArrays(1, &m->vao);
-    if (m->vbo) glDeleteBuffers(1, &m->vbo);
-    if (m->ibo) glDeleteBuffers(1, &m->ibo);
+    if (m->vao) {
+      glDeleteVertexArrays(1, &m->vao);
+    }
+    if (m->vbo) {
+      glDeleteBuffers(1, &m->vbo);
+    }
+    if (m->ibo) {
+      glDeleteBuffers(1, &m->ibo);
+    }
   }
   for (Program* p : {&smooth_, &flat_}) {
-    if (p->id) glDeleteProgram(p->id);
+    if (p->id) {
+      glDeleteProgram(p->id);
+    }
   }
 }
 
 bool Renderer::LinkProgram(const char* interpolation, Program* program, std::string* error) {
-  if (!Link(interpolation, &program->id, error)) return false;
+  if (!Link(interpolation, &program->id, error)) {
+    return false;
+  }
   program->view_projection = glGetUniformLocation(program->id, "u_view_projection");
   program->origin = glGetUniformLocation(program->id, "u_origin_m");
   program->eye = glGetUniformLocation(program->id, "u_eye_m");
@@ -179,11 +194,15 @@ bool Renderer::LinkProgram(const char* interpolation, Program* program, std::str
 }
 
 bool Renderer::Initialize(std::string* error) {
-  if (!LinkProgram("smooth", &smooth_, error) || !LinkProgram("flat", &flat_, error)) return false;
+  if (!LinkProgram("smooth", &smooth_, error) || !LinkProgram("flat", &flat_, error)) {
+    return false;
+  }
   for (GpuMesh* m : {&sky_, &ibeam_, &box_, &site_, &ground_, &dynamic_, &highlight_}) {
     CreateMesh(m, true);
   }
-  for (GpuMesh* m : {&line_steel_, &grid_, &lines_}) CreateMesh(m, false);
+  for (GpuMesh* m : {&line_steel_, &grid_, &lines_}) {
+    CreateMesh(m, false);
+  }
   MeshBuffer sky;
   BuildSkyDome(&sky);
   UploadMesh(&sky_, sky, GL_STATIC_DRAW);
@@ -265,13 +284,17 @@ void Renderer::Draw(const FrameView& view, const DynamicGeometry& dynamic, Rende
   RenderStats local;
   const Eigen::Matrix4f view_projection = view.projection * view.view;
   auto draw_triangles = [&](const GpuMesh& mesh) {
-    if (mesh.index_count == 0) return;
+    if (mesh.index_count == 0) {
+      return;
+    }
     glBindVertexArray(mesh.vao);
     glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
     local.triangles += mesh.index_count / 3;
   };
   auto draw_lines = [&](const GpuMesh& mesh) {
-    if (mesh.index_count == 0) return;
+    if (mesh.index_count == 0) {
+      return;
+    }
     glBindVertexArray(mesh.vao);
     glDrawArrays(GL_LINES, 0, mesh.index_count);
   };
@@ -329,7 +352,9 @@ void Renderer::Draw(const FrameView& view, const DynamicGeometry& dynamic, Rende
   visible_.clear();
   for (size_t i = 0; i < chunks_.size(); ++i) {
     const SteelChunk& c = chunks_[i];
-    if (!frustum.IntersectsAabb(c.bounds)) continue;
+    if (!frustum.IntersectsAabb(c.bounds)) {
+      continue;
+    }
     const float distance = DistanceToAabb(c.bounds, view.eye_m);
     Detail detail = Detail::kBox;
     if (distance < settings_.ibeam_distance_m) {
@@ -348,7 +373,9 @@ void Renderer::Draw(const FrameView& view, const DynamicGeometry& dynamic, Rende
   // One pass per detail so that each VAO is bound once; front to back within each.
   glBindVertexArray(ibeam_.vao);
   for (const Visible& v : visible_) {
-    if (v.detail != Detail::kIBeam) continue;
+    if (v.detail != Detail::kIBeam) {
+      continue;
+    }
     const SteelChunk& c = chunks_[static_cast<size_t>(v.chunk)];
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(c.ibeam_index_count), GL_UNSIGNED_INT,
                    ByteOffset(c.ibeam_first_index * sizeof(uint32_t)));
@@ -357,7 +384,9 @@ void Renderer::Draw(const FrameView& view, const DynamicGeometry& dynamic, Rende
   }
   glBindVertexArray(box_.vao);
   for (const Visible& v : visible_) {
-    if (v.detail != Detail::kBox) continue;
+    if (v.detail != Detail::kBox) {
+      continue;
+    }
     const SteelChunk& c = chunks_[static_cast<size_t>(v.chunk)];
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(c.box_index_count), GL_UNSIGNED_INT,
                    ByteOffset(c.box_first_index * sizeof(uint32_t)));
@@ -365,7 +394,9 @@ void Renderer::Draw(const FrameView& view, const DynamicGeometry& dynamic, Rende
   }
   glBindVertexArray(line_steel_.vao);
   for (const Visible& v : visible_) {
-    if (v.detail != Detail::kLine) continue;
+    if (v.detail != Detail::kLine) {
+      continue;
+    }
     const SteelChunk& c = chunks_[static_cast<size_t>(v.chunk)];
     glDrawArrays(GL_LINES, static_cast<GLint>(c.line_first_vertex), static_cast<GLsizei>(c.line_vertex_count));
     ++local.chunks_line;
@@ -388,7 +419,9 @@ void Renderer::Draw(const FrameView& view, const DynamicGeometry& dynamic, Rende
   }
   draw_lines(lines_);
   glBindVertexArray(0);
-  if (stats) *stats = local;
+  if (stats) {
+    *stats = local;
+  }
 }
 
 }  // namespace rig::render

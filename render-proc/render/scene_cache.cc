@@ -24,15 +24,21 @@ bool ValidMember(const crane_msgs::lcmt_steel_element& e, const SceneLimits& lim
       return false;
     }
   }
-  if (!(e.depth_m > 0.0f && e.depth_m <= limits.max_section_m)) return false;
-  if (!(e.width_m > 0.0f && e.width_m <= limits.max_section_m)) return false;
+  if (!(e.depth_m > 0.0f && e.depth_m <= limits.max_section_m)) {
+    return false;
+  }
+  if (!(e.width_m > 0.0f && e.width_m <= limits.max_section_m)) {
+    return false;
+  }
   const float length = (V3(e.end_m) - V3(e.start_m)).norm();
   return length > 1e-3f && length <= limits.max_member_m;
 }
 
 bool CheckHeader(const crane_msgs::lcmt_scene_description& c, const SceneLimits& limits, std::string* why) {
   auto fail = [&](const std::string& text) {
-    if (why) *why = text;
+    if (why) {
+      *why = text;
+    }
     return false;
   };
   if (c.chunk_count < 1 || c.chunk_count > limits.max_chunks) {
@@ -68,8 +74,12 @@ bool CheckHeader(const crane_msgs::lcmt_scene_description& c, const SceneLimits&
                              g.boom_length_m, g.track_length_m, g.track_gauge_m, g.spreader_length_m,
                              g.sling_length_m};
     bool ok = Finite3(g.base_world_m) && Finite3(g.hook_block_size_m);
-    for (double v : values) ok = ok && Finite(v) && std::abs(v) < 1000.0;
-    if (!ok) return fail("crane geometry '" + g.name + "' not finite or beyond 1000 m");
+    for (double v : values) {
+      ok = ok && Finite(v) && std::abs(v) < 1000.0;
+    }
+    if (!ok) {
+      return fail("crane geometry '" + g.name + "' not finite or beyond 1000 m");
+    }
   }
   if (static_cast<int>(c.elements.size()) != c.num_elements) {
     return fail("num_elements disagrees with the decoded elements");
@@ -84,8 +94,12 @@ float PositiveOr(double value, float fallback) { return value > 0.0 ? static_cas
 SceneAssembler::SceneAssembler(SceneLimits limits) : limits_(limits) {}
 
 SceneAssembler::AddResult SceneAssembler::Add(const crane_msgs::lcmt_scene_description& chunk, std::string* why) {
-  if (!CheckHeader(chunk, limits_, why)) return AddResult::kRejected;
-  if (complete() && chunk.scene_hash == scene_hash_) return AddResult::kDuplicate;
+  if (!CheckHeader(chunk, limits_, why)) {
+    return AddResult::kRejected;
+  }
+  if (complete() && chunk.scene_hash == scene_hash_) {
+    return AddResult::kDuplicate;
+  }
   if (!pending_ || chunk.scene_hash != pending_hash_) {
     // A new scene (or the first): start collecting it.
     pending_ = true;
@@ -108,7 +122,9 @@ SceneAssembler::AddResult SceneAssembler::Add(const crane_msgs::lcmt_scene_descr
     return AddResult::kRejected;
   }
   const size_t index = static_cast<size_t>(chunk.chunk_index);
-  if (pending_have_[index]) return AddResult::kDuplicate;
+  if (pending_have_[index]) {
+    return AddResult::kDuplicate;
+  }
   std::vector<SteelMember>& members = pending_members_[index];
   members.reserve(chunk.elements.size());
   for (const auto& e : chunk.elements) {
@@ -118,7 +134,7 @@ SceneAssembler::AddResult SceneAssembler::Add(const crane_msgs::lcmt_scene_descr
     }
     SteelMember m;
     m.id = e.id;
-    m.kind = e.kind;
+    m.kind = e.kind;  // NOLINT(bugprone-signed-char-misuse): a small signed number
     m.start_m = V3(e.start_m);
     m.end_m = V3(e.end_m);
     m.depth_m = e.depth_m;
@@ -127,7 +143,9 @@ SceneAssembler::AddResult SceneAssembler::Add(const crane_msgs::lcmt_scene_descr
   }
   pending_have_[index] = 1;
   ++pending_received_;
-  if (pending_received_ < pending_chunk_count_) return AddResult::kStored;
+  if (pending_received_ < pending_chunk_count_) {
+    return AddResult::kStored;
+  }
   Complete();
   return AddResult::kCompleted;
 }
@@ -215,7 +233,9 @@ std::vector<std::vector<int>> PartitionMembers(const std::vector<SteelMember>& m
   std::vector<std::vector<int>> groups;
   // Explicit stack of [begin, end) ranges of `order` instead of recursion.
   std::vector<std::pair<size_t, size_t>> stack;
-  if (!order.empty()) stack.emplace_back(0, order.size());
+  if (!order.empty()) {
+    stack.emplace_back(0, order.size());
+  }
   while (!stack.empty()) {
     const auto [begin, end] = stack.back();
     stack.pop_back();
@@ -224,7 +244,9 @@ std::vector<std::vector<int>> PartitionMembers(const std::vector<SteelMember>& m
       continue;
     }
     Aabb3f box;
-    for (size_t i = begin; i < end; ++i) box.Extend(centres[static_cast<size_t>(order[i])]);
+    for (size_t i = begin; i < end; ++i) {
+      box.Extend(centres[static_cast<size_t>(order[i])]);
+    }
     int axis = 0;
     (box.max_m - box.min_m).maxCoeff(&axis);
     const size_t mid = begin + (end - begin) / 2;
@@ -317,7 +339,9 @@ void BuildStaticSceneMesh(const SiteInfo& site, const std::vector<SteelMember>& 
                      site.foundation.centre_m + 0.5f * site.foundation.size_m, palette::kFoundation, &mesh->site);
   }
   for (const BoxSite& s : site.saddles) {
-    if (s.size_m.minCoeff() <= 0.0f) continue;
+    if (s.size_m.minCoeff() <= 0.0f) {
+      continue;
+    }
     AppendAlignedBox(s.centre_m - 0.5f * s.size_m, s.centre_m + 0.5f * s.size_m, palette::kSaddle, &mesh->site);
   }
   BuildGrid(site, mesh);

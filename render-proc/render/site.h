@@ -19,7 +19,9 @@ struct Aabb3f {
     max_m = max_m.cwiseMax(p);
   }
   void Extend(const Aabb3f& other) {
-    if (other.empty()) return;
+    if (other.empty()) {
+      return;
+    }
     Extend(other.min_m);
     Extend(other.max_m);
   }

@@ -14,7 +14,9 @@ void SiteFeed::OnPacket(const std::string& channel, const void* data, int64_t si
       Reject(channel, why);
       return;
     }
-    if (!accept_states_) return;
+    if (!accept_states_) {
+      return;
+    }
     if (!states_.Push(world_scratch_)) {
       ++out_of_order_;  // older or repeated sim time: not an error, not drawn either
       return;
@@ -31,8 +33,12 @@ void SiteFeed::OnPacket(const std::string& channel, const void* data, int64_t si
     if (scene_.complete() && size >= 24) {
       const uint8_t* p = static_cast<const uint8_t*>(data);
       uint64_t hash = 0;
-      for (int i = 16; i < 24; ++i) hash = (hash << 8) | p[i];
-      if (static_cast<int64_t>(hash) == scene_.scene_hash()) return;
+      for (int i = 16; i < 24; ++i) {
+        hash = (hash << 8) | p[i];
+      }
+      if (static_cast<int64_t>(hash) == scene_.scene_hash()) {
+        return;
+      }
     }
     if (!DecodeOrReject(data, size, &scene_scratch_, &why)) {
       Reject(channel, why);

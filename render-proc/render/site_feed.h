@@ -14,6 +14,8 @@
 
 namespace rig::render {
 
+// The same names as libs/transport/channels.h (not included here so that rig_render builds
+// without libs/transport).
 inline constexpr const char* kWorldStateChannel = "world_state";
 inline constexpr const char* kSceneChannel = "scene_description";
 inline constexpr const char* kHeartbeatChannel = "heartbeat";

@@ -66,7 +66,9 @@ int main(int argc, char** argv) {
       no_steel = true;
       continue;
     }
-    if (i + 1 >= argc) return Usage(flag + " needs a value");
+    if (i + 1 >= argc) {
+      return Usage(flag + " needs a value");
+    }
     const std::string value = argv[++i];
     char* end = nullptr;
     const double number = std::strtod(value.c_str(), &end);
@@ -76,7 +78,9 @@ int main(int argc, char** argv) {
       out = value;
     } else if (flag == "--scene-file") {
       std::string error;
-      if (!ReadFrameParamsFromYaml(value, &frame, &error)) return Usage(error);
+      if (!ReadFrameParamsFromYaml(value, &frame, &error)) {
+        return Usage(error);
+      }
     } else if (flag == "--bays-x" && need(1, 1000)) {
       frame.bays_x = static_cast<int>(number);
     } else if (flag == "--bays-y" && need(1, 1000)) {
@@ -95,7 +99,9 @@ int main(int argc, char** argv) {
       return Usage("bad flag or value: " + flag + " " + value);
     }
   }
-  if (out.empty()) return Usage("--out FILE is required");
+  if (out.empty()) {
+    return Usage("--out FILE is required");
+  }
   if (frame.element_count > FrameCapacity(frame)) {
     return Usage("--elements " + std::to_string(frame.element_count) + " exceeds the " +
                  std::to_string(FrameCapacity(frame)) + " members of the grid");
@@ -104,7 +110,9 @@ int main(int argc, char** argv) {
   const auto elements = no_steel ? std::vector<crane_msgs::lcmt_steel_element>() : GenerateFrame(frame);
   const auto chunks = MakeSceneChunks(elements, chunk_elements);
   std::vector<std::vector<uint8_t>> chunk_bytes;
-  for (const auto& c : chunks) chunk_bytes.push_back(Encode(c));
+  for (const auto& c : chunks) {
+    chunk_bytes.push_back(Encode(c));
+  }
 
   lcm::LogFile log(out, "w");
   if (!log.good()) {
@@ -114,7 +122,9 @@ int main(int argc, char** argv) {
   const int state_count = static_cast<int>(std::floor(duration_s * rate_hz + 1e-9)) + 1;
   const size_t n_chunks = chunk_bytes.size();
   size_t next_chunk = 0;  // chunks after the first full set, spread over each second
-  for (size_t k = 0; k < n_chunks; ++k) WriteMessage(&log, "scene_description", 0, chunk_bytes[k]);
+  for (size_t k = 0; k < n_chunks; ++k) {
+    WriteMessage(&log, "scene_description", 0, chunk_bytes[k]);
+  }
   for (int i = 0; i < state_count; ++i) {
     const double t = i / rate_hz;
     const int64_t utime = static_cast<int64_t>(std::llround(t * 1e6));
@@ -122,7 +132,9 @@ int main(int argc, char** argv) {
     while (true) {
       const size_t second = 1 + next_chunk / n_chunks, j = next_chunk % n_chunks;
       const double due = second + static_cast<double>(j) / n_chunks;
-      if (due > t) break;
+      if (due > t) {
+        break;
+      }
       WriteMessage(&log, "scene_description", utime, chunk_bytes[j]);
       ++next_chunk;
     }

@@ -30,10 +30,14 @@ const Vector3d kStandingCentre_m(15.0, 0.0, 16.5);  // on the foundation, axis v
 constexpr double kStandUpTime_s = 4.0;
 
 void Set3(double* out, const Vector3d& v) {
-  for (int i = 0; i < 3; ++i) out[i] = v[i];
+  for (int i = 0; i < 3; ++i) {
+    out[i] = v[i];
+  }
 }
 void Set3(float* out, const Vector3d& v) {
-  for (int i = 0; i < 3; ++i) out[i] = static_cast<float>(v[i]);
+  for (int i = 0; i < 3; ++i) {
+    out[i] = static_cast<float>(v[i]);
+  }
 }
 void SetQuat(float* out, const Eigen::Quaterniond& q) {
   out[0] = static_cast<float>(q.w());
@@ -127,7 +131,9 @@ std::vector<crane_msgs::lcmt_steel_element> GenerateFrame(const FrameParams& p) 
     return Vector3d(p.origin_m[0] + i * p.bay_x_m, p.origin_m[1] + j * p.bay_y_m, p.origin_m[2] + z);
   };
   auto add = [&](int kind, const Vector3d& a, const Vector3d& b, double depth, double width) {
-    if (static_cast<int>(out.size()) >= count) return false;
+    if (static_cast<int>(out.size()) >= count) {
+      return false;
+    }
     crane_msgs::lcmt_steel_element e{};
     e.id = static_cast<int32_t>(out.size());
     e.kind = static_cast<int8_t>(kind);
@@ -141,15 +147,27 @@ std::vector<crane_msgs::lcmt_steel_element> GenerateFrame(const FrameParams& p) 
   for (int storey = 0; storey < p.storeys; ++storey) {
     const double base = storey * p.storey_height_m, top = base + p.storey_height_m;
     const double beam_z = top - 0.5 * p.beam_depth_m;  // top flange flush with the column tops
-    for (int j = 0; j <= p.bays_y; ++j)
-      for (int i = 0; i <= p.bays_x; ++i)
-        if (!add(0, node(i, j, base), node(i, j, top), p.column_depth_m, p.column_width_m)) return out;
-    for (int j = 0; j <= p.bays_y; ++j)
-      for (int i = 0; i < p.bays_x; ++i)
-        if (!add(1, node(i, j, beam_z), node(i + 1, j, beam_z), p.beam_depth_m, p.beam_width_m)) return out;
-    for (int i = 0; i <= p.bays_x; ++i)
-      for (int j = 0; j < p.bays_y; ++j)
-        if (!add(1, node(i, j, beam_z), node(i, j + 1, beam_z), p.beam_depth_m, p.beam_width_m)) return out;
+    for (int j = 0; j <= p.bays_y; ++j) {
+      for (int i = 0; i <= p.bays_x; ++i) {
+        if (!add(0, node(i, j, base), node(i, j, top), p.column_depth_m, p.column_width_m)) {
+          return out;
+        }
+      }
+    }
+    for (int j = 0; j <= p.bays_y; ++j) {
+      for (int i = 0; i < p.bays_x; ++i) {
+        if (!add(1, node(i, j, beam_z), node(i + 1, j, beam_z), p.beam_depth_m, p.beam_width_m)) {
+          return out;
+        }
+      }
+    }
+    for (int i = 0; i <= p.bays_x; ++i) {
+      for (int j = 0; j < p.bays_y; ++j) {
+        if (!add(1, node(i, j, beam_z), node(i, j + 1, beam_z), p.beam_depth_m, p.beam_width_m)) {
+          return out;
+        }
+      }
+    }
   }
   return out;
 }
@@ -171,7 +189,9 @@ bool ReadFrameParamsFromYaml(const std::string& path, FrameParams* p, std::strin
     ++line_number;
     std::smatch m;
     if (std::regex_search(line, m, vector_re)) {
-      for (int i = 0; i < 3; ++i) p->origin_m[i] = std::strtod(m[i + 1].str().c_str(), nullptr);
+      for (int i = 0; i < 3; ++i) {
+        p->origin_m[i] = std::strtod(m[i + 1].str().c_str(), nullptr);
+      }
       continue;
     }
     if (std::regex_search(line, m, section_re)) {
@@ -186,7 +206,9 @@ bool ReadFrameParamsFromYaml(const std::string& path, FrameParams* p, std::strin
       }
       continue;
     }
-    if (!std::regex_search(line, m, line_re)) continue;
+    if (!std::regex_search(line, m, line_re)) {
+      continue;
+    }
     const std::string key = m[1], value = m[2];
     int* int_field = key == "bays_x"          ? &p->bays_x
                      : key == "bays_y"        ? &p->bays_y
@@ -197,15 +219,21 @@ bool ReadFrameParamsFromYaml(const std::string& path, FrameParams* p, std::strin
                            : key == "bay_y_m"         ? &p->bay_y_m
                            : key == "storey_height_m" ? &p->storey_height_m
                                                       : nullptr;
-    if (!int_field && !double_field) continue;
+    if (!int_field && !double_field) {
+      continue;
+    }
     char* end = nullptr;
     const double number = std::strtod(value.c_str(), &end);
     if (!end || *end != '\0' || !std::isfinite(number)) {
       *error = path + ":" + std::to_string(line_number) + ": " + key + " = '" + value + "' is not a number";
       return false;
     }
-    if (int_field) *int_field = static_cast<int>(number);
-    if (double_field) *double_field = number;
+    if (int_field) {
+      *int_field = static_cast<int>(number);
+    }
+    if (double_field) {
+      *double_field = number;
+    }
   }
   return true;
 }
@@ -222,7 +250,9 @@ std::vector<crane_msgs::lcmt_scene_description> MakeSceneChunks(
     }
   };
   mix(elements.size());
-  if (!elements.empty()) mix(static_cast<uint64_t>(elements.back().end_m[2] * 1000.0f));
+  if (!elements.empty()) {
+    mix(static_cast<uint64_t>(elements.back().end_m[2] * 1000.0f));
+  }
   header.scene_hash = static_cast<int64_t>(hash >> 1);
   header.total_elements = static_cast<int32_t>(elements.size());
   header.num_cranes = 2;

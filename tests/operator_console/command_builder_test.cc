@@ -102,7 +102,8 @@ TEST(CommandBuilderTest, AfterALossSticksStayNeutralUntilReturnedToNeutral) {
   EXPECT_TRUE(b.awaiting_neutral());
   EXPECT_EQ(b.Next(moving, true, 0, 40 * kMs).hoist_up, 0.0f);  // link back, stick still over
   EXPECT_TRUE(b.awaiting_neutral());
-  EXPECT_EQ(b.Next(Sticks(0.0, 0.02, 0.0, 0.03), true, 0, 60 * kMs).hoist_up, 0.0f);
+  // Back within the neutral band: passed on as they are, and the latch is off.
+  EXPECT_FLOAT_EQ(b.Next(Sticks(0.0, 0.02, 0.0, 0.03), true, 0, 60 * kMs).hoist_up, 0.03f);
   EXPECT_FALSE(b.awaiting_neutral());
   EXPECT_FLOAT_EQ(b.Next(moving, true, 0, 80 * kMs).hoist_up, 0.8f);
 }

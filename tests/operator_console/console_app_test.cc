@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "crane_msgs/lcmt_heartbeat.hpp"
@@ -36,16 +37,13 @@ class ConsoleAppTest : public ::testing::Test {
     crane_msgs::lcmt_operator_command m;
     std::string detail;
     // The console's own messages must pass the same checks physics applies.
-    ASSERT_EQ(transport::SafeDecode(buffer->data, buffer->data_size, &m, &detail),
-              transport::DecodeError::kOk)
+    ASSERT_EQ(transport::SafeDecode(buffer->data, buffer->data_size, &m, &detail), transport::DecodeError::kOk)
         << detail;
     self->commands_.push_back({self->now_ - self->start_, m});
   }
-  static void OnHeartbeat(const lcm::ReceiveBuffer* buffer, const std::string&,
-                          ConsoleAppTest* self) {
+  static void OnHeartbeat(const lcm::ReceiveBuffer* buffer, const std::string&, ConsoleAppTest* self) {
     crane_msgs::lcmt_heartbeat m;
-    if (transport::SafeDecode(buffer->data, buffer->data_size, &m, nullptr) ==
-            transport::DecodeError::kOk &&
+    if (transport::SafeDecode(buffer->data, buffer->data_size, &m, nullptr) == transport::DecodeError::kOk &&
         m.process == "operator-console") {
       self->heartbeats_.push_back(m);
     }
@@ -58,11 +56,13 @@ class ConsoleAppTest : public ::testing::Test {
       if (start_ == 0) start_ = now_us;
       now_ = now_us;
       const double t = static_cast<double>(now_us - start_) * 1e-6;
-      if (t < physics_until_s && now_us >= next_world_us_) {
+      if (next_world_us_ == 0) next_world_us_ = now_us;
+      // Every state that is due (the hook runs once per loop wake-up, not at 60 Hz).
+      while (t < physics_until_s && now_us >= next_world_us_) {
         world_.utime = static_cast<int64_t>(t * 1e6);
         if (on_world) on_world(t, &world_);
         lcm_.publish(transport::kWorldStateChannel, &world_);
-        next_world_us_ = now_us + kS / 60;
+        next_world_us_ += kS / 60;
       }
     };
   }
@@ -106,6 +106,8 @@ TEST_F(ConsoleAppTest, FiftyHertzCommandsAndNeutralSticksOnceThePhysicsLinkIsLos
   ConsoleApp app(Options(1, 2.5), &lcm_, &front_end, nullptr, nullptr);
   Attach(&app, 1.0);  // physics goes quiet after 1 s: the link is lost at about 2 s
   const RunResult result = app.Run(nullptr);
+  while (lcm_.handleTimeout(0) > 0) {  // the shutdown message, published after the loop
+  }
   EXPECT_EQ(result.exit_code, kExitOk);
   EXPECT_EQ(result.reason, "duration elapsed");
 
@@ -136,17 +138,81 @@ TEST_F(ConsoleAppTest, FiftyHertzCommandsAndNeutralSticksOnceThePhysicsLinkIsLos
   EXPECT_EQ(heartbeats_.back().crane_index, 1);
   EXPECT_NEAR(heartbeats_.back().rate_hz, 50.0, 5.0);
 
-  EXPECT_GT(front_end.frames, 100);
+  EXPECT_GT(front_end.frames, 60);  // 30 Hz for 2.5 s
   ASSERT_FALSE(front_end.last_banners.empty());
   EXPECT_EQ(front_end.last_banners.front().text.rfind("PHYSICS LINK LOST", 0), 0u);
 
   const nlohmann::json& s = result.summary;
   EXPECT_EQ(s["physics_link_losses"], 1);
   EXPECT_EQ(s["physics_link_at_exit"], "lost");
-  EXPECT_NEAR(s["world_states_received"].get<double>(), 60.0, 8.0);
+  EXPECT_NEAR(s["world_states_received"].get<double>(), 60.0, 3.0);
   EXPECT_EQ(s["commands_sent"].get<size_t>(), commands_.size());
   EXPECT_EQ(s["final_crane_state"]["name"], "tail");
   EXPECT_EQ(s["rejected_packets"], 0);
+}
+
+int64_t WallUs() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+// Holds the hoist like HoldingFrontEnd, then freezes the loop for 0.6 s once.
+class FreezingFrontEnd : public HoldingFrontEnd {
+ public:
+  bool Poll(StickInput* input) override {
+    if (++polls == 60) {
+      freeze_start_us = WallUs();
+      std::this_thread::sleep_for(std::chrono::milliseconds(600));
+      freeze_end_us = WallUs();
+    }
+    return HoldingFrontEnd::Poll(input);
+  }
+  int polls = 0;
+  int64_t freeze_start_us = 0, freeze_end_us = 0;
+};
+
+TEST_F(ConsoleAppTest, AFrozenLoopMakesTheCommandThreadSendNeutral) {
+  FreezingFrontEnd front_end;
+  ConsoleApp app(Options(0, 2.5), &lcm_, &front_end, nullptr, nullptr);
+  Attach(&app, 2.5);
+  app.Run(nullptr);
+  ASSERT_GT(front_end.freeze_end_us, 0);
+  int held_early = 0, neutral_late = 0, late = 0;
+  for (const Recorded& r : commands_) {
+    const int64_t t = r.command.utime - front_end.freeze_start_us;
+    if (t > 20000 && t < 200000 && r.command.hoist_up == 0.7f && r.command.dead_man) ++held_early;
+    if (t > 300000 && r.command.utime < front_end.freeze_end_us - 10000) {
+      ++late;
+      if (r.command.hoist_up == 0.0f && !r.command.dead_man) ++neutral_late;
+    }
+  }
+  EXPECT_GT(held_early, 5);  // the thread kept its 50 Hz through the freeze...
+  EXPECT_GT(late, 10);
+  EXPECT_EQ(neutral_late, late);  // ...and went neutral once the input was 0.25 s old
+}
+
+// Toggles the e-stop every 2nd poll: each change goes out at once, between the 50 Hz ticks.
+class TogglingFrontEnd : public FrontEnd {
+ public:
+  bool Poll(StickInput* input) override {
+    if (++polls % 2 == 0 && toggles < 10) {
+      input->e_stop = !input->e_stop;
+      ++toggles;
+    }
+    return true;
+  }
+  void Draw(const FrameView&) override {}
+  int polls = 0, toggles = 0;
+};
+
+TEST_F(ConsoleAppTest, ButtonChangesAreSentAtOnce) {
+  TogglingFrontEnd front_end;
+  ConsoleApp app(Options(0, 1.0), &lcm_, &front_end, nullptr, nullptr);
+  Attach(&app, 1.0);
+  const RunResult result = app.Run(nullptr);
+  ASSERT_EQ(front_end.toggles, 10);
+  // 50 ticks in 1 s, plus one message per change (fewer only if a change fell on a tick).
+  EXPECT_GE(result.summary["commands_sent"].get<int>(), 50 + 7);
 }
 
 TEST_F(ConsoleAppTest, HostilePacketsAreCountedAndDoNotStopTheConsole) {
@@ -160,8 +226,7 @@ TEST_F(ConsoleAppTest, HostilePacketsAreCountedAndDoNotStopTheConsole) {
       std::vector<uint8_t> garbage(300, 0xff);  // a negative count right after the fingerprint
       const int64_t hash = crane_msgs::lcmt_world_state::getHash();
       for (int i = 0; i < 8; ++i) garbage[i] = static_cast<uint8_t>(hash >> (56 - 8 * i));
-      lcm_.publish(transport::kWorldStateChannel, garbage.data(),
-                   static_cast<unsigned>(garbage.size()));
+      lcm_.publish(transport::kWorldStateChannel, garbage.data(), static_cast<unsigned>(garbage.size()));
       ++sent;
     }
   };
@@ -256,8 +321,7 @@ TEST_F(ConsoleAppTest, ScriptFailureExitsFourWithTheReason) {
   Attach(&app, 10.0);
   const RunResult result = app.Run(nullptr);
   EXPECT_EQ(result.exit_code, kExitPlanFailed);
-  EXPECT_EQ(result.reason.rfind("plan failed: line 7: condition not met within", 0), 0u)
-      << result.reason;
+  EXPECT_EQ(result.reason.rfind("plan failed: line 7: condition not met within", 0), 0u) << result.reason;
   EXPECT_EQ(result.summary["plan"]["failed"], true);
 }
 

@@ -42,8 +42,7 @@ TEST(ConsoleModelTest, LinkWaitsThenGoesUpThenIsLostAfterOneSecond) {
   const auto banners = m.Banners({}, 12 * kS + 500000);
   ASSERT_FALSE(banners.empty());
   EXPECT_EQ(banners.front().level, Level::kDanger);
-  EXPECT_EQ(banners.front().text,
-            "PHYSICS LINK LOST - no world state for 2.5 s - sticks sent neutral");
+  EXPECT_EQ(banners.front().text, "PHYSICS LINK LOST - no world state for 2.5 s - sticks sent neutral");
   m.Tick(13 * kS);
   EXPECT_EQ(m.link_losses(), 1);  // one loss, however long
   m.OnWorldState(WorldState(2.0), 14 * kS);
@@ -77,8 +76,7 @@ TEST(ConsoleModelTest, HeldAndEStopBanners) {
   LocalControls local;
   local.dead_man = true;
   auto banners = m.Banners(local, 0);
-  EXPECT_TRUE(HasBanner(banners, Level::kWarning, "HELD - release sticks to neutral to re-arm"))
-      << All(banners);
+  EXPECT_TRUE(HasBanner(banners, Level::kWarning, "HELD - release sticks to neutral to re-arm")) << All(banners);
   local.dead_man = false;
   EXPECT_TRUE(HasBanner(m.Banners(local, 0), Level::kWarning,
                         "HELD - release sticks to neutral and hold the dead-man to re-arm"));
@@ -99,8 +97,8 @@ TEST(ConsoleModelTest, AnotherStationOwningTheCraneIsAWarning) {
   m.OnWorldState(w, 0);
   EXPECT_TRUE(m.owned_by_other());
   const auto banners = m.Banners({}, 0);
-  EXPECT_TRUE(HasBanner(banners, Level::kWarning,
-                        "Crane owned by station 'station-x' - this console's commands are ignored"))
+  EXPECT_TRUE(
+      HasBanner(banners, Level::kWarning, "Crane owned by station 'station-x' - this console's commands are ignored"))
       << All(banners);
   EXPECT_FALSE(HasBanner(banners, Level::kWarning, "HELD")) << All(banners);  // not ours to re-arm
   w.cranes[0].owner_station = "";
@@ -146,8 +144,8 @@ TEST(CraneFiguresTest, BlockedMotionsInOperatorWords) {
   using crane::BlockBit;
   EXPECT_EQ(BlockedMotions(0), "");
   // At 100 %: hoist up (rope shortens, axis -), boom down (luff +), travel forward.
-  const auto mask = static_cast<int32_t>(BlockBit(crane::kHoist, -1) | BlockBit(crane::kLuff, 1) |
-                                         BlockBit(crane::kTravel, 1));
+  const auto mask =
+      static_cast<int32_t>(BlockBit(crane::kHoist, -1) | BlockBit(crane::kLuff, 1) | BlockBit(crane::kTravel, 1));
   EXPECT_EQ(BlockedMotions(mask), "travel forward, boom down, hoist up");
   EXPECT_EQ(BlockedMotions(static_cast<int32_t>(BlockBit(crane::kSlew, -1))), "slew right");
 }

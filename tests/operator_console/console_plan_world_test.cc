@@ -46,12 +46,10 @@ TEST(ConsolePlanWorldTest, QueriesComeFromTheWorldStateAndTheScenario) {
   EXPECT_EQ(j.velocity[crane::kLuff], tail.luff_rate_rad_s);
   EXPECT_EQ(j.velocity[crane::kHoist], tail.rope_rate_m_s);
   EXPECT_EQ(world.heading_rad(1), tail.heading_rad);
-  EXPECT_EQ(world.hook_world_m(1), Eigen::Vector3d(tail.hook_world_m[0], tail.hook_world_m[1],
-                                                   tail.hook_world_m[2]));
-  EXPECT_EQ(world.boom_tip_world_m(0),
-            Eigen::Vector3d(testing::CraneState(0, "main").boom_tip_world_m[0],
-                            testing::CraneState(0, "main").boom_tip_world_m[1],
-                            testing::CraneState(0, "main").boom_tip_world_m[2]));
+  EXPECT_EQ(world.hook_world_m(1), Eigen::Vector3d(tail.hook_world_m[0], tail.hook_world_m[1], tail.hook_world_m[2]));
+  EXPECT_EQ(world.boom_tip_world_m(0), Eigen::Vector3d(testing::CraneState(0, "main").boom_tip_world_m[0],
+                                                       testing::CraneState(0, "main").boom_tip_world_m[1],
+                                                       testing::CraneState(0, "main").boom_tip_world_m[2]));
   EXPECT_EQ(world.load_tilt_rad(), 0.7);
   EXPECT_EQ(world.load_clearance_m(), 1.25);
   EXPECT_EQ(world.load_speed_m_s(), 0.12);
@@ -81,7 +79,7 @@ TEST(ConsolePlanWorldTest, OwnCraneCommandsMapToTheirFieldsAndPartnerCommandsAre
   EXPECT_FLOAT_EQ(m.travel_forward, -0.9f);
   EXPECT_EQ(m.dead_man, 1);  // other fields left alone
 
-  EXPECT_TRUE(world.Tie(0));   // the partner's tie: true, but nothing to send
+  EXPECT_TRUE(world.Tie(0));  // the partner's tie: true, but nothing to send
   EXPECT_FALSE(world.TakeTieRequest());
   world.Release(0);
   EXPECT_FALSE(world.TakeReleaseRequest());
@@ -128,7 +126,7 @@ TEST(ConsolePlanWorldTest, PlanWaitsForThePartnerFromTheSharedWorldState) {
   tail_goto.line = 2;
   tail_goto.crane = "tail";
   tail_goto.axis = crane::kTravel;
-  tail_goto.target = 4.0;   // from 3 m
+  tail_goto.target = 4.0;  // from 3 m
   physics::PlanStep wait;
   wait.line = 3;
   wait.condition = physics::PlanCondition::kReached;

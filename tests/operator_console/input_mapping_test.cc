@@ -33,7 +33,7 @@ TEST(ShapeAxisTest, ExpoFollowsTheCubicBlend) {
     EXPECT_NEAR(ShapeAxis(raw, s), expected, kTolerance) << raw;
     EXPECT_NEAR(ShapeAxis(-raw, s), -expected, kTolerance) << raw;  // odd
   }
-  EXPECT_NEAR(ShapeAxis(1.0, {0.1, 1.0}), 1.0, kTolerance);  // full speed kept at full expo
+  EXPECT_NEAR(ShapeAxis(1.0, {0.1, 1.0}), 1.0, kTolerance);     // full speed kept at full expo
   EXPECT_NEAR(ShapeAxis(0.55, {0.1, 1.0}), 0.125, kTolerance);  // pure cubic: 0.5^3
 }
 
@@ -73,9 +73,7 @@ TEST(GamepadMappingTest, ShippedFileMatchesTheBuiltInDefault) {
   EXPECT_EQ(file.source_file, path);
 }
 
-GamepadMapping Parse(const std::string& text) {
-  return ParseGamepadMapping(YAML::Load(text), "pad.yaml");
-}
+GamepadMapping Parse(const std::string& text) { return ParseGamepadMapping(YAML::Load(text), "pad.yaml"); }
 
 // The ConfigError text for `text`, or "" if it parsed.
 std::string ErrorOf(const std::string& text) {
@@ -118,8 +116,7 @@ TEST(GamepadMappingTest, AxisDefaultsAndValues) {
 }
 
 TEST(GamepadMappingTest, UnknownKeysNameFileLineAndKey) {
-  EXPECT_EQ(ErrorOf(std::string(kMinimal) + "joystick: {}\n"),
-            "pad.yaml:3: key 'joystick': unknown key");
+  EXPECT_EQ(ErrorOf(std::string(kMinimal) + "joystick: {}\n"), "pad.yaml:3: key 'joystick': unknown key");
   EXPECT_EQ(ErrorOf("gamepad:\n  buttons: {dead_man: a, e_stop: b, horn: y}\n"),
             "pad.yaml:2: key 'gamepad.buttons.horn': unknown key");
   EXPECT_EQ(ErrorOf("gamepad:\n  axes:\n    hoist_up: {control: lefty, invert: true}\n"
@@ -140,8 +137,7 @@ TEST(GamepadMappingTest, BadValuesSayWhatIsAllowed) {
   EXPECT_EQ(ErrorOf("gamepad:\n  axes:\n    hoist_up: {control: lefty, expo: -0.1}\n" + buttons),
             "pad.yaml:3: key 'gamepad.axes.hoist_up.expo': value -0.1 is outside the allowed "
             "range [0, 1]");
-  const std::string unknown_axis =
-      ErrorOf("gamepad:\n  axes:\n    slew_left: {control: wheel}\n" + buttons);
+  const std::string unknown_axis = ErrorOf("gamepad:\n  axes:\n    slew_left: {control: wheel}\n" + buttons);
   EXPECT_EQ(unknown_axis.rfind("pad.yaml:3: key 'gamepad.axes.slew_left.control': unknown "
                                "gamepad axis 'wheel' (allowed: leftx, lefty, ",
                                0),
@@ -160,8 +156,7 @@ TEST(GamepadMappingTest, BadValuesSayWhatIsAllowed) {
 TEST(GamepadMappingTest, RequiredButtonsAndDoubleBindings) {
   EXPECT_EQ(ErrorOf("gamepad:\n  buttons: {e_stop: b}\n"),
             "pad.yaml:2: key 'gamepad.buttons.dead_man': required key is missing");
-  EXPECT_EQ(ErrorOf("gamepad:\n  axes: {}\n"),
-            "pad.yaml:2: key 'gamepad.buttons': required key is missing");
+  EXPECT_EQ(ErrorOf("gamepad:\n  axes: {}\n"), "pad.yaml:2: key 'gamepad.buttons': required key is missing");
   EXPECT_EQ(ErrorOf("gamepad:\n  buttons: {dead_man: a, e_stop: b, release: a}\n"),
             "pad.yaml:2: key 'gamepad.buttons.release': 'a' is already bound to "
             "gamepad.buttons.dead_man");

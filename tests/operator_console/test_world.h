@@ -34,7 +34,7 @@ inline crane_msgs::lcmt_crane_state CraneState(int index, const std::string& nam
   c.hook_world_m[1] = 6.5 * k;
   c.hook_world_m[2] = 30.0 + k;
   c.cable_angle_rad = 0.01 * k;
-  c.hook_load_n = 9.80665e5 * k;   // 100 t per k
+  c.hook_load_n = 9.80665e5 * k;  // 100 t per k
   c.rated_capacity_n = 2.0 * 9.80665e5;
   c.capacity_pct = 100.0 * c.hook_load_n / c.rated_capacity_n;
   c.lmi_state = 0;

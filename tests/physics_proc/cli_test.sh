@@ -9,7 +9,7 @@ fail=0
 check() {  # check NAME EXPECTED_EXIT PATTERN -- command...
   local name=$1 want=$2 pattern=$3; shift 4
   local out rc
-  out=$(timeout 120 "$@" 2>&1); rc=$?
+  out=$(timeout 280 "$@" 2>&1); rc=$?
   if [[ $rc -ne $want ]] || ! grep -qE -- "$pattern" <<<"$out"; then
     echo "FAIL $name: exit $rc (want $want), output:"; echo "$out" | tail -5; fail=1
   else

@@ -1,0 +1,260 @@
+// latency_probe: input -> physics -> world_state latency of a running physics-proc, with the raw
+// LCM round trip measured in the same run as the baseline. Run by bench/latency_bench.sh inside a
+// private network namespace (never on a real interface).
+//
+//   latency_probe [--lcm-url URL] [--samples N] [--pings N] [--crane INDEX] [--station NAME]
+//                 [--timeout-s S] [--raw FILE.csv]
+//     --lcm-url   default udpm://239.255.76.67:7667?ttl=0 (ttl > 1 refused)
+//     --samples   input edges to time (default 100: half stick-on, half stick-off)
+//     --pings     raw LCM round trips (default 1000)
+//     --crane     crane to drive (default 0, main); it must be free: no console may own it
+//     --station   station_id of the probe's commands (default bench-probe)
+//     --timeout-s give up after S s wall (default 240)
+//     --raw       every sample as CSV: kind,latency_us
+//
+// 1. Baseline: one lcm::LCM publishes a 16-byte message on channel "bench_ping"; a second
+//    lcm::LCM in the same process (its own socket) receives it; latency = receive - publish on the
+//    steady clock. That is LCM's publish -> multicast loopback -> receive path with no physics.
+// 2. Input -> world_state: the probe claims the crane and arms it (neutral sticks, dead-man held,
+//    commands at 50 Hz as a console sends them). Then, alternately up and down, it steps the hoist
+//    stick from 0 to 0.5 (published at once, between the 50 Hz messages) and measures the time to
+//    the first world_state in which that crane's rope_rate_m_s has left 0; 0.3 s later it steps
+//    the stick back to 0 and measures the time to the first world_state in which |rope_rate|
+//    falls. The hoist's acceleration limit makes the rate change on the very next physics step,
+//    so the figure is the transport + physics loop + world_state publication delay, not the
+//    crane's dynamics; its resolution is one world_state period (60 Hz: 16.7 ms).
+// Output: one JSON line on stdout with p50 / p90 / p99 / max of each, in milliseconds.
+#include <lcm/lcm-cpp.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "crane_msgs/lcmt_operator_command.hpp"
+#include "crane_msgs/lcmt_world_state.hpp"
+#include "transport/channels.h"
+#include "transport/subscriber.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+int64_t NowUs() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(Clock::now().time_since_epoch()).count();
+}
+
+int64_t WallUs() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+struct Flags {
+  std::string lcm_url;
+  int samples = 100;
+  int pings = 1000;
+  int crane = 0;
+  std::string station = "bench-probe";
+  double timeout_s = 240.0;
+  std::string raw_file;
+};
+
+double Percentile(std::vector<double> v, double p) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const size_t i = std::min(v.size() - 1, static_cast<size_t>(std::ceil(p / 100.0 * v.size())) - (p > 0 ? 1 : 0));
+  return v[i];
+}
+
+std::string Stats(const char* name, const std::vector<double>& ms) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "\"%s\":{\"n\":%zu,\"p50_ms\":%.3f,\"p90_ms\":%.3f,\"p99_ms\":%.3f,\"max_ms\":%.3f}", name,
+                ms.size(), Percentile(ms, 50), Percentile(ms, 90), Percentile(ms, 99),
+                ms.empty() ? NAN : *std::max_element(ms.begin(), ms.end()));
+  return buf;
+}
+
+// Raw handler of the ping baseline: the payload is the publish time.
+struct PingReceiver {
+  int64_t received_sent_us = -1;
+  void OnPing(const lcm::ReceiveBuffer* buffer, const std::string&) {
+    if (buffer->data_size >= 8) std::memcpy(&received_sent_us, buffer->data, 8);
+  }
+};
+
+bool ParseFlags(int argc, char** argv, Flags* f) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (i + 1 >= argc) {
+      std::fprintf(stderr, "latency_probe: %s needs a value\n", a.c_str());
+      return false;
+    }
+    const char* v = argv[++i];
+    if (a == "--lcm-url") f->lcm_url = v;
+    else if (a == "--samples") f->samples = std::atoi(v);
+    else if (a == "--pings") f->pings = std::atoi(v);
+    else if (a == "--crane") f->crane = std::atoi(v);
+    else if (a == "--station") f->station = v;
+    else if (a == "--timeout-s") f->timeout_s = std::atof(v);
+    else if (a == "--raw") f->raw_file = v;
+    else {
+      std::fprintf(stderr, "latency_probe: unknown argument '%s'\n", a.c_str());
+      return false;
+    }
+  }
+  if (f->samples < 2 || f->samples > 100000 || f->pings < 1 || f->pings > 1000000 || f->crane < 0 ||
+      f->crane > 7 || !(f->timeout_s > 0)) {
+    std::fprintf(stderr, "latency_probe: --samples 2..100000, --pings 1..1000000, --crane 0..7, --timeout-s > 0\n");
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Flags flags;
+  if (!ParseFlags(argc, argv, &flags)) return 2;
+  std::string url;
+  try {
+    url = rig::transport::ResolveLcmUrl(flags.lcm_url);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "latency_probe: %s\n", e.what());
+    return 2;
+  }
+  lcm::LCM lcm(url), echo(url);
+  if (!lcm.good() || !echo.good()) {
+    std::fprintf(stderr, "latency_probe: cannot open LCM at %s\n", url.c_str());
+    return 1;
+  }
+  const int64_t deadline_us = NowUs() + static_cast<int64_t>(flags.timeout_s * 1e6);
+  std::vector<std::pair<const char*, double>> raw;
+
+  // 1. Raw LCM round trip.
+  PingReceiver receiver;
+  echo.subscribe("bench_ping", &PingReceiver::OnPing, &receiver);
+  std::vector<double> ping_ms;
+  for (int i = 0; i < flags.pings && NowUs() < deadline_us; ++i) {
+    const int64_t sent = NowUs();
+    int64_t payload[2] = {sent, i};
+    receiver.received_sent_us = -1;
+    lcm.publish("bench_ping", payload, sizeof payload);
+    while (receiver.received_sent_us != sent && NowUs() - sent < 200000) echo.handleTimeout(50);
+    if (receiver.received_sent_us == sent) {
+      ping_ms.push_back((NowUs() - sent) / 1000.0);
+      raw.push_back({"ping", ping_ms.back()});
+    }
+    while (NowUs() - sent < 2000) {}  // 2 ms apart: one message in flight at a time
+  }
+
+  // 2. Input -> world_state.
+  rig::transport::SafeSubscriber subscriber(&lcm);
+  struct Latest {
+    bool have = false;
+    double rope_rate = 0.0;
+    int control_state = 1;
+    std::string owner;
+    int64_t arrived_us = 0;
+    int64_t count = 0;
+  } latest;
+  std::vector<double> world_interval_ms;
+  subscriber.Subscribe<crane_msgs::lcmt_world_state>(
+      rig::transport::kWorldStateChannel,
+      [&](const crane_msgs::lcmt_world_state& ws, const lcm::ReceiveBuffer&) {
+        for (const auto& c : ws.cranes) {
+          if (c.crane_index != flags.crane) continue;
+          const int64_t now = NowUs();
+          if (latest.have) world_interval_ms.push_back((now - latest.arrived_us) / 1000.0);
+          latest = {true, c.rope_rate_m_s, c.control_state, c.owner_station, now, latest.count + 1};
+        }
+      });
+  crane_msgs::lcmt_operator_command cmd{};
+  cmd.station_id = flags.station;
+  cmd.crane_index = static_cast<int8_t>(flags.crane);
+  cmd.claim = 1;
+  cmd.dead_man = 1;
+  int64_t sequence = WallUs();
+  int64_t next_send_us = 0;
+  auto send = [&](float hoist) {
+    cmd.hoist_up = hoist;
+    cmd.utime = WallUs();
+    cmd.sequence = sequence++;
+    lcm.publish(rig::transport::kOperatorCommandChannel, &cmd);
+    next_send_us = NowUs() + 20000;  // 50 Hz
+  };
+  // Keeps the 50 Hz stream going and handles traffic until `done` or the deadline.
+  auto pump_until = [&](auto done, double max_s) {
+    const int64_t until = std::min(deadline_us, NowUs() + static_cast<int64_t>(max_s * 1e6));
+    while (!done()) {
+      if (NowUs() > until) return false;
+      if (NowUs() >= next_send_us) send(cmd.hoist_up);
+      subscriber.HandleFor(1);
+    }
+    return true;
+  };
+  send(0.0f);
+  if (!pump_until([&] { return latest.have && latest.control_state == 0 && latest.owner == flags.station; }, 20.0)) {
+    std::fprintf(stderr, "latency_probe: could not claim and arm crane %d (world state %s, owner '%s')\n", flags.crane,
+                 latest.have ? "seen" : "never seen", latest.owner.c_str());
+    return 1;
+  }
+  std::vector<double> on_ms, off_ms;
+  float direction = 0.5f;
+  for (int cycle = 0; cycle < flags.samples / 2 && NowUs() < deadline_us; ++cycle) {
+    // At rest for at least 100 ms.
+    int64_t rest_since = -1;
+    if (!pump_until(
+            [&] {
+              if (std::abs(latest.rope_rate) > 1e-9) rest_since = -1;
+              else if (rest_since < 0) rest_since = NowUs();
+              return rest_since >= 0 && NowUs() - rest_since > 100000;
+            },
+            10.0))
+      break;
+    const int64_t seen_before = latest.count;
+    send(direction);
+    const int64_t t_on = NowUs();
+    if (!pump_until([&] { return latest.count > seen_before && std::abs(latest.rope_rate) > 1e-9; }, 2.0)) break;
+    on_ms.push_back((latest.arrived_us - t_on) / 1000.0);
+    raw.push_back({"stick_on", on_ms.back()});
+    pump_until([&] { return NowUs() - t_on > 300000; }, 1.0);
+    double previous = std::abs(latest.rope_rate);
+    const int64_t count_off = latest.count;
+    send(0.0f);
+    const int64_t t_off = NowUs();
+    if (!pump_until(
+            [&] {
+              if (latest.count == count_off) return false;
+              const bool falling = std::abs(latest.rope_rate) < previous - 1e-9;
+              previous = std::abs(latest.rope_rate);
+              return falling;
+            },
+            2.0))
+      break;
+    off_ms.push_back((latest.arrived_us - t_off) / 1000.0);
+    raw.push_back({"stick_off", off_ms.back()});
+    direction = -direction;
+  }
+  // Hands off: release the claim so that the crane is free again.
+  cmd.release_claim = 1;
+  send(0.0f);
+
+  if (!flags.raw_file.empty()) {
+    if (FILE* f = std::fopen(flags.raw_file.c_str(), "w")) {
+      std::fprintf(f, "kind,latency_ms\n");
+      for (const auto& [kind, ms] : raw) std::fprintf(f, "%s,%.3f\n", kind, ms);
+      std::fclose(f);
+    }
+  }
+  std::vector<double> both = on_ms;
+  both.insert(both.end(), off_ms.begin(), off_ms.end());
+  std::printf("{%s,%s,%s,%s,%s}\n", Stats("lcm_round_trip", ping_ms).c_str(), Stats("input_to_world_state", both).c_str(),
+              Stats("stick_on", on_ms).c_str(), Stats("stick_off", off_ms).c_str(),
+              Stats("world_state_interval", world_interval_ms).c_str());
+  return both.size() >= 2 && !ping_ms.empty() ? 0 : 1;
+}
