@@ -12,7 +12,8 @@
 #
 # usage: bench/latency_bench.sh [SAMPLES]   (default 100 input edges, ~1.3 s each)
 # Environment: BUILD_DIR (default build-bench, Release, relative to the repository root),
-#              JOBS (parallel build jobs, default 2), PINGS (default 1000).
+#              JOBS (parallel build jobs, default 2), PINGS (default 1000), NICE (priority of
+#              physics-proc and the probe; default -10 as root, else 0).
 # Output: the probe's JSON line on stdout and out/bench/latency.json, raw samples in
 # out/bench/latency_raw.csv, physics-proc's session summary in out/bench/latency_physics.json.
 set -euo pipefail
@@ -24,7 +25,9 @@ out_dir="$root/out/bench"
 mkdir -p "$out_dir"
 
 if [[ "${LATENCY_BENCH_INNER:-}" != "1" ]]; then
-  cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DRIG_BUILD_GUI=OFF >/dev/null
+  gui=()  # a fresh build folder needs no GUI; an existing one keeps its setting
+  [[ -f "$build_dir/CMakeCache.txt" ]] || gui=(-DRIG_BUILD_GUI=OFF)
+  cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "${gui[@]}" >/dev/null
   cmake --build "$build_dir" -j"${JOBS:-2}" --target physics-proc latency_probe
   echo "machine: nproc $(nproc), $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), load $(cut -d' ' -f1-3 /proc/loadavg)" \
     | tee "$out_dir/latency_machine.txt"
@@ -32,15 +35,18 @@ if [[ "${LATENCY_BENCH_INNER:-}" != "1" ]]; then
 fi
 
 url="udpm://239.255.76.67:7667?ttl=0"
+# Both at nice $NICE (default -10 as root, like tests/integration): the figures are about the
+# rig, not about the builds that share the machine.
+nice_level="${NICE:-$([[ $(id -u) -eq 0 ]] && echo -10 || echo 0)}"
 build_dir="$(cd "$build_dir" && pwd)"
 physics_pid=""
 trap '[[ -n "$physics_pid" ]] && kill -INT "$physics_pid" 2>/dev/null; wait' EXIT
-"$build_dir/physics-proc/physics-proc" --scenario configs/tailing_lift.yaml --lcm-url "$url" --time-scale 1 \
+nice -n "$nice_level" "$build_dir/physics-proc/physics-proc" --scenario configs/tailing_lift.yaml --lcm-url "$url" --time-scale 1 \
   --duration-s 590 --summary "$out_dir/latency_physics.json" --station bench-physics \
   >"$out_dir/latency_physics.log" 2>&1 &
 physics_pid=$!
 sleep 1
-"$build_dir/bench/latency_probe" --lcm-url "$url" --samples "$samples" --pings "${PINGS:-1000}" \
+nice -n "$nice_level" "$build_dir/bench/latency_probe" --lcm-url "$url" --samples "$samples" --pings "${PINGS:-1000}" \
   --raw "$out_dir/latency_raw.csv" --timeout-s 560 | tee "$out_dir/latency.json"
 kill -INT "$physics_pid"
 wait "$physics_pid" || true

@@ -17,10 +17,12 @@
 //    steady clock. That is LCM's publish -> multicast loopback -> receive path with no physics.
 // 2. Input -> world_state: the probe claims the crane and arms it (neutral sticks, dead-man held,
 //    commands at 50 Hz as a console sends them). Then, alternately up and down, it steps the hoist
-//    stick from 0 to 0.5 (published at once, between the 50 Hz messages) and measures the time to
+//    stick from 0 to 0.5 (published at once, between the 50 Hz messages, at a random phase
+//    within one world-state period after the last world state) and measures the time to
 //    the first world_state in which that crane's rope_rate_m_s has left 0; 0.3 s later it steps
-//    the stick back to 0 and measures the time to the first world_state in which |rope_rate|
-//    falls. The hoist's acceleration limit makes the rate change on the very next physics step,
+//    the stick back to 0 and measures the time to the first world_state whose |rope_rate| grew
+//    by less than 0.9 of the previous state's growth (the hoist is still accelerating then).
+//    The hoist's acceleration limit makes the rate change on the very next physics step,
 //    so the figure is the transport + physics loop + world_state publication delay, not the
 //    crane's dynamics; its resolution is one world_state period (60 Hz: 16.7 ms).
 // Output: one JSON line on stdout with p50 / p90 / p99 / max of each, in milliseconds.
@@ -32,6 +34,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -157,6 +160,7 @@ int main(int argc, char** argv) {
   struct Latest {
     bool have = false;
     double rope_rate = 0.0;
+    double speed_increment = 0.0;  // |rope_rate| minus that of the previous world state
     int control_state = 1;
     std::string owner;
     int64_t arrived_us = 0;
@@ -170,7 +174,8 @@ int main(int argc, char** argv) {
           if (c.crane_index != flags.crane) continue;
           const int64_t now = NowUs();
           if (latest.have) world_interval_ms.push_back((now - latest.arrived_us) / 1000.0);
-          latest = {true, c.rope_rate_m_s, c.control_state, c.owner_station, now, latest.count + 1};
+          const double increment = latest.have ? std::abs(c.rope_rate_m_s) - std::abs(latest.rope_rate) : 0.0;
+          latest = {true, c.rope_rate_m_s, increment, c.control_state, c.owner_station, now, latest.count + 1};
         }
       });
   crane_msgs::lcmt_operator_command cmd{};
@@ -205,6 +210,8 @@ int main(int argc, char** argv) {
   }
   std::vector<double> on_ms, off_ms;
   float direction = 0.5f;
+  std::mt19937 rng(12345);
+  std::uniform_int_distribution<int64_t> phase_us(0, 16667);  // one world-state period at 60 Hz
   for (int cycle = 0; cycle < flags.samples / 2 && NowUs() < deadline_us; ++cycle) {
     // At rest for at least 100 ms.
     int64_t rest_since = -1;
@@ -216,29 +223,34 @@ int main(int argc, char** argv) {
             },
             10.0))
       break;
+    // The probe wakes on world-state arrivals; an input sent right after one would always wait
+    // a whole period. A random delay within one period samples the phase a trainee's input has.
+    pump_until([&, until = NowUs() + phase_us(rng)] { return NowUs() >= until; }, 1.0);
     const int64_t seen_before = latest.count;
     send(direction);
     const int64_t t_on = NowUs();
     if (!pump_until([&] { return latest.count > seen_before && std::abs(latest.rope_rate) > 1e-9; }, 2.0)) break;
     on_ms.push_back((latest.arrived_us - t_on) / 1000.0);
     raw.push_back({"stick_on", on_ms.back()});
-    pump_until([&] { return NowUs() - t_on > 300000; }, 1.0);
-    double previous = std::abs(latest.rope_rate);
+    pump_until([&, until = t_on + 300000 + phase_us(rng)] { return NowUs() >= until; }, 1.0);
+    // Still accelerating (the stick's target speed takes 0.75 s to reach): each world state
+    // adds the same speed increment. The first one that adds clearly less saw the stick off,
+    // even if the stick went off late in its period and the speed has not fallen yet.
+    const double full_increment = latest.speed_increment;
     const int64_t count_off = latest.count;
     send(0.0f);
     const int64_t t_off = NowUs();
-    if (!pump_until(
-            [&] {
-              if (latest.count == count_off) return false;
-              const bool falling = std::abs(latest.rope_rate) < previous - 1e-9;
-              previous = std::abs(latest.rope_rate);
-              return falling;
-            },
-            2.0))
+    if (full_increment <= 1e-6) {
+      std::fprintf(stderr, "latency_probe: hoist not accelerating before stick-off; skipped\n");
+    } else if (!pump_until([&] { return latest.count > count_off && latest.speed_increment < 0.9 * full_increment; },
+                           2.0)) {
       break;
-    off_ms.push_back((latest.arrived_us - t_off) / 1000.0);
-    raw.push_back({"stick_off", off_ms.back()});
+    } else {
+      off_ms.push_back((latest.arrived_us - t_off) / 1000.0);
+      raw.push_back({"stick_off", off_ms.back()});
+    }
     direction = -direction;
+    continue;
   }
   // Hands off: release the claim so that the crane is free again.
   cmd.release_claim = 1;

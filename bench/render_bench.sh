@@ -14,6 +14,7 @@
 # and a second table keeps only the runs during which others used less than 20 % of the machine.
 # With WAIT_IDLE=1 each run first waits (up to 120 s) for the CPUs to be less than 25 % busy.
 # Extra render-proc flags can be passed in RENDER_FLAGS (e.g. RENDER_FLAGS="--line-below-px 0").
+# OUT (default BUILD_DIR/render-bench) holds the logs and results.jsonl.
 set -euo pipefail
 
 BUILD=${1:-build-render}
@@ -29,7 +30,8 @@ mkdir -p "$OUT"
 [ -x "$RENDER" ] && [ -x "$MAKE_LOG" ] || {
   echo "build first: cmake --build $BUILD -j2 --target render-proc make-test-log" >&2; exit 1; }
 
-SCENES=(ref 840 1937 2682 26820 2682-close)
+# SCENES="ref 2682" runs a subset (names as in the table).
+read -r -a SCENES <<< "${SCENES:-ref 840 1937 2682 26820 2682-close}"
 "$MAKE_LOG" --out "$OUT/frame_ref.lcm" --no-steel 2>/dev/null
 for elements in 840 1937 2682 26820; do
   "$MAKE_LOG" --out "$OUT/frame_$elements.lcm" --scene-file "$ROOT/configs/scenes/frame_$elements.yaml" 2>/dev/null

@@ -163,8 +163,11 @@ class Launcher:
                 c.proc.send_signal(signal.SIGINT)
             except ProcessLookupError:
                 pass
-        end = time.monotonic() + (STOP_GRACE_S if self.signals < 2 else 0.0)
+        end = time.monotonic() + STOP_GRACE_S
+        signals_before = self.signals
         while time.monotonic() < end and any(c.proc.poll() is None for c in procs):
+            if self.signals >= 2 and self.signals > signals_before:
+                break  # a second Ctrl-C: no more waiting
             time.sleep(0.05)
         for c in procs:
             if c.proc.poll() is None:
@@ -342,6 +345,9 @@ class Launcher:
         for label, t in times:
             t = min(max(t, first + 0.2), last - 0.2)
             for camera in REPLAY_CAMERAS:
+                if self.signals:
+                    self.log("interrupted: no more screenshots")
+                    return shots
                 remaining = self.deadline - time.monotonic()
                 if remaining < 5:
                     self.log(f"out of time (--timeout-s): screenshot {label} {camera} skipped")

@@ -33,7 +33,7 @@ plan:
     # 5. Main slews over the foundation and sets the vessel down.
     - {crane: main, action: goto, axis: slew, target_deg: 40.0, max_rate: 0.8, ramp_s: 13.0}
     - {crane: main, when: reached, timeout_s: 200}
-    - {when: settled_below_m_s, value: 0.02, timeout_s: 200}
+    - {when: settled_below_m_s, value: 0.03, timeout_s: 200}
     - {crane: main, action: goto, axis: hoist, delta_m: 3.0, max_rate: 0.2, ramp_s: 3.0}
     - {when: load_supported_above, value: 0.9, timeout_s: 200}
     # Landed: pay out a little more so the slings go slack, then hands off.

@@ -37,6 +37,9 @@ plan:
     - {when: settled_below_m_s, value: 0.03, timeout_s: 200}
     - {crane: main, action: goto, axis: hoist, delta_m: 3.0, max_rate: 0.2, ramp_s: 3.0}
     - {when: load_supported_above, value: 0.9, timeout_s: 200}
+    # Landed: pay out a little more so the slings go slack, then hands off.
+    - {crane: main, action: goto, axis: hoist, delta_m: 0.3, max_rate: 0.2, ramp_s: 1.0}
+    - {crane: main, when: reached, timeout_s: 60}
     - {crane: main, action: stop}
     - {when: settled_below_m_s, value: 0.01, timeout_s: 60}
     - {action: end}

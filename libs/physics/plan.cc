@@ -10,6 +10,11 @@ namespace {
 constexpr double kArrivedTolerance[crane::kAxisCount] = {2e-3, 2e-4, 2e-4, 2e-3};  // m, rad, rad, m
 constexpr double kPlumbGain_1_s = 0.4;      // travel speed per metre of hoist-line offset
 constexpr double kClearanceGain_1_s = 0.5;  // hoist speed per metre of clearance error
+// Final approach of a goto: axis speed per unit of remaining error. A console sees the crane
+// through 60 Hz world states and the network, up to a few tenths of a second of sim time late
+// when the rig runs faster than real time; 0.5 1/s keeps that delayed loop well damped (2 1/s
+// overshot and set the hanging load swinging).
+constexpr double kGotoGain_1_s = 0.5;
 
 // Axis sense -> operator sense factor (travel +, slew +, luff = -boom_up, hoist = -hoist_up).
 constexpr double kOperatorSign[crane::kAxisCount] = {1.0, 1.0, -1.0, -1.0};
@@ -138,7 +143,7 @@ void PlanRunner::Drive(PlanWorld* sim, double dt) {
           double decel = limit.max_accel;
           if (b.ramp_s > 0.0) decel = std::min(decel, vmax / b.ramp_s);
           const double v = std::min({b.max_rate * vmax, 0.8 * std::sqrt(2.0 * decel * std::abs(error)),
-                                     2.0 * std::abs(error)});
+                                     kGotoGain_1_s * std::abs(error)});
           want[a] = std::copysign(v / vmax, error);
           b.arrived = std::abs(error) < kArrivedTolerance[a] && std::abs(joints.velocity[a]) < 0.05 * vmax;
           if (b.arrived) want[a] = 0.0;

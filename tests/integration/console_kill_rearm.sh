@@ -32,7 +32,6 @@ rig_in_private_netns "$0" "$@"
 rig_init console_kill_rearm "$1"
 url="$RIG_URL_PRIVATE"
 w="$RIG_WORK"
-resume_plan="$RIG_SRC/configs/plans/tailing_lift_resume_main.yaml"
 
 console() {  # console NAME CRANE STATION PLAN DURATION_S
   rig_start "$1" - "$RIG_CONSOLE" --crane "$2" --station "$3" --lcm-url "$url" --headless \
@@ -63,13 +62,9 @@ sleep "$RESTART_AFTER_S"
 
 # 4. The restart.
 restart_us=$(rig_now_us)
-console console_a2 main station-a "$resume_plan" "$LIFT_TIMEOUT_S"
-if rig_wait physics "$LIFT_TIMEOUT_S"; then
-  rig_note "lift wall time: $(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f s", b - a }')"
-else
-  rig_fail "physics-proc did not end the lift within $LIFT_TIMEOUT_S s"
-  rig_stop physics
-fi
+console console_a2 main station-a "$RIG_RESUME_PLAN" "$LIFT_TIMEOUT_S"
+rig_wait_lift physics "$LIFT_TIMEOUT_S" console_a2 console_b || rig_stop physics
+rig_note "lift wall time (physics-proc start to end): $(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f s", b - a }')"
 for name in console_a2 console_b; do rig_wait "$name" 3 || rig_stop "$name"; done
 rig_stop logger
 
@@ -81,7 +76,7 @@ rig_check "physics-proc counted the intruder: commands_rejected.not_owner > 0" \
 rig_check "physics-proc counted the link loss: link_losses >= 1" 's["link_losses"] >= 1' "$s"
 rig_check "watchdog detected it within 0.5..0.55 s of the last command (last_link_loss_detect_s)" \
   '0.5 <= s["last_link_loss_detect_s"] <= 0.55' "$s"
-rig_check_console station-a "${RIG_RC[console_a2]}" "$w/console_a2.json"
+rig_check_console station-a "${RIG_RC[console_a2]}" "$w/console_a2.json" "$RIG_RESUME_PLAN"
 rig_check_console station-b "${RIG_RC[console_b]}" "$w/console_b.json"
 rig_check "station-c's console ran (sent commands) and exited without a crash" \
   's["commands_sent"] > 0 and s["exit_code"] in (0, 5)' "$w/console_c.json"

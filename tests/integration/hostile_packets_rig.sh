@@ -28,7 +28,7 @@ out="$w/session"
 
 # The launcher joins this namespace (--lcm-url) instead of making its own.
 rig_start launcher - python3 "$RIG_SRC/tools/rig_launcher.py" --lcm-url "$url" --headless \
-  --time-scale 8 --build-dir "$RIG_BIN" --out "$out" --timeout-s "$LAUNCHER_TIMEOUT_S"
+  --time-scale 8 --build-dir "$RIG_BIN" --out "$out" --timeout-s "$LAUNCHER_TIMEOUT_S" --plan "$RIG_PLAN"
 
 children_of() {  # process names (comm) of the launcher's children
   local pid

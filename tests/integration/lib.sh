@@ -4,7 +4,9 @@
 # Set-up
 #   rig_init TEST_NAME BIN_DIR       RIG_SRC (repository), RIG_WORK (fresh folder under the build
 #                                    tree), RIG_PHYSICS / RIG_CONSOLE / RIG_RENDER / RIG_HOSTILE
-#                                    (binaries under BIN_DIR = the CMake build tree), the cleanup trap
+#                                    (binaries under BIN_DIR = the CMake build tree), RIG_SCENARIO,
+#                                    RIG_PLAN, RIG_RESUME_PLAN (env RIG_TEST_PLAN /
+#                                    RIG_TEST_RESUME_PLAN override the plans), the cleanup trap
 #   rig_require_root                 exit 77 (skip) unless root
 #   rig_in_private_netns "$0" ARGS   re-exec the test in a private namespace of its own
 #                                    (tools/netns/run_private.sh: loopback only); exit 77 if none
@@ -22,14 +24,19 @@
 #   rig_start_physics_last NAME HOST CMD...   rig_start after 1.5 s (stations first)
 #   rig_alive NAME                   true while it runs
 #   rig_wait NAME TIMEOUT_S          wait for it to exit: 0 and RIG_RC[NAME] set, 1 on timeout
+#   rig_wait_lift PHYSICS T CONSOLE...  wait up to T s for physics-proc to end the lift (fails
+#                                    early once all the consoles are gone)
 #   rig_stop NAME [GRACE_S]          SIGINT, up to GRACE_S (5) s, then SIGKILL; sets RIG_RC[NAME]
 #   rig_kill9 NAME                   SIGKILL now (a crashed station); RIG_RC[NAME] = 137
 # Checks
 #   rig_fail MSG / rig_note MSG      print (FAIL: counts a failure, the test exits 1 at the end)
 #   rig_check "DESCRIPTION" PY_EXPR [JSON_FILE]   evaluates a python expression with `s` = the
 #                                    JSON file's contents; prints PASS/FAIL with the values
+#   rig_check_lift_completed SUMMARY physics summary: lift_ended, not exploded, tilt within 2 deg
+#                                    of 90, set-down error < 0.2 m, tail released
+#   rig_check_console STATION RC SUMMARY [PLAN]   a scripted console did not fail its plan
 #   rig_lcmlog ARGS...               tools/rig_lcmlog.py (the LCM log reader: channels, world
-#                                    states, hold latency, owners; see its header)
+#                                    states, hold latency, owners, wait-sim; see its header)
 #   rig_finish                       exit 0 if no check failed, else 1
 # Shell state: RIG_URL_LAN (ttl=1, lan.sh routes it), RIG_URL_PRIVATE (ttl=0, loopback only).
 
@@ -57,7 +64,9 @@ rig_init() {
   RIG_RENDER="$RIG_BIN/render-proc/render-proc"
   RIG_HOSTILE="$RIG_BIN/libs/transport/tools/hostile-sender"
   RIG_SCENARIO="$RIG_SRC/configs/tailing_lift.yaml"
-  RIG_PLAN="$RIG_SRC/configs/plans/tailing_lift.yaml"
+  # RIG_TEST_PLAN / RIG_TEST_RESUME_PLAN: run the tests with other plans (default: the repository's).
+  RIG_PLAN="${RIG_TEST_PLAN:-$RIG_SRC/configs/plans/tailing_lift.yaml}"
+  RIG_RESUME_PLAN="${RIG_TEST_RESUME_PLAN:-$RIG_SRC/configs/plans/tailing_lift_resume_main.yaml}"
   RIG_LAN="$RIG_SRC/tools/netns/lan.sh"
   local b
   for b in "$RIG_PHYSICS" "$RIG_CONSOLE" "$RIG_RENDER" "$RIG_HOSTILE"; do
@@ -155,6 +164,35 @@ rig_wait() {
   return 1
 }
 
+# rig_wait_lift PHYSICS TIMEOUT_S CONSOLE...: waits for physics-proc to end the lift; gives up
+# early (status 1) once every console has exited and physics-proc has not ended within 10 s of
+# that (a failed plan leaves the load where it is).
+rig_wait_lift() {
+  local physics="$1" timeout_s="$2" name
+  shift 2
+  local start_us deadline_us all_gone_us=0
+  start_us=$(rig_now_us)
+  deadline_us=$((start_us + timeout_s * 1000000))
+  while (($(rig_now_us) < deadline_us)); do
+    if ! rig_alive "$physics"; then
+      rig_reap "$physics"
+      return 0
+    fi
+    local any=0
+    for name in "$@"; do rig_alive "$name" && any=1; done
+    if ((any == 0)); then
+      ((all_gone_us == 0)) && all_gone_us=$(rig_now_us)
+      if (($(rig_now_us) - all_gone_us > 10000000)); then
+        rig_fail "every console has exited and $physics did not end the lift"
+        return 1
+      fi
+    fi
+    sleep 0.2
+  done
+  rig_fail "$physics did not end the lift within $timeout_s s"
+  return 1
+}
+
 rig_stop() {
   local name="$1" grace="${2:-5}"
   [[ -n "${RIG_PID[$name]:-}" ]] || return 0
@@ -237,26 +275,36 @@ PY
     '[c for c in s["cranes"] if c["name"] == "tail"][0]["released_at_s"] > 0' "$summary"
 }
 
-# Asserts that a scripted console ran its plan without failing: exit 0 (plan finished), or 5
-# (stopped while its plan waited at one of its last two steps, the final settle: physics-proc
-# may end the lift a moment before the plan's last wait is met, and then no world state comes
-# to meet it). Never 4 (plan failed) or a crash.
+# rig_check_console STATION RC SUMMARY [PLAN]: asserts that a scripted console ran its plan
+# without failing: exit 0 (plan finished), or exit 5 (stopped unfinished) once its plan had
+# passed the plan's last `load_supported_above` wait, i.e. the vessel had landed: physics-proc
+# ends the lift 1 s (sim) after the vessel stands on its supports, which may come before the
+# plan's last steps (pay out, stop, settle), and without world states those never complete.
+# Never 4 (plan failed) or a crash.
 rig_check_console() {
-  local station="$1" rc="$2" summary="$3"
+  local station="$1" rc="$2" summary="$3" plan="${4:-$RIG_PLAN}"
   if [[ ! -s "$summary" ]]; then
     rig_fail "$station console wrote no summary (exit $rc)"
     return
   fi
-  python3 - "$summary" <<'PY'
+  local landed
+  landed="$(python3 - "$plan" <<'PY'
+import re, sys
+steps = [line for line in open(sys.argv[1]) if re.match(r"\s*- \{", line)]
+print(max((i for i, line in enumerate(steps) if "load_supported_above" in line), default=len(steps) - 1))
+PY
+)"
+  python3 - "$summary" "$landed" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
 p = s.get("plan", {})
 print(f"  {s['station_id']} console: exit {s['exit_code']} ({s['exit_reason']}), plan step {p.get('next_step')}/"
-      f"{p.get('steps')}, commands sent {s['commands_sent']}, world states {s['world_states_received']}, "
-      f"rejected packets {s['rejected_packets']}, physics link losses {s['physics_link_losses']}")
+      f"{p.get('steps')} (landed after step {sys.argv[2]}), commands sent {s['commands_sent']}, world states "
+      f"{s['world_states_received']}, rejected packets {s['rejected_packets']}, physics link losses "
+      f"{s['physics_link_losses']}")
 PY
-  rig_check "$station console: plan finished, or stopped at its final settle after the lift ended (exit $rc)" \
-    "($rc == 0 and s['plan']['finished']) or ($rc == 5 and not s['plan']['failed'] and s['plan']['next_step'] >= s['plan']['steps'] - 2)" \
+  rig_check "$station console: plan finished, or stopped after the vessel landed (exit $rc)" \
+    "($rc == 0 and s['plan']['finished']) or ($rc == 5 and not s['plan']['failed'] and s['plan']['next_step'] > $landed)" \
     "$summary"
 }
 

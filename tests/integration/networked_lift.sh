@@ -40,15 +40,11 @@ rig_start_physics_last physics rig-phys "$RIG_PHYSICS" --scenario "$RIG_SCENARIO
   --summary "$w/physics_summary.json" --station physics-host
 
 t0=$(date +%s.%N)
-if rig_wait physics "$LIFT_TIMEOUT_S"; then
-  rig_note "lift wall time: $(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f s", b - a }')"
-else
-  rig_fail "physics-proc did not end the lift within $LIFT_TIMEOUT_S s"
-  rig_stop physics
-fi
+rig_wait_lift physics "$LIFT_TIMEOUT_S" console_a console_b || rig_stop physics
+rig_note "lift wall time (physics-proc start to end): $(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f s", b - a }')"
 # The consoles end when their plans end (exit 0), which may be just before or just after
 # physics-proc ends the lift; without world states a plan waits for ever, so consoles still
-# running 3 s after physics-proc are stopped (exit 5, plan unfinished) -- see rig_check_consoles.
+# running 3 s after physics-proc are stopped (exit 5, plan unfinished) -- see rig_check_console.
 rig_wait render_a 10 || { rig_fail "render-proc still running after the lift"; rig_stop render_a; }
 for name in console_a console_b; do rig_wait "$name" 3 || rig_stop "$name"; done
 rig_stop logger
