@@ -105,6 +105,9 @@ nlohmann::json RunRealtime(physics::Simulation* sim, const RealtimeOptions& opti
   };
 
   while (!(stop && stop->load()) && !finished) {
+    // Commands already queued count before the watchdog looks at the links: a physics-proc that
+    // was itself delayed must not declare a link lost with the station's commands waiting.
+    subscriber.HandleFor(0, 200);
     const int64_t now = WallUs();
     if (options.duration_s > 0 && now - start_us > options.duration_s * 1e6) break;
     links.Tick(now);
@@ -178,10 +181,22 @@ nlohmann::json RunRealtime(physics::Simulation* sim, const RealtimeOptions& opti
       hb.rejected_packets = subscriber.rejected_total();
       lcm.publish(transport::kHeartbeatChannel, &hb);
     }
-    // Wait for traffic until the next step is due.
+    // Wait for traffic until the next step is due: whole milliseconds in LCM, the rest asleep,
+    // so the loop does not spin a core between 1 ms steps.
     const int64_t next_step_us = clock_origin_us + static_cast<int64_t>((steps_since_origin + 1) * dt / scale * 1e6);
-    const int wait_ms = static_cast<int>(std::clamp<int64_t>((next_step_us - WallUs()) / 1000, 0, 5));
-    subscriber.HandleFor(wait_ms, 200);
+    const int64_t wait_us = next_step_us - WallUs();
+    if (wait_us >= 1000) {
+      subscriber.HandleFor(static_cast<int>(std::min<int64_t>(wait_us / 1000, 5)), 200);
+    } else if (wait_us > 0) {
+      std::this_thread::sleep_for(std::chrono::microseconds(wait_us));
+    }
+  }
+  // Tell the stations the session is over (run_state 2 finished, 3 stopped by the guard).
+  {
+    std::vector<CraneLinkStatus> status;
+    for (int c = 0; c < sim->crane_count(); ++c) status.push_back({1, links.owner(c)});
+    crane_msgs::lcmt_world_state ws = MakeWorldState(*sim, rtf, sim->stopped() ? 3 : 2, status, {});
+    for (int k = 0; k < 3; ++k) lcm.publish(transport::kWorldStateChannel, &ws);
   }
   const double wall_s = (WallUs() - start_us) * 1e-6;
   nlohmann::json j = SessionSummary(*sim, track, wall_s);

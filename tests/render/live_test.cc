@@ -61,7 +61,13 @@ TEST(LiveTest, ScreenshotFromLiveStatesAndHeartbeats) {
           "--at", "2.0", "--timeout-s", "20", "--width", "320", "--height", "180", static_cast<char*>(nullptr));
     _exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let it subscribe
+  // Publish only once render-proc is up (its first heartbeat): start-up (EGL, LLVM) can take
+  // seconds on a loaded machine, and a state it never saw would make 2.0 s "already passed".
+  const auto ready_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(15);
+  while (heartbeats.count == 0 && std::chrono::steady_clock::now() < ready_deadline) {
+    lcm.handleTimeout(100);
+  }
+  ASSERT_GT(heartbeats.count, 0) << "render-proc sent no heartbeat within 15 s";
   // A malformed packet first: it must be counted and survived.
   const std::string junk(64, '\x5a');
   lcm.publish("world_state", junk.data(), static_cast<unsigned>(junk.size()));
@@ -90,7 +96,7 @@ TEST(LiveTest, ScreenshotFromLiveStatesAndHeartbeats) {
   FILE* f = std::fopen(png.c_str(), "rb");
   ASSERT_NE(f, nullptr) << "no screenshot written";
   std::fclose(f);
-  EXPECT_GE(heartbeats.count, 2);  // 2 Hz for the ~2 s it ran
+  EXPECT_GE(heartbeats.count, 3);  // 2 Hz for the > 2 s it ran
   EXPECT_GE(heartbeats.rejected, 1);
 }
 
