@@ -160,15 +160,15 @@ TEST(ConsolePlanWorldTest, PlanWaitsForThePartnerFromTheSharedWorldState) {
     main.rope_rate_m_s = -world.own_command().hoist_up * vmax;
     main.rope_length_m += main.rope_rate_m_s * dt;
     if (main_reached_at < 0.0 && std::abs(main.rope_length_m - 19.0) < 2e-3) main_reached_at = t;
-    // Tail: its own console gets it there at 8 s.
-    if (t >= 8.0) state.cranes[1].travel_m = 4.0;
+    // Tail: its own console gets it there at 20 s (the main crane's goto needs about 14 s).
+    if (t >= 20.0) state.cranes[1].travel_m = 4.0;
   }
   ASSERT_FALSE(runner.failed()) << runner.failure();
   ASSERT_GT(ended_at, 0.0) << "plan did not end";
   ASSERT_GT(main_reached_at, 0.0);
-  EXPECT_LT(main_reached_at, 8.0);  // the main crane was there first...
-  EXPECT_GE(ended_at, 8.0);         // ...and the plan still waited for the tail
-  EXPECT_LT(ended_at, 8.0 + 3 * dt);
+  EXPECT_LT(main_reached_at, 20.0);  // the main crane was there first...
+  EXPECT_GE(ended_at, 20.0);         // ...and the plan still waited for the tail
+  EXPECT_LT(ended_at, 20.0 + 3 * dt);
   EXPECT_NEAR(state.cranes[0].rope_length_m, 19.0, 2e-3);
 }
 

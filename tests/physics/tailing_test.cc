@@ -154,25 +154,30 @@ TEST(SnapshotTest, RestoreContinuesBitIdentically) {
   const Plan plan = config::LoadPlan(kPlan, scenario);
   Simulation sim(scenario);
   PlanRunner runner(plan, sim);
-  while (sim.time_s() < 30.0 && runner.Update(&sim) && sim.Step()) {
-  }
-  const SimState snapshot = sim.Save();
-  const uint64_t at_snapshot = sim.StateHash();
   crane::OperatorCommand cmd;
   cmd.hoist_up = 0.7;
   cmd.slew_left = 0.3;
-  auto drive = [&] {
-    for (int i = 0; i < 3000; ++i) {
-      sim.SetCommand(0, cmd);
-      ASSERT_TRUE(sim.Step()) << sim.stop_reason();
+  // Snapshots at several moments of the lift (on the saddles, lifting, tilted), each followed by
+  // 3 s of driving, restored and driven again.
+  for (double at_s : {5.0, 30.0, 60.0, 90.0}) {
+    while (sim.time_s() < at_s && runner.Update(&sim) && sim.Step()) {
     }
-  };
-  drive();
-  const uint64_t after = sim.StateHash();
-  sim.Restore(snapshot);
-  EXPECT_EQ(sim.StateHash(), at_snapshot);
-  drive();
-  EXPECT_EQ(Simulation::HashHex(sim.StateHash()), Simulation::HashHex(after));
+    const SimState snapshot = sim.Save();
+    const uint64_t at_snapshot = sim.StateHash();
+    auto drive = [&] {
+      for (int i = 0; i < 3000; ++i) {
+        sim.SetCommand(0, cmd);
+        ASSERT_TRUE(sim.Step()) << sim.stop_reason();
+      }
+    };
+    drive();
+    const uint64_t after = sim.StateHash();
+    sim.Restore(snapshot);
+    EXPECT_EQ(Simulation::HashHex(sim.StateHash()), Simulation::HashHex(at_snapshot)) << "at " << at_s << " s";
+    drive();
+    EXPECT_EQ(Simulation::HashHex(sim.StateHash()), Simulation::HashHex(after)) << "at " << at_s << " s";
+    sim.Restore(snapshot);  // carry on with the plan from the snapshot
+  }
 }
 
 TEST(SnapshotTest, RestoreBringsBackReleasedRigging) {
