@@ -1,6 +1,7 @@
 # Micro-benchmarks (Google Benchmark). Results and the commands that made them: RESULTS.md.
 add_executable(broad_phase_bench broad_phase_bench.cc)
-target_link_libraries(broad_phase_bench PRIVATE rig_physics benchmark::benchmark)
+target_link_libraries(broad_phase_bench PRIVATE rig_config benchmark::benchmark)
+target_compile_definitions(broad_phase_bench PRIVATE RIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Step time of the full tailing rig (both cranes, ropes, load, contacts, steel) per scene and
 # broad phase; reads configs/ under RIG_SOURCE_DIR (override: --rig_source_dir=PATH).

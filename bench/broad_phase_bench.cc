@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "config/rig_config.h"
 #include "physics/steel_collision.h"
 #include "physics/steel_scene.h"
 
@@ -22,21 +23,10 @@ constexpr BroadPhase kBroadPhases[] = {BroadPhase::kOwnQuadTree, BroadPhase::kOd
                                        BroadPhase::kOdeHash, BroadPhase::kOdeSimple};
 constexpr int kSceneSizes[] = {840, 1937, 2682, 26820};
 
-// The grids of configs/scenes/frame_<n>.yaml (keep in step with those files).
+// The shipped scene configs/scenes/frame_<n>.yaml, read the way the rig reads it.
 SteelFrameParams SceneParams(int element_count) {
-  SteelFrameParams params;
-  params.origin_m = Eigen::Vector3d(40.0, 30.0, 0.0);
-  params.bay_x_m = 8.0;
-  params.bay_y_m = 8.0;
-  params.storey_height_m = 4.0;
-  params.column = {0.4, 0.4};
-  params.beam = {0.5, 0.25};
-  const bool large = element_count > 2910;
-  params.bays_x = large ? 40 : 12;
-  params.bays_y = large ? 20 : 7;
-  params.storeys = large ? 11 : 10;
-  params.element_count = element_count;
-  return params;
+  return rig::config::LoadSteelFrame(std::string(RIG_SOURCE_DIR) + "/configs/scenes/frame_" +
+                                     std::to_string(element_count) + ".yaml");
 }
 
 const std::vector<SteelElement>& Scene(int element_count) {

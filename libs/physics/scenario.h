@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,13 @@ struct LoadParams {
   double drag_coefficient = 0.8;      // cross-flow drag of the cylinder
   std::vector<Lug> lugs;
 };
+
+// Load frame -> world at t = 0: heading about world z, then the axis tilted up from horizontal.
+inline Eigen::Matrix3d InitialLoadRotation(const LoadParams& p) {
+  return (Eigen::AngleAxisd(p.initial_heading_rad, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(M_PI / 2 - p.initial_tilt_rad, Eigen::Vector3d::UnitY()))
+      .toRotationMatrix();
+}
 
 struct BoxSite {
   Eigen::Vector3d center_m = Eigen::Vector3d::Zero();  // world

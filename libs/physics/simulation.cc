@@ -14,12 +14,6 @@ constexpr double kTieTolerance_m = 1.0;
 
 double WrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
-Eigen::Matrix3d InitialLoadRotation(const LoadParams& p) {
-  return (Eigen::AngleAxisd(p.initial_heading_rad, Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(M_PI / 2 - p.initial_tilt_rad, Eigen::Vector3d::UnitY()))
-      .toRotationMatrix();
-}
-
 class Fnv1a {
  public:
   void Add(const void* data, size_t n) {

@@ -114,9 +114,7 @@ void Suspension::BuildLoad() {
   const double i_trans = p.mass_kg * (0.5 * r * r + p.length_m * p.length_m / 12.0);
   dMassSetParameters(&m, p.mass_kg, 0, 0, 0, i_trans, i_trans, i_axial, 0, 0, 0);
   dBodySetMass(load_, &m);
-  const Eigen::Matrix3d rot = (Eigen::AngleAxisd(p.initial_heading_rad, Eigen::Vector3d::UnitZ()) *
-                               Eigen::AngleAxisd(M_PI / 2 - p.initial_tilt_rad, Eigen::Vector3d::UnitY()))
-                                  .toRotationMatrix();
+  const Eigen::Matrix3d rot = InitialLoadRotation(p);
   // The body origin is the centre of mass; the cylinder geom sits at -cog in the body frame.
   const Eigen::Vector3d cog_world = p.initial_position_m + rot * p.cog_load_m;
   dBodySetPosition(load_, cog_world.x(), cog_world.y(), cog_world.z());
