@@ -16,7 +16,9 @@ add_library(rig_console STATIC
   console/console_plan_world.cc
   console/crane_figures.cc
   console/input_mapping.cc
-  console/options.cc)
+  console/operator_controls.cc
+  console/options.cc
+  console/virtual_gamepad.cc)
 target_include_directories(rig_console PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rig_console PUBLIC rig_transport rig_config lcmtypes nlohmann_json::nlohmann_json)
 

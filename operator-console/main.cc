@@ -43,15 +43,15 @@ int main(int argc, char** argv) {
   GamepadMapping mapping = DefaultGamepadMapping();
   const bool scripted = !options.script_file.empty();
   try {
-    if (scripted) {
+    if (!options.scenario_file.empty()) {
       scenario = rig::config::LoadScenario(options.scenario_file);
-      plan = rig::config::LoadPlan(options.script_file, scenario);
       if (options.crane_index >= static_cast<int>(scenario.cranes.size())) {
         std::fprintf(stderr, "operator-console: %s has no crane %d\n", options.scenario_file.c_str(),
                      options.crane_index);
         return kExitBadFile;
       }
     }
+    if (scripted) plan = rig::config::LoadPlan(options.script_file, scenario);
     if (!options.headless) {
       if (options.mapping_explicit || std::filesystem::exists(options.mapping_file)) {
         mapping = LoadGamepadMapping(options.mapping_file);
@@ -80,9 +80,18 @@ int main(int argc, char** argv) {
 
   std::unique_ptr<WindowFrontEnd> window;
   if (!options.headless) {
-    const std::string title = "operator-console - " + options.crane_name + " - " + options.station_id;
-    window = WindowFrontEnd::Create(options.window_width, options.window_height, title, mapping,
-                                    options.screenshot_file, &error);
+    WindowSettings w;
+    w.width = options.window_width;
+    w.height = options.window_height;
+    w.x = options.window_x;
+    w.y = options.window_y;
+    w.title = options.station_id + " - " + options.crane_name + " crane - operator console";
+    w.station = options.station_id;
+    w.crane = options.crane_name;
+    w.gamepad_index = options.gamepad_index;
+    w.virtual_gamepad_file = options.virtual_gamepad_file;
+    w.screenshot_file = options.screenshot_file;
+    window = WindowFrontEnd::Create(w, mapping, &error);
     if (window == nullptr) {
       std::fprintf(stderr, "operator-console: cannot open the window: %s (use --headless)\n", error.c_str());
       return kExitCannotStart;
@@ -91,7 +100,8 @@ int main(int argc, char** argv) {
 
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
-  ConsoleApp app(options, &lcm, window.get(), scripted ? &scenario : nullptr, scripted ? &plan : nullptr);
+  const bool have_scenario = !options.scenario_file.empty();
+  ConsoleApp app(options, &lcm, window.get(), have_scenario ? &scenario : nullptr, scripted ? &plan : nullptr);
   const RunResult result = app.Run(&g_stop);
 
   std::fprintf(stderr, "operator-console: %s; received:\n%s\n", result.reason.c_str(),

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -87,6 +88,27 @@ nlohmann::json SessionSummary(const physics::Simulation& sim, const LiftTracker&
     c["travel_distance_m"] = s.travel_distance_m;
     c["released_at_s"] = s.released_at_s;
     c["final_tied_slings"] = r.tied_slings;
+    // Where the crane started and ended, operator units: what a session did with it.
+    auto joints = [](const std::array<double, crane::kAxisCount>& q) {
+      return nlohmann::json{{"travel_m", q[crane::kTravel]},
+                            {"slew_deg", q[crane::kSlew] * kRadToDeg},
+                            {"boom_angle_deg", 90.0 - q[crane::kLuff] * kRadToDeg},
+                            {"rope_length_m", q[crane::kHoist]}};
+    };
+    c["initial_joints"] = joints(sim.scenario().cranes[i].initial_joints);
+    // The axis limits the session ran with (m/s, m/s^2 for travel and hoist; deg/s, deg/s^2 for
+    // slew and luff), so that a record can be judged without the scenario file.
+    nlohmann::json axes;
+    for (int a = 0; a < crane::kAxisCount; ++a) {
+      const crane::AxisLimits& l = sim.scenario().cranes[i].crane.axes[a];
+      const bool angle = a == crane::kSlew || a == crane::kLuff;
+      const double k = angle ? kRadToDeg : 1.0;
+      axes[crane::AxisName(a)] = angle ? nlohmann::json{{"max_speed_deg_s", l.max_speed * k},
+                                                        {"max_accel_deg_s2", l.max_accel * k}}
+                                       : nlohmann::json{{"max_speed_m_s", l.max_speed}, {"max_accel_m_s2", l.max_accel}};
+    }
+    c["axes"] = axes;
+    c["final_joints"] = joints(sim.control(i).joints.position);
     c["final_hook_load_kN"] = r.hook_load_n / 1000.0;
     c["rejected_commands"] = sim.control(i).command_stats.non_finite + sim.control(i).command_stats.clamped;
     cranes.push_back(c);

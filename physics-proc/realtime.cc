@@ -40,8 +40,12 @@ std::vector<crane_msgs::lcmt_alarm> ActiveAlarms(const physics::Simulation& sim,
     if (!r.lmi.tandem_ok && r.tied_slings > 0) {
       out.push_back(MakeAlarm(sim.time_s(), kAlarmTandem, 1, i, name + ": 1.2 x hook load exceeds chart"));
     }
-    if (links.drive(i).e_stop) out.push_back(MakeAlarm(sim.time_s(), kAlarmEStop, 2, i, name + " e-stop"));
-    else if (links.drive(i).held) out.push_back(MakeAlarm(sim.time_s(), kAlarmLinkLost, 1, i, name + " held"));
+    const CraneDrive& d = links.drive(i);
+    if (d.e_stop) {
+      out.push_back(MakeAlarm(sim.time_s(), kAlarmEStop, 2, i, name + " e-stop latched by " + d.e_stop_station));
+    } else if (d.state == ControlState::kLinkLost) {
+      out.push_back(MakeAlarm(sim.time_s(), kAlarmLinkLost, 1, i, name + " held: link to its station lost"));
+    }
   }
   const auto& events = sim.events();
   for (auto it = events.rbegin(); it != events.rend() && out.size() < 16; ++it) {
@@ -49,6 +53,16 @@ std::vector<crane_msgs::lcmt_alarm> ActiveAlarms(const physics::Simulation& sim,
     if (it->clash) out.push_back(MakeCollisionAlarm(*it, sim.crane_names()));
   }
   return out;
+}
+
+std::vector<CraneLinkStatus> LinkStatus(const CraneLinks& links) {
+  std::vector<CraneLinkStatus> status;
+  for (int c = 0; c < links.crane_count(); ++c) {
+    const CraneDrive& d = links.drive(c);
+    status.push_back({static_cast<int8_t>(d.state), static_cast<int8_t>(d.interlock_mask), links.owner(c),
+                      d.e_stop_station});
+  }
+  return status;
 }
 
 }  // namespace
@@ -65,7 +79,7 @@ nlohmann::json RunRealtime(physics::Simulation* sim, const RealtimeOptions& opti
       [&](const crane_msgs::lcmt_operator_command& cmd, const lcm::ReceiveBuffer&) {
         ++commands;
         const LinkVerdict v = links.OnCommand(cmd, WallUs());
-        if (v != LinkVerdict::kAccepted && v != LinkVerdict::kIgnoredStale) {
+        if (v != LinkVerdict::kAccepted && v != LinkVerdict::kIgnoredStale && v != LinkVerdict::kIgnoredUnclaimed) {
           static int64_t logged = 0;
           if (logged++ < 20) {
             std::fprintf(stderr, "physics-proc: command from %s for crane %d rejected: %s\n", cmd.station_id.c_str(),
@@ -92,8 +106,7 @@ nlohmann::json RunRealtime(physics::Simulation* sim, const RealtimeOptions& opti
   auto publish_events = [&] {
     for (LinkEvent& e : links.TakeEvents()) {
       std::fprintf(stderr, "physics-proc: %s\n", e.text.c_str());
-      crane_msgs::lcmt_alarm a = MakeAlarm(sim->time_s(), e.alarm ? e.code : static_cast<int8_t>(kAlarmRigging), e.alarm ? 2 : 0,
-                                           static_cast<int8_t>(e.crane), e.text);
+      crane_msgs::lcmt_alarm a = MakeAlarm(sim->time_s(), e.code, e.alarm ? 2 : 0, static_cast<int8_t>(e.crane), e.text);
       lcm.publish(transport::kEventsChannel, &a);
     }
     const auto& ev = sim->events();
@@ -140,12 +153,7 @@ nlohmann::json RunRealtime(physics::Simulation* sim, const RealtimeOptions& opti
       Track(*sim, &track);
       if (sim->step_count() % world_every == 0) {
         const auto alarms = ActiveAlarms(*sim, links);
-        std::vector<CraneLinkStatus> status;
-        for (int c = 0; c < sim->crane_count(); ++c) {
-          const CraneDrive& d = links.drive(c);
-          status.push_back({static_cast<int8_t>(d.e_stop ? 2 : d.held ? 1 : 0), links.owner(c)});
-        }
-        crane_msgs::lcmt_world_state ws = MakeWorldState(*sim, rtf, sim->stopped() ? 3 : 0, status, alarms);
+        crane_msgs::lcmt_world_state ws = MakeWorldState(*sim, rtf, sim->stopped() ? 3 : 0, LinkStatus(links), alarms);
         lcm.publish(transport::kWorldStateChannel, &ws);
         ++world_states;
         publish_events();
@@ -193,9 +201,7 @@ nlohmann::json RunRealtime(physics::Simulation* sim, const RealtimeOptions& opti
   }
   // Tell the stations the session is over (run_state 2 finished, 3 stopped by the guard).
   {
-    std::vector<CraneLinkStatus> status;
-    for (int c = 0; c < sim->crane_count(); ++c) status.push_back({1, links.owner(c)});
-    crane_msgs::lcmt_world_state ws = MakeWorldState(*sim, rtf, sim->stopped() ? 3 : 2, status, {});
+    crane_msgs::lcmt_world_state ws = MakeWorldState(*sim, rtf, sim->stopped() ? 3 : 2, LinkStatus(links), {});
     for (int k = 0; k < 3; ++k) lcm.publish(transport::kWorldStateChannel, &ws);
   }
   const double wall_s = (WallUs() - start_us) * 1e-6;
@@ -211,7 +217,7 @@ nlohmann::json RunRealtime(physics::Simulation* sim, const RealtimeOptions& opti
   j["link_losses"] = links.link_losses();
   j["last_link_loss_detect_s"] = links.last_loss_detect_s();
   j["commands_rejected"] = {{"not_owner", links.rejected(LinkVerdict::kRejectedNotOwner)},
-                            {"no_claim", links.rejected(LinkVerdict::kRejectedNoClaim)},
+                            {"unclaimed", links.rejected(LinkVerdict::kIgnoredUnclaimed)},
                             {"stale_sequence", links.rejected(LinkVerdict::kIgnoredStale)},
                             {"bad_crane", links.rejected(LinkVerdict::kRejectedBadCrane)}};
   j["lift_ended"] = finished && !sim->stopped();

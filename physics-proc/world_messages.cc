@@ -58,7 +58,9 @@ crane_msgs::lcmt_world_state MakeWorldState(const physics::Simulation& sim, doub
     c.rigging_attached = static_cast<int8_t>(r.tied_slings);
     const CraneLinkStatus link = i < static_cast<int>(links.size()) ? links[i] : CraneLinkStatus{};
     c.control_state = link.control_state;
+    c.interlock_mask = link.interlock_mask;
     c.owner_station = link.owner_station;
+    c.e_stop_station = link.e_stop_station;
     m.cranes.push_back(c);
   }
   for (const physics::BodyInfo& b : sim.suspension().bodies()) {

@@ -13,8 +13,10 @@ namespace rig::physics_proc {
 
 // Control status of one crane as the link layer sees it (lcmt_crane_state.control_state).
 struct CraneLinkStatus {
-  int8_t control_state = 1;   // 0 running, 1 held, 2 e-stop
-  std::string owner_station;  // empty if nobody owns the crane
+  int8_t control_state = 4;    // physics_proc::ControlState: 0 running ... 4 free, 5 dead-man released
+  int8_t interlock_mask = 0;   // zero-position interlock, bit per axis
+  std::string owner_station;   // empty if nobody owns the crane
+  std::string e_stop_station;  // who latched the e-stop, empty if none
 };
 
 // World state at the simulation's current time. `alarms` are the active ones (at most 16 used).
@@ -45,6 +47,7 @@ enum AlarmCode : int8_t {
   kAlarmEStop = 6,
   kAlarmGuard = 7,
   kAlarmRigging = 8,
+  kAlarmControl = 9,  // claims, releases, arming, e-stop resets
 };
 
 }  // namespace rig::physics_proc

@@ -15,7 +15,10 @@ PKGS=(
   libimgui-dev          # console panels (SDL2 + OpenGL3 backends)
   libstb-dev            # PNG output of screenshots
   libgl-dev libegl-dev libgl1-mesa-dri libegl-mesa0 # OpenGL / EGL (Mesa llvmpipe)
-  xvfb xauth            # virtual display for headless runs
+  xvfb xauth            # virtual display for headless runs and the windowed tests
+  xdotool x11-utils     # the windowed tests type into the consoles (XTEST) and find windows;
+                        # xdpyinfo tells the launcher the screen size for tiling
+  imagemagick           # `import`: screenshots of windows as the X server shows them (tests)
   libgtest-dev libgmock-dev googletest libbenchmark-dev # tests and benchmarks
   iproute2 util-linux   # private network namespaces for LCM traffic
   python3               # launcher and report scripts

@@ -17,7 +17,12 @@ joins that network as given (ttl must be 0 or 1); this is how separate station m
 the namespaces of tools/netns/lan.sh, run one role each (--role physics | station-a | station-b).
 
 Display: with $DISPLAY set and no --headless, consoles and renderers open windows (consoles
-without a script unless --scripted), and the sim runs in real time (--time-scale 1). Otherwise
+without a script unless --scripted), and the sim runs in real time (--time-scale 1). The windows
+are tiled on the screen (one column per station: its console above its renderer; size from
+xdpyinfo or --screen) and titled with the station, the crane and the camera. Without --scripted
+this is the human session: each trainee claims their crane with C at their own console and
+drives it; the session runs until the people end it (Ctrl-C, or both consoles closed) and is
+then reported as ended, with what each crane did. Otherwise
 headless: scripted trainees run configs/plans/tailing_lift.yaml, the sim runs 8x faster than
 the wall clock, each station's renderer takes one live screenshot (sim t = 150 s, mid-tail),
 and at the end render-proc replays the recorded log for screenshots from the orbit and both cab
@@ -34,8 +39,8 @@ renderers, then physics-proc (so that it writes its summary), then lcm-logger; e
 
 Exit status: 0 only if physics-proc reports lift_ended and exploded=false (roles all and
 physics) or, for a station role, the console's plan ended (exit 0) or had not failed when the
-session's physics-proc went away; 1 otherwise; 2 on bad arguments. Python 3 standard library
-only.
+session's physics-proc went away; for a human session, 0 when the people ended it and no
+process failed; 1 otherwise; 2 on bad arguments. Python 3 standard library only.
 """
 import argparse
 import datetime
@@ -60,9 +65,40 @@ STATIONS = {  # station -> (crane, render camera)
     "station-a": ("main", "cab-main"),
     "station-b": ("tail", "cab-tail"),
 }
+DEFAULT_SCREEN = (1920, 1080)  # when xdpyinfo cannot tell
+
+
+def screen_size(display_spec=None):
+    """(width, height) of the X screen in pixels: --screen, else xdpyinfo, else DEFAULT_SCREEN."""
+    if display_spec:
+        return display_spec
+    try:
+        out = subprocess.run(["xdpyinfo"], capture_output=True, text=True, timeout=5).stdout
+        m = re.search(r"dimensions:\s+(\d+)x(\d+) pixels", out)
+        if m:
+            return int(m.group(1)), int(m.group(2))
+    except (OSError, subprocess.SubprocessError):
+        pass
+    return DEFAULT_SCREEN
+
+
+def tile(stations, screen):
+    """Window rectangles so that nothing overlaps: one column per station, its console in the
+    top half and its renderer in the bottom half. Returns {station: {"console": (x, y, w, h),
+    "render": (x, y, w, h)}}."""
+    width, height = screen
+    columns = max(1, len(stations))
+    col_w = width // columns
+    top_h = height // 2
+    out = {}
+    for i, station in enumerate(stations):
+        x = i * col_w
+        out[station] = {"console": (x, 0, col_w, top_h), "render": (x, top_h, col_w, height - top_h)}
+    return out
 LIVE_SCREENSHOT_AT_S = 150.0  # mid-tail: the vessel at roughly 45 degrees
 REPLAY_CAMERAS = ("orbit", "cab-main", "cab-tail")
 STOP_GRACE_S = 5.0            # SIGINT -> SIGKILL
+RENDER_NICE = 10              # renderers' niceness: frames may drop, commands and records may not
 POLL_S = 0.1
 STALL_S = 15.0                # log not growing this long while physics runs: stalled
 # After physics-proc ended, consoles get this long to end their plans: without world states a
@@ -125,9 +161,13 @@ class Launcher:
         self.stop_reason = None
         self.signals = 0
         self.start = time.monotonic()
-        self.deadline = self.start + args.timeout_s
+        # A human session has no deadline unless one is given (--timeout-s 0 = none).
+        self.deadline = self.start + args.timeout_s if args.timeout_s > 0 else float("inf")
         self.log_file = None
         self.physics_gone = False   # station roles: the session's physics-proc stopped
+        self.human = not args.headless and not args.scripted
+        stations = [st for st in STATIONS if args.role in ("all", st)]
+        self.windows = tile(stations, screen_size(args.screen)) if not args.headless else {}
 
     # ------------------------------------------------------------ logging
 
@@ -140,13 +180,16 @@ class Launcher:
 
     # ------------------------------------------------------------ processes
 
-    def spawn(self, name, argv, group):
+    def spawn(self, name, argv, group, nice=0):
         """Starts one child in its own session (a terminal's Ctrl-C reaches only the launcher,
-        which then stops the children in order). Output goes to OUT/<name>.log."""
+        which then stops the children in order). Output goes to OUT/<name>.log. nice > 0 lowers
+        its priority (any user may): the renderers yield the CPU to physics, the consoles and the
+        logger, so that a busy machine drops frames rather than commands or records."""
         out = open(os.path.join(self.out, name + ".log"), "wb")
         self.log(f"start {name}: {' '.join(argv)}")
         proc = subprocess.Popen(argv, stdin=subprocess.DEVNULL, stdout=out, stderr=subprocess.STDOUT,
-                                start_new_session=True, cwd=REPO)
+                                start_new_session=True, cwd=REPO,
+                                preexec_fn=(lambda: os.nice(nice)) if nice > 0 else None)
         out.close()
         child = Child(name, argv, proc, group)
         self.children.append(child)
@@ -208,13 +251,19 @@ class Launcher:
     def console_argv(self, station):
         a = self.args
         crane, _ = STATIONS[station]
+        # The scenario always: with a script it names the plan's cranes, without one it gives the
+        # motion panel its axis limits.
         argv = [self.binary("operator-console/operator-console"), "--crane", crane, "--station", station,
                 "--lcm-url", a.lcm_url, "--scenario", a.scenario,
                 "--summary", os.path.join(self.out, f"console_{station}.json")]
         if a.headless:
             argv += ["--headless", "--script", a.plan, "--duration-s", str(int(a.timeout_s))]
-        elif a.scripted:
+            return argv
+        if a.scripted:
             argv += ["--script", a.plan]
+        x, y, w, h = self.windows[station]["console"]
+        argv += ["--window", f"{w}x{h}", "--window-pos", f"{x},{y}",
+                 "--gamepad-index", str(list(STATIONS).index(station))]
         return argv
 
     def render_argv(self, station):
@@ -225,6 +274,11 @@ class Launcher:
             shot = os.path.join(self.out, f"live_{station}_{camera}_t{LIVE_SCREENSHOT_AT_S:.0f}.png")
             argv += ["--headless", "--screenshot", shot, "--at", str(LIVE_SCREENSHOT_AT_S),
                      "--timeout-s", str(int(a.timeout_s)), "--width", "960", "--height", "540"]
+        else:
+            crane, _ = STATIONS[station]
+            x, y, w, h = self.windows[station]["render"]
+            argv += ["--title", f"{station} - {crane} crane - {camera} view", "--window-pos", f"{x},{y}",
+                     "--width", str(w), "--height", str(h)]
         return argv
 
     def logger_argv(self):
@@ -296,11 +350,15 @@ class Launcher:
                 rc = c.proc.poll()
                 if rc is not None and rc != 0 and physics_ended_at is None:
                     self.stop_reason = f"{c.name} failed ({rc})"
-                if rc == 0 and not self.args.headless and not self.args.scripted and physics is not None:
-                    self.stop_reason = f"{c.name} closed by its operator"
+                if rc == 0 and self.human and not c.closed_noted:
+                    # One trainee closing their console ends nothing for the other one.
+                    c.closed_noted = True
+                    self.log(f"{c.name} closed by its operator")
+            if self.human and consoles and all(c.proc.poll() == 0 for c in consoles):
+                self.stop_reason = "the operators closed their consoles"
             if self.stop_reason:
                 break
-            if consoles and all(c.proc.poll() is not None for c in consoles):
+            if not self.human and consoles and all(c.proc.poll() is not None for c in consoles):
                 if physics is None:
                     self.stop_reason = "console ended"
                     break
@@ -368,6 +426,52 @@ class Launcher:
                     shots.append(png)
         return shots
 
+    def report_lift(self, s, result):
+        """The scripted lift's figures; True if it completed."""
+        ended, exploded = bool(s.get("lift_ended")), bool(s.get("exploded"))
+        load = s.get("load", {})
+        self.log(f"lift {'COMPLETED' if ended else 'NOT completed'}: {s.get('sim_time_s', 0):.1f} s sim in "
+                 f"{s.get('wall_time_s', 0):.1f} s wall (time scale {s.get('time_scale', '?')}), "
+                 f"exploded={exploded}, collisions {s.get('collisions')}")
+        self.log(f"  load: final tilt {load.get('final_tilt_deg', float('nan')):.2f} deg, "
+                 f"set-down error {load.get('set_down_error_m', float('nan')):.3f} m")
+        for c in s.get("cranes", []):
+            self.log(f"  {c.get('name'):>5}: peak {c.get('max_capacity_pct', 0):.1f} % of chart "
+                     f"({c.get('max_hook_load_kN', 0):.0f} kN), released at {c.get('released_at_s', 0):.1f} s")
+        self.log(f"  link losses {s.get('link_losses')}, overruns {s.get('overruns')}, "
+                 f"rejected packets {s.get('rejected_packets')}, commands rejected {s.get('commands_rejected')}")
+        result["physics"] = {"lift_ended": ended, "exploded": exploded,
+                             "final_tilt_deg": load.get("final_tilt_deg"),
+                             "set_down_error_m": load.get("set_down_error_m")}
+        return ended and not exploded
+
+    def report_human(self, s, result):
+        """A session people drove and ended: what each crane did. True unless something failed
+        (the simulation's guard stopped it, or a process crashed: judged by the caller too)."""
+        exploded = bool(s.get("exploded"))
+        by_people = self.stop_reason is not None and (self.stop_reason.startswith("signal") or
+                                                      self.stop_reason.startswith("the operators"))
+        self.log(f"session ended by the operators ({self.stop_reason}) after {s.get('sim_time_s', 0):.1f} s of sim "
+                 f"time" if by_people else f"session ended: {self.stop_reason}")
+        for c in s.get("cranes", []):
+            a, b = c.get("initial_joints") or {}, c.get("final_joints") or {}
+            moved = ", ".join(f"{key[:-2] if key.endswith('_m') else key[:-4]} {a.get(key, 0):.2f} -> {b.get(key, 0):.2f}"
+                              f" {'m' if key.endswith('_m') else 'deg'}"
+                              for key in ("travel_m", "slew_deg", "boom_angle_deg", "rope_length_m")
+                              if abs(b.get(key, 0) - a.get(key, 0)) > 1e-3)
+            self.log(f"  {c.get('name'):>5}: {moved or 'not moved'}; peak {c.get('max_capacity_pct', 0):.1f} % of "
+                     f"chart, rigging tied {c.get('final_tied_slings')}")
+        self.log(f"  collisions {s.get('collisions')}, link losses {s.get('link_losses')}, "
+                 f"commands rejected {s.get('commands_rejected')}")
+        if exploded:
+            self.log(f"  the simulation was stopped: {s.get('stop_reason')}")
+        result["physics"] = {"ended_by_people": by_people, "exploded": exploded, "sim_time_s": s.get("sim_time_s")}
+        failed = [c.name for c in self.children
+                  if c.proc.returncode not in (0, None) and not (c.group == "logger" and c.stopped_by_us)]
+        if failed:
+            self.log(f"  failed: {', '.join(f'{n} ({self.child(n).proc.returncode})' for n in failed)}")
+        return by_people and not exploded and not failed
+
     def report(self):
         """Prints the human summary; returns the exit status."""
         summary_path = os.path.join(self.out, "physics_summary.json")
@@ -382,23 +486,10 @@ class Launcher:
                 s = None
             if s is None:
                 ok = False
+            elif self.human:
+                ok = self.report_human(s, result)
             else:
-                ended, exploded = bool(s.get("lift_ended")), bool(s.get("exploded"))
-                ok = ended and not exploded
-                load = s.get("load", {})
-                self.log(f"lift {'COMPLETED' if ended else 'NOT completed'}: {s.get('sim_time_s', 0):.1f} s sim in "
-                         f"{s.get('wall_time_s', 0):.1f} s wall (time scale {s.get('time_scale', '?')}), "
-                         f"exploded={exploded}, collisions {s.get('collisions')}")
-                self.log(f"  load: final tilt {load.get('final_tilt_deg', float('nan')):.2f} deg, "
-                         f"set-down error {load.get('set_down_error_m', float('nan')):.3f} m")
-                for c in s.get("cranes", []):
-                    self.log(f"  {c.get('name'):>5}: peak {c.get('max_capacity_pct', 0):.1f} % of chart "
-                             f"({c.get('max_hook_load_kN', 0):.0f} kN), released at {c.get('released_at_s', 0):.1f} s")
-                self.log(f"  link losses {s.get('link_losses')}, overruns {s.get('overruns')}, "
-                         f"rejected packets {s.get('rejected_packets')}, commands rejected {s.get('commands_rejected')}")
-                result["physics"] = {"lift_ended": ended, "exploded": exploded,
-                                     "final_tilt_deg": load.get("final_tilt_deg"),
-                                     "set_down_error_m": load.get("set_down_error_m")}
+                ok = self.report_lift(s, result)
         for station in STATIONS:
             c = self.child(f"console_{station}")
             if c is None:
@@ -438,7 +529,7 @@ class Launcher:
                     break
                 if group == "physics" and len(self.children) > 1:
                     time.sleep(1.5)  # the stations and the logger subscribe first
-                self.spawn(name, argv, group)
+                self.spawn(name, argv, group, nice=RENDER_NICE if name.startswith("render_") else 0)
             self.watch()
         finally:
             self.stop_all()
@@ -452,6 +543,7 @@ class Child:
         self.name, self.argv, self.proc, self.group = name, argv, proc, group
         self.stopped_by_us = False
         self.reported = False
+        self.closed_noted = False
 
 
 def url_ttl(url):
@@ -468,8 +560,9 @@ def parse_args(argv):
     p.add_argument("--scripted", action="store_true", help="windowed consoles run the plan too")
     p.add_argument("--time-scale", type=float, help="sim seconds per wall second (8 headless, 1 windowed)")
     p.add_argument("--timeout-s", type=float,
-                   help="bound on the whole run, wall seconds (240 headless; 1800 windowed, where the "
-                        "lift runs in real time, ~7 min)")
+                   help="bound on the whole run, wall seconds (240 headless; 1800 windowed scripted, where "
+                        "the lift runs in real time, ~7 min; none for a human session: 0 = none)")
+    p.add_argument("--screen", help="screen size WIDTHxHEIGHT for tiling the windows (default: xdpyinfo)")
     p.add_argument("--out", help="session folder (default out/session-<timestamp>)")
     p.add_argument("--build-dir", default=os.environ.get("RIG_BUILD_DIR", os.path.join(REPO, "build")))
     p.add_argument("--scenario", default="configs/tailing_lift.yaml")
@@ -491,11 +584,16 @@ def parse_args(argv):
     if a.time_scale is None:
         a.time_scale = 8.0 if a.headless else 1.0
     if a.timeout_s is None:
-        a.timeout_s = 240.0 if a.headless else 1800.0
+        a.timeout_s = 240.0 if a.headless else (1800.0 if a.scripted else 0.0)
+    if a.screen is not None:
+        m = re.fullmatch(r"(\d+)x(\d+)", a.screen)
+        if not m or not (640 <= int(m.group(1)) <= 16384 and 480 <= int(m.group(2)) <= 16384):
+            p.error(f"--screen {a.screen}: expected WIDTHxHEIGHT within 640x480 .. 16384x16384")
+        a.screen = (int(m.group(1)), int(m.group(2)))
     if not (0.01 <= a.time_scale <= 100):
         p.error("--time-scale must be in [0.01, 100]")
-    if a.timeout_s <= 0:
-        p.error("--timeout-s must be > 0")
+    if a.timeout_s < 0 or (a.timeout_s == 0 and (a.headless or a.scripted)):
+        p.error("--timeout-s must be > 0 (0 = no deadline, for a human session only)")
     if a.lcm_url is not None and url_ttl(a.lcm_url) > 1:
         p.error(f"--lcm-url {a.lcm_url}: ttl must be 0 or 1 (the rig stays on its own LAN)")
     a.build_dir = os.path.abspath(a.build_dir)

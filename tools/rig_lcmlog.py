@@ -20,7 +20,7 @@ Command line (each prints JSON on stdout):
     rig_lcmlog.py timeline LOG         sim times of the lift's phases (for screenshots)
     rig_lcmlog.py hold-latency LOG --station S --crane-index N
                                        last command of S -> first world_state with that crane
-                                       held (control_state 1), both as logged (wall)
+                                       not running (control_state != 0), both as logged (wall)
                                        [--before-us US] (only commands logged before US)
     rig_lcmlog.py owners LOG --crane-index N    owner_station values seen in world states
     rig_lcmlog.py wait-sim LOG T [--timeout-s S]
@@ -371,7 +371,8 @@ def timeline(path, decoder):
 def hold_latency(path, decoder, station, crane_index, before_us=None):
     """Last operator_command of `station` (logged before `before_us`, wall microseconds, if
     given: a console restarted later sends again) and the first world_state after it in which
-    crane `crane_index` is held (control_state 1), by the logger's wall timestamps."""
+    crane `crane_index` is no longer running (control_state not 0: not armed, e-stop, held by
+    the watchdog, free or dead-man released), by the logger's wall timestamps."""
     last_cmd_us = None
     for utime, _, cmd in messages(path, decoder, {"operator_command"}):
         if cmd["station_id"] == station and (before_us is None or utime < before_us):
@@ -383,7 +384,7 @@ def hold_latency(path, decoder, station, crane_index, before_us=None):
         if utime <= last_cmd_us:
             continue
         for c in ws["cranes"]:
-            if c["crane_index"] == crane_index and c["control_state"] == 1:
+            if c["crane_index"] == crane_index and c["control_state"] != 0:
                 out["held_us"] = utime
                 out["held_sim_s"] = ws["utime"] * 1e-6
                 out["latency_s"] = (utime - last_cmd_us) * 1e-6

@@ -13,6 +13,8 @@ gamepad:
     travel_forward: {control: rightx, sign: 1,  deadzone: 0.15, expo: 0.3}   # right stick right = travel forward
   buttons:
     dead_man: rightshoulder   # hold to enable motions (like the keyboard's Space)
-    e_stop: back              # press toggles the e-stop request
+    e_stop: back              # press latches the e-stop; a second press changes nothing
+    e_stop_reset: start       # hold 1 s to reset the e-stop, then re-arm at neutral
+    claim: y                  # press to claim this station's crane
     tie: a                    # press: rigging_tie request (0.5 s)
     release: b                # press: rigging_release request (0.5 s)

@@ -80,12 +80,14 @@ bool Check(const crane_msgs::lcmt_crane_state& m, FieldCheck* c) {
          c->Finite("capacity_pct", m.capacity_pct) && c->InRange("lmi_state", m.lmi_state, 0, 2) &&
          c->Boolean("tandem_ok", m.tandem_ok) &&
          c->InRange("rigging_attached", m.rigging_attached, 0, 16) &&
-         c->InRange("control_state", m.control_state, 0, 2) &&
-         c->MaxChars("owner_station", m.owner_station, kMaxNameChars);
+         c->InRange("control_state", m.control_state, 0, 5) &&
+         c->InRange("interlock_mask", m.interlock_mask, 0, 15) &&
+         c->MaxChars("owner_station", m.owner_station, kMaxNameChars) &&
+         c->MaxChars("e_stop_station", m.e_stop_station, kMaxNameChars);
 }
 
 bool Check(const crane_msgs::lcmt_alarm& m, FieldCheck* c) {
-  return c->InRange("code", m.code, 1, 8) && c->InRange("severity", m.severity, 0, 2) &&
+  return c->InRange("code", m.code, 1, 9) && c->InRange("severity", m.severity, 0, 2) &&
          c->InRange("crane_index", m.crane_index, -1, 1) &&
          c->MaxChars("object_a", m.object_a, kMaxNameChars) &&
          c->MaxChars("object_b", m.object_b, kMaxNameChars) &&
@@ -111,6 +113,7 @@ bool Check(const crane_msgs::lcmt_operator_command& m, FieldCheck* c) {
          c->Within("boom_up", m.boom_up, -kAxisLimit, kAxisLimit) &&
          c->Within("hoist_up", m.hoist_up, -kAxisLimit, kAxisLimit) &&
          c->Boolean("dead_man", m.dead_man) && c->Boolean("e_stop", m.e_stop) &&
+         c->Boolean("e_stop_reset", m.e_stop_reset) &&
          c->Boolean("horn", m.horn) && c->Boolean("claim", m.claim) &&
          c->Boolean("release_claim", m.release_claim) &&
          c->Boolean("rigging_tie", m.rigging_tie) &&

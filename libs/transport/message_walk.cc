@@ -24,10 +24,10 @@ bool WalkElements(WireWalk* walk, const char* array, int64_t count) {
 int64_t MaxEncodedSize(const crane_msgs::lcmt_body_pose*) { return 64; }            // 40 used
 int64_t MaxEncodedSize(const crane_msgs::lcmt_steel_element*) { return 64; }        // 45 used
 int64_t MaxEncodedSize(const crane_msgs::lcmt_crane_geometry*) { return 256; }      // <= 197
-int64_t MaxEncodedSize(const crane_msgs::lcmt_crane_state*) { return 512; }         // <= 355
+int64_t MaxEncodedSize(const crane_msgs::lcmt_crane_state*) { return 512; }         // <= 425
 int64_t MaxEncodedSize(const crane_msgs::lcmt_alarm*) { return 1024; }              // <= 434
 int64_t MaxEncodedSize(const crane_msgs::lcmt_heartbeat*) { return 512; }           // <= 167
-int64_t MaxEncodedSize(const crane_msgs::lcmt_operator_command*) { return 512; }    // <= 117
+int64_t MaxEncodedSize(const crane_msgs::lcmt_operator_command*) { return 512; }    // <= 118
 int64_t MaxEncodedSize(const crane_msgs::lcmt_world_state*) { return 32 * 1024; }   // <= 22611
 // One scene chunk: 1500 elements of 37 bytes plus the cranes and saddles, <= 56373 bytes.
 int64_t MaxEncodedSize(const crane_msgs::lcmt_scene_description*) { return 64 * 1024; }
@@ -63,7 +63,8 @@ bool Walk(const crane_msgs::lcmt_crane_state*, WireWalk* w) {
          w->Fixed("rated_capacity_n", 8) && w->Fixed("capacity_pct", 8) &&
          w->Fixed("lmi_state", 1) && w->Fixed("lmi_blocked_mask", 4) &&
          w->Fixed("tandem_ok", 1) && w->Fixed("rigging_attached", 1) &&
-         w->Fixed("control_state", 1) && w->String("owner_station", kMaxNameChars);
+         w->Fixed("control_state", 1) && w->Fixed("interlock_mask", 1) &&
+         w->String("owner_station", kMaxNameChars) && w->String("e_stop_station", kMaxNameChars);
 }
 
 bool Walk(const crane_msgs::lcmt_alarm*, WireWalk* w) {
@@ -84,7 +85,7 @@ bool Walk(const crane_msgs::lcmt_operator_command*, WireWalk* w) {
          w->String("station_id", kMaxNameChars) && w->Fixed("crane_index", 1) &&
          w->Fixed("travel_forward", 4) && w->Fixed("slew_left", 4) && w->Fixed("boom_up", 4) &&
          w->Fixed("hoist_up", 4) && w->Fixed("dead_man", 1) && w->Fixed("e_stop", 1) &&
-         w->Fixed("horn", 1) && w->Fixed("claim", 1) && w->Fixed("release_claim", 1) &&
+         w->Fixed("e_stop_reset", 1) && w->Fixed("horn", 1) && w->Fixed("claim", 1) && w->Fixed("release_claim", 1) &&
          w->Fixed("rigging_tie", 1) && w->Fixed("rigging_release", 1);
 }
 

@@ -10,7 +10,9 @@ bool SticksNeutral(const crane::OperatorCommand& s, double band) {
 }
 
 CommandBuilder::CommandBuilder(CommandBuilderSettings settings)
-    : settings_(std::move(settings)), next_sequence_(settings_.first_sequence) {}
+    : settings_(std::move(settings)),
+      next_sequence_(settings_.first_sequence),
+      want_claim_(settings_.claim_at_start) {}
 
 crane_msgs::lcmt_operator_command CommandBuilder::Base(int64_t utime_us) {
   crane_msgs::lcmt_operator_command m{};
@@ -18,12 +20,17 @@ crane_msgs::lcmt_operator_command CommandBuilder::Base(int64_t utime_us) {
   m.sequence = next_sequence_++;
   m.station_id = settings_.station_id;
   m.crane_index = static_cast<int8_t>(settings_.crane_index);
-  m.claim = 1;
   ++sent_;
   return m;
 }
 
-crane_msgs::lcmt_operator_command CommandBuilder::Neutral(int64_t utime_us) { return Base(utime_us); }
+crane_msgs::lcmt_operator_command CommandBuilder::Closing(int64_t utime_us, bool e_stop) {
+  crane_msgs::lcmt_operator_command m = Base(utime_us);
+  m.release_claim = want_claim_ ? 1 : 0;
+  m.e_stop = e_stop ? 1 : 0;
+  want_claim_ = false;
+  return m;
+}
 
 crane_msgs::lcmt_operator_command CommandBuilder::Next(const StickInput& input, bool link_ok, int64_t utime_us,
                                                        int64_t now_us) {
@@ -31,6 +38,12 @@ crane_msgs::lcmt_operator_command CommandBuilder::Next(const StickInput& input, 
   // Rigging requests made blind (no world state to see the load by) are dropped.
   if (input.tie && link_ok) tie_until_us_ = now_us + pulse_us;
   if (input.release && link_ok) release_until_us_ = now_us + pulse_us;
+  if (input.e_stop_reset) reset_until_us_ = now_us + pulse_us;
+  if (input.claim) want_claim_ = true;
+  if (input.release_claim && want_claim_) {
+    want_claim_ = false;
+    release_claim_until_us_ = now_us + pulse_us;
+  }
 
   if (!link_ok && link_was_ok_ && settings_.require_neutral_after_loss) awaiting_neutral_ = true;
   link_was_ok_ = link_ok;
@@ -49,6 +62,9 @@ crane_msgs::lcmt_operator_command CommandBuilder::Next(const StickInput& input, 
   m.e_stop = input.e_stop ? 1 : 0;
   m.rigging_tie = tie_active(now_us) ? 1 : 0;
   m.rigging_release = release_active(now_us) ? 1 : 0;
+  m.claim = want_claim_ ? 1 : 0;
+  m.release_claim = now_us < release_claim_until_us_ ? 1 : 0;
+  m.e_stop_reset = (!input.e_stop && now_us < reset_until_us_) ? 1 : 0;
   return m;
 }
 

@@ -5,10 +5,15 @@
 //   sequence  strictly increasing; starts at the wall time in microseconds at start-up so that
 //             a restarted console with the same station name is not taken for a stale one
 //             (physics ignores sequences not newer than the last one seen from the station)
-//   claim     true in every message: physics gives the crane to the first claimer while free
-//   rigging_tie / rigging_release: true for kPulseS after each request (physics acts on the
-//             rising edge; holding it 0.5 s survives lost datagrams). A request made while
-//             the link is down is dropped: nobody should release rigging blind.
+//   claim     true from the operator's claim action (or from the start, claim_at_start, for
+//             the scripted trainee) until their release action: physics gives a free crane to
+//             the first claimer
+//   release_claim, e_stop_reset, rigging_tie, rigging_release: true for pulse_s after each
+//             request (physics acts on the rising edge; holding it 0.5 s survives lost
+//             datagrams). Rigging requests made while the link is down are dropped: nobody
+//             should release rigging blind. e_stop_reset is never sent with e_stop set.
+//   e_stop    the console's latch (OperatorControls): set by the e-stop key or button, cleared
+//             only by the deliberate reset action, which also sends e_stop_reset
 //
 // Link safety: while the physics link is down every stick is sent neutral. Optionally
 // (require_neutral_after_loss, for a human at the sticks) the sticks stay neutral after the link
@@ -29,7 +34,10 @@ namespace rig::console {
 struct StickInput {
   crane::OperatorCommand sticks;  // operator sense, -1..1 of each axis's maximum speed
   bool dead_man = false;          // enable held
-  bool e_stop = false;            // e-stop requested (the console's latch, toggled by the operator)
+  bool e_stop = false;            // e-stop latched at this console (OperatorControls)
+  bool e_stop_reset = false;      // the reset action was completed this period (edge)
+  bool claim = false;             // the operator asked to claim the crane this period (edge)
+  bool release_claim = false;     // the operator gave the crane up this period (edge)
   bool tie = false;               // a tie request was made this period (edge)
   bool release = false;           // a release request was made this period (edge)
 };
@@ -39,6 +47,7 @@ struct CommandBuilderSettings {
   int crane_index = 0;                     // 0 main, 1 tail
   int64_t first_sequence = 0;              // see above: the wall time at start-up, microseconds
   bool require_neutral_after_loss = true;  // false for the scripted trainee
+  bool claim_at_start = false;             // true for the scripted trainee
   double pulse_s = 0.5;                    // tie / release request duration
   double neutral_band = 0.05;              // |stick| below this counts as neutral
 };
@@ -52,12 +61,14 @@ class CommandBuilder {
   // (NaN -> 0, clamped to -1..1) so that physics never rejects the console's own message.
   crane_msgs::lcmt_operator_command Next(const StickInput& input, bool link_ok, int64_t utime_us, int64_t now_us);
 
-  // A message with every stick neutral, the dead-man released, no requests: what the console
-  // sends while it shuts down.
-  crane_msgs::lcmt_operator_command Neutral(int64_t utime_us);
+  // A message with every stick neutral, the dead-man released, no requests and the claim
+  // released: what the console sends while it shuts down (an e-stop latched at the console is
+  // still sent, so that closing a console never clears one).
+  crane_msgs::lcmt_operator_command Closing(int64_t utime_us, bool e_stop);
 
   // True while sticks are held neutral after a link loss until they return to neutral.
   bool awaiting_neutral() const { return awaiting_neutral_; }
+  bool claimed() const { return want_claim_; }  // the console asks for its crane
   bool tie_active(int64_t now_us) const { return now_us < tie_until_us_; }
   bool release_active(int64_t now_us) const { return now_us < release_until_us_; }
   int64_t sent() const { return sent_; }
@@ -70,6 +81,9 @@ class CommandBuilder {
   int64_t next_sequence_;
   int64_t tie_until_us_ = INT64_MIN;
   int64_t release_until_us_ = INT64_MIN;
+  int64_t release_claim_until_us_ = INT64_MIN;
+  int64_t reset_until_us_ = INT64_MIN;
+  bool want_claim_ = false;
   bool awaiting_neutral_ = false;
   bool link_was_ok_ = false;
   int64_t sent_ = 0;

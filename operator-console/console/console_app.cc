@@ -34,6 +34,9 @@ CommandBuilderSettings BuilderSettings(const ConsoleOptions& o, bool scripted) {
   s.crane_index = o.crane_index;
   s.first_sequence = WallNowUs();
   s.require_neutral_after_loss = !scripted;
+  // A human claims with the claim key. A scripted trainee, and a headless console without a
+  // script (a station that only holds its crane at neutral), claim from the start.
+  s.claim_at_start = scripted || o.headless;
   return s;
 }
 
@@ -64,12 +67,13 @@ ConsoleApp::ConsoleApp(const ConsoleOptions& options, lcm::LCM* lcm, FrontEnd* f
     : options_(options),
       lcm_(lcm),
       front_end_(front_end),
+      scenario_(scenario),
       plan_(plan),
       settings_(settings),
       model_(options.crane_index, options.station_id, settings.link_timeout_s),
       builder_(BuilderSettings(options, plan != nullptr)) {
-  if ((scenario == nullptr) != (plan == nullptr)) {
-    throw std::invalid_argument("ConsoleApp: a script needs both the scenario and the plan");
+  if (plan != nullptr && scenario == nullptr) {
+    throw std::invalid_argument("ConsoleApp: a script needs the scenario it was written for");
   }
   if (plan != nullptr) {
     plan_world_ = std::make_unique<ConsolePlanWorld>(*scenario, options.crane_index);
@@ -122,22 +126,27 @@ void ConsoleApp::Refresh(int64_t now_us, bool neutral) {
   if (runner_ != nullptr) {
     s.input.sticks = plan_world_->own_command();
     s.input.dead_man = true;
-    s.input.e_stop = input_.e_stop;  // a window still has its e-stop
     s.input.tie |= plan_world_->TakeTieRequest();
     s.input.release |= plan_world_->TakeReleaseRequest();
   } else {
     s.input.sticks = input_.sticks;
     s.input.dead_man = input_.dead_man;
-    s.input.e_stop = input_.e_stop;
     s.input.tie |= input_.tie;
     s.input.release |= input_.release;
+    s.input.claim |= input_.claim;
+    s.input.release_claim |= input_.release_claim;
   }
-  input_.tie = input_.release = false;
+  // A window keeps its e-stop and reset, also with a script.
+  s.input.e_stop = input_.e_stop;
+  s.input.e_stop_reset |= input_.e_stop_reset;
+  input_.tie = input_.release = input_.claim = input_.release_claim = input_.e_stop_reset = false;
   s.link_ok = model_.link_ok();
   s.neutral = s.neutral || neutral;
   s.refreshed_us = now_us;
-  if (s.input.dead_man != before.dead_man || s.input.e_stop != before.e_stop || (s.input.tie && !before.tie) ||
-      (s.input.release && !before.release)) {
+  auto new_edge = [](bool now, bool was) { return now && !was; };
+  if (s.input.dead_man != before.dead_man || s.input.e_stop != before.e_stop || new_edge(s.input.tie, before.tie) ||
+      new_edge(s.input.release, before.release) || new_edge(s.input.claim, before.claim) ||
+      new_edge(s.input.release_claim, before.release_claim) || new_edge(s.input.e_stop_reset, before.e_stop_reset)) {
     s.send_now = true;
     wake_.notify_all();
   }
@@ -157,14 +166,17 @@ void ConsoleApp::CommandThread() {
     shared_.send_now = false;
     StickInput input = shared_.input;
     bool link_ok = shared_.link_ok;
-    shared_.input.tie = shared_.input.release = false;  // requests are sent once (then pulsed)
+    // Requests are sent once (then pulsed by the builder).
+    shared_.input.tie = shared_.input.release = shared_.input.claim = shared_.input.release_claim = false;
+    shared_.input.e_stop_reset = false;
     if (shared_.neutral) {
       input.sticks = crane::OperatorCommand();
       input.tie = input.release = false;
     }
     if (now - shared_.refreshed_us > stale_us) {  // the loop is stuck: nobody watches the sticks
+      const bool e_stop = shared_.input.e_stop;
       input = StickInput();
-      input.e_stop = shared_.input.e_stop;
+      input.e_stop = e_stop;
       link_ok = false;
     }
     const crane_msgs::lcmt_operator_command message = builder_.Next(input, link_ok, WallNowUs(), now);
@@ -255,9 +267,13 @@ RunResult ConsoleApp::Run(const std::atomic<bool>* stop) {
       }
       break;
     }
-    if (front_end_ != nullptr && !front_end_->Poll(&input_)) {
-      result = {unfinished(), "window closed", {}};
-      break;
+    if (front_end_ != nullptr) {
+      RawControls raw;
+      if (!front_end_->Poll(&raw)) {
+        result = {unfinished(), "closed by the operator", {}};
+        break;
+      }
+      controls_.Update(raw, now, &input_);
     }
     if (scripted) input_.tie = input_.release = false;  // with a script the plan does the rigging
     Refresh(now, ending_until >= 0);
@@ -268,10 +284,18 @@ RunResult ConsoleApp::Run(const std::atomic<bool>* stop) {
     if (front_end_ != nullptr && now >= next_frame) {
       LocalControls local;
       crane_msgs::lcmt_operator_command last_command;
+      bool claimed = false;
       {
         std::lock_guard<std::mutex> lock(mutex_);
         local.awaiting_neutral = builder_.awaiting_neutral();
         last_command = shared_.last_command;
+        claimed = builder_.claimed();
+      }
+      local.claimed = claimed;
+      const double sent[crane::kAxisCount] = {last_command.travel_forward, last_command.slew_left,
+                                              last_command.boom_up, last_command.hoist_up};
+      for (int axis = 0; axis < crane::kAxisCount; ++axis) {
+        if (std::abs(sent[axis]) >= 0.05) local.deflected_mask |= 1 << axis;
       }
       local.e_stop = input_.e_stop;
       local.dead_man = scripted || input_.dead_man;
@@ -287,7 +311,10 @@ RunResult ConsoleApp::Run(const std::atomic<bool>* stop) {
                            scripted ? &plan : nullptr,
                            now,
                            command_rate_hz_,
-                           subscriber_->rejected_total()};
+                           subscriber_->rejected_total(),
+                           claimed,
+                           controls_.reset_progress(now),
+                           scenario_};
       front_end_->Draw(view);
       next_frame = std::max(next_frame + frame_us, now);
     }
@@ -302,9 +329,9 @@ RunResult ConsoleApp::Run(const std::atomic<bool>* stop) {
   }
   wake_.notify_all();
   command_thread_.join();
-  // A last neutral message with the dead-man released: physics holds the crane at once instead
-  // of waiting for its watchdog.
-  const crane_msgs::lcmt_operator_command last = builder_.Neutral(WallNowUs());
+  // A last neutral message with the dead-man and the claim released: physics holds the crane
+  // and frees it at once instead of waiting for its watchdog.
+  const crane_msgs::lcmt_operator_command last = builder_.Closing(WallNowUs(), input_.e_stop);
   if (lcm_->publish(transport::kOperatorCommandChannel, &last) != 0) ++publish_failures_;
   shared_.last_command = last;
   result.summary = Summary(result, static_cast<double>(SteadyNowUs() - start_us) * 1e-6);

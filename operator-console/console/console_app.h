@@ -36,6 +36,7 @@
 #include "console/command_builder.h"
 #include "console/console_model.h"
 #include "console/console_plan_world.h"
+#include "console/operator_controls.h"
 #include "console/options.h"
 #include "physics/plan.h"
 #include "physics/scenario.h"
@@ -82,15 +83,18 @@ struct FrameView {
   int64_t now_us;          // monotonic clock of the model
   double command_rate_hz;  // measured over the last heartbeat period
   int64_t rejected_packets;
+  bool claimed;               // this console asks for its crane
+  double reset_progress;      // 0..1 while the e-stop reset key is held
+  const physics::Scenario* scenario;  // axis limits for rates and stopping distances; may be null
 };
 
 // The windowed UI (or a test double). Called on the loop's thread.
 class FrontEnd {
  public:
   virtual ~FrontEnd() = default;
-  // Updates *input from the operator: sticks, dead-man, e-stop latch, and sets tie / release for
-  // a new request (the loop clears them once sent). False when the operator closed the window.
-  virtual bool Poll(StickInput* input) = 0;
+  // Reads the keyboard and the gamepad into *raw (levels; the loop turns them into latches and
+  // requests). False once the operator has confirmed closing the console.
+  virtual bool Poll(RawControls* raw) = 0;
   virtual void Draw(const FrameView& view) = 0;
 };
 
@@ -103,7 +107,8 @@ struct RunResult {
 class ConsoleApp {
  public:
   // Borrows everything; all must outlive the app. lcm must be good(). front_end may be null
-  // (headless). scenario and plan: both null, or both set (scripted trainee).
+  // (headless). plan null or set (scripted trainee, which needs the scenario); the scenario may
+  // also come alone (axis limits for the rates panel).
   ConsoleApp(const ConsoleOptions& options, lcm::LCM* lcm, FrontEnd* front_end, const physics::Scenario* scenario,
              const physics::Plan* plan, ConsoleAppSettings settings = ConsoleAppSettings());
   ~ConsoleApp();
@@ -141,6 +146,7 @@ class ConsoleApp {
   ConsoleOptions options_;
   lcm::LCM* lcm_;
   FrontEnd* front_end_;
+  const physics::Scenario* scenario_;
   const physics::Plan* plan_;
   ConsoleAppSettings settings_;
   ConsoleModel model_;
@@ -148,7 +154,8 @@ class ConsoleApp {
   std::unique_ptr<ConsolePlanWorld> plan_world_;
   std::unique_ptr<physics::PlanRunner> runner_;
   bool plan_done_ = false;
-  StickInput input_;  // the front end's, loop thread only
+  StickInput input_;          // the front end's, loop thread only
+  OperatorControls controls_;  // loop thread only
 
   mutable std::mutex mutex_;
   std::condition_variable wake_;

@@ -72,6 +72,22 @@ bool ConsoleModel::owned_by_other() const {
   return own != nullptr && !own->owner_station.empty() && own->owner_station != station_id_;
 }
 
+namespace {
+
+// "slew, hoist" for the interlock bits (crane::Axis order), in the operator's words.
+std::string InterlockedAxes(int mask) {
+  static const char* const kNames[] = {"travel", "slew", "boom", "hoist"};
+  std::string out;
+  for (int axis = 0; axis < 4; ++axis) {
+    if ((mask & (1 << axis)) == 0) continue;
+    if (!out.empty()) out += ", ";
+    out += kNames[axis];
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<Banner> ConsoleModel::Banners(const LocalControls& local, int64_t now_us) const {
   std::vector<Banner> danger, warning, info;
   char text[256];
@@ -94,17 +110,50 @@ std::vector<Banner> ConsoleModel::Banners(const LocalControls& local, int64_t no
   } else if (has_world_ && world_.run_state == 1) {
     info.push_back({Level::kInfo, "Session paused by the instructor"});
   }
-  if (local.e_stop) {
-    danger.push_back({Level::kDanger, "E-STOP REQUESTED - press E (or the e-stop button) to clear"});
+  const std::string reset_hint = std::string("hold ") + KeyNames::kReset + " 1 s to reset";
+  if (own != nullptr && own->control_state == 2) {
+    danger.push_back({Level::kDanger, "E-STOP latched by " +
+                                          (own->e_stop_station.empty() ? std::string("?") : own->e_stop_station) +
+                                          " - " + reset_hint});
+  } else if (local.e_stop) {
+    danger.push_back({Level::kDanger, "E-STOP pressed - " + reset_hint});
   }
   const bool others = owned_by_other();
-  if (own != nullptr && !others) {
-    if (own->control_state == 2 && !local.e_stop) {
-      danger.push_back({Level::kDanger, "E-STOP latched - release sticks to neutral with the dead-man held to re-arm"});
-    } else if (own->control_state == 1 && !local.e_stop) {
-      warning.push_back({Level::kWarning, local.dead_man || local.scripted
-                                              ? "HELD - release sticks to neutral to re-arm"
-                                              : "HELD - release sticks to neutral and hold the dead-man to re-arm"});
+  if (others) {
+    warning.push_back({Level::kWarning, "Crane driven by station '" + own->owner_station +
+                                            "' - this console's sticks are ignored"});
+  } else if (own != nullptr && !local.claimed && !local.scripted) {
+    warning.push_back({Level::kWarning, std::string("NOT CLAIMED - press ") + KeyNames::kClaim + " to claim " +
+                                            own->name});
+  } else if (own != nullptr) {
+    switch (own->control_state) {
+      case 1:
+        warning.push_back({Level::kWarning, local.scripted
+                                                ? "NOT ARMED - sticks to neutral to arm"
+                                                : std::string("NOT ARMED - sticks to neutral, hold ") +
+                                                      KeyNames::kDeadMan + " (dead-man) to arm"});
+        break;
+      case 3:
+        warning.push_back({Level::kWarning, "HELD by the watchdog - this station's link was lost"});
+        break;
+      case 4:
+        info.push_back({Level::kInfo, "Claim sent - waiting for physics"});
+        break;
+      case 5:
+        if (!local.scripted) {
+          info.push_back({Level::kInfo, std::string("Dead-man released - hold ") + KeyNames::kDeadMan +
+                                            " to move the crane"});
+        }
+        break;
+      default:
+        break;
+    }
+    // Only the interlocked axes whose sticks are still over: the others clear by themselves
+    // once the dead-man is gripped.
+    const int to_neutral = own->interlock_mask & local.deflected_mask;
+    if ((own->control_state == 0 || own->control_state == 5) && to_neutral != 0) {
+      warning.push_back({Level::kWarning, "INTERLOCK - return " + InterlockedAxes(to_neutral) +
+                                              " to neutral before it moves"});
     }
     if (own->lmi_state == 2) {
       danger.push_back({Level::kDanger, "LMI LIMIT - blocked: " + BlockedMotions(own->lmi_blocked_mask)});
@@ -115,15 +164,8 @@ std::vector<Banner> ConsoleModel::Banners(const LocalControls& local, int64_t no
       warning.push_back({Level::kWarning, "TANDEM derating exceeded (1.2 x hook load over the chart)"});
     }
   }
-  if (others) {
-    warning.push_back(
-        {Level::kWarning, "Crane owned by station '" + own->owner_station + "' - this console's commands are ignored"});
-  }
   if (local.awaiting_neutral) {
     warning.push_back({Level::kWarning, "LINK RESTORED - return every stick to neutral"});
-  }
-  if (!local.scripted && !local.dead_man && link_ok() && own != nullptr && !others && own->control_state == 0) {
-    info.push_back({Level::kInfo, "Hold SPACE (dead-man) to move the crane"});
   }
   std::vector<Banner> out;
   for (auto* list : {&danger, &warning, &info}) out.insert(out.end(), list->begin(), list->end());

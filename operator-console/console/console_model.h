@@ -33,6 +33,18 @@ struct LocalControls {
   bool dead_man = false;          // enable held now
   bool awaiting_neutral = false;  // sticks held neutral after a link loss (CommandBuilder)
   bool scripted = false;          // a plan drives the sticks (no dead-man hint)
+  bool claimed = true;            // the console asks for its crane (claim key pressed)
+  int deflected_mask = 0;         // sticks off neutral now, bit per crane::Axis (the interlock
+                                  // banner names only the axes the operator must bring back)
+};
+
+// The keyboard keys the banners and the help name (window_ui.cc binds them).
+struct KeyNames {
+  static constexpr const char* kDeadMan = "SPACE";
+  static constexpr const char* kEStop = "E";
+  static constexpr const char* kReset = "BACKSPACE";
+  static constexpr const char* kClaim = "C";
+  static constexpr const char* kReleaseClaim = "X";
 };
 
 struct EventEntry {

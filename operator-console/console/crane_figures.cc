@@ -41,9 +41,15 @@ const char* ControlStateName(int control_state) {
     case 0:
       return "running";
     case 1:
-      return "held";
+      return "not armed";
     case 2:
       return "e-stop";
+    case 3:
+      return "held: link lost";
+    case 4:
+      return "free";
+    case 5:
+      return "dead-man released";
   }
   return "?";
 }
@@ -80,6 +86,8 @@ const char* AlarmCodeName(int code) {
       return "guard";
     case 8:
       return "rigging";
+    case 9:
+      return "control";
   }
   return "?";
 }
@@ -102,8 +110,48 @@ CraneFigures FiguresOf(const crane_msgs::lcmt_crane_state& c) {
   f.slew_deg = c.slew_rad * kDegPerRad;
   f.rigging_attached = c.rigging_attached;
   f.control_state = c.control_state;
+  f.interlock_mask = c.interlock_mask;
   f.owner_station = c.owner_station;
+  f.e_stop_station = c.e_stop_station;
+  f.travel_rate_m_s = c.travel_rate_m_s;
+  f.slew_rate_deg_s = c.slew_rate_rad_s * kDegPerRad;
+  f.boom_rate_deg_s = -c.luff_rate_rad_s * kDegPerRad;  // luff + = boom down
+  f.hoist_rate_m_s = -c.rope_rate_m_s;                  // rope + = paying out
   return f;
+}
+
+std::array<AxisMotion, crane::kAxisCount> MotionOf(const crane_msgs::lcmt_crane_state& own,
+                                                   const crane_msgs::lcmt_operator_command& sent,
+                                                   const crane::CraneParams* params) {
+  // Operator sense = axis sense times this sign (boom up = luff down, hoist up = rope in).
+  static constexpr double kSign[crane::kAxisCount] = {1.0, 1.0, -1.0, -1.0};
+  static constexpr const char* kNames[crane::kAxisCount] = {"travel", "slew", "boom", "hoist"};
+  static constexpr const char* kPlus[crane::kAxisCount] = {"fwd", "left", "up", "up"};
+  static constexpr bool kAngle[crane::kAxisCount] = {false, true, true, false};
+  const double sticks[crane::kAxisCount] = {sent.travel_forward, sent.slew_left, sent.boom_up, sent.hoist_up};
+  const double rates[crane::kAxisCount] = {own.travel_rate_m_s, own.slew_rate_rad_s, own.luff_rate_rad_s,
+                                           own.rope_rate_m_s};
+  const bool running = own.control_state == 0 && sent.dead_man && !sent.e_stop;
+  std::array<AxisMotion, crane::kAxisCount> out;
+  for (int a = 0; a < crane::kAxisCount; ++a) {
+    AxisMotion& m = out[a];
+    const double to_display = kAngle[a] ? kDegPerRad : 1.0;
+    m.name = kNames[a];
+    m.plus = kPlus[a];
+    m.unit = kAngle[a] ? "deg" : "m";
+    m.stick = sticks[a];
+    m.interlocked = (own.interlock_mask & (1 << a)) != 0;
+    m.effective = running && !m.interlocked ? sticks[a] : 0.0;
+    m.rate = kSign[a] * rates[a] * to_display;
+    m.coasting = m.effective == 0.0 && std::abs(m.rate) > 1e-6;
+    if (params != nullptr && params->axes[a].max_accel > 0.0) {
+      const double accel = params->axes[a].max_accel * to_display;
+      m.max_rate = params->axes[a].max_speed * to_display;
+      m.stop_time_s = std::abs(m.rate) / accel;
+      m.stop_distance = m.rate * std::abs(m.rate) / (2.0 * accel);
+    }
+  }
+  return out;
 }
 
 LoadFigures LoadFiguresOf(const crane_msgs::lcmt_world_state& w) {

@@ -2,10 +2,13 @@
 // the messages alone. SI stays inside the messages; conversions happen here, at the UI edge.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 
+#include "crane/crane_params.h"
 #include "crane_msgs/lcmt_crane_state.hpp"
+#include "crane_msgs/lcmt_operator_command.hpp"
 #include "crane_msgs/lcmt_world_state.hpp"
 
 namespace rig::console {
@@ -22,11 +25,12 @@ Level LmiLevel(double capacity_pct);
 // crane::BlockBit(axis, direction) in axis sense: luff + = boom down, hoist + = hook down.
 std::string BlockedMotions(int32_t lmi_blocked_mask);
 
-// "running", "held", "e-stop", or "?".
+// "running", "not armed", "e-stop", "held: link lost", "free", "dead-man released", or "?".
 const char* ControlStateName(int control_state);
 // "running", "paused", "finished", "stopped by the guard", or "?".
 const char* RunStateName(int run_state);
-// "LMI warning", "LMI block", "tandem", "collision", "link lost", "e-stop", "guard", "rigging".
+// "LMI warning", "LMI block", "tandem", "collision", "link lost", "e-stop", "guard", "rigging",
+// "control".
 const char* AlarmCodeName(int code);
 
 struct CraneFigures {
@@ -45,11 +49,41 @@ struct CraneFigures {
   double travel_m = 0.0;
   double slew_deg = 0.0;
   int rigging_attached = 0;
-  int control_state = 1;
+  int control_state = 4;
+  int interlock_mask = 0;
   std::string owner_station;
+  std::string e_stop_station;
+  // Joint rates, operator display units.
+  double travel_rate_m_s = 0.0;
+  double slew_rate_deg_s = 0.0;   // + = left (counter-clockwise from above)
+  double boom_rate_deg_s = 0.0;   // + = boom up
+  double hoist_rate_m_s = 0.0;    // + = hook up
 };
 
 CraneFigures FiguresOf(const crane_msgs::lcmt_crane_state& crane);
+
+// One axis of the own crane as the motion panel shows it, operator sense, display units (m and
+// m/s for travel and hoist, deg and deg/s for slew and boom).
+struct AxisMotion {
+  const char* name = "";       // "travel", "slew", "boom", "hoist"
+  const char* plus = "";       // the + direction: "fwd", "left", "up", "up"
+  const char* unit = "";       // "m" or "deg"
+  double stick = 0.0;          // sent to physics, -1..1
+  double effective = 0.0;      // what physics applies of it (see EffectiveStick)
+  bool interlocked = false;    // the stick must return to neutral first
+  double rate = 0.0;           // measured, unit/s
+  double max_rate = 0.0;       // unit/s; 0 if the scenario is not known
+  double stop_time_s = 0.0;    // time to stop from `rate` at the axis's acceleration limit
+  double stop_distance = 0.0;  // how far it goes meanwhile, unit, signed like `rate`
+  bool coasting = false;       // moving with nothing commanding it: it is coming to a stop
+};
+
+// The four axes in crane::Axis order. `sent` is the latest command this console sent; `params`
+// (axis limits) may be null, then max_rate and the stopping figures are 0. A stick counts as
+// applied only while the crane is running (control_state 0) and its axis is not interlocked.
+std::array<AxisMotion, crane::kAxisCount> MotionOf(const crane_msgs::lcmt_crane_state& own,
+                                                   const crane_msgs::lcmt_operator_command& sent,
+                                                   const crane::CraneParams* params);
 
 struct LoadFigures {
   double tilt_deg = 0.0;       // load axis above the horizontal

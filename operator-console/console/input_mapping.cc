@@ -112,6 +112,8 @@ GamepadMapping DefaultGamepadMapping() {
   m.axes[kTravelForward] = {"rightx", 1, {0.15, 0.3}};
   m.dead_man = "rightshoulder";
   m.e_stop = "back";
+  m.e_stop_reset = "start";
+  m.claim = "y";
   m.tie = "a";
   m.release = "b";
   return m;
@@ -145,6 +147,8 @@ GamepadMapping ParseGamepadMapping(const YAML::Node& root_node, const std::strin
   config::MapReader buttons = pad.Map("buttons");
   ReadButton(&buttons, "dead_man", true, &m.dead_man, &used);
   ReadButton(&buttons, "e_stop", true, &m.e_stop, &used);
+  ReadButton(&buttons, "e_stop_reset", false, &m.e_stop_reset, &used);
+  ReadButton(&buttons, "claim", false, &m.claim, &used);
   ReadButton(&buttons, "tie", false, &m.tie, &used);
   ReadButton(&buttons, "release", false, &m.release, &used);
   buttons.Finish();

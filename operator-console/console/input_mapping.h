@@ -18,9 +18,11 @@
 //       slew_left:      {control: leftx,  sign: -1}           # deadzone 0.1, expo 0 by default
 //       boom_up:        {control: righty, sign: 1}
 //       travel_forward: {control: rightx, sign: 1}
-//     buttons:                   # dead_man and e_stop are required, tie / release optional
+//     buttons:                   # dead_man and e_stop are required, the others optional
 //       dead_man: rightshoulder  # held = enable
-//       e_stop: back             # press toggles the e-stop request
+//       e_stop: back             # press latches the e-stop (a second press changes nothing)
+//       e_stop_reset: start      # held 1 s: resets the e-stop (then re-arm at neutral)
+//       claim: y                 # press claims the crane (release: the keyboard's X)
 //       tie: a                   # press sends a 0.5 s rigging_tie request
 //       release: b
 //
@@ -62,7 +64,9 @@ struct GamepadMapping {
   AxisBinding axes[kCraneStickCount];      // indexed by CraneStick
   std::string dead_man = "rightshoulder";  // SDL button names (or lefttrigger/righttrigger)
   std::string e_stop = "back";
-  std::string tie;  // empty: not on the gamepad
+  std::string e_stop_reset;  // empty: not on the gamepad
+  std::string claim;
+  std::string tie;
   std::string release;
 };
 

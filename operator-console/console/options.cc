@@ -9,12 +9,15 @@ namespace rig::console {
 const char* UsageText() {
   return "usage: operator-console [--crane main|tail] [--station NAME] [--lcm-url URL]\n"
          "                        [--mapping FILE] [--headless]\n"
-         "                        [--script PLAN.yaml --scenario SCENARIO.yaml]\n"
+         "                        [--scenario SCENARIO.yaml [--script PLAN.yaml]]\n"
          "                        [--duration-s N] [--summary OUT.json] [--screenshot OUT.png]\n"
-         "                        [--window WIDTHxHEIGHT]\n"
-         "Keys: W/S hoist up/down, A/D slew left/right, Up/Down boom up/down,\n"
-         "      Left/Right travel back/forward, Shift = fine (30 %), Space = dead-man (hold),\n"
-         "      E = e-stop toggle, T = tie, R = release, Esc = quit.\n"
+         "                        [--window WIDTHxHEIGHT] [--window-pos X,Y] [--gamepad-index N]\n"
+         "                        [--virtual-gamepad FILE]\n"
+         "Keys: C = claim the crane, X = release it, Space = dead-man (hold),\n"
+         "      W/S hoist up/down, A/D slew left/right, Up/Down boom up/down,\n"
+         "      Left/Right travel back/forward, Shift = fine (30 %),\n"
+         "      E = e-stop (latches), Backspace held 1 s = e-stop reset, T = tie, R = release,\n"
+         "      F1 = help, Esc = close (asks first).\n"
          "Exit: 0 done, 1 bad file, 2 bad arguments, 3 LCM or window could not be opened,\n"
          "      4 plan failed, 5 plan did not finish (duration elapsed or interrupted).\n";
 }
@@ -35,7 +38,8 @@ bool ParseOptions(int argc, const char* const* argv, ConsoleOptions* o, std::str
     std::string v;
     const bool takes_value = a == "--crane" || a == "--station" || a == "--lcm-url" || a == "--mapping" ||
                              a == "--script" || a == "--scenario" || a == "--duration-s" || a == "--summary" ||
-                             a == "--screenshot" || a == "--window";
+                             a == "--screenshot" || a == "--window" || a == "--window-pos" ||
+                             a == "--gamepad-index" || a == "--virtual-gamepad";
     if (takes_value && !value(&v)) return fail(a + " needs a value");
     if (a == "--crane") {
       if (v == "main") {
@@ -79,6 +83,22 @@ bool ParseOptions(int argc, const char* const* argv, ConsoleOptions* o, std::str
       }
       o->window_width = w;
       o->window_height = h;
+    } else if (a == "--window-pos") {
+      int x = 0, y = 0;
+      char tail = 0;
+      if (std::sscanf(v.c_str(), "%d,%d%c", &x, &y, &tail) != 2 || x < 0 || y < 0 || x > 16384 || y > 16384) {
+        return fail("--window-pos '" + v + "': expected X,Y in pixels within 0..16384");
+      }
+      o->window_x = x;
+      o->window_y = y;
+    } else if (a == "--gamepad-index") {
+      char tail = 0;
+      if (std::sscanf(v.c_str(), "%d%c", &o->gamepad_index, &tail) != 1 || o->gamepad_index < 0 ||
+          o->gamepad_index > 15) {
+        return fail("--gamepad-index '" + v + "': expected 0..15");
+      }
+    } else if (a == "--virtual-gamepad") {
+      o->virtual_gamepad_file = v;
     } else if (a == "--help" || a == "-h") {
       o->help = true;
     } else {
@@ -89,11 +109,11 @@ bool ParseOptions(int argc, const char* const* argv, ConsoleOptions* o, std::str
   if (!o->script_file.empty() && o->scenario_file.empty()) {
     return fail("--script needs --scenario (the plan's crane names and axis limits)");
   }
-  if (o->script_file.empty() && !o->scenario_file.empty()) {
-    return fail("--scenario is only used with --script");
-  }
   if (o->headless && !o->screenshot_file.empty()) {
     return fail("--screenshot needs a window (drop --headless)");
+  }
+  if (o->headless && !o->virtual_gamepad_file.empty()) {
+    return fail("--virtual-gamepad needs a window (drop --headless)");
   }
   return true;
 }

@@ -1,9 +1,10 @@
 // Command line of operator-console.
 //
 //   operator-console [--crane main|tail] [--station NAME] [--lcm-url URL]
-//                    [--mapping FILE] [--headless] [--script PLAN.yaml --scenario SCENARIO.yaml]
+//                    [--mapping FILE] [--headless] [--scenario SCENARIO.yaml [--script PLAN.yaml]]
 //                    [--duration-s N] [--summary OUT.json] [--screenshot OUT.png]
-//                    [--window WIDTHxHEIGHT]
+//                    [--window WIDTHxHEIGHT] [--window-pos X,Y] [--gamepad-index N]
+//                    [--virtual-gamepad FILE]
 //
 //   --crane       the crane this console drives: main (crane_index 0, default) or tail (1)
 //   --station     station_id in every message; default "station-<crane>"
@@ -13,13 +14,19 @@
 //                 missing the built-in mapping is used, an explicit file must exist)
 //   --headless    no window: the sticks are neutral, or the script's
 //   --script      a plan (configs/plans/*.yaml) run as the scripted trainee; needs --scenario
-//   --scenario    the scenario the plan was written for (crane names, axis limits)
+//   --scenario    the session's scenario: axis limits for the motion panel (maximum rates,
+//                 where each axis will stop) and, with --script, the plan's crane names
 //   --duration-s  exit after N s of wall time; 0 (default) = until the plan ends (script),
 //                 the session ends (headless: world state run_state finished / guard) or the
 //                 window is closed
 //   --summary     counters and final crane state as JSON at exit
 //   --screenshot  windowed mode: the last frame as a PNG at exit (for checks and docs)
 //   --window      window size in pixels, default 1280x720
+//   --window-pos  top-left corner of the window on the screen, pixels (default: centred)
+//   --gamepad-index  which game controller drives this console (0 = the first SDL finds);
+//                 two stations on one machine use 0 and 1
+//   --virtual-gamepad  attach an SDL virtual game controller playing this timeline (tests;
+//                 console/virtual_gamepad.h)
 #pragma once
 
 #include <string>
@@ -41,6 +48,10 @@ struct ConsoleOptions {
   std::string screenshot_file;
   int window_width = 1280;
   int window_height = 720;
+  int window_x = -1;  // -1: centred
+  int window_y = -1;
+  int gamepad_index = 0;
+  std::string virtual_gamepad_file;
   bool help = false;
 };
 

@@ -1,13 +1,33 @@
-// The console's Dear ImGui panels, drawn from a FrameView alone (no SDL, no GL): banners across
-// the top; own crane (full figures and the LMI bar), partner crane (compact), load, link,
-// sticks, and the recent events. Call between ImGui::NewFrame and ImGui::Render.
+// The console's Dear ImGui panels, drawn from a FrameView and the window's own state alone (no
+// SDL, no GL): banners across the top; own crane (full figures and the LMI bar), motion (each
+// axis: stick, what physics applies, measured rate, where it will stop), partner crane
+// (compact), load and session, link, recent events; a footer with the keyboard focus and the
+// main keys; the help overlay and the close confirmation on top.
+// Call between ImGui::NewFrame and ImGui::Render.
 #pragma once
 
+#include <string>
+
 #include "console/console_app.h"
+#include "console/input_mapping.h"
 
 namespace rig::console {
 
+// What the window itself knows and the panels show.
+struct WindowState {
+  std::string station;             // "station-a"
+  std::string crane;               // "main"
+  bool focused = true;             // this window has the keyboard
+  bool help = false;               // the help overlay is open (F1)
+  bool confirm_close = false;      // Esc was pressed: asking before closing
+  std::string gamepad;             // name of the open gamepad, empty if none
+  const GamepadMapping* mapping = nullptr;
+};
+
 // width_px, height_px: the display size the panels are laid out on.
-void DrawPanels(const FrameView& view, float width_px, float height_px);
+void DrawPanels(const FrameView& view, const WindowState& window, float width_px, float height_px);
+
+// The help text (keys and gamepad controls), also printed by --help.
+std::string KeyHelpText(const GamepadMapping* mapping);
 
 }  // namespace rig::console

@@ -11,6 +11,7 @@
 #include "backends/imgui_impl_opengl3.h"
 #include "backends/imgui_impl_sdl.h"
 #include "console/panels.h"
+#include "console/virtual_gamepad.h"
 
 namespace rig::console {
 namespace {
@@ -51,9 +52,13 @@ struct WindowFrontEnd::Impl {
   Gl gl;
   GamepadMapping mapping;
   SDL_GameControllerAxis axes[kCraneStickCount] = {};
-  bool e_stop = false;
-  // Previous state of the gamepad's e-stop, tie and release controls, for press edges.
-  bool previous_e_stop = false, previous_tie = false, previous_release = false;
+  WindowSettings settings;
+  WindowState ui;  // focus, help, close prompt: what the panels show of the window
+  // The virtual gamepad (tests): its joystick, the timeline and how far it has been played.
+  SDL_Joystick* virtual_pad = nullptr;
+  std::vector<VirtualPadStep> virtual_steps;
+  size_t virtual_next = 0;
+  double opened_s = 0.0;
   std::string screenshot_file;
   double last_capture_s = -1e9;
   int capture_width = 0, capture_height = 0;
@@ -64,6 +69,7 @@ struct WindowFrontEnd::Impl {
     if (imgui_sdl) ImGui_ImplSDL2_Shutdown();
     if (ImGui::GetCurrentContext() != nullptr) ImGui::DestroyContext();
     if (pad != nullptr) SDL_GameControllerClose(pad);
+    if (virtual_pad != nullptr) SDL_JoystickClose(virtual_pad);
     if (context != nullptr) SDL_GL_DeleteContext(context);
     if (window != nullptr) SDL_DestroyWindow(window);
     SDL_Quit();
@@ -80,14 +86,52 @@ struct WindowFrontEnd::Impl {
     return b != SDL_CONTROLLER_BUTTON_INVALID && SDL_GameControllerGetButton(pad, b) != 0;
   }
 
-  void OpenFirstPad() {
+  // Opens the gamepad_index-th game controller, if there is one and none is open.
+  void OpenPad() {
     if (pad != nullptr) return;
+    int seen = 0;
     for (int i = 0; i < SDL_NumJoysticks(); ++i) {
-      if (!SDL_IsGameController(i)) continue;
+      if (!SDL_IsGameController(i) || seen++ != settings.gamepad_index) continue;
       pad = SDL_GameControllerOpen(i);
       if (pad != nullptr) {
-        SDL_Log("operator-console: gamepad '%s'", SDL_GameControllerName(pad));
-        return;
+        ui.gamepad = SDL_GameControllerName(pad) != nullptr ? SDL_GameControllerName(pad) : "gamepad";
+        SDL_Log("operator-console: gamepad '%s'", ui.gamepad.c_str());
+      }
+      return;
+    }
+  }
+
+  bool AttachVirtualPad(std::string* error) {
+    SDL_VirtualJoystickDesc desc;
+    SDL_zero(desc);
+    desc.version = SDL_VIRTUAL_JOYSTICK_DESC_VERSION;
+    desc.type = SDL_JOYSTICK_TYPE_GAMECONTROLLER;
+    desc.naxes = SDL_CONTROLLER_AXIS_MAX;
+    desc.nbuttons = SDL_CONTROLLER_BUTTON_MAX;
+    desc.name = "rig virtual gamepad";
+    const int index = SDL_JoystickAttachVirtualEx(&desc);
+    if (index < 0 || (virtual_pad = SDL_JoystickOpen(index)) == nullptr) {
+      *error = std::string("virtual gamepad: ") + SDL_GetError();
+      return false;
+    }
+    return true;
+  }
+
+  // Plays the virtual gamepad's steps that are due. The joystick's axes and buttons are in
+  // SDL_GameControllerAxis / SDL_GameControllerButton order, which is how SDL maps a virtual
+  // joystick of type game controller.
+  void PlayVirtualPad() {
+    if (virtual_pad == nullptr) return;
+    const double t = SteadyNowS() - opened_s;
+    for (; virtual_next < virtual_steps.size() && virtual_steps[virtual_next].at_s <= t; ++virtual_next) {
+      const VirtualPadStep& step = virtual_steps[virtual_next];
+      for (const auto& [name, value] : step.axes) {
+        const int axis = SDL_GameControllerGetAxisFromString(name.c_str());
+        SDL_JoystickSetVirtualAxis(virtual_pad, axis, static_cast<Sint16>(std::lround(value * 32767.0)));
+      }
+      for (const auto& [name, value] : step.buttons) {
+        const int button = SDL_GameControllerGetButtonFromString(name.c_str());
+        SDL_JoystickSetVirtualButton(virtual_pad, button, static_cast<Uint8>(value));
       }
     }
   }
@@ -112,26 +156,43 @@ struct WindowFrontEnd::Impl {
 WindowFrontEnd::WindowFrontEnd(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 WindowFrontEnd::~WindowFrontEnd() = default;
 
-std::unique_ptr<WindowFrontEnd> WindowFrontEnd::Create(int width, int height, const std::string& title,
-                                                       const GamepadMapping& mapping,
-                                                       const std::string& screenshot_file, std::string* error) {
+std::unique_ptr<WindowFrontEnd> WindowFrontEnd::Create(const WindowSettings& settings, const GamepadMapping& mapping,
+                                                       std::string* error) {
+  // The gamepad is the station's own device: it counts while another window has the keyboard.
+  SDL_SetHint(SDL_HINT_JOYSTICK_ALLOW_BACKGROUND_EVENTS, "1");
   if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_GAMECONTROLLER) != 0) {
     *error = std::string("SDL_Init: ") + SDL_GetError();
     return nullptr;
   }
   auto impl = std::make_unique<Impl>();  // from here on, ~Impl cleans up SDL
   impl->mapping = mapping;
-  impl->screenshot_file = screenshot_file;
+  impl->settings = settings;
+  impl->screenshot_file = settings.screenshot_file;
+  impl->ui.station = settings.station;
+  impl->ui.crane = settings.crane;
+  impl->ui.mapping = &impl->mapping;
+  impl->ui.focused = false;
   for (int s = 0; s < kCraneStickCount; ++s) {
     impl->axes[s] = mapping.axes[s].control.empty()
                         ? SDL_CONTROLLER_AXIS_INVALID
                         : SDL_GameControllerGetAxisFromString(mapping.axes[s].control.c_str());
   }
+  if (!settings.virtual_gamepad_file.empty()) {
+    try {
+      impl->virtual_steps = LoadVirtualGamepad(settings.virtual_gamepad_file);
+    } catch (const std::exception& e) {
+      *error = e.what();
+      return nullptr;
+    }
+    if (!impl->AttachVirtualPad(error)) return nullptr;
+  }
   SDL_GL_SetAttribute(SDL_GL_CONTEXT_PROFILE_MASK, SDL_GL_CONTEXT_PROFILE_CORE);
   SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
   SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 3);
   SDL_GL_SetAttribute(SDL_GL_DOUBLEBUFFER, 1);
-  impl->window = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, width, height,
+  const int x = settings.x >= 0 ? settings.x : static_cast<int>(SDL_WINDOWPOS_CENTERED);
+  const int y = settings.y >= 0 ? settings.y : static_cast<int>(SDL_WINDOWPOS_CENTERED);
+  impl->window = SDL_CreateWindow(settings.title.c_str(), x, y, settings.width, settings.height,
                                   SDL_WINDOW_OPENGL | SDL_WINDOW_RESIZABLE | SDL_WINDOW_ALLOW_HIGHDPI);
   if (impl->window == nullptr) {
     *error = std::string("SDL_CreateWindow: ") + SDL_GetError();
@@ -143,7 +204,7 @@ std::unique_ptr<WindowFrontEnd> WindowFrontEnd::Create(int width, int height, co
     return nullptr;
   }
   SDL_GL_MakeCurrent(impl->window, impl->context);
-  // No vsync: the loop paces itself (50 Hz commands, 60 Hz frames); a swap that blocked for a
+  // No vsync: the loop paces itself (50 Hz commands, 30 Hz frames); a swap that blocked for a
   // display refresh would jitter the command rate.
   SDL_GL_SetSwapInterval(0);
   if (!impl->gl.Load()) {
@@ -161,60 +222,92 @@ std::unique_ptr<WindowFrontEnd> WindowFrontEnd::Create(int width, int height, co
     *error = "Dear ImGui SDL2 / OpenGL3 back end failed to start";
     return nullptr;
   }
-  impl->OpenFirstPad();
+  impl->OpenPad();
+  impl->opened_s = SteadyNowS();
   return std::unique_ptr<WindowFrontEnd>(new WindowFrontEnd(std::move(impl)));
 }
 
-bool WindowFrontEnd::Poll(StickInput* input) {
+namespace {
+
+// Keys that act on a press (not held): the window's own (help, close prompt) and the one-shot
+// requests, which OperatorControls turns into edges from these levels.
+struct KeyPresses {
+  bool close_asked = false;  // Esc or the window's close button
+  bool confirmed = false;    // Y while the close prompt is up
+  bool cancelled = false;    // N (or Esc) while the prompt is up
+  bool help = false;         // F1
+};
+
+}  // namespace
+
+bool WindowFrontEnd::Poll(RawControls* raw) {
   Impl& m = *impl_;
+  m.PlayVirtualPad();
+  KeyPresses presses;
   SDL_Event event;
-  bool quit = false;
   while (SDL_PollEvent(&event)) {
     ImGui_ImplSDL2_ProcessEvent(&event);
     switch (event.type) {
       case SDL_QUIT:
-        quit = true;
+        presses.close_asked = true;
         break;
       case SDL_WINDOWEVENT:
-        if (event.window.event == SDL_WINDOWEVENT_CLOSE) quit = true;
+        if (event.window.event == SDL_WINDOWEVENT_CLOSE) presses.close_asked = true;
+        if (event.window.event == SDL_WINDOWEVENT_FOCUS_GAINED) m.ui.focused = true;
+        if (event.window.event == SDL_WINDOWEVENT_FOCUS_LOST) m.ui.focused = false;
+        break;
+      case SDL_MOUSEBUTTONDOWN:
+        // Without a window manager nothing moves the focus on a click: take it ourselves.
+        SDL_RaiseWindow(m.window);
+        SDL_SetWindowInputFocus(m.window);
         break;
       case SDL_KEYDOWN:
         if (event.key.repeat != 0) break;
         switch (event.key.keysym.sym) {
           case SDLK_ESCAPE:
-            quit = true;
+            (m.ui.confirm_close ? presses.cancelled : presses.close_asked) = true;
             break;
-          case SDLK_e:
-            m.e_stop = !m.e_stop;
+          case SDLK_y:
+            presses.confirmed = m.ui.confirm_close;
             break;
-          case SDLK_t:
-            input->tie = true;
+          case SDLK_n:
+            presses.cancelled = m.ui.confirm_close;
             break;
-          case SDLK_r:
-            input->release = true;
+          case SDLK_F1:
+            presses.help = true;
             break;
           default:
             break;
         }
         break;
       case SDL_CONTROLLERDEVICEADDED:
-        m.OpenFirstPad();
+        m.OpenPad();
         break;
       case SDL_CONTROLLERDEVICEREMOVED:
         if (m.pad != nullptr && event.cdevice.which == SDL_JoystickInstanceID(SDL_GameControllerGetJoystick(m.pad))) {
           SDL_GameControllerClose(m.pad);
           m.pad = nullptr;
-          m.OpenFirstPad();
+          m.ui.gamepad.clear();
+          m.OpenPad();
         }
         break;
       default:
         break;
     }
   }
+  if (presses.help) m.ui.help = !m.ui.help;
+  if (presses.close_asked && !m.ui.confirm_close) m.ui.confirm_close = true;
+  if (presses.cancelled) m.ui.confirm_close = false;
+  if (presses.confirmed) return false;
+
+  // The keyboard only while this window has the focus (SDL keeps the last key state of a window
+  // that lost it); nothing of it while the close prompt is up.
   const Uint8* keys = SDL_GetKeyboardState(nullptr);
-  const float scale = (keys[SDL_SCANCODE_LSHIFT] || keys[SDL_SCANCODE_RSHIFT]) ? kFineScale : 1.0f;
+  const bool keyboard = m.ui.focused && !m.ui.confirm_close;
+  auto key = [&](SDL_Scancode code) { return keyboard && keys[code] != 0; };
+  const float scale = (key(SDL_SCANCODE_LSHIFT) || key(SDL_SCANCODE_RSHIFT)) ? kFineScale : 1.0f;
   auto key_axis = [&](SDL_Scancode plus, SDL_Scancode minus) {
-    return scale * static_cast<float>((keys[plus] ? 1 : 0) - (keys[minus] ? 1 : 0));
+    return scale * static_cast<float>((key(plus) ? 1 : 0) - (key(minus) ? 1 : 0));
   };
   double stick[kCraneStickCount] = {
       key_axis(SDL_SCANCODE_RIGHT, SDL_SCANCODE_LEFT), key_axis(SDL_SCANCODE_A, SDL_SCANCODE_D),
@@ -222,28 +315,23 @@ bool WindowFrontEnd::Poll(StickInput* input) {
   if (m.pad != nullptr) {
     for (int s = 0; s < kCraneStickCount; ++s) {
       if (m.axes[s] == SDL_CONTROLLER_AXIS_INVALID) continue;
-      const double raw = SDL_GameControllerGetAxis(m.pad, m.axes[s]) / 32767.0;
+      const double value = SDL_GameControllerGetAxis(m.pad, m.axes[s]) / 32767.0;
       const AxisBinding& b = m.mapping.axes[s];
-      stick[s] = std::clamp(stick[s] + b.sign * ShapeAxis(raw, b.shaping), -1.0, 1.0);
+      stick[s] = std::clamp(stick[s] + b.sign * ShapeAxis(value, b.shaping), -1.0, 1.0);
     }
   }
-  const bool pad_e_stop = m.Pressed(m.mapping.e_stop);
-  const bool pad_tie = m.Pressed(m.mapping.tie);
-  const bool pad_release = m.Pressed(m.mapping.release);
-  if (pad_e_stop && !m.previous_e_stop) m.e_stop = !m.e_stop;
-  if (pad_tie && !m.previous_tie) input->tie = true;
-  if (pad_release && !m.previous_release) input->release = true;
-  m.previous_e_stop = pad_e_stop;
-  m.previous_tie = pad_tie;
-  m.previous_release = pad_release;
-
-  input->sticks.travel_forward = stick[kTravelForward];
-  input->sticks.slew_left = stick[kSlewLeft];
-  input->sticks.boom_up = stick[kBoomUp];
-  input->sticks.hoist_up = stick[kHoistUp];
-  input->dead_man = keys[SDL_SCANCODE_SPACE] != 0 || m.Pressed(m.mapping.dead_man);
-  input->e_stop = m.e_stop;
-  return !quit;
+  raw->sticks.travel_forward = stick[kTravelForward];
+  raw->sticks.slew_left = stick[kSlewLeft];
+  raw->sticks.boom_up = stick[kBoomUp];
+  raw->sticks.hoist_up = stick[kHoistUp];
+  raw->dead_man = key(SDL_SCANCODE_SPACE) || m.Pressed(m.mapping.dead_man);
+  raw->e_stop = key(SDL_SCANCODE_E) || m.Pressed(m.mapping.e_stop);
+  raw->reset = key(SDL_SCANCODE_BACKSPACE) || m.Pressed(m.mapping.e_stop_reset);
+  raw->claim = key(SDL_SCANCODE_C) || m.Pressed(m.mapping.claim);
+  raw->release_claim = key(SDL_SCANCODE_X);
+  raw->tie = key(SDL_SCANCODE_T) || m.Pressed(m.mapping.tie);
+  raw->release = key(SDL_SCANCODE_R) || m.Pressed(m.mapping.release);
+  return true;
 }
 
 void WindowFrontEnd::Draw(const FrameView& view) {
@@ -252,7 +340,7 @@ void WindowFrontEnd::Draw(const FrameView& view) {
   ImGui_ImplSDL2_NewFrame();
   ImGui::NewFrame();
   const ImVec2 size = ImGui::GetIO().DisplaySize;
-  DrawPanels(view, size.x, size.y);
+  DrawPanels(view, m.ui, size.x, size.y);
   ImGui::Render();
   int width = 0, height = 0;
   SDL_GL_GetDrawableSize(m.window, &width, &height);

@@ -2,10 +2,20 @@
 // (panels.h), keyboard and SDL GameController input.
 //
 // Keyboard: W/S hoist up/down, A/D slew left/right, Up/Down boom up/down, Left/Right travel
-// back/forward, Shift held = fine (30 % sticks), Space held = dead-man, E toggles the e-stop
-// request, T = tie, R = release, Esc or closing the window quits. A gamepad (the first one SDL
-// finds, hot-plugged) adds its shaped axes to the keys' values (clamped to -1..1) and its
-// buttons per the GamepadMapping.
+// back/forward, Shift held = fine (30 % sticks), Space held = dead-man, E = e-stop (latches),
+// Backspace held 1 s = e-stop reset, C = claim, X = release the claim, T = tie, R = release
+// rigging, F1 = help, Esc (or the window's close button) asks before closing: Y closes, N or Esc
+// stays. The keyboard counts only while the window has the keyboard focus (shown by a green
+// frame); a click into the window takes the focus (also without a window manager).
+// A gamepad (the gamepad_index-th game controller SDL finds, hot-plugged) adds its shaped axes
+// to the keys' values (clamped to -1..1) and its buttons per the GamepadMapping; it counts with
+// or without focus (it is the station's own device).
+// virtual_gamepad_file (tests): attaches an SDL virtual game controller and plays the file's
+// timeline on it, so the whole gamepad path (SDL, mapping, shaping) runs without hardware:
+//   virtual_gamepad:
+//     - {at_s: 1.0, buttons: {y: 1}}                          # seconds after the window opened
+//     - {at_s: 2.0, axes: {lefty: -0.8}, buttons: {rightshoulder: 1}}
+// Axis values -1..1 (SDL's raw axis / 32767); buttons 0 or 1; a value holds until changed.
 // Every call on the thread that created it.
 #pragma once
 
@@ -16,20 +26,31 @@
 
 #include "console/console_app.h"
 #include "console/input_mapping.h"
+#include "console/operator_controls.h"
 
 namespace rig::console {
 
+struct WindowSettings {
+  int width = 1280, height = 720;  // pixels
+  int x = -1, y = -1;              // top-left corner on the screen; -1: centred
+  std::string title;
+  std::string station, crane;      // shown in the footer and the close prompt
+  int gamepad_index = 0;           // which game controller (0 = first)
+  std::string virtual_gamepad_file;
+  // If not empty, the frame is read back every 0.5 s and the last one is written there as a PNG
+  // by WriteScreenshot().
+  std::string screenshot_file;
+};
+
 class WindowFrontEnd : public FrontEnd {
  public:
-  // Opens the window. Null with *error if SDL, the window or the GL context fail.
-  // screenshot_file: if not empty, the frame is read back every 0.5 s and the last one is
-  // written there as a PNG by WriteScreenshot().
-  static std::unique_ptr<WindowFrontEnd> Create(int width, int height, const std::string& title,
-                                                const GamepadMapping& mapping, const std::string& screenshot_file,
+  // Opens the window. Null with *error if SDL, the window, the GL context or the virtual gamepad
+  // file fail.
+  static std::unique_ptr<WindowFrontEnd> Create(const WindowSettings& settings, const GamepadMapping& mapping,
                                                 std::string* error);
   ~WindowFrontEnd() override;
 
-  bool Poll(StickInput* input) override;
+  bool Poll(RawControls* raw) override;
   void Draw(const FrameView& view) override;
 
   // Writes the last captured frame. False with *error if none was captured or writing failed.

@@ -107,7 +107,8 @@ bool Setup(Session* s) {
   }
   const Options& o = s->options;
   s->context = o.headless ? CreateHeadlessContext(o.width, o.height, &error)
-                          : CreateWindowContext(o.width, o.height, o.bench_s <= 0.0, &error);
+                          : CreateWindowContext(o.width, o.height, o.bench_s <= 0.0, {o.title, o.window_x, o.window_y},
+                                                &error);
   if (!s->context) {
     std::fprintf(stderr, "render-proc: no OpenGL 3.3 core context: %s\n", error.c_str());
     return false;

@@ -123,7 +123,7 @@ class WindowContext final : public GlContext {
     SDL_QuitSubSystem(SDL_INIT_VIDEO);
   }
 
-  bool Create(int width, int height, bool vsync, std::string* error) {
+  bool Create(int width, int height, bool vsync, const WindowPlacement& placement, std::string* error) {
     if (SDL_InitSubSystem(SDL_INIT_VIDEO) != 0) {
       *error = std::string("SDL_Init(video): ") + SDL_GetError();
       return false;
@@ -133,8 +133,9 @@ class WindowContext final : public GlContext {
     SDL_GL_SetAttribute(SDL_GL_CONTEXT_PROFILE_MASK, SDL_GL_CONTEXT_PROFILE_CORE);
     SDL_GL_SetAttribute(SDL_GL_DEPTH_SIZE, 24);
     SDL_GL_SetAttribute(SDL_GL_DOUBLEBUFFER, 1);
-    window_ = SDL_CreateWindow("render-proc", SDL_WINDOWPOS_UNDEFINED, SDL_WINDOWPOS_UNDEFINED, width, height,
-                               SDL_WINDOW_OPENGL | SDL_WINDOW_RESIZABLE);
+    const int x = placement.x >= 0 ? placement.x : static_cast<int>(SDL_WINDOWPOS_UNDEFINED);
+    const int y = placement.y >= 0 ? placement.y : static_cast<int>(SDL_WINDOWPOS_UNDEFINED);
+    window_ = SDL_CreateWindow(placement.title.c_str(), x, y, width, height, SDL_WINDOW_OPENGL | SDL_WINDOW_RESIZABLE);
     if (!window_) {
       *error = std::string("SDL_CreateWindow: ") + SDL_GetError();
       return false;
@@ -217,9 +218,10 @@ std::unique_ptr<GlContext> CreateHeadlessContext(int width, int height, std::str
   return context;
 }
 
-std::unique_ptr<GlContext> CreateWindowContext(int width, int height, bool vsync, std::string* error) {
+std::unique_ptr<GlContext> CreateWindowContext(int width, int height, bool vsync, const WindowPlacement& placement,
+                                               std::string* error) {
   auto context = std::make_unique<WindowContext>();
-  if (!context->Create(width, height, vsync, error)) {
+  if (!context->Create(width, height, vsync, placement, error)) {
     return nullptr;
   }
   return context;

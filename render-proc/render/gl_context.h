@@ -38,7 +38,14 @@ class GlContext {
 // with RGBA8 colour and 24-bit depth of width x height. Null with *error on failure.
 std::unique_ptr<GlContext> CreateHeadlessContext(int width, int height, std::string* error);
 
+// Where and how the window opens: x, y top-left corner in screen pixels (-1: let SDL choose).
+struct WindowPlacement {
+  std::string title = "render-proc";
+  int x = -1, y = -1;
+};
+
 // An SDL2 window with a 3.3 core context. vsync: swap interval 1, else 0 (benchmarks).
-std::unique_ptr<GlContext> CreateWindowContext(int width, int height, bool vsync, std::string* error);
+std::unique_ptr<GlContext> CreateWindowContext(int width, int height, bool vsync, const WindowPlacement& placement,
+                                               std::string* error);
 
 }  // namespace rig::render

@@ -1,6 +1,7 @@
 #include "render/options.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 namespace rig::render {
@@ -26,7 +27,7 @@ const char* UsageText() {
          "                   [--camera orbit|cab-main|cab-tail|hook-main|hook-tail|free]\n"
          "                   [--orbit-distance M] [--orbit-yaw-deg DEG] [--orbit-pitch-deg DEG]\n"
          "                   [--ibeam-distance M] [--line-below-px PX] [--chunk-members N]\n"
-         "                   [--speed X]\n"
+         "                   [--speed X] [--title TEXT] [--window-pos X,Y]\n"
          "Window keys: 1 orbit, 2 cab-main, 3 cab-tail, 4 hook-main, 5 hook-tail, 6 free\n"
          "(WASD/QE fly); left drag orbits or looks, wheel zooms, Esc quits.\n";
 }
@@ -124,6 +125,21 @@ bool ParseOptions(int argc, const char* const* argv, Options* o, std::string* er
         return false;
       }
       o->chunk_members = static_cast<int>(number);
+    } else if (flag == "--title") {
+      if (value.empty() || value.size() > 200) {
+        *error = "--title: expected 1 to 200 characters";
+        return false;
+      }
+      o->title = value;
+    } else if (flag == "--window-pos") {
+      int x = 0, y = 0;
+      char tail = 0;
+      if (std::sscanf(value.c_str(), "%d,%d%c", &x, &y, &tail) != 2 || x < 0 || y < 0 || x > 16384 || y > 16384) {
+        *error = "--window-pos " + value + ": expected X,Y in pixels within 0..16384";
+        return false;
+      }
+      o->window_x = x;
+      o->window_y = y;
     } else if (flag == "--speed") {
       if (!numeric(0.01, 1000.0)) {
         return false;

@@ -18,6 +18,8 @@
 //                            one line per member; 0 = never (1.5)
 //   --chunk-members N        steel members per culling chunk (200)
 //   --speed X                replay speed, sim seconds per wall second (1)
+//   --title TEXT             window title (render-proc); the launcher names station and camera
+//   --window-pos X,Y         window's top-left corner on the screen, pixels (default: SDL's)
 #pragma once
 
 #include <string>
@@ -43,6 +45,9 @@ struct Options {
   float line_below_px = 1.5f;
   int chunk_members = 200;
   double speed = 1.0;
+  std::string title = "render-proc";
+  int window_x = -1;  // -1: SDL chooses
+  int window_y = -1;
   bool help = false;
 };
 

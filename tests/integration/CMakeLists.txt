@@ -1,14 +1,20 @@
 # Multi-process integration tests of the whole rig (physics-proc, operator consoles, render-proc,
-# lcm-logger) over network namespaces. Shell scripts with shared fixtures in lib.sh; each takes
-# the build tree as its argument. They need root (ip netns / unshare) and exit 77 = skipped
-# otherwise or where namespaces cannot be made. Every script bounds itself with `timeout`
-# (SIGTERM -> its trap stops the processes and deletes the namespaces) well inside ctest's
-# TIMEOUT. RUN_SERIAL: the rig keeps wall-clock deadlines (500 ms watchdog) and runs the sim 8x
-# faster than real time; sharing the cores with other tests would test the machine, not the rig.
-set(RIG_INTEGRATION_TESTS networked_lift console_kill_rearm hostile_packets_rig)
-foreach(name IN LISTS RIG_INTEGRATION_TESTS)
+# lcm-logger) over network namespaces. Shell scripts with shared fixtures in lib.sh (and
+# x_display.sh for the windowed ones); each takes the build tree as its argument. They need root
+# (ip netns / unshare) and exit 77 = skipped otherwise or where namespaces cannot be made. Every
+# script bounds itself with `timeout` (SIGTERM -> its trap stops the processes and deletes the
+# namespaces) well inside ctest's TIMEOUT. RUN_SERIAL: the rig keeps wall-clock deadlines (500 ms
+# watchdog) and runs the sim 8x faster than real time; sharing the cores with other tests would
+# test the machine, not the rig.
+function(rig_integration_test name labels)
   add_test(NAME integration_${name}
     COMMAND timeout --kill-after=10 270 bash ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(integration_${name} PROPERTIES
-    SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE LABELS integration)
-endforeach()
+    SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE LABELS "${labels}")
+endfunction()
+rig_integration_test(networked_lift integration)
+rig_integration_test(console_kill_rearm integration)
+rig_integration_test(hostile_packets_rig integration)
+# The windowed human session under Xvfb: keyboard (xdotool) and the virtual gamepad (below).
+rig_integration_test(human_keyboard "integration;human")
+rig_integration_test(human_gamepad "integration;human")

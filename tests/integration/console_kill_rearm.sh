@@ -8,7 +8,7 @@
 #      > 0) and the main crane's owner_station must never be station-c (world states in the log).
 #   3. At sim 100 s (mid main hoist) station-a's console is killed with SIGKILL (no goodbye).
 #      From the log: the wall time from station-a's last operator_command to the first world_state
-#      with the main crane held (control_state 1) must be at most 500 ms (watchdog) + 16.7 ms (one
+#      with the main crane held (control_state not 0) must be at most 500 ms (watchdog) + 16.7 ms (one
 #      world-state period at 60 Hz) + 10 ms (physics-proc waits for traffic in slices of <= 5 ms,
 #      and the two log timestamps are taken by lcm-logger, after LCM delivery). The physics summary
 #      must count the loss (link_losses >= 1, last_link_loss_detect_s in [0.5, 0.55]) and the log

@@ -11,8 +11,9 @@ namespace {
 
 constexpr int64_t kMs = 1000;
 
-CommandBuilderSettings Settings(bool require_neutral = true) {
+CommandBuilderSettings Settings(bool require_neutral = true, bool claim_at_start = true) {
   CommandBuilderSettings s;
+  s.claim_at_start = claim_at_start;
   s.station_id = "station-b";
   s.crane_index = 1;
   s.first_sequence = 1700000000000000;
@@ -41,7 +42,7 @@ TEST(CommandBuilderTest, IdentitySequenceAndClaim) {
     previous = m.sequence;
   }
   EXPECT_EQ(previous, 1700000000000000 + 4);
-  EXPECT_EQ(b.Neutral(2000).sequence, previous + 1);  // the shutdown message continues it
+  EXPECT_EQ(b.Closing(2000, false).sequence, previous + 1);  // the shutdown message continues it
   EXPECT_EQ(b.sent(), 6);
 }
 
@@ -124,17 +125,53 @@ TEST(CommandBuilderTest, NoLatchBeforeTheFirstLink) {
   EXPECT_FLOAT_EQ(b.Next(Sticks(0.0, 0.0, 0.0, 0.5), true, 0, 20 * kMs).hoist_up, 0.5f);
 }
 
-TEST(CommandBuilderTest, NeutralMessageReleasesEverything) {
+TEST(CommandBuilderTest, ClosingMessageReleasesEverythingButAnEStop) {
   CommandBuilder b(Settings());
   StickInput in = Sticks(1.0, 1.0, 1.0, 1.0);
   in.tie = true;
   b.Next(in, true, 0, 0);
-  const auto m = b.Neutral(5);
+  auto m = b.Closing(5, false);
   EXPECT_EQ(m.hoist_up, 0.0f);
   EXPECT_EQ(m.dead_man, 0);
   EXPECT_EQ(m.rigging_tie, 0);
-  EXPECT_EQ(m.claim, 1);
+  EXPECT_EQ(m.claim, 0);
+  EXPECT_EQ(m.release_claim, 1) << "closing a console must release its claim";
+  EXPECT_EQ(m.e_stop, 0);
   EXPECT_EQ(m.utime, 5);
+  CommandBuilder latched(Settings());
+  m = latched.Closing(6, true);
+  EXPECT_EQ(m.e_stop, 1) << "closing a console must not clear its e-stop";
+}
+
+TEST(CommandBuilderTest, ClaimOnlyAfterTheClaimActionAndReleaseIsAPulse) {
+  CommandBuilder b(Settings(true, /*claim_at_start=*/false));
+  EXPECT_EQ(b.Next(StickInput(), true, 0, 0).claim, 0);
+  StickInput claim;
+  claim.claim = true;
+  EXPECT_EQ(b.Next(claim, true, 0, 20 * kMs).claim, 1);
+  EXPECT_EQ(b.Next(StickInput(), true, 0, 40 * kMs).claim, 1) << "the claim holds until released";
+  StickInput release;
+  release.release_claim = true;
+  auto m = b.Next(release, true, 0, 60 * kMs);
+  EXPECT_EQ(m.claim, 0);
+  EXPECT_EQ(m.release_claim, 1);
+  EXPECT_EQ(b.Next(StickInput(), true, 0, 500 * kMs).release_claim, 1);
+  EXPECT_EQ(b.Next(StickInput(), true, 0, 570 * kMs).release_claim, 0);
+  EXPECT_EQ(b.Next(StickInput(), true, 0, 590 * kMs).claim, 0);
+}
+
+TEST(CommandBuilderTest, EStopResetIsAPulseNeverSentWithTheEStop) {
+  CommandBuilder b(Settings());
+  StickInput reset;
+  reset.e_stop_reset = true;
+  EXPECT_EQ(b.Next(reset, true, 0, 0).e_stop_reset, 1);
+  EXPECT_EQ(b.Next(StickInput(), true, 0, 400 * kMs).e_stop_reset, 1);
+  StickInput pressed;
+  pressed.e_stop = true;
+  auto m = b.Next(pressed, true, 0, 420 * kMs);
+  EXPECT_EQ(m.e_stop, 1);
+  EXPECT_EQ(m.e_stop_reset, 0);
+  EXPECT_EQ(b.Next(StickInput(), true, 0, 600 * kMs).e_stop_reset, 0);
 }
 
 }  // namespace

@@ -88,7 +88,7 @@ class ConsoleAppTest : public ::testing::Test {
 // Holds hoist up at 0.7 with the dead-man; counts frames.
 class HoldingFrontEnd : public FrontEnd {
  public:
-  bool Poll(StickInput* input) override {
+  bool Poll(RawControls* input) override {
     input->sticks.hoist_up = 0.7;
     input->dead_man = true;
     return true;
@@ -120,7 +120,7 @@ TEST_F(ConsoleAppTest, FiftyHertzCommandsAndNeutralSticksOnceThePhysicsLinkIsLos
     previous = r.command.sequence;
     EXPECT_EQ(r.command.station_id, "station-b");
     EXPECT_EQ(r.command.crane_index, 1);
-    EXPECT_EQ(r.command.claim, 1);
+    EXPECT_EQ(r.command.claim, &r == &commands_.back() ? 0 : 1) << "claimed throughout, released at the end";
     if (r.at_us > 100000 && r.at_us < 900000 && r.command.hoist_up == 0.7f) ++moving_before_loss;
     if (r.at_us > 2100000) {
       ++after_loss;
@@ -131,6 +131,7 @@ TEST_F(ConsoleAppTest, FiftyHertzCommandsAndNeutralSticksOnceThePhysicsLinkIsLos
   EXPECT_GT(after_loss, 10);
   EXPECT_EQ(neutral_after_loss, after_loss);
   EXPECT_EQ(commands_.back().command.dead_man, 0);  // the shutdown message
+  EXPECT_EQ(commands_.back().command.release_claim, 1);
 
   EXPECT_GE(heartbeats_.size(), 5u);
   ASSERT_FALSE(heartbeats_.empty());
@@ -159,7 +160,7 @@ int64_t WallUs() {
 // Holds the hoist like HoldingFrontEnd, then freezes the loop for 0.6 s once.
 class FreezingFrontEnd : public HoldingFrontEnd {
  public:
-  bool Poll(StickInput* input) override {
+  bool Poll(RawControls* input) override {
     if (++polls == 60) {
       freeze_start_us = WallUs();
       std::this_thread::sleep_for(std::chrono::milliseconds(600));
@@ -191,16 +192,18 @@ TEST_F(ConsoleAppTest, AFrozenLoopMakesTheCommandThreadSendNeutral) {
   EXPECT_EQ(neutral_late, late);  // ...and went neutral once the input was 0.25 s old
 }
 
-// Toggles the e-stop every 2nd poll: each change goes out at once, between the 50 Hz ticks.
+// Toggles the dead-man every 2nd poll: each change goes out at once, between the 50 Hz ticks.
 class TogglingFrontEnd : public FrontEnd {
  public:
-  bool Poll(StickInput* input) override {
+  bool Poll(RawControls* input) override {
     if (++polls % 2 == 0 && toggles < 10) {
-      input->e_stop = !input->e_stop;
+      dead_man = !dead_man;
       ++toggles;
     }
+    input->dead_man = dead_man;
     return true;
   }
+  bool dead_man = false;
   void Draw(const FrameView&) override {}
   int polls = 0, toggles = 0;
 };

@@ -67,26 +67,49 @@ TEST(ConsoleModelTest, OwnAndPartnerCranesByIndexNotPosition) {
   EXPECT_EQ(m.partner_crane(), nullptr);
 }
 
-TEST(ConsoleModelTest, HeldAndEStopBanners) {
+TEST(ConsoleModelTest, NotArmedAndEStopBannersNameTheKeys) {
   ConsoleModel m(0, "station-a");
   auto w = WorldState(1.0);
   w.cranes[0].owner_station = "station-a";
   w.cranes[0].control_state = 1;
   m.OnWorldState(w, 0);
   LocalControls local;
-  local.dead_man = true;
   auto banners = m.Banners(local, 0);
-  EXPECT_TRUE(HasBanner(banners, Level::kWarning, "HELD - release sticks to neutral to re-arm")) << All(banners);
-  local.dead_man = false;
-  EXPECT_TRUE(HasBanner(m.Banners(local, 0), Level::kWarning,
-                        "HELD - release sticks to neutral and hold the dead-man to re-arm"));
+  EXPECT_TRUE(HasBanner(banners, Level::kWarning, "NOT ARMED - sticks to neutral, hold SPACE (dead-man) to arm"))
+      << All(banners);
+  EXPECT_FALSE(HasBanner(banners, Level::kWarning, "link")) << "not armed is not a link loss: " << All(banners);
   w.cranes[0].control_state = 2;
+  w.cranes[0].e_stop_station = "station-b";
   m.OnWorldState(w, 0);
-  EXPECT_TRUE(HasBanner(m.Banners(local, 0), Level::kDanger, "E-STOP latched"));
-  local.e_stop = true;
   banners = m.Banners(local, 0);
-  EXPECT_TRUE(HasBanner(banners, Level::kDanger, "E-STOP REQUESTED")) << All(banners);
-  EXPECT_FALSE(HasBanner(banners, Level::kDanger, "E-STOP latched")) << All(banners);
+  EXPECT_TRUE(HasBanner(banners, Level::kDanger, "E-STOP latched by station-b - hold BACKSPACE 1 s to reset"))
+      << All(banners);
+  w.cranes[0].control_state = 0;
+  w.cranes[0].e_stop_station = "";
+  m.OnWorldState(w, 0);
+  local.e_stop = true;  // pressed here, not yet seen by physics
+  banners = m.Banners(local, 0);
+  EXPECT_TRUE(HasBanner(banners, Level::kDanger, "E-STOP pressed - hold BACKSPACE 1 s to reset")) << All(banners);
+  w.cranes[0].control_state = 3;
+  local.e_stop = false;
+  m.OnWorldState(w, 0);
+  EXPECT_TRUE(HasBanner(m.Banners(local, 0), Level::kWarning, "HELD by the watchdog"));
+}
+
+TEST(ConsoleModelTest, InterlockNamesTheAxesToReturnToNeutral) {
+  ConsoleModel m(0, "station-a");
+  auto w = WorldState(1.0);
+  w.cranes[0].owner_station = "station-a";
+  w.cranes[0].control_state = 0;
+  w.cranes[0].interlock_mask = (1 << 1) | (1 << 3) | (1 << 0);
+  m.OnWorldState(w, 0);
+  LocalControls local;
+  local.deflected_mask = (1 << 1) | (1 << 3) | (1 << 2);  // travel interlocked but at neutral
+  auto banners = m.Banners(local, 0);
+  EXPECT_TRUE(HasBanner(banners, Level::kWarning, "INTERLOCK - return slew, hoist to neutral")) << All(banners);
+  local.deflected_mask = 0;
+  banners = m.Banners(local, 0);
+  EXPECT_FALSE(HasBanner(banners, Level::kWarning, "INTERLOCK")) << "nothing to bring back: " << All(banners);
 }
 
 TEST(ConsoleModelTest, AnotherStationOwningTheCraneIsAWarning) {
@@ -97,21 +120,27 @@ TEST(ConsoleModelTest, AnotherStationOwningTheCraneIsAWarning) {
   m.OnWorldState(w, 0);
   EXPECT_TRUE(m.owned_by_other());
   const auto banners = m.Banners({}, 0);
-  EXPECT_TRUE(
-      HasBanner(banners, Level::kWarning, "Crane owned by station 'station-x' - this console's commands are ignored"))
+  EXPECT_TRUE(HasBanner(banners, Level::kWarning, "Crane driven by station 'station-x' - this console's sticks are ignored"))
       << All(banners);
-  EXPECT_FALSE(HasBanner(banners, Level::kWarning, "HELD")) << All(banners);  // not ours to re-arm
+  EXPECT_FALSE(HasBanner(banners, Level::kWarning, "NOT ARMED")) << All(banners);  // not ours to re-arm
   w.cranes[0].owner_station = "";
   m.OnWorldState(w, 0);
   EXPECT_FALSE(m.owned_by_other());
 }
 
-TEST(ConsoleModelTest, DeadManHintOnlyForAHumanOnARunningCrane) {
+TEST(ConsoleModelTest, ClaimAndDeadManHintsOnlyForAHuman) {
   ConsoleModel m(0, "station-a");
   auto w = WorldState(1.0);
-  w.cranes[0].owner_station = "station-a";
+  w.cranes[0].control_state = 4;  // free
   m.OnWorldState(w, 0);
-  EXPECT_TRUE(HasBanner(m.Banners({}, 0), Level::kInfo, "Hold SPACE"));
+  LocalControls human;
+  human.claimed = false;
+  EXPECT_TRUE(HasBanner(m.Banners(human, 0), Level::kWarning, "NOT CLAIMED - press C to claim main"));
+  w.cranes[0].owner_station = "station-a";
+  w.cranes[0].control_state = 5;  // armed, dead-man released
+  m.OnWorldState(w, 0);
+  human.claimed = true;
+  EXPECT_TRUE(HasBanner(m.Banners(human, 0), Level::kInfo, "Dead-man released - hold SPACE"));
   LocalControls scripted;
   scripted.scripted = true;
   EXPECT_TRUE(m.Banners(scripted, 0).empty()) << All(m.Banners(scripted, 0));

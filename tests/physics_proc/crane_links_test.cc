@@ -32,7 +32,7 @@ TEST_F(CraneLinksTest, FirstClaimOwnsAndOthersAreRefused) {
   EXPECT_EQ(links.owner(0), "a");
   auto free = Cmd("b", 2, 1);
   free.claim = false;
-  EXPECT_EQ(links.OnCommand(free, 10 * kMs), LinkVerdict::kRejectedNoClaim);
+  EXPECT_EQ(links.OnCommand(free, 10 * kMs), LinkVerdict::kIgnoredUnclaimed);
   EXPECT_EQ(links.OnCommand(Cmd("b", 3, 1), 10 * kMs), LinkVerdict::kAccepted);
   EXPECT_EQ(links.owner(1), "b");
   EXPECT_EQ(links.OnCommand(Cmd("b", 4, 5), 10 * kMs), LinkVerdict::kRejectedBadCrane);
@@ -64,20 +64,172 @@ TEST_F(CraneLinksTest, ArmsOnlyAtNeutralAndDrivesOnlyWithDeadMan) {
   EXPECT_EQ(links.drive(0).sticks.hoist_up, 0.0) << "dead-man released: sticks ignored";
 }
 
-TEST_F(CraneLinksTest, EStopLatchesUntilReArmedAtNeutral) {
-  links.OnCommand(Cmd("a", 1), 0);
-  auto e = Cmd("a", 2);
+// Sends one command from `station` with the next sequence number.
+class Sender {
+ public:
+  Sender(CraneLinks* links, std::string station, int crane = 0)
+      : links_(links), station_(std::move(station)), crane_(crane) {}
+  crane_msgs::lcmt_operator_command Base() {
+    auto c = Cmd(station_, ++sequence_, crane_);
+    return c;
+  }
+  LinkVerdict Send(crane_msgs::lcmt_operator_command c) {
+    c.sequence = ++sequence_;
+    now_us_ += 20 * kMs;
+    return links_->OnCommand(c, now_us_);
+  }
+  LinkVerdict Neutral(bool dead_man = true) {
+    auto c = Base();
+    c.dead_man = dead_man;
+    return Send(c);
+  }
+  LinkVerdict Slew(float value, bool dead_man = true) {
+    auto c = Base();
+    c.slew_left = value;
+    c.dead_man = dead_man;
+    return Send(c);
+  }
+
+ private:
+  CraneLinks* links_;
+  std::string station_;
+  int crane_;
+  int64_t sequence_ = 0;
+  int64_t now_us_ = 0;
+};
+
+TEST_F(CraneLinksTest, EStopLatchesThroughASecondPressAndStopsAtOnce) {
+  Sender a(&links, "a");
+  a.Neutral();
+  ASSERT_EQ(links.drive(0).state, ControlState::kRunning);
+  auto e = a.Base();
   e.e_stop = true;
-  links.OnCommand(e, 1);
+  a.Send(e);
   EXPECT_TRUE(links.drive(0).e_stop);
-  auto moving = Cmd("a", 3);
-  moving.slew_left = 0.5f;
-  links.OnCommand(moving, 2);
-  EXPECT_TRUE(links.drive(0).e_stop) << "e-stop stays latched while sticks are deflected";
+  EXPECT_EQ(links.drive(0).state, ControlState::kEStop);
+  EXPECT_EQ(links.drive(0).e_stop_station, "a");
+  // The key released and pressed again (the console would keep e_stop set; a console that
+  // toggled would send it clear): neither clears the latch.
+  a.Neutral();
+  EXPECT_TRUE(links.drive(0).e_stop) << "e-stop cleared by a message without it";
+  a.Send(e);
+  a.Neutral();
+  EXPECT_TRUE(links.drive(0).e_stop) << "e-stop cleared by a second press";
+  a.Slew(0.5f);
+  EXPECT_TRUE(links.drive(0).e_stop);
   EXPECT_EQ(links.drive(0).sticks.slew_left, 0.0);
-  links.OnCommand(Cmd("a", 4), 3);
+}
+
+TEST_F(CraneLinksTest, EStopSurvivesReleaseAndReClaimOnlyResetClearsIt) {
+  Sender a(&links, "a"), b(&links, "b");
+  a.Neutral();
+  auto e = a.Base();
+  e.e_stop = true;
+  a.Send(e);
+  auto release = a.Base();
+  release.release_claim = true;
+  a.Send(release);
+  EXPECT_EQ(links.owner(0), "");
+  EXPECT_TRUE(links.drive(0).e_stop) << "releasing the claim cleared the e-stop";
+  b.Neutral();  // another station claims: still latched, not armed
+  EXPECT_EQ(links.owner(0), "b");
+  EXPECT_TRUE(links.drive(0).e_stop) << "a new claim cleared the e-stop";
+  EXPECT_FALSE(links.armed(0));
+  auto reset = b.Base();
+  reset.e_stop_reset = true;
+  reset.e_stop = true;  // reset while the e-stop is still pressed: refused
+  b.Send(reset);
+  EXPECT_TRUE(links.drive(0).e_stop);
+  reset.e_stop = false;
+  reset.e_stop_reset = false;
+  b.Send(reset);
+  reset.e_stop_reset = true;  // rising edge with e-stop clear: reset
+  b.Send(reset);
   EXPECT_FALSE(links.drive(0).e_stop);
+  EXPECT_EQ(links.drive(0).e_stop_station, "");
+  EXPECT_FALSE(links.armed(0)) << "a reset must not arm: the owner re-arms at neutral";
+  EXPECT_EQ(links.drive(0).state, ControlState::kNotArmed);
+  b.Neutral();
   EXPECT_TRUE(links.armed(0));
+}
+
+TEST_F(CraneLinksTest, EStopSurvivesTheWatchdog) {
+  Sender a(&links, "a");
+  a.Neutral();
+  auto e = a.Base();
+  e.e_stop = true;
+  a.Send(e);
+  links.Tick(10 * 1000 * kMs);
+  EXPECT_EQ(links.owner(0), "");
+  EXPECT_TRUE(links.drive(0).e_stop);
+  EXPECT_EQ(links.drive(0).state, ControlState::kEStop);
+}
+
+TEST_F(CraneLinksTest, DeadManReGripWithDeflectedStickMovesNothingUntilNeutral) {
+  Sender a(&links, "a");
+  a.Neutral();
+  a.Slew(0.8f);
+  EXPECT_FLOAT_EQ(links.drive(0).sticks.slew_left, 0.8f);
+  a.Slew(0.8f, /*dead_man=*/false);
+  EXPECT_EQ(links.drive(0).sticks.slew_left, 0.0);
+  EXPECT_EQ(links.drive(0).state, ControlState::kDeadManReleased);
+  EXPECT_EQ(links.drive(0).interlock_mask, kAllAxesInterlocked);
+  a.Slew(0.8f);  // dead-man gripped again, stick still over: nothing moves
+  EXPECT_EQ(links.drive(0).sticks.slew_left, 0.0);
+  EXPECT_EQ(links.drive(0).interlock_mask, 1u << crane::kSlew) << "the neutral axes are free, slew is not";
+  EXPECT_EQ(links.drive(0).state, ControlState::kRunning);
+  a.Slew(0.0f);
+  EXPECT_EQ(links.drive(0).interlock_mask, 0);
+  a.Slew(0.8f);
+  EXPECT_FLOAT_EQ(links.drive(0).sticks.slew_left, 0.8f);
+}
+
+TEST_F(CraneLinksTest, StickParkedAtNeutralWithoutDeadManStaysInterlocked) {
+  Sender a(&links, "a");
+  a.Neutral();
+  a.Slew(0.8f);
+  a.Slew(0.8f, false);
+  a.Slew(0.0f, false);  // neutral, but the dead-man is not held: does not count
+  a.Slew(0.8f, false);
+  a.Slew(0.8f, true);
+  EXPECT_EQ(links.drive(0).sticks.slew_left, 0.0) << "motion restarted on the dead-man grip";
+}
+
+TEST_F(CraneLinksTest, InterlockAppliesPerAxis) {
+  Sender a(&links, "a");
+  a.Neutral();
+  auto both = a.Base();
+  both.slew_left = 0.5f;
+  both.hoist_up = -0.5f;
+  both.dead_man = false;
+  a.Send(both);
+  both.dead_man = true;
+  both.hoist_up = 0.0f;  // hoist back to neutral, slew still over
+  a.Send(both);
+  both.hoist_up = 0.7f;
+  a.Send(both);
+  EXPECT_FLOAT_EQ(links.drive(0).sticks.hoist_up, 0.7f);
+  EXPECT_EQ(links.drive(0).sticks.slew_left, 0.0);
+}
+
+TEST_F(CraneLinksTest, UnclaimedCommandsAreIgnoredAndReleaseFreesTheCrane) {
+  Sender a(&links, "a");
+  auto c = a.Base();
+  c.claim = false;
+  EXPECT_EQ(a.Send(c), LinkVerdict::kIgnoredUnclaimed);
+  EXPECT_EQ(links.drive(0).state, ControlState::kFree);
+  EXPECT_EQ(a.Neutral(), LinkVerdict::kAccepted);
+  EXPECT_EQ(links.drive(0).state, ControlState::kRunning);
+  auto release = a.Base();
+  release.release_claim = true;
+  EXPECT_EQ(a.Send(release), LinkVerdict::kAccepted);
+  EXPECT_EQ(links.owner(0), "");
+  EXPECT_TRUE(links.drive(0).held);
+  EXPECT_EQ(links.drive(0).state, ControlState::kFree);
+  // A late message of the same station (claim still set, e.g. the console's last tick) does not
+  // take the crane back unless it claims again; here it does claim, so it owns it again, held.
+  EXPECT_EQ(a.Slew(0.5f), LinkVerdict::kAccepted);
+  EXPECT_EQ(links.drive(0).state, ControlState::kNotArmed);
 }
 
 TEST_F(CraneLinksTest, WatchdogHoldsTheCraneAndDropsTheOwner) {
@@ -90,6 +242,7 @@ TEST_F(CraneLinksTest, WatchdogHoldsTheCraneAndDropsTheOwner) {
   EXPECT_FALSE(links.drive(0).held);
   links.Tick(511 * kMs);  // 501 ms
   EXPECT_TRUE(links.drive(0).held);
+  EXPECT_EQ(links.drive(0).state, ControlState::kLinkLost);
   EXPECT_EQ(links.drive(0).sticks.travel_forward, 0.0);
   EXPECT_EQ(links.owner(0), "");
   EXPECT_EQ(links.link_losses(), 1);

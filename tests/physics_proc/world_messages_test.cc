@@ -28,7 +28,7 @@ TEST(WorldMessagesTest, WorldStateCarriesTheReadingsAndPassesSafeDecode) {
   ASSERT_TRUE(sim.Tie(1));
   for (int i = 0; i < 2000; ++i) ASSERT_TRUE(sim.Step());
   std::vector<crane_msgs::lcmt_alarm> alarms = {MakeAlarm(sim.time_s(), kAlarmLmiWarning, 1, 0, "test")};
-  const auto ws = MakeWorldState(sim, 12.5, 0, {{0, "station-a"}, {1, ""}}, alarms);
+  const auto ws = MakeWorldState(sim, 12.5, 0, {{0, 0, "station-a", ""}, {2, 0, "", "station-b"}}, alarms);
   EXPECT_EQ(ws.utime, 2000000);
   ASSERT_EQ(ws.num_cranes, 2);
   for (int i = 0; i < 2; ++i) {
@@ -43,6 +43,8 @@ TEST(WorldMessagesTest, WorldStateCarriesTheReadingsAndPassesSafeDecode) {
     EXPECT_EQ(c.rigging_attached, r.tied_slings);
   }
   EXPECT_EQ(ws.cranes[0].owner_station, "station-a");
+  EXPECT_EQ(ws.cranes[1].control_state, 2);
+  EXPECT_EQ(ws.cranes[1].e_stop_station, "station-b");
   EXPECT_EQ(ws.num_bodies, static_cast<int>(sim.suspension().bodies().size()));
   EXPECT_DOUBLE_EQ(ws.load_tilt_rad, sim.load_tilt_rad());
   const auto buf = Encode(ws);

@@ -113,9 +113,11 @@ void Fill(lcmt_crane_state* m, Values* v, const std::string& name, int index) {
   m->lmi_blocked_mask = v->Int(0, 255);
   m->tandem_ok = static_cast<int8_t>(v->Int(0, 1));
   m->rigging_attached = static_cast<int8_t>(v->Int(0, 4));
-  m->control_state = static_cast<int8_t>(v->Int(0, 2));
+  m->control_state = static_cast<int8_t>(v->Int(0, 5));
+  m->interlock_mask = static_cast<int8_t>(v->Int(0, 15));
   // As long as the name (the largest message has both at kMaxNameChars), at least "station-b".
   m->owner_station = Name("station-b", std::max(9, static_cast<int>(name.size())));
+  m->e_stop_station = m->owner_station;  // longest case: both names at their maximum
 }
 
 void Fill(lcmt_alarm* m, Values* v, int text_chars, int name_chars) {
