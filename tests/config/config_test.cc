@@ -2,56 +2,21 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <fstream>
-#include <regex>
 #include <string>
 
 #include "config/rig_config.h"
+#include "config_test_files.h"
 
 namespace rig::config {
 namespace {
 
+using test::kConfigs;
+using test::PlanError;
+using test::Replace;
+using test::ScenarioError;
+using test::ShippedScenario;
+using test::TempFile;
 using ::testing::HasSubstr;
-
-const std::string kConfigs = std::string(RIG_SOURCE_DIR) + "/configs";
-
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-// Writes `text` next to the shipped configs (so relative scene paths resolve) and removes it.
-class TempFile {
- public:
-  // The running test's name keeps parallel test processes apart.
-  TempFile(const std::string& name, const std::string& text)
-      : path_(kConfigs + "/" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" + name) {
-    std::ofstream(path_) << text;
-  }
-  ~TempFile() { std::remove(path_.c_str()); }
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
-
-std::string Replace(std::string text, const std::string& from, const std::string& to) {
-  const size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
-
-std::string ScenarioError(const std::string& text) {
-  TempFile f("bad_scenario_test.yaml", text);
-  try {
-    LoadScenario(f.path());
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "no error";
-}
 
 TEST(ConfigTest, ShippedScenarioAndPlanLoad) {
   const physics::Scenario s = LoadScenario(kConfigs + "/tailing_lift.yaml");
@@ -64,6 +29,7 @@ TEST(ConfigTest, ShippedScenarioAndPlanLoad) {
   }
   const physics::Plan p = LoadPlan(kConfigs + "/plans/tailing_lift.yaml", s);
   EXPECT_GT(p.steps.size(), 10u);
+  EXPECT_FALSE(LoadPlan(kConfigs + "/plans/tailing_lift_resume_main.yaml", s).steps.empty());
 }
 
 TEST(ConfigTest, EveryShippedSceneLoadsWithItsElementCount) {
@@ -74,27 +40,27 @@ TEST(ConfigTest, EveryShippedSceneLoadsWithItsElementCount) {
 }
 
 TEST(ConfigTest, UnknownKeyNamesFileLineAndKey) {
-  const std::string base = ReadFile(kConfigs + "/tailing_lift.yaml");
+  const std::string base = ShippedScenario();
   const std::string e = ScenarioError(Replace(base, "    mass_kg: 120000.0", "    mass_kg: 120000.0\n    colour: red"));
   EXPECT_THAT(e, HasSubstr("bad_scenario_test.yaml:"));
   EXPECT_THAT(e, HasSubstr("key 'scenario.load.colour': unknown key"));
 }
 
 TEST(ConfigTest, OutOfRangeValueNamesTheAllowedRange) {
-  const std::string base = ReadFile(kConfigs + "/tailing_lift.yaml");
+  const std::string base = ShippedScenario();
   const std::string e = ScenarioError(Replace(base, "max_speed_m_s: 0.15", "max_speed_m_s: -3"));
   EXPECT_THAT(e, HasSubstr("bad_scenario_test.yaml:"));
   EXPECT_THAT(e, HasSubstr("key 'scenario.cranes[0].axes.hoist.max_speed_m_s': value -3 is outside the allowed range"));
 }
 
 TEST(ConfigTest, MissingRequiredKeyIsNamed) {
-  const std::string base = ReadFile(kConfigs + "/tailing_lift.yaml");
+  const std::string base = ShippedScenario();
   const std::string e = ScenarioError(Replace(base, "    diameter_m: 4.5\n", ""));
   EXPECT_THAT(e, HasSubstr("key 'scenario.load.diameter_m': required key is missing"));
 }
 
 TEST(ConfigTest, BadLoadChartIsNamed) {
-  const std::string base = ReadFile(kConfigs + "/tailing_lift.yaml");
+  const std::string base = ShippedScenario();
   const std::string e = ScenarioError(Replace(base, "[[8, 400], [10, 350]", "[[8, 400], [7, 350]"));
   EXPECT_THAT(e, HasSubstr("key 'scenario.cranes[0].load_chart_t': entry 1: radii must increase strictly"));
 }
@@ -119,17 +85,6 @@ TEST(ConfigTest, SceneElementCountBeyondTheGridIsRejected) {
   } catch (const ConfigError& e) {
     EXPECT_THAT(std::string(e.what()), HasSubstr("key 'steel_frame.element_count': value 5000 is outside the allowed range [0, 21]"));
   }
-}
-
-std::string PlanError(const std::string& text) {
-  const physics::Scenario s = LoadScenario(kConfigs + "/tailing_lift.yaml");
-  TempFile f("bad_plan_test.yaml", text);
-  try {
-    LoadPlan(f.path(), s);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "no error";
 }
 
 TEST(ConfigTest, BadPlanStepsAreNamed) {
