@@ -3,6 +3,9 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <stdexcept>
+
+#include "config/scenario_rules.h"
 
 namespace rig::config {
 namespace {
@@ -49,7 +52,75 @@ void ReadLuff(MapReader m, crane::AxisLimits* a) {
   m.Finish();
 }
 
-void ReadCrane(MapReader m, physics::CraneSetup* setup) {
+void ReadLoadChart(MapReader* m, std::vector<crane::LoadChartPoint>* out) {
+  YAML::Node chart = m->Raw("load_chart_t");
+  if (!chart.IsDefined() || !chart.IsSequence() || chart.size() < 2) {
+    m->Fail("load_chart_t", "expected a list of at least 2 [radius_m, capacity_t] pairs");
+  }
+  out->clear();
+  for (size_t i = 0; i < chart.size(); ++i) {
+    if (!chart[i].IsSequence() || chart[i].size() != 2) {
+      m->Fail("load_chart_t", "entry " + std::to_string(i) + " is not a [radius_m, capacity_t] pair");
+    }
+    double r = 0, t = 0;
+    try {
+      r = chart[i][0].as<double>();
+      t = chart[i][1].as<double>();
+    } catch (const YAML::Exception&) {
+      m->Fail("load_chart_t", "entry " + std::to_string(i) + " is not numeric");
+    }
+    if (!(r >= 0 && r < 500) || !(t > 0 && t < 1e5)) {
+      m->Fail("load_chart_t",
+              "entry " + std::to_string(i) + ": radius must be in [0, 500) m and capacity in (0, 1e5) t");
+    }
+    out->push_back({r, t * 1000.0});
+  }
+  CheckLoadChart(*m, *out);
+}
+
+void ReadLmi(MapReader lmi, crane::CraneParams* c) {
+  double warn = c->lmi_warn_fraction * 100, block = c->lmi_block_fraction * 100;
+  lmi.Number("warn_pct", &warn, 10, 200);
+  lmi.Number("block_pct", &block, 10, 200);
+  lmi.Number("tandem_factor", &c->tandem_factor, 1.0, 3.0);
+  if (block < warn) lmi.Fail("block_pct", "must not be below warn_pct");
+  c->lmi_warn_fraction = warn / 100;
+  c->lmi_block_fraction = block / 100;
+  lmi.Finish();
+}
+
+void ReadRigging(MapReader rig, const physics::LoadParams& load, physics::RiggingParams* r) {
+  rig.Vector3("hook_block_size_m", &r->hook_block_size_m, 0.05, 10);
+  rig.Number("spreader_length_m", &r->spreader_length_m, 0, 30);
+  rig.Number("spreader_mass_kg", &r->spreader_mass_kg, 0, 1e5);
+  rig.Number("spreader_section_m", &r->spreader_section_m, 0.05, 5);
+  rig.Number("sling_length_m", &r->sling_length_m, 0.2, 50, true);
+  rig.StringList("lugs", &r->lugs, true);
+  CheckRiggingLugs(rig, r->lugs, load);
+  if (r->spreader_length_m > 0 && r->spreader_mass_kg <= 0) {
+    rig.Fail("spreader_mass_kg", "must be > 0 with a spreader bar");
+  }
+  rig.Finish();
+}
+
+// Travel defaults to 0, the other joints to "auto" (NaN). The axis limits are checked by
+// CheckInitialJoints, for given and resolved values alike.
+void ReadInitial(MapReader* crane_map, std::array<double, crane::kAxisCount>* q) {
+  q->fill(std::numeric_limits<double>::quiet_NaN());
+  (*q)[crane::kTravel] = 0.0;
+  if (!crane_map->Has("initial")) return;
+  MapReader init = crane_map->Map("initial");
+  double slew = (*q)[crane::kSlew], boom = (*q)[crane::kLuff];
+  init.Number("travel_m", &(*q)[crane::kTravel], -kBig, kBig);
+  init.NumberOrAuto("slew_deg", &slew, -360, 360);
+  init.NumberOrAuto("boom_angle_deg", &boom, 0, 90);
+  init.NumberOrAuto("rope_length_m", &(*q)[crane::kHoist], 0, kBig);
+  (*q)[crane::kSlew] = slew * kDeg;
+  (*q)[crane::kLuff] = (90 - boom) * kDeg;  // NaN stays NaN
+  init.Finish();
+}
+
+void ReadCrane(MapReader m, const physics::LoadParams& load, physics::CraneSetup* setup) {
   crane::CraneParams& c = setup->crane;
   m.String("name", &c.name, true);
   ReadGeometry(m.Map("geometry"), &c.geometry);
@@ -61,66 +132,10 @@ void ReadCrane(MapReader m, physics::CraneSetup* setup) {
   axes.Finish();
   m.Number("hook_block_mass_kg", &c.hook_block_mass_kg, 1, 1e5, true);
   m.Number("rope_mass_kg_per_m", &c.rope_mass_kg_per_m, 0.0, 1000, true);
-  YAML::Node chart = m.Raw("load_chart_t");
-  if (!chart.IsDefined() || !chart.IsSequence() || chart.size() < 2) {
-    m.Fail("load_chart_t", "expected a list of at least 2 [radius_m, capacity_t] pairs");
-  }
-  c.load_chart.clear();
-  for (size_t i = 0; i < chart.size(); ++i) {
-    if (!chart[i].IsSequence() || chart[i].size() != 2) {
-      m.Fail("load_chart_t", "entry " + std::to_string(i) + " is not a [radius_m, capacity_t] pair");
-    }
-    double r = 0, t = 0;
-    try {
-      r = chart[i][0].as<double>();
-      t = chart[i][1].as<double>();
-    } catch (const YAML::Exception&) {
-      m.Fail("load_chart_t", "entry " + std::to_string(i) + " is not numeric");
-    }
-    if (!(r >= 0 && r < 500) || !(t > 0 && t < 1e5)) {
-      m.Fail("load_chart_t", "entry " + std::to_string(i) + ": radius must be in [0, 500) m and capacity in (0, 1e5) t");
-    }
-    if (i > 0 && r <= c.load_chart.back().radius_m) {
-      m.Fail("load_chart_t", "entry " + std::to_string(i) + ": radii must increase strictly");
-    }
-    c.load_chart.push_back({r, t * 1000.0});
-  }
-  if (m.Has("lmi")) {
-    MapReader lmi = m.Map("lmi");
-    double warn = c.lmi_warn_fraction * 100, block = c.lmi_block_fraction * 100;
-    lmi.Number("warn_pct", &warn, 10, 200);
-    lmi.Number("block_pct", &block, 10, 200);
-    lmi.Number("tandem_factor", &c.tandem_factor, 1.0, 3.0);
-    if (block < warn) lmi.Fail("block_pct", "must not be below warn_pct");
-    c.lmi_warn_fraction = warn / 100;
-    c.lmi_block_fraction = block / 100;
-    lmi.Finish();
-  }
-  physics::RiggingParams& r = setup->rigging;
-  MapReader rig = m.Map("rigging");
-  rig.Vector3("hook_block_size_m", &r.hook_block_size_m, 0.05, 10);
-  rig.Number("spreader_length_m", &r.spreader_length_m, 0, 30);
-  rig.Number("spreader_mass_kg", &r.spreader_mass_kg, 0, 1e5);
-  rig.Number("spreader_section_m", &r.spreader_section_m, 0.05, 5);
-  rig.Number("sling_length_m", &r.sling_length_m, 0.2, 50, true);
-  rig.StringList("lugs", &r.lugs, true);
-  if (r.lugs.empty() || r.lugs.size() > 2) rig.Fail("lugs", "expected 1 or 2 lug names");
-  if (r.spreader_length_m > 0 && r.spreader_mass_kg <= 0) rig.Fail("spreader_mass_kg", "must be > 0 with a spreader bar");
-  rig.Finish();
-  auto& q = setup->initial_joints;
-  q.fill(std::numeric_limits<double>::quiet_NaN());
-  q[crane::kTravel] = 0.0;
-  if (m.Has("initial")) {
-    MapReader init = m.Map("initial");
-    double slew = q[crane::kSlew], boom = q[crane::kLuff];
-    init.Number("travel_m", &q[crane::kTravel], c.axes[crane::kTravel].min, c.axes[crane::kTravel].max);
-    init.NumberOrAuto("slew_deg", &slew, -360, 360);
-    init.NumberOrAuto("boom_angle_deg", &boom, 0, 90);
-    init.NumberOrAuto("rope_length_m", &q[crane::kHoist], c.axes[crane::kHoist].min, c.axes[crane::kHoist].max);
-    q[crane::kSlew] = slew * kDeg;
-    q[crane::kLuff] = (90 - boom) * kDeg;  // NaN stays NaN
-    init.Finish();
-  }
+  ReadLoadChart(&m, &c.load_chart);
+  if (m.Has("lmi")) ReadLmi(m.Map("lmi"), &c);
+  ReadRigging(m.Map("rigging"), load, &setup->rigging);
+  ReadInitial(&m, &setup->initial_joints);
   m.Finish();
 }
 
@@ -128,6 +143,84 @@ void ReadBox(MapReader m, physics::BoxSite* box) {
   m.Vector3("center_m", &box->center_m, -kBig, kBig, true);
   m.Vector3("size_m", &box->size_m, 0.01, 1000, true);
   m.Finish();
+}
+
+void ReadSim(MapReader sim, physics::SimParams* p) {
+  sim.Number("dt_s", &p->dt_s, 1e-5, 0.02);
+  sim.Number("gravity_m_s2", &p->gravity_m_s2, 0, 20);
+  sim.Integer("rope_pieces", &p->rope_pieces, 1, 100);
+  sim.Number("erp", &p->erp, 0, 1);
+  sim.Number("cfm", &p->cfm, 0, 1);
+  sim.Number("contact_mu", &p->contact_mu, 0, 10);
+  sim.Number("contact_erp", &p->contact_erp, 0, 1);
+  sim.Number("contact_cfm", &p->contact_cfm, 0, 1);
+  sim.Integer("max_contacts_per_pair", &p->max_contacts_per_pair, 1, 16);
+  sim.Number("guard_joint_error_m", &p->guard_joint_error_m, 1e-4, 10);
+  sim.Number("rope_damping_n_s_m", &p->rope_damping_n_s_m, 0, 1e5);
+  sim.Finish();
+}
+
+void ReadWind(MapReader w, physics::WindParams* p) {
+  double dir = 0;
+  w.Number("speed_m_s", &p->speed_m_s, 0, 60);
+  w.Number("direction_deg", &dir, -360, 360);
+  w.Number("air_density_kg_m3", &p->air_density_kg_m3, 0.5, 2);
+  p->direction_rad = dir * kDeg;
+  w.Finish();
+}
+
+void ReadLoad(MapReader l, physics::LoadParams* p) {
+  double heading = 0, tilt = 0;
+  l.String("name", &p->name);
+  l.Number("mass_kg", &p->mass_kg, 1, 1e7, true);
+  l.Number("length_m", &p->length_m, 0.1, 200, true);
+  l.Number("diameter_m", &p->diameter_m, 0.05, 50, true);
+  l.Vector3("cog_m", &p->cog_load_m, -100, 100);
+  CheckCentreOfMass(l, *p);
+  l.Vector3("position_m", &p->initial_position_m, -kBig, kBig, true);
+  l.Number("heading_deg", &heading, -360, 360);
+  l.Number("tilt_deg", &tilt, -90, 90);
+  l.Number("drag_coefficient", &p->drag_coefficient, 0, 5);
+  p->initial_heading_rad = heading * kDeg;
+  p->initial_tilt_rad = tilt * kDeg;
+  const std::vector<MapReader> lugs = l.MapList("lugs", true);
+  for (MapReader lug : lugs) {
+    physics::Lug item;
+    lug.String("name", &item.name, true);
+    lug.Vector3("position_m", &item.position_load_m, -100, 100, true);
+    lug.Finish();
+    p->lugs.push_back(item);
+  }
+  CheckLoadLugs(lugs, *p);
+  l.Finish();
+}
+
+// The scene path relative to the scenario file, checked to be a readable file.
+std::string ReadScenePath(MapReader* m, const std::string& scenario_path) {
+  std::string scene;
+  m->String("scene", &scene);
+  if (scene.empty()) return scene;
+  namespace fs = std::filesystem;
+  fs::path full = scene;
+  if (full.is_relative()) full = fs::path(scenario_path).parent_path() / full;
+  std::string normal = full.lexically_normal().string();
+  const std::string reason = UnreadableFileReason(normal);
+  if (!reason.empty()) m->Fail("scene", "scene file '" + normal + "' is not a readable file (" + reason + ")");
+  return normal;
+}
+
+// Fills the "auto" initial joints of one crane, so that a crane that cannot reach its lugs is
+// named with its line. physics::ResolveInitialJoints treats every crane on its own; it is given
+// a copy of the scenario with only this crane.
+void ResolveCraneJoints(const MapReader& crane_map, const physics::Scenario& s, physics::CraneSetup* setup) {
+  physics::Scenario one = s;
+  one.cranes = {*setup};
+  try {
+    physics::ResolveInitialJoints(&one);
+  } catch (const std::invalid_argument& e) {
+    crane_map.Fail("initial", std::string(e.what()) + "; the 'auto' initial joints cannot be resolved");
+  }
+  *setup = one.cranes.front();
 }
 
 }  // namespace
@@ -150,12 +243,9 @@ physics::SteelFrameParams LoadSteelFrame(const std::string& path) {
     s.Number("width_m", &section->width_m, 0.05, 3);
     s.Finish();
   }
-  f.Integer("element_count", &p.element_count, 0, 10000000);
-  const int capacity = physics::SteelFrameCapacity(p);
-  if (p.element_count > capacity) {
-    f.Fail("element_count", "value " + std::to_string(p.element_count) + " is outside the allowed range [0, " +
-                                std::to_string(capacity) + "] for this grid");
-  }
+  // Any int here; the limit of a scene is CheckSceneSize's rule.
+  f.Integer("element_count", &p.element_count, 0, std::numeric_limits<int>::max());
+  CheckSceneSize(f, p);
   f.Finish();
   root.Finish();
   return p;
@@ -167,80 +257,30 @@ physics::Scenario LoadScenario(const std::string& path) {
   physics::Scenario s;
   s.source_file = path;
   m.String("name", &s.name);
-  m.String("scene", &s.scene_file);
-  if (m.Has("sim")) {
-    MapReader sim = m.Map("sim");
-    sim.Number("dt_s", &s.sim.dt_s, 1e-5, 0.02);
-    sim.Number("gravity_m_s2", &s.sim.gravity_m_s2, 0, 20);
-    sim.Integer("rope_pieces", &s.sim.rope_pieces, 1, 100);
-    sim.Number("erp", &s.sim.erp, 0, 1);
-    sim.Number("cfm", &s.sim.cfm, 0, 1);
-    sim.Number("contact_mu", &s.sim.contact_mu, 0, 10);
-    sim.Number("contact_erp", &s.sim.contact_erp, 0, 1);
-    sim.Number("contact_cfm", &s.sim.contact_cfm, 0, 1);
-    sim.Integer("max_contacts_per_pair", &s.sim.max_contacts_per_pair, 1, 16);
-    sim.Number("guard_joint_error_m", &s.sim.guard_joint_error_m, 1e-4, 10);
-    sim.Number("rope_damping_n_s_m", &s.sim.rope_damping_n_s_m, 0, 1e5);
-    sim.Finish();
-  }
-  if (m.Has("wind")) {
-    MapReader w = m.Map("wind");
-    double dir = 0;
-    w.Number("speed_m_s", &s.wind.speed_m_s, 0, 60);
-    w.Number("direction_deg", &dir, -360, 360);
-    w.Number("air_density_kg_m3", &s.wind.air_density_kg_m3, 0.5, 2);
-    s.wind.direction_rad = dir * kDeg;
-    w.Finish();
-  }
-  {
-    MapReader l = m.Map("load");
-    physics::LoadParams& p = s.load;
-    double heading = 0, tilt = 0;
-    l.String("name", &p.name);
-    l.Number("mass_kg", &p.mass_kg, 1, 1e7, true);
-    l.Number("length_m", &p.length_m, 0.1, 200, true);
-    l.Number("diameter_m", &p.diameter_m, 0.05, 50, true);
-    l.Vector3("cog_m", &p.cog_load_m, -100, 100);
-    l.Vector3("position_m", &p.initial_position_m, -kBig, kBig, true);
-    l.Number("heading_deg", &heading, -360, 360);
-    l.Number("tilt_deg", &tilt, -90, 90);
-    l.Number("drag_coefficient", &p.drag_coefficient, 0, 5);
-    p.initial_heading_rad = heading * kDeg;
-    p.initial_tilt_rad = tilt * kDeg;
-    for (MapReader lug : l.MapList("lugs", true)) {
-      physics::Lug item;
-      lug.String("name", &item.name, true);
-      lug.Vector3("position_m", &item.position_load_m, -100, 100, true);
-      lug.Finish();
-      p.lugs.push_back(item);
-    }
-    l.Finish();
-  }
-  for (MapReader box : m.MapList("saddles")) {
+  s.scene_file = ReadScenePath(&m, path);
+  if (m.Has("sim")) ReadSim(m.Map("sim"), &s.sim);
+  if (m.Has("wind")) ReadWind(m.Map("wind"), &s.wind);
+  ReadLoad(m.Map("load"), &s.load);
+  for (const MapReader& box : m.MapList("saddles")) {
     s.saddles.emplace_back();
     ReadBox(box, &s.saddles.back());
   }
   ReadBox(m.Map("foundation"), &s.foundation);
-  std::vector<MapReader> cranes = m.MapList("cranes", true);
+  const std::vector<MapReader> cranes = m.MapList("cranes", true);
   if (cranes.empty() || cranes.size() > 2) m.Fail("cranes", "expected 1 or 2 cranes");
-  for (MapReader& c : cranes) {
+  for (const MapReader& c : cranes) {
     s.cranes.emplace_back();
-    ReadCrane(c, &s.cranes.back());
+    ReadCrane(c, s.load, &s.cranes.back());
   }
+  CheckCraneNames(cranes, s.cranes);
   m.Finish();
   root.Finish();
 
-  if (!s.scene_file.empty()) {
-    namespace fs = std::filesystem;
-    fs::path scene = s.scene_file;
-    if (scene.is_relative()) scene = fs::path(path).parent_path() / scene;
-    s.scene_file = scene.lexically_normal().string();
-    s.steel = physics::GenerateSteelFrame(LoadSteelFrame(s.scene_file));
-  }
-  try {
-    physics::ResolveInitialJoints(&s);
-  } catch (const std::invalid_argument& e) {
-    throw ConfigError(path + ": key 'scenario.cranes': " + e.what());
+  if (!s.scene_file.empty()) s.steel = physics::GenerateSteelFrame(LoadSteelFrame(s.scene_file));
+  for (size_t i = 0; i < cranes.size(); ++i) {
+    CheckInitialJoints(cranes[i], s.cranes[i]);  // the values given in the file
+    ResolveCraneJoints(cranes[i], s, &s.cranes[i]);
+    CheckInitialJoints(cranes[i], s.cranes[i]);  // and those resolved from "auto"
   }
   return s;
 }

@@ -1,7 +1,11 @@
 #include "config/yaml_reader.h"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
 #include <sstream>
+#include <utility>
 
 namespace rig::config {
 namespace {
@@ -13,21 +17,38 @@ std::string Where(const std::string& file, const YAML::Node& node) {
   return s.str();
 }
 
-std::string FormatNumber(double v) {
+}  // namespace
+
+std::string FormatNumber(double value) {
   std::ostringstream s;
-  s << v;
+  s << value;
   return s.str();
 }
 
-}  // namespace
+std::string UnreadableFileReason(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::file_status status = fs::status(path, error);
+  if (status.type() == fs::file_type::not_found) return "it does not exist";
+  if (error) return error.message();
+  if (status.type() == fs::file_type::directory) return "it is a directory";
+  // Checked before opening: a FIFO or a device would block or never end.
+  if (status.type() != fs::file_type::regular) return "it is not a regular file";
+  if (!std::ifstream(path).is_open()) return "it cannot be opened for reading";
+  return "";
+}
 
 YAML::Node LoadYamlFile(const std::string& path) {
+  const std::string reason = UnreadableFileReason(path);
+  if (!reason.empty()) throw ConfigError(path + ": cannot open the file: not a readable file (" + reason + ")");
   try {
     return YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
     throw ConfigError(path + ": cannot open the file");
   } catch (const YAML::Exception& e) {
     throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  } catch (const std::exception& e) {  // a read error of the stream (std::ios_base::failure)
+    throw ConfigError(path + ": cannot read the file: " + e.what());
   }
 }
 
@@ -36,6 +57,30 @@ MapReader::MapReader(const YAML::Node& node, std::string file, std::string path)
   if (!node_.IsMap()) {
     throw ConfigError(Where(file_, node_) + ": key '" + path_ + "': expected a map of keys");
   }
+  CheckUniqueKeys();
+}
+
+// Checked here rather than by one walk over the whole document after loading, so that every map
+// read through a MapReader is covered whatever its source (a file or a string) and the error
+// carries the key path.
+void MapReader::CheckUniqueKeys() const {
+  std::map<std::string, YAML::Mark> first;
+  for (const auto& kv : node_) {
+    if (!kv.first.IsScalar()) continue;  // a complex key is refused by Finish() as unknown
+    const YAML::Mark mark = kv.first.Mark();
+    const auto [it, fresh] = first.emplace(kv.first.Scalar(), mark);
+    if (fresh) continue;
+    const auto at = [](const YAML::Mark& m) {
+      return "line " + std::to_string(m.line + 1) + " column " + std::to_string(m.column + 1);
+    };
+    throw ConfigError(Where(file_, kv.first) + ": key '" + KeyPath(kv.first.Scalar()) + "': duplicate key: given at " +
+                      at(it->second) + " and again at " + at(mark) + "; a key may appear only once in a map");
+  }
+}
+
+int MapReader::KeyLine(const std::string& key) const {
+  const YAML::Node child = node_[key];
+  return (child.IsDefined() ? child : node_).Mark().line + 1;
 }
 
 std::string MapReader::KeyPath(const std::string& key) const {

@@ -35,6 +35,11 @@ struct SteelFrameParams {
   int element_count = 0;          // members erected so far; 0 = the whole frame
 };
 
+// The most members one scene may hold. The shipped stress scene has 26,820; every member costs
+// an ODE geom, a broad-phase entry and a render instance (10 million members took 5.6 GB), so a
+// scene file asking for more is refused by libs/config before anything is generated.
+constexpr int kMaxSteelFrameMembers = 200000;
+
 // Members of the frame in erection order: storey by storey, each storey's columns, then its
 // beams along x, then along y. Stops after element_count members (a partly built frame).
 // Throws std::invalid_argument if the grid holds fewer than element_count members or any
