@@ -44,6 +44,7 @@ enable_testing()
 add_subdirectory(lcmtypes)
 add_subdirectory(libs)
 add_subdirectory(physics-proc)
+add_subdirectory(instructor-console)
 add_subdirectory(bench)
 add_subdirectory(tests)
 

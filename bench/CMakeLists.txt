@@ -13,3 +13,12 @@ target_compile_definitions(rig_step_bench PRIVATE RIG_SOURCE_DIR="${PROJECT_SOUR
 # as its baseline; run by bench/latency_bench.sh in a private network namespace.
 add_executable(latency_probe latency_probe.cc)
 target_link_libraries(latency_probe PRIVATE rig_transport lcmtypes)
+
+# Cost of signing and verifying messages (libsodium), next to plain encoding and decoding.
+add_executable(signing_bench signing_bench.cc)
+target_link_libraries(signing_bench PRIVATE physics_proc_lib rig_transport benchmark::benchmark)
+target_compile_definitions(signing_bench PRIVATE RIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# world_state publish -> receive latency, plain and signed in one run (private namespace).
+add_executable(signed_latency signed_latency.cc)
+target_link_libraries(signed_latency PRIVATE physics_proc_lib rig_transport)
+target_compile_definitions(signed_latency PRIVATE RIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

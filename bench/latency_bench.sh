@@ -28,7 +28,7 @@ if [[ "${LATENCY_BENCH_INNER:-}" != "1" ]]; then
   gui=()  # a fresh build folder needs no GUI; an existing one keeps its setting
   [[ -f "$build_dir/CMakeCache.txt" ]] || gui=(-DRIG_BUILD_GUI=OFF)
   cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "${gui[@]}" >/dev/null
-  cmake --build "$build_dir" -j"${JOBS:-2}" --target physics-proc latency_probe
+  cmake --build "$build_dir" -j"${JOBS:-2}" --target physics-proc latency_probe rig-keys
   echo "machine: nproc $(nproc), $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), load $(cut -d' ' -f1-3 /proc/loadavg)" \
     | tee "$out_dir/latency_machine.txt"
   LATENCY_BENCH_INNER=1 exec timeout --kill-after=5 600 tools/netns/run_private.sh bash "$0" "$@"
@@ -40,13 +40,16 @@ url="udpm://239.255.76.67:7667?ttl=0"
 nice_level="${NICE:-$([[ $(id -u) -eq 0 ]] && echo -10 || echo 0)}"
 build_dir="$(cd "$build_dir" && pwd)"
 physics_pid=""
-trap '[[ -n "$physics_pid" ]] && kill -INT "$physics_pid" 2>/dev/null; wait' EXIT
+keys="$(mktemp -d /tmp/crane-rig-keys-XXXXXX)"  # a fresh signed session, outside the repository
+trap '[[ -n "$physics_pid" ]] && kill -INT "$physics_pid" 2>/dev/null; wait; rm -rf "$keys"' EXIT
+"$build_dir/libs/transport/tools/rig-keys" new-session --out "$keys" --lcm-url "$url" >/dev/null
 nice -n "$nice_level" "$build_dir/physics-proc/physics-proc" --scenario configs/tailing_lift.yaml --lcm-url "$url" --time-scale 1 \
-  --duration-s 590 --summary "$out_dir/latency_physics.json" --station bench-physics \
+  --duration-s 590 --summary "$out_dir/latency_physics.json" --roster "$keys/roster.yaml" --key "$keys/physics.key" \
   >"$out_dir/latency_physics.log" 2>&1 &
 physics_pid=$!
 sleep 1
-nice -n "$nice_level" "$build_dir/bench/latency_probe" --lcm-url "$url" --samples "$samples" --pings "${PINGS:-1000}" \
+nice -n "$nice_level" "$build_dir/bench/latency_probe" --roster "$keys/roster.yaml" --key "$keys/station-a.key" \
+  --lcm-url "$url" --samples "$samples" --pings "${PINGS:-1000}" \
   --raw "$out_dir/latency_raw.csv" --timeout-s 560 | tee "$out_dir/latency.json"
 kill -INT "$physics_pid"
 wait "$physics_pid" || true

@@ -2,13 +2,14 @@
 // LCM round trip measured in the same run as the baseline. Run by bench/latency_bench.sh inside a
 // private network namespace (never on a real interface).
 //
-//   latency_probe [--lcm-url URL] [--samples N] [--pings N] [--crane INDEX] [--station NAME]
-//                 [--timeout-s S] [--raw FILE.csv]
+//   latency_probe --roster ROSTER --key STATION.key [--lcm-url URL] [--samples N] [--pings N]
+//                 [--crane INDEX] [--timeout-s S] [--raw FILE.csv]
+//     --roster, --key  the session and the operator key the probe drives with (its station id;
+//                 the crane must be that operator's); commands are signed, states verified
 //     --lcm-url   default udpm://239.255.76.67:7667?ttl=0 (ttl > 1 refused)
 //     --samples   input edges to time (default 100: half stick-on, half stick-off)
 //     --pings     raw LCM round trips (default 1000)
 //     --crane     crane to drive (default 0, main); it must be free: no console may own it
-//     --station   station_id of the probe's commands (default bench-probe)
 //     --timeout-s give up after S s wall (default 240)
 //     --raw       every sample as CSV: kind,latency_us
 //
@@ -41,6 +42,7 @@
 #include "crane_msgs/lcmt_operator_command.hpp"
 #include "crane_msgs/lcmt_world_state.hpp"
 #include "transport/channels.h"
+#include "transport/publisher.h"
 #include "transport/subscriber.h"
 
 namespace {
@@ -62,7 +64,7 @@ struct Flags {
   int samples = 100;
   int pings = 1000;
   int crane = 0;
-  std::string station = "bench-probe";
+  std::string roster_file, key_file;
   double timeout_s = 240.0;
   std::string raw_file;
 };
@@ -102,13 +104,18 @@ bool ParseFlags(int argc, char** argv, Flags* f) {
     else if (a == "--samples") f->samples = std::atoi(v);
     else if (a == "--pings") f->pings = std::atoi(v);
     else if (a == "--crane") f->crane = std::atoi(v);
-    else if (a == "--station") f->station = v;
+    else if (a == "--roster") f->roster_file = v;
+    else if (a == "--key") f->key_file = v;
     else if (a == "--timeout-s") f->timeout_s = std::atof(v);
     else if (a == "--raw") f->raw_file = v;
     else {
       std::fprintf(stderr, "latency_probe: unknown argument '%s'\n", a.c_str());
       return false;
     }
+  }
+  if (f->roster_file.empty() || f->key_file.empty()) {
+    std::fprintf(stderr, "latency_probe: --roster and --key are required (physics verifies every command)\n");
+    return false;
   }
   if (f->samples < 2 || f->samples > 100000 || f->pings < 1 || f->pings > 1000000 || f->crane < 0 ||
       f->crane > 7 || !(f->timeout_s > 0)) {
@@ -156,7 +163,13 @@ int main(int argc, char** argv) {
   }
 
   // 2. Input -> world_state.
-  rig::transport::SafeSubscriber subscriber(&lcm);
+  const rig::transport::SessionIdentity identity =
+      rig::transport::LoadSessionIdentity(flags.roster_file, flags.key_file);
+  const std::string station = identity.key.id;
+  rig::transport::SafeSubscriberOptions subscriber_options = rig::transport::DefaultSafeSubscriberOptions();
+  subscriber_options.verifier = std::make_shared<rig::transport::Verifier>(*identity.roster);
+  rig::transport::SafeSubscriber subscriber(&lcm, subscriber_options);
+  rig::transport::Publisher publisher(&lcm, std::make_unique<rig::transport::Signer>(*identity.roster, identity.key));
   struct Latest {
     bool have = false;
     double rope_rate = 0.0;
@@ -179,7 +192,7 @@ int main(int argc, char** argv) {
         }
       });
   crane_msgs::lcmt_operator_command cmd{};
-  cmd.station_id = flags.station;
+  cmd.station_id = station;
   cmd.crane_index = static_cast<int8_t>(flags.crane);
   cmd.claim = 1;
   cmd.dead_man = 1;
@@ -189,7 +202,7 @@ int main(int argc, char** argv) {
     cmd.hoist_up = hoist;
     cmd.utime = WallUs();
     cmd.sequence = sequence++;
-    lcm.publish(rig::transport::kOperatorCommandChannel, &cmd);
+    publisher.Publish(rig::transport::kOperatorCommandChannel, cmd);
     next_send_us = NowUs() + 20000;  // 50 Hz
   };
   // Keeps the 50 Hz stream going and handles traffic until `done` or the deadline.
@@ -203,7 +216,7 @@ int main(int argc, char** argv) {
     return true;
   };
   send(0.0f);
-  if (!pump_until([&] { return latest.have && latest.control_state == 0 && latest.owner == flags.station; }, 20.0)) {
+  if (!pump_until([&] { return latest.have && latest.control_state == 0 && latest.owner == station; }, 20.0)) {
     std::fprintf(stderr, "latency_probe: could not claim and arm crane %d (world state %s, owner '%s')\n", flags.crane,
                  latest.have ? "seen" : "never seen", latest.owner.c_str());
     return 1;

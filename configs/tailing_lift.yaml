@@ -14,6 +14,11 @@ scenario:
     # k = erp / (cfm dt), c = (1 - erp) / cfm.
     contact_erp: 0.02
     contact_cfm: 2.0e-7
+  # Control safety of the session (defaults shown): one e-stop holds both cranes while they share
+  # the vessel; a crane's rigging is released only while its slings carry at most 5 % of the
+  # vessel's weight; the LMI blocks load-raising motions of a crane that breaks the tandem rule
+  # (tandem_factor x hook load over its chart) while both carry the vessel.
+  safety: {e_stop_holds_shared_load: true, release_max_load_share: 0.05, tandem_block: true}
   wind:
     speed_m_s: 0.0
     direction_deg: 90.0

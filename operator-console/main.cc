@@ -27,7 +27,7 @@ void OnSignal(int) { g_stop.store(true); }
 
 int main(int argc, char** argv) {
   using namespace rig::console;
-  ConsoleOptions options;
+  ConsoleOptions options;  // station_id is filled from the key below
   std::string error;
   if (!ParseOptions(argc, argv, &options, &error)) {
     std::fprintf(stderr, "operator-console: %s\n%s", error.c_str(), UsageText());
@@ -65,9 +65,29 @@ int main(int argc, char** argv) {
     return kExitBadFile;
   }
 
+  rig::transport::SessionIdentity identity;
+  try {
+    identity = rig::transport::LoadSessionIdentity(options.roster_file, options.key_file);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "operator-console: %s\n", e.what());
+    return kExitBadFile;
+  }
+  const rig::transport::RosterMember* me = identity.roster->Find(identity.key.id);
+  if (!options.station_id.empty() && options.station_id != identity.key.id) {
+    std::fprintf(stderr, "operator-console: --station %s is not the key's id '%s'\n", options.station_id.c_str(),
+                 identity.key.id.c_str());
+    return kExitBadArguments;
+  }
+  options.station_id = identity.key.id;
+  if (me->role != rig::transport::Role::kOperator || me->crane != options.crane_name) {
+    std::fprintf(stderr, "operator-console: the roster does not let '%s' drive the %s crane (%s%s%s)\n",
+                 me->id.c_str(), options.crane_name.c_str(), rig::transport::RoleName(me->role),
+                 me->crane.empty() ? "" : " of ", me->crane.c_str());
+    return kExitBadArguments;
+  }
   std::string url;
   try {
-    url = rig::transport::ResolveLcmUrl(options.lcm_url);
+    url = rig::transport::ResolveLcmUrl(options.lcm_url.empty() ? identity.roster->lcm_url : options.lcm_url);
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "operator-console: %s\n", e.what());
     return kExitBadArguments;
@@ -101,18 +121,22 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   const bool have_scenario = !options.scenario_file.empty();
-  ConsoleApp app(options, &lcm, window.get(), have_scenario ? &scenario : nullptr, scripted ? &plan : nullptr);
+  ConsoleApp app(options, &lcm, window.get(), have_scenario ? &scenario : nullptr, scripted ? &plan : nullptr,
+                 ConsoleAppSettings(), &identity);
   const RunResult result = app.Run(&g_stop);
 
   std::fprintf(stderr, "operator-console: %s; received:\n%s\n", result.reason.c_str(),
                app.subscriber().Summary().c_str());
+  int exit_code = result.exit_code;
   if (!options.summary_file.empty() && !WriteSummary(options.summary_file, result.summary, &error)) {
     std::fprintf(stderr, "operator-console: %s\n", error.c_str());
+    if (exit_code == kExitOk) exit_code = kExitBadFile;  // a lost record is not "done"
   }
   if (window != nullptr && !options.screenshot_file.empty()) {
     if (!window->WriteScreenshot(&error)) {
       std::fprintf(stderr, "operator-console: screenshot: %s\n", error.c_str());
+      if (exit_code == kExitOk) exit_code = kExitBadFile;
     }
   }
-  return result.exit_code;
+  return exit_code;
 }

@@ -20,6 +20,8 @@ const char* LinkVerdictName(LinkVerdict verdict) {
     case LinkVerdict::kIgnoredUnclaimed: return "unclaimed";
     case LinkVerdict::kIgnoredStale: return "stale-sequence";
     case LinkVerdict::kRejectedBadCrane: return "bad-crane";
+    case LinkVerdict::kRejectedWrongCrane: return "wrong-crane";
+    case LinkVerdict::kRejectedIdentity: return "identity";
   }
   return "?";
 }
@@ -43,38 +45,45 @@ void CraneLinks::Event(int crane, std::string text, bool alarm, int8_t code) {
   events_.push_back({crane, std::move(text), alarm, code});
 }
 
-LinkVerdict CraneLinks::OnCommand(const crane_msgs::lcmt_operator_command& cmd, int64_t now_us) {
+LinkVerdict CraneLinks::OnCommand(const crane_msgs::lcmt_operator_command& cmd, const Station& signer,
+                                  int64_t now_us, double sim_s) {
   auto reject = [&](LinkVerdict v) {
     ++rejected_[v];
     return v;
   };
+  if (cmd.station_id != signer.id || !signer.operates) return reject(LinkVerdict::kRejectedIdentity);
   if (cmd.crane_index < 0 || cmd.crane_index >= static_cast<int>(cranes_.size())) {
     return reject(LinkVerdict::kRejectedBadCrane);
   }
-  const int index = cmd.crane_index;
-  Crane& c = cranes_[index];
-  if (c.owner.empty()) {
-    if (!cmd.claim || cmd.release_claim) return reject(LinkVerdict::kIgnoredUnclaimed);
-  } else if (c.owner != cmd.station_id) {
-    return reject(LinkVerdict::kRejectedNotOwner);
-  }
-  // Sequence numbers are per station; a restarted console starts a new sequence, which is why
-  // a station's record is forgotten when its link is lost or it releases (see Tick).
+  // The sequence high-water mark is kept per station for the whole session: a message from
+  // before a release or a link loss can never be played back (a restarted console starts its
+  // sequence at the wall clock, above everything it sent before).
   auto seq = last_sequence_.find(cmd.station_id);
   if (seq != last_sequence_.end() && cmd.sequence <= seq->second) return reject(LinkVerdict::kIgnoredStale);
   last_sequence_[cmd.station_id] = cmd.sequence;
 
-  if (c.owner.empty()) ClaimBy(index, cmd.station_id);
+  const int index = cmd.crane_index;
+  Crane& c = cranes_[index];
+  // E-stop first: it counts from every operator, for any crane, owner or not.
+  const bool reset = ApplyEStopBits(index, cmd, signer, now_us);
+  if (signer.crane != index) return reject(LinkVerdict::kRejectedWrongCrane);
+  if (c.owner.empty()) {
+    if (!cmd.claim || cmd.release_claim) return reject(LinkVerdict::kIgnoredUnclaimed);
+    ClaimBy(index, cmd.station_id);
+  } else if (c.owner != cmd.station_id) {
+    return reject(LinkVerdict::kRejectedNotOwner);
+  }
   c.last_command_us = now_us;
-  const bool reset = ApplyEStop(index, cmd);  // an e-stop in the releasing message still latches
-  if (cmd.release_claim) {
+  c.last_command_sim_s = sim_s;
+  if (cmd.release_claim || !cmd.claim) {  // an owner that no longer claims has let go
     ReleaseClaim(index, cmd.station_id);
     return LinkVerdict::kAccepted;
   }
   ApplySticks(index, cmd, !reset);
-  // Rigging requests act on their rising edge and only from an armed owner.
-  if (c.armed && cmd.rigging_tie && !c.prev_tie) c.drive.tie_requested = true;
-  if (c.armed && cmd.rigging_release && !c.prev_release) c.drive.release_requested = true;
+  // Rigging requests act on their rising edge, only from an armed owner holding the dead-man.
+  const bool hands_on = c.armed && cmd.dead_man;
+  if (hands_on && cmd.rigging_tie && !c.prev_tie) c.drive.tie_requested = true;
+  if (hands_on && cmd.rigging_release && !c.prev_release) c.drive.release_requested = true;
   c.prev_tie = cmd.rigging_tie;
   c.prev_release = cmd.rigging_release;
   UpdateState(index);
@@ -87,7 +96,7 @@ void CraneLinks::ClaimBy(int index, const std::string& station) {
   c.armed = false;
   c.link_lost = false;
   c.prev_dead_man = false;
-  c.prev_tie = c.prev_release = c.prev_reset = false;
+  c.prev_tie = c.prev_release = false;
   c.drive.interlock_mask = kAllAxesInterlocked;
   Event(index, station + " claimed " + names_[index], false, 9);
 }
@@ -99,31 +108,77 @@ void CraneLinks::ReleaseClaim(int index, const std::string& station) {
   c.armed = false;
   c.drive.sticks = {};
   c.drive.interlock_mask = kAllAxesInterlocked;
-  last_sequence_.erase(station);
   UpdateState(index);
 }
 
-bool CraneLinks::ApplyEStop(int index, const crane_msgs::lcmt_operator_command& cmd) {
+void CraneLinks::Latch(int index, const std::string& by, int64_t now_us) {
+  Crane& c = cranes_[index];
+  if (!c.drive.e_stop) {
+    Event(index, "e-stop on " + names_[index] + " from " + by, true, 6);
+    c.drive.e_stop_station = by;
+    c.e_stop_received_us = now_us;
+  }
+  c.drive.e_stop = true;
+  c.armed = false;
+  c.drive.sticks = {};
+  c.drive.interlock_mask = kAllAxesInterlocked;
+  UpdateState(index);
+}
+
+void CraneLinks::Clear(int index, const std::string& by) {
+  Crane& c = cranes_[index];
+  Event(index, "e-stop on " + names_[index] + " (by " + c.drive.e_stop_station + ") reset by " + by, false, 9);
+  c.drive.e_stop = false;
+  c.drive.e_stop_station.clear();
+  c.e_stop_received_us = 0;
+  c.armed = false;  // the owner re-arms at neutral with the dead-man held, in a later message
+  UpdateState(index);
+}
+
+void CraneLinks::EStop(int crane, const Station& by, int64_t now_us) {
+  const bool every = crane < 0 || (shared_load_ && settings_.e_stop_holds_shared_load);
+  for (int i = 0; i < static_cast<int>(cranes_.size()); ++i) {
+    if (every || i == crane) Latch(i, by.id, now_us);
+  }
+}
+
+bool CraneLinks::Reset(int crane, const Station& by) {
+  bool refused = false, cleared = false;
+  for (int i = 0; i < static_cast<int>(cranes_.size()); ++i) {
+    Crane& c = cranes_[i];
+    if (!c.drive.e_stop) continue;
+    // A press is reset by whoever pressed it (every latch it made) or by the instructor.
+    const bool pressed_by_them = c.drive.e_stop_station == by.id;
+    const bool addressed = crane < 0 || i == crane || pressed_by_them;
+    if (!addressed) continue;
+    if (by.instructor || pressed_by_them) {
+      Clear(i, by.id);
+      cleared = true;
+    } else {
+      refused = true;
+      Event(i, "e-stop reset by " + by.id + " refused: only " + c.drive.e_stop_station +
+                   " or the instructor may reset the e-stop on " + names_[i],
+            true, 6);
+    }
+  }
+  return cleared || !refused;
+}
+
+bool CraneLinks::ApplyEStopBits(int index, const crane_msgs::lcmt_operator_command& cmd, const Station& signer,
+                                int64_t now_us) {
   Crane& c = cranes_[index];
   const bool reset_edge = cmd.e_stop_reset && !c.prev_reset;
   c.prev_reset = cmd.e_stop_reset;
   if (cmd.e_stop) {
-    if (!c.drive.e_stop) {
-      Event(index, "e-stop on " + names_[index] + " from " + cmd.station_id, true, 6);
-      c.drive.e_stop_station = cmd.station_id;
-    }
-    c.drive.e_stop = true;
-    c.armed = false;
-    c.drive.interlock_mask = kAllAxesInterlocked;
-  } else if (reset_edge && c.drive.e_stop) {
-    Event(index, "e-stop on " + names_[index] + " (by " + c.drive.e_stop_station + ") reset by " + cmd.station_id,
-          false, 9);
-    c.drive.e_stop = false;
-    c.drive.e_stop_station.clear();
-    c.armed = false;  // re-arm at neutral with the dead-man held, in a later message
-    return true;
+    EStop(index, signer, now_us);
+    return false;
   }
-  return false;
+  if (!reset_edge) return false;
+  bool latched = false;
+  for (const Crane& other : cranes_) latched = latched || other.drive.e_stop;
+  if (!latched) return false;
+  Reset(index, signer);
+  return true;
 }
 
 void CraneLinks::ApplySticks(int index, const crane_msgs::lcmt_operator_command& cmd, bool may_arm) {
@@ -142,11 +197,17 @@ void CraneLinks::ApplySticks(int index, const crane_msgs::lcmt_operator_command&
   std::array<double, crane::kAxisCount> out{};
   for (int axis = 0; axis < crane::kAxisCount; ++axis) {
     const uint8_t bit = static_cast<uint8_t>(1u << axis);
+    const bool at_neutral = std::abs(sticks[axis]) < band;
     // An axis is freed only by its stick at neutral while the dead-man is held: a stick parked
     // at neutral and deflected again before the dead-man is gripped stays interlocked.
-    if (cmd.dead_man && std::abs(sticks[axis]) < band) c.drive.interlock_mask &= static_cast<uint8_t>(~bit);
-    const bool moves = c.armed && cmd.dead_man && (c.drive.interlock_mask & bit) == 0;
-    out[axis] = moves ? sticks[axis] : 0.0;
+    if (cmd.dead_man && at_neutral) c.drive.interlock_mask &= static_cast<uint8_t>(~bit);
+    // From neutral an axis moves only once its stick has left the neutral band (a stick resting
+    // just inside it does not creep); once engaged, small values pass for a fine approach, and
+    // the axis disengages at exact neutral.
+    const bool free = c.armed && cmd.dead_man && (c.drive.interlock_mask & bit) == 0;
+    if (!free || sticks[axis] == 0.0f) c.engaged_mask &= static_cast<uint8_t>(~bit);
+    if (free && !at_neutral) c.engaged_mask |= bit;
+    out[axis] = free && (c.engaged_mask & bit) != 0 ? sticks[axis] : 0.0;
   }
   c.drive.sticks = {out[crane::kTravel], out[crane::kSlew], out[crane::kLuff], out[crane::kHoist]};
 }
@@ -166,15 +227,19 @@ void CraneLinks::UpdateState(int index) {
   }
 }
 
-void CraneLinks::Tick(int64_t now_us) {
+void CraneLinks::Tick(int64_t now_us, double sim_s) {
   const int64_t limit_us = static_cast<int64_t>(settings_.watchdog_s * 1e6);
   for (size_t i = 0; i < cranes_.size(); ++i) {
     Crane& c = cranes_[i];
-    if (c.owner.empty() || now_us - c.last_command_us <= limit_us) continue;
+    if (c.owner.empty()) continue;
+    const bool wall_quiet = now_us - c.last_command_us > limit_us;
+    const bool sim_quiet = sim_s - c.last_command_sim_s > settings_.watchdog_sim_s;
+    if (!wall_quiet && !sim_quiet) continue;
     ++link_losses_;
     last_loss_detect_s_ = (now_us - c.last_command_us) * 1e-6;
-    Event(static_cast<int>(i), "link to " + c.owner + " lost: " + names_[i] + " held", true, 5);
-    last_sequence_.erase(c.owner);
+    Event(static_cast<int>(i),
+          "link to " + c.owner + " lost (" + (wall_quiet ? "wall" : "sim") + " watchdog): " + names_[i] + " held", true,
+          5);
     c.owner.clear();
     c.armed = false;
     c.link_lost = true;

@@ -1,6 +1,11 @@
 // Which station drives which crane, the e-stop latch, the zero-position interlock, and what
 // happens when a station's link goes quiet.
 //
+// Every command comes with its signer (Station, from the session roster: the transport has
+// verified the signature). A command whose station_id is not its signer's id is refused
+// (kRejectedIdentity); an operator drives only the crane the roster gives it
+// (kRejectedWrongCrane), but its e-stop counts for any crane.
+//
 // Rules (per crane):
 //   - Claim: a station owns a free crane from its first command with `claim` set, until it
 //     sends `release_claim` or its link is lost. Commands from any other station are rejected
@@ -10,18 +15,25 @@
 //   - Arming: a new owner starts not armed. It arms by sending neutral sticks with the dead-man
 //     held while no e-stop is latched; from then on its sticks drive the crane while the
 //     dead-man is held.
-//   - E-stop: `e_stop` from the owner latches at once (motions stop, the crane disarms). The
-//     latch survives a second press, a release of the claim, a link loss and a new claim; only
-//     the rising edge of `e_stop_reset` (with `e_stop` clear) from the owner clears it, and the
-//     crane then stays not armed until it re-arms at neutral.
+//   - E-stop: `e_stop` from any operator or the instructor latches at once, for the crane the
+//     message names (motions stop, the crane disarms); with shared_load set (both cranes tied to
+//     one load) and e_stop_holds_shared_load, one press latches every crane. The latch survives
+//     a second press, a release of the claim, a link loss and a new claim; only a reset clears
+//     it: the rising edge of `e_stop_reset` (with `e_stop` clear) from the station that pressed
+//     it (clearing every latch that press made), or the instructor's reset (any latch). The
+//     crane then stays not armed until its owner re-arms at neutral. A reset by anyone else is
+//     refused with an event naming who may reset it.
 //   - Zero-position interlock, per axis: after a dead-man release, a hold, an e-stop or a new
 //     claim no axis moves until its stick has been seen at neutral with the dead-man held. The
-//     axes whose sticks are still deflected are reported in interlock_mask.
-//   - Watchdog: no command from the owner for watchdog_s (wall time) -> the crane is held (its
+//     axes whose sticks are still deflected are reported in interlock_mask. From neutral an axis
+//     starts only when its stick leaves the neutral band (no creep from a stick resting inside
+//     it); once moving, small values pass for a fine approach, until the stick is at zero.
+//   - Watchdog: no command from the owner for watchdog_s of wall time or watchdog_sim_s of
+//     simulated time (at a time scale of 8 the second is the shorter) -> the crane is held (its
 //     motions ramp to zero under the axis acceleration limits, brakes hold), the owner is
 //     dropped (state kLinkLost until the next claim), and it resumes only after a station claims
 //     it and re-arms at neutral.
-// Pure logic on wall-clock microseconds; no LCM, no physics. Not thread-safe.
+// Pure logic on wall-clock microseconds and sim seconds; no LCM, no physics. Not thread-safe.
 #pragma once
 
 #include <cstdint>
@@ -35,8 +47,18 @@
 namespace rig::physics_proc {
 
 struct LinkSettings {
-  double watchdog_s = 0.5;     // owner silent this long -> held
-  double neutral_band = 0.05;  // |stick| below this counts as neutral for arming and the interlock
+  double watchdog_s = 0.5;      // owner silent this long (wall) -> held
+  double watchdog_sim_s = 1.0;  // owner silent this long in simulated time -> held
+  double neutral_band = 0.05;   // |stick| below this counts as neutral for arming and the interlock
+  bool e_stop_holds_shared_load = true;  // one e-stop latches every crane while they share the load
+};
+
+// The signer of a message, as the roster describes it.
+struct Station {
+  std::string id;
+  bool operates = false;    // an operator: may drive `crane`, may e-stop any crane
+  int crane = -1;           // the crane index an operator drives
+  bool instructor = false;  // may e-stop and reset any crane
 };
 
 enum class LinkVerdict {
@@ -45,6 +67,8 @@ enum class LinkVerdict {
   kIgnoredUnclaimed,  // crane is free and the command does not claim it (console not claimed yet)
   kIgnoredStale,      // sequence not newer than the last one from that station
   kRejectedBadCrane,  // crane index out of range
+  kRejectedWrongCrane,  // the signer may not drive that crane (its e-stop still counts)
+  kRejectedIdentity,  // station_id is not the signer's roster id, or the signer may not drive
 };
 
 const char* LinkVerdictName(LinkVerdict verdict);
@@ -88,9 +112,21 @@ class CraneLinks {
  public:
   CraneLinks(std::vector<std::string> crane_names, LinkSettings settings);
 
-  LinkVerdict OnCommand(const crane_msgs::lcmt_operator_command& command, int64_t now_us);
+  LinkVerdict OnCommand(const crane_msgs::lcmt_operator_command& command, const Station& signer, int64_t now_us,
+                        double sim_s);
+  // The instructor's e-stop and reset; crane -1 = every crane. Returns false (and an event) if
+  // the reset was not this station's to make.
+  void EStop(int crane, const Station& by, int64_t now_us);
+  bool Reset(int crane, const Station& by);
+  // Whether both cranes hang on one load now (the caller knows the rigging).
+  void set_shared_load(bool shared) { shared_load_ = shared; }
   // Applies the watchdog. Call every loop.
-  void Tick(int64_t now_us);
+  void Tick(int64_t now_us, double sim_s);
+
+  // Wall time the latest e-stop of `crane` was received (microseconds), or 0 once it has been
+  // reported stopped by MarkStopped.
+  int64_t e_stop_pending_since_us(int crane) const { return cranes_[crane].e_stop_received_us; }
+  void MarkStopped(int crane) { cranes_[crane].e_stop_received_us = 0; }
 
   const CraneDrive& drive(int crane) const { return cranes_[crane].drive; }
   // Clears the tie/release edges after the caller has acted on them.
@@ -108,9 +144,12 @@ class CraneLinks {
   struct Crane {
     std::string owner;
     int64_t last_command_us = 0;
+    double last_command_sim_s = 0.0;
+    int64_t e_stop_received_us = 0;  // an e-stop not yet seen stopped
     bool armed = false;
     bool link_lost = false;  // held by the watchdog since the last owner went silent
     bool prev_dead_man = false;
+    uint8_t engaged_mask = 0;  // axes whose stick has left the neutral band since it was free
     bool prev_tie = false, prev_release = false, prev_reset = false;
     CraneDrive drive;
   };
@@ -118,8 +157,12 @@ class CraneLinks {
   void Event(int crane, std::string text, bool alarm, int8_t code);
   void ClaimBy(int crane, const std::string& station);
   void ReleaseClaim(int crane, const std::string& station);
-  // Returns true if this command reset the e-stop (that message does not also arm the crane).
-  bool ApplyEStop(int crane, const crane_msgs::lcmt_operator_command& command);
+  // The e-stop and reset bits of a command; true if it reset an e-stop (that message does not
+  // also arm the crane).
+  bool ApplyEStopBits(int crane, const crane_msgs::lcmt_operator_command& command, const Station& signer,
+                      int64_t now_us);
+  void Latch(int crane, const std::string& by, int64_t now_us);
+  void Clear(int crane, const std::string& by);
   void ApplySticks(int crane, const crane_msgs::lcmt_operator_command& command, bool may_arm);
   void UpdateState(int crane);
 
@@ -131,6 +174,7 @@ class CraneLinks {
   int64_t link_losses_ = 0;
   double last_loss_detect_s_ = 0.0;
   std::vector<LinkEvent> events_;
+  bool shared_load_ = false;
 };
 
 }  // namespace rig::physics_proc

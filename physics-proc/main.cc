@@ -1,8 +1,9 @@
 // physics-proc: the one authority of the rig.
 //   physics-proc --headless --scenario FILE --plan FILE [--summary OUT.json] ...
 //       runs a plan as fast as it can and summarises the lift;
-//   physics-proc --scenario FILE [--lcm-url URL] [--watchdog-ms 500] ...
-//       serves the real-time rig over LCM: consoles drive, renderers and loggers listen.
+//   physics-proc --scenario FILE --roster ROSTER --key KEY [--lcm-url URL] [--watchdog-ms 500] ...
+//       serves the real-time rig over LCM: consoles drive, renderers and loggers listen; every
+//       message in and out is signed (the session's roster and physics' own key; rig-keys).
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -26,9 +27,9 @@ void Usage() {
                "usage: physics-proc --headless --scenario FILE --plan FILE [--summary OUT.json]\n"
                "                    [--broad-phase quadtree|ode-quadtree|hash|simple] [--no-progress]\n"
                "                    [--trace OUT.csv] [--trace-period SECONDS]\n"
-               "       physics-proc --scenario FILE [--lcm-url URL] [--watchdog-ms MS] [--duration-s S]\n"
-               "                    [--end-after-set-down-s S] [--time-scale X] [--summary OUT.json]\n"
-               "                    [--station NAME]\n");
+               "       physics-proc --scenario FILE --roster ROSTER.yaml --key PHYSICS.key [--lcm-url URL]\n"
+               "                    [--watchdog-ms MS] [--watchdog-sim-ms MS] [--duration-s S]\n"
+               "                    [--end-after-set-down-s S] [--time-scale X] [--summary OUT.json]\n");
 }
 
 bool ParsePositive(const std::string& flag, const std::string& text, double* out) {
@@ -45,10 +46,11 @@ bool ParsePositive(const std::string& flag, const std::string& text, double* out
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string scenario_path, plan_path, summary_path, trace_path, broad_phase = "quadtree", lcm_url,
-      station = "physics";
+  std::string scenario_path, plan_path, summary_path, trace_path, broad_phase = "quadtree", lcm_url, roster_path,
+      key_path;
   bool headless = false, progress = true;
-  double trace_period_s = 0.5, watchdog_ms = 500, duration_s = 0, end_after_s = -1, time_scale = 1;
+  double trace_period_s = 0.5, watchdog_ms = 500, watchdog_sim_ms = 1000, duration_s = 0, end_after_s = -1,
+         time_scale = 1;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](std::string* out) {
@@ -72,8 +74,10 @@ int main(int argc, char** argv) {
     else if (a == "--trace-period") number(&trace_period_s);
     else if (a == "--no-progress") progress = false;
     else if (a == "--lcm-url") value(&lcm_url);
-    else if (a == "--station") value(&station);
+    else if (a == "--roster") value(&roster_path);
+    else if (a == "--key") value(&key_path);
     else if (a == "--watchdog-ms") number(&watchdog_ms);
+    else if (a == "--watchdog-sim-ms") number(&watchdog_sim_ms);
     else if (a == "--duration-s") number(&duration_s);
     else if (a == "--time-scale") number(&time_scale);
     else if (a == "--end-after-set-down-s") number(&end_after_s);
@@ -88,6 +92,12 @@ int main(int argc, char** argv) {
   }
   if (scenario_path.empty() || (headless && plan_path.empty())) {
     Usage();
+    return 2;
+  }
+  if (!headless && (roster_path.empty() || key_path.empty())) {
+    std::fprintf(stderr,
+                 "physics-proc: the real-time service needs --roster and --key (make a session with rig-keys "
+                 "new-session; the launcher does it for you)\n");
     return 2;
   }
   if (headless && trace_period_s <= 0.0) {
@@ -110,8 +120,9 @@ int main(int argc, char** argv) {
       std::signal(SIGTERM, OnSignal);
       rig::physics_proc::RealtimeOptions options;
       options.lcm_url = lcm_url;
-      options.station_id = station;
+      options.identity = rig::transport::LoadSessionIdentity(roster_path, key_path);
       options.links.watchdog_s = watchdog_ms / 1000.0;
+      options.links.watchdog_sim_s = watchdog_sim_ms / 1000.0;
       options.duration_s = duration_s;
       if (time_scale < 0.01 || time_scale > 100) {
         std::fprintf(stderr, "physics-proc: --time-scale must be in [0.01, 100]\n");
@@ -123,18 +134,25 @@ int main(int argc, char** argv) {
     }
     const std::string text = summary.dump(2);
     if (!summary_path.empty()) {
+      // Checked to the end: a full disk must not leave a silent 0-byte summary.
       std::ofstream out(summary_path);
+      out << text << "\n";
+      out.close();
       if (!out) {
-        std::fprintf(stderr, "physics-proc: cannot write %s\n", summary_path.c_str());
+        std::fprintf(stderr, "physics-proc: cannot write the summary %s (disk full or not writable)\n",
+                     summary_path.c_str());
         return 1;
       }
-      out << text << "\n";
     } else if (headless) {
       std::cout << text << "\n";
     }
     if (summary["exploded"].get<bool>()) {
       std::fprintf(stderr, "physics-proc: %s\n", summary["stop_reason"].get<std::string>().c_str());
       return 3;
+    }
+    if (!headless && summary["end_reason"].get<std::string>().rfind("stopped: recording failed", 0) == 0) {
+      std::fprintf(stderr, "physics-proc: the session was stopped: its recording failed\n");
+      return 5;
     }
     if (headless && !summary["plan"]["completed"].get<bool>()) {
       std::fprintf(stderr, "physics-proc: plan did not complete: %s\n",

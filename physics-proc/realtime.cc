@@ -2,12 +2,15 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <thread>
 
 #include "crane_msgs/lcmt_heartbeat.hpp"
+#include "crane_msgs/lcmt_instructor_command.hpp"
+#include "crane_msgs/lcmt_session_notice.hpp"
 #include "physics-proc/headless.h"
 #include "physics-proc/world_messages.h"
 #include "transport/channels.h"
@@ -22,39 +25,6 @@ int64_t WallUs() {
   return std::chrono::duration_cast<std::chrono::microseconds>(Clock::now().time_since_epoch()).count();
 }
 
-// Active alarms for the world state: LMI and tandem per crane, held / e-stop, and the clashes
-// of the last two seconds.
-std::vector<crane_msgs::lcmt_alarm> ActiveAlarms(const physics::Simulation& sim, const CraneLinks& links) {
-  std::vector<crane_msgs::lcmt_alarm> out;
-  for (int i = 0; i < sim.crane_count(); ++i) {
-    const auto& r = sim.readings(i);
-    const std::string& name = sim.scenario().cranes[i].crane.name;
-    if (r.lmi.state == crane::LmiState::kBlocking) {
-      out.push_back(MakeAlarm(sim.time_s(), kAlarmLmiBlock, 2, i, name + " at " + std::to_string(int(r.lmi.capacity_pct)) +
-                                                                      " % of chart: motions blocked",
-                              static_cast<float>(r.lmi.capacity_pct)));
-    } else if (r.lmi.state == crane::LmiState::kWarning) {
-      out.push_back(MakeAlarm(sim.time_s(), kAlarmLmiWarning, 1, i, name + " above 90 % of chart",
-                              static_cast<float>(r.lmi.capacity_pct)));
-    }
-    if (!r.lmi.tandem_ok && r.tied_slings > 0) {
-      out.push_back(MakeAlarm(sim.time_s(), kAlarmTandem, 1, i, name + ": 1.2 x hook load exceeds chart"));
-    }
-    const CraneDrive& d = links.drive(i);
-    if (d.e_stop) {
-      out.push_back(MakeAlarm(sim.time_s(), kAlarmEStop, 2, i, name + " e-stop latched by " + d.e_stop_station));
-    } else if (d.state == ControlState::kLinkLost) {
-      out.push_back(MakeAlarm(sim.time_s(), kAlarmLinkLost, 1, i, name + " held: link to its station lost"));
-    }
-  }
-  const auto& events = sim.events();
-  for (auto it = events.rbegin(); it != events.rend() && out.size() < 16; ++it) {
-    if (it->time_s < sim.time_s() - 2.0) break;
-    if (it->clash) out.push_back(MakeCollisionAlarm(*it, sim.crane_names()));
-  }
-  return out;
-}
-
 std::vector<CraneLinkStatus> LinkStatus(const CraneLinks& links) {
   std::vector<CraneLinkStatus> status;
   for (int c = 0; c < links.crane_count(); ++c) {
@@ -65,163 +35,416 @@ std::vector<CraneLinkStatus> LinkStatus(const CraneLinks& links) {
   return status;
 }
 
-}  // namespace
+// The service: one per run. Handlers run on the loop's thread (inside SafeSubscriber).
+class Service {
+ public:
+  Service(physics::Simulation* sim, const RealtimeOptions& options);
+  nlohmann::json Run(const std::atomic<bool>* stop);
 
-nlohmann::json RunRealtime(physics::Simulation* sim, const RealtimeOptions& options, const std::atomic<bool>* stop) {
-  const std::string url = transport::ResolveLcmUrl(options.lcm_url);
-  lcm::LCM lcm(url);
-  if (!lcm.good()) throw std::runtime_error("physics-proc: cannot open LCM at " + url);
-  transport::SafeSubscriber subscriber(&lcm);
-  CraneLinks links(sim->crane_names(), options.links);
-  int64_t commands = 0;
-  subscriber.Subscribe<crane_msgs::lcmt_operator_command>(
+ private:
+  Station StationOf(const transport::RosterMember& member) const;
+  void OnCommand(const crane_msgs::lcmt_operator_command& cmd);
+  void OnInstructor(const crane_msgs::lcmt_instructor_command& cmd);
+  void OnNotice(const crane_msgs::lcmt_session_notice& notice);
+  // Runs the steps that are due by the wall clock; false once the session is over.
+  bool StepDue(int64_t now_us);
+  void ApplyDrives();
+  void CheckEStops(int64_t now_us);
+  void CheckSetDown();
+  void PublishWorld(int8_t run_state);
+  void PublishEvents();
+  void PublishPeriodic(int64_t now_us);
+  void Alarm(int8_t code, int8_t severity, int crane, const std::string& text);
+  std::vector<crane_msgs::lcmt_alarm> ActiveAlarms() const;
+  nlohmann::json Summary(double wall_s) const;
+
+  physics::Simulation* sim_;
+  RealtimeOptions options_;
+  std::string url_;
+  lcm::LCM lcm_;
+  transport::SafeSubscriber subscriber_;
+  transport::Publisher publisher_;
+  CraneLinks links_;
+  WorldIdentity identity_;
+  std::vector<crane_msgs::lcmt_scene_description> scene_;
+  LiftTracker track_;
+  double dt_, scale_;
+  int64_t world_every_, max_catch_up_;
+  int64_t clock_origin_us_ = 0, steps_since_origin_ = 0;
+  int64_t commands_ = 0, overruns_ = 0, world_states_ = 0, steps_at_last_rate_ = 0;
+  int64_t next_scene_us_ = 0, next_heartbeat_us_ = 0, rate_window_us_ = 0, paused_published_us_ = 0;
+  double rtf_ = 0.0, supported_since_s_ = -1.0;
+  size_t events_published_ = 0;
+  bool paused_ = false, finished_ = false;
+  std::string end_reason_;
+  int64_t last_instructor_sequence_ = -1, last_notice_sequence_ = -1;
+  std::string recording_alarm_;  // active while the recording is known to have failed
+  nlohmann::json e_stops_ = nlohmann::json::array();
+  nlohmann::json notices_ = nlohmann::json::array();
+  nlohmann::json refused_releases_ = nlohmann::json::array();
+};
+
+std::string ResolveUrl(const RealtimeOptions& o) {
+  if (o.identity.roster == nullptr) throw std::runtime_error("physics-proc: the real-time service needs a roster and key");
+  return transport::ResolveLcmUrl(o.lcm_url.empty() ? o.identity.roster->lcm_url : o.lcm_url);
+}
+
+transport::SafeSubscriberOptions VerifyingOptions(const RealtimeOptions& o) {
+  transport::SafeSubscriberOptions s = transport::DefaultSafeSubscriberOptions();
+  s.verifier = std::make_shared<transport::Verifier>(*o.identity.roster);
+  return s;
+}
+
+Service::Service(physics::Simulation* sim, const RealtimeOptions& options)
+    : sim_(sim),
+      options_(options),
+      url_(ResolveUrl(options)),
+      lcm_(url_),
+      subscriber_((lcm_.good() ? &lcm_ : throw std::runtime_error("physics-proc: cannot open LCM at " + url_)),
+                  VerifyingOptions(options)),
+      publisher_(&lcm_, std::make_unique<transport::Signer>(*options.identity.roster, options.identity.key)),
+      links_(sim->crane_names(), [&] {
+        LinkSettings l = options.links;
+        l.e_stop_holds_shared_load = sim->scenario().safety.e_stop_holds_shared_load;
+        return l;
+      }()),
+      scene_(MakeSceneDescription(sim->scenario())),
+      dt_(sim->dt_s()),
+      scale_(std::clamp(options.time_scale, 0.01, 100.0)),
+      world_every_(std::max<int64_t>(1, std::llround(scale_ / (options.world_state_hz * dt_)))),
+      max_catch_up_(static_cast<int64_t>(options.max_catch_up_steps * std::max(1.0, scale_))) {
+  identity_.session_id = options.identity.roster->session_id;
+  identity_.boot_id = transport::RandomBootId();
+  subscriber_.Subscribe<crane_msgs::lcmt_operator_command>(
       transport::kOperatorCommandChannel,
-      [&](const crane_msgs::lcmt_operator_command& cmd, const lcm::ReceiveBuffer&) {
-        ++commands;
-        const LinkVerdict v = links.OnCommand(cmd, WallUs());
-        if (v != LinkVerdict::kAccepted && v != LinkVerdict::kIgnoredStale && v != LinkVerdict::kIgnoredUnclaimed) {
-          static int64_t logged = 0;
-          if (logged++ < 20) {
-            std::fprintf(stderr, "physics-proc: command from %s for crane %d rejected: %s\n", cmd.station_id.c_str(),
-                         cmd.crane_index, LinkVerdictName(v));
-          }
-        }
-      });
+      [this](const crane_msgs::lcmt_operator_command& m, const lcm::ReceiveBuffer&) { OnCommand(m); });
+  subscriber_.Subscribe<crane_msgs::lcmt_instructor_command>(
+      transport::kInstructorCommandChannel,
+      [this](const crane_msgs::lcmt_instructor_command& m, const lcm::ReceiveBuffer&) { OnInstructor(m); });
+  subscriber_.Subscribe<crane_msgs::lcmt_session_notice>(
+      transport::kSessionNoticeChannel,
+      [this](const crane_msgs::lcmt_session_notice& m, const lcm::ReceiveBuffer&) { OnNotice(m); });
+}
 
-  std::vector<crane_msgs::lcmt_scene_description> scene = MakeSceneDescription(sim->scenario());
-  const double dt = sim->dt_s();
-  const double scale = std::clamp(options.time_scale, 0.01, 100.0);
-  const int64_t world_every = std::max<int64_t>(1, std::llround(scale / (options.world_state_hz * dt)));
-  const int64_t max_catch_up = static_cast<int64_t>(options.max_catch_up_steps * std::max(1.0, scale));
-  LiftTracker track;
-  size_t events_published = 0;
-  int64_t overruns = 0, world_states = 0, steps_at_last_rate = 0;
-  double rtf = 0.0;
+Station Service::StationOf(const transport::RosterMember& m) const {
+  Station s;
+  s.id = m.id;
+  s.operates = m.role == transport::Role::kOperator;
+  s.crane = s.operates ? sim_->CraneIndex(m.crane) : -1;
+  s.instructor = m.role == transport::Role::kInstructor;
+  return s;
+}
+
+void Service::OnCommand(const crane_msgs::lcmt_operator_command& cmd) {
+  ++commands_;
+  const LinkVerdict v = links_.OnCommand(cmd, StationOf(*subscriber_.sender()), WallUs(), sim_->time_s());
+  if (v == LinkVerdict::kRejectedIdentity || v == LinkVerdict::kRejectedWrongCrane ||
+      v == LinkVerdict::kRejectedNotOwner || v == LinkVerdict::kRejectedBadCrane) {
+    subscriber_.Refuse(transport::DecodeError::kNotAllowed,
+                       std::string("command from ") + subscriber_.sender()->id + " for crane " +
+                           std::to_string(cmd.crane_index) + ": " + LinkVerdictName(v));
+  }
+}
+
+void Service::OnInstructor(const crane_msgs::lcmt_instructor_command& cmd) {
+  const Station by = StationOf(*subscriber_.sender());
+  if (cmd.station_id != by.id) {
+    subscriber_.Refuse(transport::DecodeError::kNotAllowed, "instructor_command station_id is not its signer");
+    return;
+  }
+  if (cmd.sequence <= last_instructor_sequence_) return;  // the repeat of an action already taken
+  last_instructor_sequence_ = cmd.sequence;
+  switch (cmd.action) {
+    case 1:
+      links_.EStop(cmd.crane_index, by, WallUs());
+      break;
+    case 2:
+      links_.Reset(cmd.crane_index, by);
+      break;
+    case 3:
+    case 4:
+      paused_ = cmd.action == 3;
+      Alarm(kAlarmSession, 1, -1, paused_ ? "session paused by the instructor" : "session resumed by the instructor");
+      break;
+    default:
+      Alarm(kAlarmSession, 1, -1, "instructor action " + std::to_string(cmd.action) + " is not supported here");
+      break;
+  }
+}
+
+void Service::OnNotice(const crane_msgs::lcmt_session_notice& notice) {
+  if (notice.sequence <= last_notice_sequence_) return;
+  last_notice_sequence_ = notice.sequence;
+  static const char* const kActions[] = {"the session goes on", "the session is paused", "the session stops"};
+  const std::string text = "RECORDING FAILED: " + notice.text + " - " + kActions[notice.action];
+  recording_alarm_ = text;
+  Alarm(kAlarmSession, 2, -1, text);
+  std::fprintf(stderr, "physics-proc: %s\n", text.c_str());
+  notices_.push_back({{"sim_time_s", sim_->time_s()}, {"text", notice.text}, {"action", notice.action}});
+  if (notice.action == 1) paused_ = true;
+  if (notice.action == 2) {
+    finished_ = true;
+    end_reason_ = "stopped: recording failed (" + notice.text + ")";
+  }
+}
+
+void Service::Alarm(int8_t code, int8_t severity, int crane, const std::string& text) {
+  crane_msgs::lcmt_alarm a = MakeAlarm(sim_->time_s(), code, severity, static_cast<int8_t>(crane), text);
+  publisher_.Publish(transport::kEventsChannel, a);
+}
+
+void Service::ApplyDrives() {
+  const physics::SafetyParams& safety = sim_->scenario().safety;
+  for (int c = 0; c < sim_->crane_count(); ++c) {
+    const CraneDrive& d = links_.drive(c);
+    if (d.tie_requested && !sim_->Tie(c)) Alarm(kAlarmRigging, 1, c, "tie refused: slings do not reach");
+    if (d.release_requested) {
+      const double share = sim_->SlingShareOfLoad(c);
+      if (!sim_->Release(c)) {
+        char text[160];
+        std::snprintf(text, sizeof text, "release refused: %s slings carry %.0f %% of the load (limit %.0f %%)",
+                      sim_->scenario().cranes[c].crane.name.c_str(), 100.0 * share,
+                      100.0 * safety.release_max_load_share);
+        Alarm(kAlarmRigging, 2, c, text);
+        refused_releases_.push_back({{"crane", c}, {"sim_time_s", sim_->time_s()}, {"share", share}});
+      } else {
+        Alarm(kAlarmRigging, 0, c, sim_->scenario().cranes[c].crane.name + " rigging released");
+      }
+    }
+    links_.TakeRequests(c);
+    sim_->SetEStop(c, d.e_stop);
+    sim_->SetHeld(c, d.held);
+    sim_->SetCommand(c, d.sticks);
+  }
+}
+
+void Service::CheckEStops(int64_t now_us) {
+  for (int c = 0; c < sim_->crane_count(); ++c) {
+    const int64_t since = links_.e_stop_pending_since_us(c);
+    if (since == 0) continue;
+    const auto& v = sim_->control(c).joints.velocity;
+    if (std::any_of(v.begin(), v.end(), [](double x) { return x != 0.0; })) continue;
+    links_.MarkStopped(c);
+    const double ms = (now_us - since) * 1e-3;
+    const std::string& by = links_.drive(c).e_stop_station;
+    char text[160];
+    std::snprintf(text, sizeof text, "%s stopped %.1f ms after the e-stop from %s",
+                  sim_->scenario().cranes[c].crane.name.c_str(), ms, by.c_str());
+    Alarm(kAlarmEStop, 1, c, text);
+    e_stops_.push_back({{"crane", sim_->scenario().cranes[c].crane.name}, {"by", by},
+                        {"sim_time_s", sim_->time_s()}, {"stopped_after_ms", ms}});
+  }
+}
+
+void Service::CheckSetDown() {
+  // The lift has ended when the load stands (tilt above 80 deg) resting on supports for
+  // end_after_set_down_s.
+  if (options_.end_after_set_down_s < 0.0) return;
+  const bool resting = sim_->load_supported_fraction() > 0.9 && sim_->load_tilt_rad() > 1.4;
+  if (resting && supported_since_s_ < 0) supported_since_s_ = sim_->time_s();
+  if (!resting) supported_since_s_ = -1.0;
+  if (resting && sim_->time_s() - supported_since_s_ > options_.end_after_set_down_s) {
+    finished_ = true;
+    end_reason_ = "lift ended: the load stands set down";
+  }
+}
+
+bool Service::StepDue(int64_t now_us) {
+  if (paused_) {  // no step advances; the clock restarts from now when resumed
+    clock_origin_us_ = now_us;
+    steps_since_origin_ = 0;
+    return true;
+  }
+  int64_t due = static_cast<int64_t>((now_us - clock_origin_us_) * 1e-6 * scale_ / dt_) - steps_since_origin_;
+  if (due > max_catch_up_) {
+    ++overruns_;  // fell behind the wall clock: drop the backlog, keep the fixed step
+    clock_origin_us_ = now_us;
+    steps_since_origin_ = 0;
+    due = 1;
+  }
+  for (int64_t k = 0; k < due; ++k) {
+    links_.set_shared_load(sim_->readings(0).tied_slings > 0 && sim_->crane_count() > 1 &&
+                           sim_->readings(1).tied_slings > 0);
+    ApplyDrives();
+    if (!sim_->Step()) {
+      std::fprintf(stderr, "physics-proc: %s\n", sim_->stop_reason().c_str());
+      end_reason_ = "stopped by the numerical guard";
+      return false;
+    }
+    ++steps_since_origin_;
+    Track(*sim_, &track_);
+    CheckEStops(WallUs());
+    if (sim_->step_count() % world_every_ == 0) {
+      PublishWorld(0);
+      PublishEvents();
+    }
+  }
+  return true;
+}
+
+std::vector<crane_msgs::lcmt_alarm> Service::ActiveAlarms() const {
+  std::vector<crane_msgs::lcmt_alarm> out;
+  const double t = sim_->time_s();
+  if (!recording_alarm_.empty()) out.push_back(MakeAlarm(t, kAlarmSession, 2, -1, recording_alarm_));
+  if (paused_) out.push_back(MakeAlarm(t, kAlarmSession, 1, -1, "session paused"));
+  for (int i = 0; i < sim_->crane_count(); ++i) {
+    const auto& r = sim_->readings(i);
+    const std::string& name = sim_->scenario().cranes[i].crane.name;
+    if (r.lmi.state == crane::LmiState::kBlocking) {
+      const std::string why = r.lmi.tandem_blocking ? ": tandem rule broken" : "";
+      out.push_back(MakeAlarm(t, kAlarmLmiBlock, 2, i,
+                              name + " at " + std::to_string(int(r.lmi.capacity_pct)) + " % of chart" + why +
+                                  ": motions blocked",
+                              static_cast<float>(r.lmi.capacity_pct)));
+    } else if (r.lmi.state == crane::LmiState::kWarning) {
+      out.push_back(MakeAlarm(t, kAlarmLmiWarning, 1, i, name + " above 90 % of chart",
+                              static_cast<float>(r.lmi.capacity_pct)));
+    }
+    if (!r.lmi.tandem_ok && r.tied_slings > 0) {
+      out.push_back(MakeAlarm(t, kAlarmTandem, 1, i, name + ": 1.2 x hook load exceeds chart"));
+    }
+    const CraneDrive& d = links_.drive(i);
+    if (d.e_stop) {
+      out.push_back(MakeAlarm(t, kAlarmEStop, 2, i, name + " e-stop latched by " + d.e_stop_station));
+    } else if (d.state == ControlState::kLinkLost) {
+      out.push_back(MakeAlarm(t, kAlarmLinkLost, 1, i, name + " held: link to its station lost"));
+    }
+  }
+  const auto& events = sim_->events();
+  for (auto it = events.rbegin(); it != events.rend() && out.size() < 16; ++it) {
+    if (it->time_s < t - 2.0) break;
+    if (it->clash) out.push_back(MakeCollisionAlarm(*it, sim_->crane_names()));
+  }
+  return out;
+}
+
+void Service::PublishWorld(int8_t run_state) {
+  const int8_t state = sim_->stopped() ? 3 : (paused_ && run_state == 0 ? 1 : run_state);
+  const crane_msgs::lcmt_world_state ws = MakeWorldState(*sim_, rtf_, state, LinkStatus(links_), ActiveAlarms(), identity_);
+  publisher_.Publish(transport::kWorldStateChannel, ws);
+  ++world_states_;
+}
+
+void Service::PublishEvents() {
+  for (LinkEvent& e : links_.TakeEvents()) {
+    std::fprintf(stderr, "physics-proc: %s\n", e.text.c_str());
+    Alarm(e.code, e.alarm ? 2 : 0, e.crane, e.text);
+  }
+  const auto& ev = sim_->events();
+  for (; events_published_ < ev.size(); ++events_published_) {
+    if (!ev[events_published_].clash) continue;
+    publisher_.Publish(transport::kEventsChannel, MakeCollisionAlarm(ev[events_published_], sim_->crane_names()));
+  }
+}
+
+void Service::PublishPeriodic(int64_t now_us) {
+  if (now_us >= next_scene_us_) {
+    next_scene_us_ += static_cast<int64_t>(1e6 / options_.scene_hz);
+    for (auto& chunk : scene_) {
+      chunk.utime = std::llround(sim_->time_s() * 1e6);
+      publisher_.Publish(transport::kSceneDescriptionChannel, chunk);
+    }
+  }
+  // While paused no step publishes; the stations still get the (unchanging) state at the rate.
+  if (paused_ && now_us - paused_published_us_ > static_cast<int64_t>(1e6 / options_.world_state_hz)) {
+    paused_published_us_ = now_us;
+    PublishWorld(1);
+    PublishEvents();
+  }
+  if (now_us >= next_heartbeat_us_) {
+    next_heartbeat_us_ += static_cast<int64_t>(1e6 / options_.heartbeat_hz);
+    const double window_s = std::max(1e-6, (now_us - rate_window_us_) * 1e-6);
+    rtf_ = (sim_->step_count() - steps_at_last_rate_) * dt_ / window_s;
+    steps_at_last_rate_ = sim_->step_count();
+    rate_window_us_ = now_us;
+    crane_msgs::lcmt_heartbeat hb;
+    hb.utime = now_us;
+    hb.process = "physics-proc";
+    hb.station_id = options_.identity.key.id;
+    hb.crane_index = -1;
+    hb.rate_hz = static_cast<float>(rtf_ / dt_);
+    hb.rejected_packets = subscriber_.rejected_total();
+    publisher_.Publish(transport::kHeartbeatChannel, hb);
+  }
+}
+
+nlohmann::json Service::Run(const std::atomic<bool>* stop) {
   const int64_t start_us = WallUs();
-  int64_t clock_origin_us = start_us, steps_since_origin = 0;
-  int64_t next_scene_us = start_us, next_heartbeat_us = start_us, rate_window_us = start_us;
-  double supported_since_s = -1.0;
-  bool finished = false;
-
-  auto publish_events = [&] {
-    for (LinkEvent& e : links.TakeEvents()) {
-      std::fprintf(stderr, "physics-proc: %s\n", e.text.c_str());
-      crane_msgs::lcmt_alarm a = MakeAlarm(sim->time_s(), e.code, e.alarm ? 2 : 0, static_cast<int8_t>(e.crane), e.text);
-      lcm.publish(transport::kEventsChannel, &a);
-    }
-    const auto& ev = sim->events();
-    for (; events_published < ev.size(); ++events_published) {
-      if (!ev[events_published].clash) continue;
-      crane_msgs::lcmt_alarm a = MakeCollisionAlarm(ev[events_published], sim->crane_names());
-      lcm.publish(transport::kEventsChannel, &a);
-    }
-  };
-
-  while (!(stop && stop->load()) && !finished) {
+  clock_origin_us_ = next_scene_us_ = next_heartbeat_us_ = rate_window_us_ = start_us;
+  char text[160];
+  std::snprintf(text, sizeof text, "physics-proc started: session %s, boot %016llx",
+                identity_.session_id.c_str(), static_cast<unsigned long long>(identity_.boot_id));
+  std::fprintf(stderr, "physics-proc: %s\n", text);
+  Alarm(kAlarmSession, 0, -1, text);
+  while (!(stop && stop->load()) && !finished_) {
     // Commands already queued count before the watchdog looks at the links: a physics-proc that
     // was itself delayed must not declare a link lost with the station's commands waiting.
-    subscriber.HandleFor(0, 200);
+    subscriber_.HandleFor(0, 200);
     const int64_t now = WallUs();
-    if (options.duration_s > 0 && now - start_us > options.duration_s * 1e6) break;
-    links.Tick(now);
-    int64_t due = static_cast<int64_t>((now - clock_origin_us) * 1e-6 * scale / dt) - steps_since_origin;
-    if (due > max_catch_up) {
-      ++overruns;  // fell behind the wall clock: drop the backlog, keep the fixed step
-      clock_origin_us = now;
-      steps_since_origin = 0;
-      due = 1;
-    }
-    for (int64_t k = 0; k < due; ++k) {
-      for (int c = 0; c < sim->crane_count(); ++c) {
-        const CraneDrive& d = links.drive(c);
-        if (d.tie_requested && !sim->Tie(c)) {
-          crane_msgs::lcmt_alarm a = MakeAlarm(sim->time_s(), kAlarmRigging, 1, c, "tie refused: slings do not reach");
-          lcm.publish(transport::kEventsChannel, &a);
-        }
-        if (d.release_requested) sim->Release(c);
-        links.TakeRequests(c);
-        sim->SetEStop(c, d.e_stop);
-        sim->SetHeld(c, d.held);
-        sim->SetCommand(c, d.sticks);
-      }
-      if (!sim->Step()) {
-        finished = true;
-        std::fprintf(stderr, "physics-proc: %s\n", sim->stop_reason().c_str());
-        break;
-      }
-      ++steps_since_origin;
-      Track(*sim, &track);
-      if (sim->step_count() % world_every == 0) {
-        const auto alarms = ActiveAlarms(*sim, links);
-        crane_msgs::lcmt_world_state ws = MakeWorldState(*sim, rtf, sim->stopped() ? 3 : 0, LinkStatus(links), alarms);
-        lcm.publish(transport::kWorldStateChannel, &ws);
-        ++world_states;
-        publish_events();
-      }
-    }
-    // The lift has ended when the load stands (tilt above 80 deg) resting on supports for
-    // end_after_set_down_s.
-    if (options.end_after_set_down_s >= 0.0) {
-      const bool resting = sim->load_supported_fraction() > 0.9 && sim->load_tilt_rad() > 1.4;
-      if (resting && supported_since_s < 0) supported_since_s = sim->time_s();
-      if (!resting) supported_since_s = -1.0;
-      if (resting && sim->time_s() - supported_since_s > options.end_after_set_down_s) finished = true;
-    }
-    if (now >= next_scene_us) {
-      next_scene_us += static_cast<int64_t>(1e6 / options.scene_hz);
-      for (auto& chunk : scene) {
-        chunk.utime = std::llround(sim->time_s() * 1e6);
-        lcm.publish(transport::kSceneDescriptionChannel, &chunk);
-      }
-    }
-    if (now >= next_heartbeat_us) {
-      next_heartbeat_us += static_cast<int64_t>(1e6 / options.heartbeat_hz);
-      const double window_s = std::max(1e-6, (now - rate_window_us) * 1e-6);
-      rtf = (sim->step_count() - steps_at_last_rate) * dt / window_s;
-      steps_at_last_rate = sim->step_count();
-      rate_window_us = now;
-      crane_msgs::lcmt_heartbeat hb;
-      hb.utime = now;
-      hb.process = "physics-proc";
-      hb.station_id = options.station_id;
-      hb.crane_index = -1;
-      hb.rate_hz = static_cast<float>(rtf / dt);
-      hb.rejected_packets = subscriber.rejected_total();
-      lcm.publish(transport::kHeartbeatChannel, &hb);
-    }
+    if (options_.duration_s > 0 && now - start_us > options_.duration_s * 1e6) break;
+    links_.Tick(now, sim_->time_s());
+    if (!StepDue(now)) break;
+    CheckSetDown();
+    PublishPeriodic(now);
     // Wait for traffic until the next step is due: whole milliseconds in LCM, the rest asleep,
     // so the loop does not spin a core between 1 ms steps.
-    const int64_t next_step_us = clock_origin_us + static_cast<int64_t>((steps_since_origin + 1) * dt / scale * 1e6);
-    const int64_t wait_us = next_step_us - WallUs();
+    const int64_t next_step_us = clock_origin_us_ + static_cast<int64_t>((steps_since_origin_ + 1) * dt_ / scale_ * 1e6);
+    const int64_t wait_us = paused_ ? 5000 : next_step_us - WallUs();
     if (wait_us >= 1000) {
-      subscriber.HandleFor(static_cast<int>(std::min<int64_t>(wait_us / 1000, 5)), 200);
+      subscriber_.HandleFor(static_cast<int>(std::min<int64_t>(wait_us / 1000, 5)), 200);
     } else if (wait_us > 0) {
       std::this_thread::sleep_for(std::chrono::microseconds(wait_us));
     }
   }
+  if (end_reason_.empty()) end_reason_ = stop && stop->load() ? "stopped by a signal" : "duration elapsed";
+  PublishEvents();
   // Tell the stations the session is over (run_state 2 finished, 3 stopped by the guard).
-  {
-    crane_msgs::lcmt_world_state ws = MakeWorldState(*sim, rtf, sim->stopped() ? 3 : 2, LinkStatus(links), {});
-    for (int k = 0; k < 3; ++k) lcm.publish(transport::kWorldStateChannel, &ws);
-  }
-  const double wall_s = (WallUs() - start_us) * 1e-6;
-  nlohmann::json j = SessionSummary(*sim, track, wall_s);
+  for (int k = 0; k < 3; ++k) PublishWorld(2);
+  return Summary((WallUs() - start_us) * 1e-6);
+}
+
+nlohmann::json Service::Summary(double wall_s) const {
+  nlohmann::json j = SessionSummary(*sim_, track_, wall_s);
   j["mode"] = "realtime";
-  j["lcm_url"] = url;
-  j["overruns"] = overruns;
-  j["time_scale"] = scale;
-  j["world_states_published"] = world_states;
-  j["commands_received"] = commands;
-  j["rejected_packets"] = subscriber.rejected_total();
-  j["transport_summary"] = subscriber.Summary();
-  j["link_losses"] = links.link_losses();
-  j["last_link_loss_detect_s"] = links.last_loss_detect_s();
-  j["commands_rejected"] = {{"not_owner", links.rejected(LinkVerdict::kRejectedNotOwner)},
-                            {"unclaimed", links.rejected(LinkVerdict::kIgnoredUnclaimed)},
-                            {"stale_sequence", links.rejected(LinkVerdict::kIgnoredStale)},
-                            {"bad_crane", links.rejected(LinkVerdict::kRejectedBadCrane)}};
-  j["lift_ended"] = finished && !sim->stopped();
+  j["lcm_url"] = url_;
+  j["session_id"] = identity_.session_id;
+  j["boot_id"] = identity_.boot_id;
+  j["end_reason"] = end_reason_;
+  j["overruns"] = overruns_;
+  j["time_scale"] = scale_;
+  j["world_states_published"] = world_states_;
+  j["publish_failures"] = publisher_.failures();
+  j["commands_received"] = commands_;
+  j["rejected_packets"] = subscriber_.rejected_total();
+  j["transport_summary"] = subscriber_.Summary();
+  nlohmann::json rejected;
+  for (int i = 1; i < transport::kDecodeErrorCount; ++i) {
+    const auto reason = static_cast<transport::DecodeError>(i);
+    int64_t n = 0;
+    for (const char* channel : transport::kAllChannels) n += subscriber_.rejected(channel, reason);
+    if (n > 0) rejected[transport::DecodeErrorName(reason)] = n;
+  }
+  j["rejected_by_reason"] = rejected;
+  j["link_losses"] = links_.link_losses();
+  j["last_link_loss_detect_s"] = links_.last_loss_detect_s();
+  j["commands_rejected"] = {{"not_owner", links_.rejected(LinkVerdict::kRejectedNotOwner)},
+                            {"unclaimed", links_.rejected(LinkVerdict::kIgnoredUnclaimed)},
+                            {"stale_sequence", links_.rejected(LinkVerdict::kIgnoredStale)},
+                            {"bad_crane", links_.rejected(LinkVerdict::kRejectedBadCrane)},
+                            {"wrong_crane", links_.rejected(LinkVerdict::kRejectedWrongCrane)},
+                            {"identity", links_.rejected(LinkVerdict::kRejectedIdentity)}};
+  j["e_stops"] = e_stops_;
+  j["recording_notices"] = notices_;
+  j["refused_releases"] = refused_releases_;
+  j["lift_ended"] = finished_ && end_reason_.rfind("lift ended", 0) == 0 && !sim_->stopped();
   return j;
+}
+
+}  // namespace
+
+nlohmann::json RunRealtime(physics::Simulation* sim, const RealtimeOptions& options, const std::atomic<bool>* stop) {
+  Service service(sim, options);
+  return service.Run(stop);
 }
 
 }  // namespace rig::physics_proc

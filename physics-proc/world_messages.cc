@@ -18,8 +18,12 @@ void Copy3(const Eigen::Vector3d& v, double (&out)[N]) {
 
 crane_msgs::lcmt_world_state MakeWorldState(const physics::Simulation& sim, double real_time_factor,
                                             int8_t run_state, const std::vector<CraneLinkStatus>& links,
-                                            const std::vector<crane_msgs::lcmt_alarm>& alarms) {
+                                            const std::vector<crane_msgs::lcmt_alarm>& alarms,
+                                            const WorldIdentity& identity) {
   crane_msgs::lcmt_world_state m;
+  m.session_id = identity.session_id;
+  m.boot_id = identity.boot_id;
+  m.epoch = identity.epoch;
   const int64_t utime = std::llround(sim.time_s() * 1e6);
   m.utime = utime;
   m.step = sim.step_count();

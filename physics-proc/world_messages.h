@@ -19,10 +19,18 @@ struct CraneLinkStatus {
   std::string e_stop_station;  // who latched the e-stop, empty if none
 };
 
+// Who publishes a world state: the session and this run of physics-proc.
+struct WorldIdentity {
+  std::string session_id;
+  int64_t boot_id = 0;  // random per start of physics-proc
+  int32_t epoch = 0;    // +1 at every backtrack
+};
+
 // World state at the simulation's current time. `alarms` are the active ones (at most 16 used).
 crane_msgs::lcmt_world_state MakeWorldState(const physics::Simulation& sim, double real_time_factor,
                                             int8_t run_state, const std::vector<CraneLinkStatus>& links,
-                                            const std::vector<crane_msgs::lcmt_alarm>& alarms);
+                                            const std::vector<crane_msgs::lcmt_alarm>& alarms,
+                                            const WorldIdentity& identity = WorldIdentity());
 
 // The static site in chunks of at most `elements_per_chunk` steel members (every chunk also
 // carries the cranes, load, saddles and foundation). At least one chunk even with no steel.
@@ -48,6 +56,7 @@ enum AlarmCode : int8_t {
   kAlarmGuard = 7,
   kAlarmRigging = 8,
   kAlarmControl = 9,  // claims, releases, arming, e-stop resets
+  kAlarmSession = 10,  // the session itself: physics started, recording failed, paused
 };
 
 }  // namespace rig::physics_proc

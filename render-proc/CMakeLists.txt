@@ -1,7 +1,7 @@
 # render-proc: the 3D renderer process. rig_render is the library (scene assembly, meshes,
 # cameras, interpolation, GL renderer, inputs); main.cc is thin.
 # Depends on: lcmtypes, Eigen, OpenGL (glvnd libOpenGL + EGL), SDL2, stb (header only), and
-# rig_transport for SafeDecode when that target exists.
+# rig_transport (SafeDecode, the session roster, signed envelopes).
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(SDL2 REQUIRED)
 find_path(STB_INCLUDE_DIR stb/stb_image_write.h REQUIRED)
@@ -24,12 +24,9 @@ add_library(rig_render STATIC
 target_include_directories(rig_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(rig_render PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(rig_render
-  PUBLIC lcmtypes Eigen3::Eigen PkgConfig::LCM
+  PUBLIC lcmtypes Eigen3::Eigen PkgConfig::LCM rig_transport
   PRIVATE OpenGL::OpenGL OpenGL::EGL SDL2::SDL2)
-if(TARGET rig_transport)
-  target_link_libraries(rig_render PRIVATE rig_transport)
-  target_compile_definitions(rig_render PRIVATE RIG_RENDER_HAVE_TRANSPORT=1)
-endif()
+target_compile_definitions(rig_render PRIVATE RIG_RENDER_HAVE_TRANSPORT=1)
 
 add_executable(render-proc main.cc)
 target_link_libraries(render-proc PRIVATE rig_render)

@@ -1,11 +1,16 @@
 include(GoogleTest)
-# rig_add_test(NAME src... LIBS lib...): one GoogleTest binary, its tests registered with ctest.
+# rig_add_test(NAME SOURCES src... LIBS lib... [LABELS label...]): one GoogleTest binary, its
+# tests registered with ctest (with the labels, e.g. authority, for `ctest -L`).
 function(rig_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE RIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  if(T_LABELS)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS "${T_LABELS}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
 endfunction()
 add_subdirectory(crane)
 add_subdirectory(physics)

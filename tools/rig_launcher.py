@@ -10,6 +10,18 @@ session produced:
                       -> OUT/console_<station>.json                         (all, station-x)
     render-proc       one per station (cab camera of its crane)             (all, station-x)
 
+Session and trust: every message of the rig is signed (libs/transport/envelope.h). For the
+private-namespace rig the launcher makes a fresh session with rig-keys (a new session id and a
+key pair per member) in a temporary folder outside the repository (mode 0700, removed at the
+end) and keeps the public roster in OUT/roster.yaml; each process gets the roster and its own
+key file. For a real LAN give every station the same --roster and a --key-dir holding its own
+keys (rig-keys new-session on a trusted machine).
+
+Recording: the launcher watches lcm-logger. If it dies or its log stops growing while physics
+runs, the launcher tells every station (a signed session_notice: physics raises it as an alarm
+on every console), records what was lost from when, and stops (default), pauses or continues
+the session as --on-record-failure says; the session is then not OK.
+
 Network: by default the launcher re-executes itself inside a private network namespace
 (tools/netns/run_private.sh: loopback only, multicast routed on lo) and all traffic uses
 udpm://239.255.76.67:7667?ttl=0 there: nothing can reach a real interface. With --lcm-url it
@@ -53,12 +65,14 @@ import socket
 import struct
 import subprocess
 import sys
+import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 import rig_lcmlog  # noqa: E402  (tools/rig_lcmlog.py)
+import rig_trust  # noqa: E402  (tools/rig_trust.py)
 
 PRIVATE_URL = "udpm://239.255.76.67:7667?ttl=0"
 STATIONS = {  # station -> (crane, render camera)
@@ -101,6 +115,8 @@ STOP_GRACE_S = 5.0            # SIGINT -> SIGKILL
 RENDER_NICE = 10              # renderers' niceness: frames may drop, commands and records may not
 POLL_S = 0.1
 STALL_S = 15.0                # log not growing this long while physics runs: stalled
+RECORD_STALL_S = 5.0          # the log not growing this long while physics runs: recording failed
+RENDER_KEYS = {"station-a": "render-station-a", "station-b": "render-station-b"}
 # After physics-proc ended, consoles get this long to end their plans: without world states a
 # plan cannot progress, and physics may end the lift just before a plan's final settle wait.
 CONSOLE_GRACE_S = 3.0
@@ -144,7 +160,7 @@ class HeartbeatWatch:
             if end < 0 or data[8:end] != b"heartbeat":
                 continue
             msg = self.decoder.decode_channel("heartbeat", data[end + 1:])
-            if msg is not None:
+            if msg is not None and (msg.get("_sender") == "physics" or msg["process"] != "physics-proc"):
                 self.last_seen[f"{msg['process']}/{msg['station_id']}"] = time.monotonic()
 
     def physics_silent_s(self):
@@ -165,6 +181,11 @@ class Launcher:
         self.deadline = self.start + args.timeout_s if args.timeout_s > 0 else float("inf")
         self.log_file = None
         self.physics_gone = False   # station roles: the session's physics-proc stopped
+        self.roster = None
+        self.roster_file = self.key_dir = None
+        self.temp_keys = False
+        self.record_failure = None  # {"wall_s", "sim_s", "reason", "action"} once recording failed
+        self.notice_sender = None
         self.human = not args.headless and not args.scripted
         stations = [st for st in STATIONS if args.role in ("all", st)]
         self.windows = tile(stations, screen_size(args.screen)) if not args.headless else {}
@@ -175,8 +196,13 @@ class Launcher:
         line = f"[{time.monotonic() - self.start:7.2f} s] {text}"
         print(line, flush=True)
         if self.log_file:
-            self.log_file.write(line + "\n")
-            self.log_file.flush()
+            try:
+                self.log_file.write(line + "\n")
+                self.log_file.flush()
+            except OSError as e:  # a full disk: say so once, keep going on the terminal
+                self.log_file = None
+                print(f"[{time.monotonic() - self.start:7.2f} s] cannot write launcher.log ({e}): "
+                      f"this terminal is the only record from here on", flush=True)
 
     # ------------------------------------------------------------ processes
 
@@ -235,6 +261,37 @@ class Launcher:
 
     # ------------------------------------------------------------ commands
 
+    # ------------------------------------------------------------ session and keys
+
+    def make_session(self):
+        """A fresh session (private-namespace rig) or the given roster and key folder (LAN)."""
+        a = self.args
+        if a.roster:
+            self.roster_file, self.key_dir = os.path.abspath(a.roster), os.path.abspath(a.key_dir)
+        else:
+            self.key_dir = tempfile.mkdtemp(prefix="crane-rig-keys-")
+            self.temp_keys = True
+            r = subprocess.run([self.binary("libs/transport/tools/rig-keys"), "new-session", "--out", self.key_dir,
+                                "--lcm-url", a.lcm_url], capture_output=True, text=True)
+            if r.returncode != 0:
+                raise SystemExit(f"rig_launcher: rig-keys failed: {r.stderr.strip()}")
+            self.roster_file = os.path.join(self.out, "roster.yaml")
+            shutil.copyfile(os.path.join(self.key_dir, "roster.yaml"), self.roster_file)
+        self.roster = rig_trust.Roster(self.roster_file)
+        self.log(f"session {self.roster.session_id}: roster {self.roster_file}, keys in {self.key_dir}")
+
+    def key(self, member):
+        return os.path.join(self.key_dir or "KEYS", f"{member}.key")
+
+    def identity(self, member):
+        if self.roster_file is None:  # --dry-run: no session is made
+            return ["--roster", "ROSTER", "--key", f"KEYS/{member}.key"]
+        return ["--roster", self.roster_file, "--key", self.key(member)]
+
+    def drop_keys(self):
+        if self.temp_keys:
+            shutil.rmtree(self.key_dir, ignore_errors=True)
+
     def binary(self, relpath):
         path = os.path.join(self.args.build_dir, relpath)
         if not os.access(path, os.X_OK):
@@ -246,16 +303,16 @@ class Launcher:
         return [self.binary("physics-proc/physics-proc"), "--scenario", a.scenario, "--lcm-url", a.lcm_url,
                 "--watchdog-ms", str(a.watchdog_ms), "--time-scale", str(a.time_scale),
                 "--end-after-set-down-s", str(a.end_after_set_down_s),
-                "--summary", os.path.join(self.out, "physics_summary.json"), "--station", "physics"]
+                "--summary", os.path.join(self.out, "physics_summary.json")] + self.identity("physics")
 
     def console_argv(self, station):
         a = self.args
         crane, _ = STATIONS[station]
         # The scenario always: with a script it names the plan's cranes, without one it gives the
         # motion panel its axis limits.
-        argv = [self.binary("operator-console/operator-console"), "--crane", crane, "--station", station,
-                "--lcm-url", a.lcm_url, "--scenario", a.scenario,
-                "--summary", os.path.join(self.out, f"console_{station}.json")]
+        argv = [self.binary("operator-console/operator-console"), "--crane", crane, "--lcm-url", a.lcm_url,
+                "--scenario", a.scenario, "--summary", os.path.join(self.out, f"console_{station}.json")]
+        argv += self.identity(station)
         if a.headless:
             argv += ["--headless", "--script", a.plan, "--duration-s", str(int(a.timeout_s))]
             return argv
@@ -270,6 +327,7 @@ class Launcher:
         a = self.args
         _, camera = STATIONS[station]
         argv = [self.binary("render-proc/render-proc"), "--lcm-url", a.lcm_url, "--camera", camera]
+        argv += self.identity(RENDER_KEYS[station])
         if a.headless:
             shot = os.path.join(self.out, f"live_{station}_{camera}_t{LIVE_SCREENSHOT_AT_S:.0f}.png")
             argv += ["--headless", "--screenshot", shot, "--at", str(LIVE_SCREENSHOT_AT_S),
@@ -320,7 +378,7 @@ class Launcher:
         watch = None
         if physics is None and consoles:
             try:
-                watch = HeartbeatWatch(self.args.lcm_url, rig_lcmlog.Decoder())
+                watch = HeartbeatWatch(self.args.lcm_url, rig_lcmlog.Decoder(roster=self.roster))
             except (OSError, ValueError) as e:
                 self.log(f"cannot watch heartbeats ({e}): the session ends with the console or --timeout-s")
         while self.stop_reason is None:
@@ -366,15 +424,77 @@ class Launcher:
                 if now - consoles_ended_at > PHYSICS_GRACE_S:
                     self.stop_reason = "consoles ended their plans; physics-proc did not end the lift"
                     break
-            if logger is not None and physics is not None and physics.proc.poll() is None:
+            if logger is not None and physics is not None and physics.proc.poll() is None and \
+                    self.record_failure is None:
                 size = os.path.getsize(log_path) if os.path.exists(log_path) else 0
                 if size != last_size:
                     last_size, last_growth = size, now
-                elif now - last_growth > STALL_S:
-                    self.stop_reason = f"stalled: {log_path} did not grow for {STALL_S:.0f} s"
+                rc = logger.proc.poll()
+                if rc is not None:
+                    logger.reported = True
+                    self.recording_failed(f"lcm-logger exited with {rc} ({self.last_lines('lcm-logger', 1)})")
+                elif now - last_growth > RECORD_STALL_S:
+                    self.recording_failed(f"{log_path} did not grow for {RECORD_STALL_S:.0f} s")
+                if self.record_failure and self.args.on_record_failure == "stop":
+                    self.stop_reason = f"recording failed: {self.record_failure['reason']}"
                     break
             time.sleep(POLL_S)
         self.log(f"session ends: {self.stop_reason}")
+
+    # ------------------------------------------------------------ recording
+
+    def last_lines(self, name, count=3):
+        """The last lines of a child's output (its log in OUT), for the terminal."""
+        try:
+            with open(os.path.join(self.out, name + ".log"), errors="replace") as f:
+                lines = [line.rstrip() for line in f if line.strip()]
+            return " | ".join(rig_lcmlog.printable(line) for line in lines[-count:]) or "no output"
+        except OSError as e:
+            return f"its log is unreadable: {e}"
+
+    def recorded_until_s(self):
+        """Sim time of the last world state in the session log, or None."""
+        last = None
+        try:
+            for _, channel, data in rig_lcmlog.read_log(os.path.join(self.out, "session.lcmlog"), {"world_state"}):
+                last = data
+        except (OSError, ValueError):
+            pass
+        msg = rig_lcmlog.Decoder().decode_channel("world_state", last) if last is not None else None
+        return msg["utime"] * 1e-6 if msg else None
+
+    def recording_failed(self, reason):
+        """Tells every station (a signed session_notice that physics turns into an alarm), notes
+        what was lost from when, and leaves the policy to the caller."""
+        wall_s = time.monotonic() - self.start
+        sim_s = self.recorded_until_s()
+        action = {"continue": 0, "pause": 1, "stop": 2}[self.args.on_record_failure]
+        since = f"sim t = {sim_s:.1f} s" if sim_s is not None else "the start"
+        text = f"{reason}; nothing is recorded after {since}"
+        self.record_failure = {"wall_s": round(wall_s, 1), "recorded_until_sim_s": sim_s, "reason": reason,
+                               "action": self.args.on_record_failure}
+        self.log(f"RECORDING FAILED at {wall_s:.1f} s wall: {reason}; nothing is recorded after {since}; "
+                 f"the stations are told; policy: {self.args.on_record_failure}")
+        try:
+            self.publish_notice(text[:250], action)
+            self.record_failure["stations_told"] = True
+        except (OSError, rig_trust.TrustError, ValueError) as e:
+            self.log(f"  cannot tell the stations: {e}")
+            self.record_failure["stations_told"] = False
+
+    def publish_notice(self, text, action):
+        """One lcmt_session_notice, signed with the launcher's key, sent twice (same sequence)."""
+        decoder = rig_lcmlog.Decoder()
+        if self.notice_sender is None:
+            self.notice_sender = rig_trust.Signer(self.roster, self.key("launcher"),
+                                                  decoder.fingerprints[rig_trust.ENVELOPE_TYPE])
+        raw = rig_lcmlog.printable(text).encode() + b"\0"
+        payload = (struct.pack(">Qqqbb", decoder.fingerprints["lcmt_session_notice"], int(time.time() * 1e6),
+                               self.notice_sender.counter, 1, action) + struct.pack(">i", len(raw)) + raw)
+        packet = self.notice_sender.seal("session_notice", payload)
+        for _ in range(2):
+            rig_lcmlog.publish_udpm(self.args.lcm_url, "session_notice", packet)
+            time.sleep(0.5)
 
     # ------------------------------------------------------------ after the session
 
@@ -389,8 +509,11 @@ class Launcher:
             self.log(f"cannot read {log_path}: {e}")
             return []
         self.log(f"timeline (sim s): {json.dumps(line)}")
-        with open(os.path.join(self.out, "timeline.json"), "w") as f:
-            json.dump(line, f, indent=1)
+        try:
+            with open(os.path.join(self.out, "timeline.json"), "w") as f:
+                json.dump(line, f, indent=1)
+        except OSError as e:
+            self.log(f"cannot write timeline.json ({e})")
         if line["first"] is None:
             return []
         first, last = line["first"], line["last"]
@@ -411,7 +534,8 @@ class Launcher:
                     self.log(f"out of time (--timeout-s): screenshot {label} {camera} skipped")
                     continue
                 png = os.path.join(self.out, f"shot_{camera}_{t:.0f}.png")
-                argv = [render, "--log", log_path, "--headless", "--screenshot", png, "--at", f"{t:.3f}",
+                argv = [render, "--log", log_path, "--roster", self.roster_file, "--headless", "--screenshot", png,
+                        "--at", f"{t:.3f}",
                         "--camera", camera, "--timeout-s", str(int(min(60, remaining)))]
                 try:
                     r = subprocess.run(argv, stdin=subprocess.DEVNULL, capture_output=True, text=True,
@@ -443,7 +567,25 @@ class Launcher:
         result["physics"] = {"lift_ended": ended, "exploded": exploded,
                              "final_tilt_deg": load.get("final_tilt_deg"),
                              "set_down_error_m": load.get("set_down_error_m")}
-        return ended and not exploded
+        # The figures decide, not only "ended": a lift that ends away from its target is no success.
+        reasons = []
+        if not ended:
+            reasons.append(f"the lift did not end ({s.get('end_reason')})")
+        if exploded:
+            reasons.append(f"the simulation was stopped: {s.get('stop_reason')}")
+        err = load.get("set_down_error_m")
+        if err is None or err > self.args.max_set_down_error_m:
+            reasons.append(f"set-down error {err} m above {self.args.max_set_down_error_m} m")
+        tilt = load.get("final_tilt_deg")
+        if tilt is None or abs(tilt - 90.0) > self.args.max_tilt_error_deg:
+            reasons.append(f"final tilt {tilt} deg more than {self.args.max_tilt_error_deg} deg off vertical")
+        for c in s.get("cranes", []):
+            if c.get("max_capacity_pct", 0) > 100.0:
+                reasons.append(f"{c.get('name')} overloaded: peak {c.get('max_capacity_pct'):.1f} % of chart")
+        for r in reasons:
+            self.log(f"  NOT OK: {r}")
+        result["physics"]["not_ok"] = reasons
+        return not reasons
 
     def report_human(self, s, result):
         """A session people drove and ended: what each crane did. True unless something failed
@@ -451,6 +593,9 @@ class Launcher:
         exploded = bool(s.get("exploded"))
         by_people = self.stop_reason is not None and (self.stop_reason.startswith("signal") or
                                                       self.stop_reason.startswith("the operators"))
+        if s.get("lift_ended"):  # the trainees completed the lift: physics ended it, a normal end
+            by_people = True
+            self.log("the trainees completed the lift: the vessel stands set down")
         self.log(f"session ended by the operators ({self.stop_reason}) after {s.get('sim_time_s', 0):.1f} s of sim "
                  f"time" if by_people else f"session ended: {self.stop_reason}")
         for c in s.get("cranes", []):
@@ -509,9 +654,24 @@ class Launcher:
                 plan = cs.get("plan") or {}
                 ended_with_physics = self.physics_gone and plan and not plan.get("failed", True)
                 ok = c.proc.returncode == 0 or bool(ended_with_physics)
+                # Any other process of this station that failed (a renderer that crashed) counts too.
+                for other in self.children:
+                    if other is not c and other.group == "station" and other.proc.returncode not in (0, None) \
+                            and not other.stopped_by_us:
+                        self.log(f"  {other.name} failed ({other.proc.returncode})")
+                        ok = False
+        if self.record_failure is not None:
+            result["recording_failure"] = self.record_failure
+            self.log(f"  RECORDING FAILED: {self.record_failure['reason']}; recorded until sim t = "
+                     f"{self.record_failure['recorded_until_sim_s']} s; stations told: "
+                     f"{self.record_failure.get('stations_told')}")
+            ok = False
         result["ok"] = ok
-        with open(os.path.join(self.out, "launcher_summary.json"), "w") as f:
-            json.dump(result, f, indent=1)
+        try:
+            with open(os.path.join(self.out, "launcher_summary.json"), "w") as f:
+                json.dump(result, f, indent=1)
+        except OSError as e:
+            self.log(f"cannot write launcher_summary.json ({e}); the summary above is the record")
         self.log(f"session {'OK' if ok else 'FAILED'}; everything is in {self.out}/")
         return 0 if ok else 1
 
@@ -524,6 +684,7 @@ class Launcher:
         for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
             signal.signal(sig, self.on_signal)
         try:
+            self.make_session()
             for name, argv, group in self.plan_commands():
                 if self.stop_reason:
                     break
@@ -533,6 +694,7 @@ class Launcher:
             self.watch()
         finally:
             self.stop_all()
+            self.drop_keys()
         if a.headless and a.role in ("all", "physics") and not a.no_screenshots:
             self.screenshots()
         return self.report()
@@ -575,6 +737,14 @@ def parse_args(argv):
     p.add_argument("--end-after-set-down-s", type=float, default=1.0,
                    help="physics-proc ends the lift this long (sim) after the vessel stands set down")
     p.add_argument("--no-render", action="store_true", help="start no render-proc")
+    p.add_argument("--roster", help="the session roster (a real LAN; default: a fresh session)")
+    p.add_argument("--key-dir", help="with --roster: the folder of this host's member keys")
+    p.add_argument("--max-set-down-error-m", type=float, default=0.2,
+                   help="a lift is OK only if the vessel ends this close to its foundation's centre")
+    p.add_argument("--max-tilt-error-deg", type=float, default=2.0,
+                   help="... and this close to vertical")
+    p.add_argument("--on-record-failure", choices=("stop", "pause", "continue"), default="stop",
+                   help="what the session does when the recording fails (default stop)")
     p.add_argument("--no-screenshots", action="store_true", help="no replay screenshots at the end")
     p.add_argument("--dry-run", action="store_true", help="print the commands and exit")
     p.add_argument("--private-netns-inner", action="store_true", help=argparse.SUPPRESS)
@@ -594,6 +764,8 @@ def parse_args(argv):
         p.error("--time-scale must be in [0.01, 100]")
     if a.timeout_s < 0 or (a.timeout_s == 0 and (a.headless or a.scripted)):
         p.error("--timeout-s must be > 0 (0 = no deadline, for a human session only)")
+    if bool(a.roster) != bool(a.key_dir):
+        p.error("--roster and --key-dir go together")
     if a.lcm_url is not None and url_ttl(a.lcm_url) > 1:
         p.error(f"--lcm-url {a.lcm_url}: ttl must be 0 or 1 (the rig stays on its own LAN)")
     a.build_dir = os.path.abspath(a.build_dir)

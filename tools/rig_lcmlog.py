@@ -8,6 +8,13 @@ way lcm-gen computes it (checked against the generated headers: see `selftest`),
 another type or with a wrong fingerprint are told apart from the rig's own, and a body that
 does not decode to exactly its length is dropped (the log of a hostile-packet drill holds many).
 
+Signed sessions: every rig message travels inside an lcmt_envelope (libs/transport/envelope.h);
+the decoder opens it and decodes the payload as the channel's type. With a roster (--roster, or
+Decoder(roster=...)) every envelope must verify against it (signatures via libsodium, see
+rig_trust.py) and anything else is dropped as invalid; without one, envelopes are opened
+unverified, and plain messages of logs recorded before signing are read as they are. The sender
+and session of each message are in its "_sender" and "_session" keys.
+
 lcm-logger file format: a sequence of events, all big-endian:
     uint32 sync 0xEDA1DA01, int64 event number, int64 timestamp (wall, microseconds),
     int32 channel length, int32 data length, channel bytes, data bytes.
@@ -35,8 +42,12 @@ import json
 import math
 import os
 import re
+import socket
 import struct
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import rig_trust  # noqa: E402
 
 SYNC = 0xEDA1DA01
 EVENT_HEADER = struct.Struct(">IqqII")  # sync, event number, timestamp us, channel len, data len
@@ -52,6 +63,8 @@ CHANNEL_TYPES = {
     "operator_command": "lcmt_operator_command",
     "events": "lcmt_alarm",
     "heartbeat": "lcmt_heartbeat",
+    "instructor_command": "lcmt_instructor_command",
+    "session_notice": "lcmt_session_notice",
 }
 
 PRIMITIVES = {
@@ -189,9 +202,11 @@ class Decoder:
 
     MAX_COUNT = 100000
 
-    def __init__(self, lcmtypes_dir=DEFAULT_LCMTYPES):
+    def __init__(self, lcmtypes_dir=DEFAULT_LCMTYPES, roster=None):
         self.types = parse_lcm_dir(lcmtypes_dir)
         self.fingerprints = {n: fingerprint(self.types, n) for n in self.types}
+        self.roster = roster  # rig_trust.Roster: verify every envelope; None: open unverified
+        self.unverified = 0   # envelopes refused by the roster
 
     def decode(self, type_name, data):
         if len(data) < 8:
@@ -205,14 +220,26 @@ class Decoder:
         return value
 
     def decode_channel(self, channel, data):
-        """The message of a rig channel, or None if it is not a valid one of its type."""
+        """The message of a rig channel (opened from its envelope), or None if it is not a valid
+        one of its type (or, with a roster, not validly signed)."""
         type_name = CHANNEL_TYPES.get(channel)
         if type_name is None:
             return None
+        envelope = rig_trust.parse_envelope(data, self.fingerprints[rig_trust.ENVELOPE_TYPE])
+        if envelope is None and self.roster is not None:
+            return None  # unsigned: not part of a signed session
+        if envelope is not None:
+            if self.roster is not None and not rig_trust.verify(self.roster, channel, envelope):
+                self.unverified += 1
+                return None
+            data = envelope[3]
         try:
-            return self.decode(type_name, data)
+            message = self.decode(type_name, data)
         except (DecodeError, struct.error, UnicodeDecodeError, OverflowError):
             return None
+        if envelope is not None:
+            message["_session"], message["_sender"] = envelope[0], envelope[1]
+        return message
 
     def _struct(self, name, data, pos):
         out = {}
@@ -282,6 +309,31 @@ def wait_for_sim_time(path, decoder, target_s, timeout_s, poll_s=0.1):
         time.sleep(poll_s)
 
 
+def printable(text):
+    """text with every byte outside printable ASCII shown as \\xNN: nothing from a packet or a
+    child's output reaches a terminal or a log raw."""
+    return "".join(c if " " <= c <= "~" else f"\\x{ord(c):02x}" for c in str(text))
+
+
+def publish_udpm(url, channel, payload):
+    """Sends one small LCM message (LC02 datagram) to a udpm:// URL's group and port, with the
+    URL's ttl (0 if none)."""
+    m = re.match(r"udpm://([0-9.]+):(\d+)", url)
+    if not m:
+        raise ValueError(f"not a udpm URL: {url}")
+    ttl = re.search(r"[?&]ttl=(\d+)", url)
+    datagram = struct.pack(">II", 0x4C433032, 0) + channel.encode() + b"\0" + payload
+    if len(datagram) > 65000:
+        raise ValueError("message too large for one datagram")
+    sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM, socket.IPPROTO_UDP)
+    try:
+        sock.setsockopt(socket.IPPROTO_IP, socket.IP_MULTICAST_TTL, int(ttl.group(1)) if ttl else 0)
+        sock.setsockopt(socket.IPPROTO_IP, socket.IP_MULTICAST_LOOP, 1)
+        sock.sendto(datagram, (m.group(1), int(m.group(2))))
+    finally:
+        sock.close()
+
+
 def messages(path, decoder, channels=None):
     """Yields (timestamp_us, channel, message dict) for every valid rig message in the log."""
     for utime, channel, data in read_log(path, channels):
@@ -300,6 +352,7 @@ def summarize(path, decoder):
     commands = collections.Counter()
     first_us = last_us = None
     world_sim = [None, None]
+    boots = []  # each run of physics-proc in the log: a restart starts a new segment
     for utime, channel, data in read_log(path):
         events[channel] += 1
         first_us = utime if first_us is None else first_us
@@ -316,11 +369,16 @@ def summarize(path, decoder):
             t = msg["utime"] * 1e-6
             world_sim[0] = t if world_sim[0] is None else world_sim[0]
             world_sim[1] = t
+            if not boots or boots[-1]["boot_id_int"] != msg["boot_id"]:
+                boots.append({"boot_id": f"{msg['boot_id']:016x}", "first_wall_us": utime, "first_sim_s": t})
+                boots[-1]["boot_id_int"] = msg["boot_id"]
+            boots[-1]["last_sim_s"] = t
     return {
         "events": dict(events), "valid": dict(valid), "heartbeats": dict(heartbeats),
         "command_stations": dict(commands),
         "wall_span_s": (last_us - first_us) * 1e-6 if first_us is not None else 0.0,
         "world_sim_span_s": world_sim,
+        "physics_boots": [{k: v for k, v in b.items() if k != "boot_id_int"} for b in boots],
     }
 
 
@@ -424,6 +482,7 @@ def selftest(header_dir, decoder):
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--lcmtypes", default=DEFAULT_LCMTYPES, help="folder of the .lcm files")
+    p.add_argument("--roster", help="verify every envelope against this session roster")
     sub = p.add_subparsers(dest="command", required=True)
     for name in ("summary", "timeline"):
         sub.add_parser(name).add_argument("log")
@@ -442,7 +501,7 @@ def main(argv=None):
     s = sub.add_parser("selftest")
     s.add_argument("header_dir", nargs="?")
     args = p.parse_args(argv)
-    decoder = Decoder(args.lcmtypes)
+    decoder = Decoder(args.lcmtypes, rig_trust.Roster(args.roster) if args.roster else None)
     if args.command == "summary":
         out = summarize(args.log, decoder)
     elif args.command == "timeline":

@@ -160,6 +160,13 @@ void ReadSim(MapReader sim, physics::SimParams* p) {
   sim.Finish();
 }
 
+void ReadSafety(MapReader m, physics::SafetyParams* p) {
+  m.Bool("e_stop_holds_shared_load", &p->e_stop_holds_shared_load);
+  m.Number("release_max_load_share", &p->release_max_load_share, 0.0, 1.0);
+  m.Bool("tandem_block", &p->tandem_block);
+  m.Finish();
+}
+
 void ReadWind(MapReader w, physics::WindParams* p) {
   double dir = 0;
   w.Number("speed_m_s", &p->speed_m_s, 0, 60);
@@ -260,6 +267,7 @@ physics::Scenario LoadScenario(const std::string& path) {
   s.scene_file = ReadScenePath(&m, path);
   if (m.Has("sim")) ReadSim(m.Map("sim"), &s.sim);
   if (m.Has("wind")) ReadWind(m.Map("wind"), &s.wind);
+  if (m.Has("safety")) ReadSafety(m.Map("safety"), &s.safety);
   ReadLoad(m.Map("load"), &s.load);
   for (const MapReader& box : m.MapList("saddles")) {
     s.saddles.emplace_back();
@@ -313,7 +321,8 @@ physics::Plan LoadPlan(const std::string& path, const physics::Scenario& scenari
     static const std::pair<const char*, PlanAction> kActions[] = {
         {"wait", PlanAction::kNone}, {"tie", PlanAction::kTie}, {"release", PlanAction::kRelease},
         {"drive", PlanAction::kDrive}, {"goto", PlanAction::kGoto}, {"keep_plumb", PlanAction::kKeepPlumb},
-        {"keep_clearance", PlanAction::kKeepClearance}, {"stop", PlanAction::kStop}, {"end", PlanAction::kEnd}};
+        {"keep_clearance", PlanAction::kKeepClearance}, {"stop", PlanAction::kStop}, {"end", PlanAction::kEnd},
+        {"e_stop", PlanAction::kEStop}, {"e_stop_reset", PlanAction::kEStopReset}};
     bool found = false;
     for (const auto& [name, value] : kActions) {
       if (action == name) {
@@ -323,7 +332,8 @@ physics::Plan LoadPlan(const std::string& path, const physics::Scenario& scenari
     }
     if (!found) {
       st.Fail("action", "unknown action '" + action +
-                            "' (allowed: wait, tie, release, drive, goto, keep_plumb, keep_clearance, stop, end)");
+                            "' (allowed: wait, tie, release, drive, goto, keep_plumb, keep_clearance, stop, end, e_stop, "
+                            "e_stop_reset)");
     }
     const bool needs_crane = step.action != PlanAction::kNone && step.action != PlanAction::kEnd;
     if (needs_crane && step.crane.empty()) st.Fail("crane", "action '" + action + "' needs a crane");

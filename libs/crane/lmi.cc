@@ -57,7 +57,7 @@ double LoadMoment(const CraneGeometry& geometry, const std::array<double, kAxisC
 
 LmiReading EvaluateLmi(const CraneParams& params, const LoadChart& chart,
                        const std::array<double, kAxisCount>& joints, double hook_load_n,
-                       const Eigen::Vector3d& hook_world_m, double gravity_m_s2) {
+                       const Eigen::Vector3d& hook_world_m, double gravity_m_s2, bool enforce_tandem) {
   const BoomPose pose = ComputeBoomPose(params.geometry, joints);
   LmiReading reading;
   reading.rated_capacity_n = chart.CapacityKg(pose.working_radius_m) * gravity_m_s2;
@@ -74,6 +74,9 @@ LmiReading EvaluateLmi(const CraneParams& params, const LoadChart& chart,
 
   if (reading.capacity_pct >= 100.0 * params.lmi_block_fraction) {
     reading.state = LmiState::kBlocking;
+  } else if (enforce_tandem && !reading.tandem_ok) {
+    reading.state = LmiState::kBlocking;
+    reading.tandem_blocking = true;
   } else if (reading.capacity_pct >= 100.0 * params.lmi_warn_fraction) {
     reading.state = LmiState::kWarning;
   }

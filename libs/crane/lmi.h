@@ -18,6 +18,7 @@ struct LmiReading {
   LmiState state = LmiState::kOk;  // warning from warn_fraction, blocking from block_fraction
   uint32_t blocked_mask = 0;       // BlockBit()s of the motions that raise the load moment
   bool tandem_ok = true;           // tandem_factor * hook load <= rated capacity
+  bool tandem_blocking = false;    // blocking because the tandem rule was enforced and broken
   double load_moment_n_m = 0.0;    // horizontal part of (tip - slew axis) x rope force
 };
 
@@ -27,10 +28,12 @@ constexpr double kStandardGravity_m_s2 = 9.80665;
 // the rope direction). When blocking: hoist up (hoist axis, direction -1) and boom down (luff
 // axis, direction +1) are blocked, and each direction of travel and slew whose small motion
 // (hook held still) raises load_moment_n_m is blocked. Lowering and raising the boom stay allowed.
+// enforce_tandem (a tandem lift whose scenario enforces the rule): a broken tandem rule
+// (tandem_factor * hook load over the chart) blocks the same motions as 100 % of the chart.
 LmiReading EvaluateLmi(const CraneParams& params, const LoadChart& chart,
                        const std::array<double, kAxisCount>& joints, double hook_load_n,
                        const Eigen::Vector3d& hook_world_m,
-                       double gravity_m_s2 = kStandardGravity_m_s2);
+                       double gravity_m_s2 = kStandardGravity_m_s2, bool enforce_tandem = false);
 
 // The load moment used above: horizontal norm of (tip - slew axis) x (T * unit(hook - tip)), N m.
 double LoadMoment(const CraneGeometry& geometry, const std::array<double, kAxisCount>& joints,

@@ -30,6 +30,8 @@ const char* ActionName(PlanAction a) {
     case PlanAction::kKeepClearance: return "keep_clearance";
     case PlanAction::kStop: return "stop";
     case PlanAction::kEnd: return "end";
+    case PlanAction::kEStop: return "e_stop";
+    case PlanAction::kEStopReset: return "e_stop_reset";
   }
   return "?";
 }
@@ -94,7 +96,10 @@ void PlanRunner::Apply(const PlanStep& step, PlanWorld* sim) {
       }
       break;
     case PlanAction::kRelease:
-      sim->Release(c);
+      if (!sim->Release(c)) {
+        failure_ = "line " + std::to_string(step.line) + ": release of '" + step.crane +
+                   "' refused: its slings still carry the load (safety.release_max_load_share)";
+      }
       break;
     case PlanAction::kDrive: {
       const double sticks[crane::kAxisCount] = {step.sticks.travel_forward, step.sticks.slew_left,
@@ -116,6 +121,11 @@ void PlanRunner::Apply(const PlanStep& step, PlanWorld* sim) {
       break;
     case PlanAction::kStop:
       for (AxisBehaviour& a : d.axes) a = AxisBehaviour{};
+      break;
+    case PlanAction::kEStop:
+    case PlanAction::kEStopReset:
+      sim->EStop(c, step.action == PlanAction::kEStop);
+      for (AxisBehaviour& a : d.axes) a = AxisBehaviour{};  // hands off the sticks
       break;
     default:
       break;

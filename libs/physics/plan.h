@@ -22,6 +22,8 @@ enum class PlanAction {
   kKeepPlumb,      // travel so the hoist line stays vertical along the track
   kKeepClearance,  // hoist so the load's lowest point stays clearance_m above the ground
   kStop,           // all sticks to neutral, behaviours cleared
+  kEStop,          // press the crane's e-stop (a drill: an operator reacting, or a test)
+  kEStopReset,     // the deliberate e-stop reset
   kEnd,            // end of the plan
 };
 

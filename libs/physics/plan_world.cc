@@ -26,6 +26,7 @@ void SimulationPlanWorld::SetCommand(int crane, const crane::OperatorCommand& co
   sim_->SetCommand(crane, command);
 }
 bool SimulationPlanWorld::Tie(int crane) { return sim_->Tie(crane); }
-void SimulationPlanWorld::Release(int crane) { sim_->Release(crane); }
+bool SimulationPlanWorld::Release(int crane) { return sim_->Release(crane); }
+void SimulationPlanWorld::EStop(int crane, bool pressed) { sim_->SetEStop(crane, pressed); }
 
 }  // namespace rig::physics

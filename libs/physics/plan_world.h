@@ -34,7 +34,10 @@ class PlanWorld {
   // one); Tie returns false if the slings do not reach.
   virtual void SetCommand(int crane, const crane::OperatorCommand& command) = 0;
   virtual bool Tie(int crane) = 0;
-  virtual void Release(int crane) = 0;
+  // False if the release was refused (its slings still carry the load).
+  virtual bool Release(int crane) = 0;
+  // Presses (true) or resets (false) the crane's e-stop.
+  virtual void EStop(int crane, bool pressed) = 0;
 };
 
 // The simulation itself, every crane driven.
@@ -56,7 +59,8 @@ class SimulationPlanWorld : public PlanWorld {
   double load_supported_fraction() const override;
   void SetCommand(int crane, const crane::OperatorCommand& command) override;
   bool Tie(int crane) override;
-  void Release(int crane) override;
+  bool Release(int crane) override;
+  void EStop(int crane, bool pressed) override;
 
  private:
   Simulation* sim_;

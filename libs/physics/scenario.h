@@ -66,6 +66,16 @@ struct WindParams {
   double air_density_kg_m3 = 1.225;
 };
 
+// Control-safety rules of the session (the scenario's `safety:` section).
+struct SafetyParams {
+  bool e_stop_holds_shared_load = true;  // one e-stop latches every crane while both hang on the load
+  double release_max_load_share = 0.05;  // a crane's rigging may be released only while its slings
+                                         // carry at most this share of the load's weight
+  bool tandem_block = true;              // the LMI blocks load-raising motions of a crane whose
+                                         // tandem_factor x hook load exceeds its chart, while both
+                                         // cranes carry the load
+};
+
 // Integrator and guard settings. Defaults are the ones the tests and benchmarks use.
 struct SimParams {
   double dt_s = 1e-3;                 // fixed physics step
@@ -90,6 +100,7 @@ struct Scenario {
   std::vector<BoxSite> saddles;
   BoxSite foundation;                 // set-down target: top centre = center_m + size_m.z/2
   WindParams wind;
+  SafetyParams safety;
   std::vector<SteelElement> steel;    // generated from the scene file
   std::string scene_file;
 };

@@ -165,10 +165,12 @@ bool Simulation::Tie(int crane) {
   return ok;
 }
 
-void Simulation::Release(int crane) {
+bool Simulation::Release(int crane) {
+  if (SlingShareOfLoad(crane) > scenario_.safety.release_max_load_share) return false;
   suspension_->Release(crane);
   state_.stats[crane].released_at_s = state_.time_s;
   readings_[crane].tied_slings = 0;
+  return true;
 }
 
 bool Simulation::Step() {
@@ -224,6 +226,11 @@ bool Simulation::Step() {
 }
 
 void Simulation::UpdateReadings() {
+  // A tandem lift: every crane has slings on the load. Then the scenario may enforce the tandem
+  // rule as an LMI block.
+  bool tandem = crane_count() > 1;
+  for (int i = 0; i < crane_count(); ++i) tandem = tandem && suspension_->TiedSlings(i) > 0;
+  const bool enforce_tandem = tandem && scenario_.safety.tandem_block;
   for (int i = 0; i < crane_count(); ++i) {
     const CraneSetup& setup = scenario_.cranes[i];
     CraneReadings& r = readings_[i];
@@ -233,7 +240,7 @@ void Simulation::UpdateReadings() {
     const Eigen::Vector3d line = r.boom.tip_world_m - r.hook_world_m;
     r.cable_angle_rad = std::atan2(line.head<2>().norm(), line.z());
     r.lmi = crane::EvaluateLmi(setup.crane, charts_[i], state_.cranes[i].joints.position, r.hook_load_n,
-                               r.hook_world_m, scenario_.sim.gravity_m_s2);
+                               r.hook_world_m, scenario_.sim.gravity_m_s2, enforce_tandem);
     r.tied_slings = suspension_->TiedSlings(i);
   }
 }
@@ -283,6 +290,14 @@ double Simulation::load_supported_fraction() const {
     }
   }
   return std::clamp(1.0 - slings_up_n / load_weight_n(), 0.0, 1.0);
+}
+
+double Simulation::SlingShareOfLoad(int crane) const {
+  double up_n = 0.0;
+  for (size_t s = 0; s < suspension_->rig(crane).slings.size(); ++s) {
+    up_n += suspension_->SlingForceOnLoad_n(crane, static_cast<int>(s)).z();
+  }
+  return up_n / load_weight_n();
 }
 
 Eigen::Vector3d Simulation::load_bottom_center_world_m() const {

@@ -78,7 +78,9 @@ class Simulation {
   void SetHeld(int crane, bool held);
   void SetEStop(int crane, bool e_stop);
   bool Tie(int crane);   // false if the slings do not reach their lugs
-  void Release(int crane);
+  // Lets go of the crane's rigging, unless its slings carry more than
+  // scenario.safety.release_max_load_share of the load's weight (then false, nothing changes).
+  bool Release(int crane);
 
   // Advances one fixed step. Returns false once the numerical guard has stopped the run
   // (NaN or a joint separated by more than SimParams::guard_joint_error_m); see stop_reason().
@@ -105,6 +107,9 @@ class Simulation {
   double load_speed_m_s() const;
   // Share of the load's weight carried by supports rather than slings, 0..1.
   double load_supported_fraction() const;
+  // Share of the load's weight that crane `crane`'s slings carry now (vertical sling forces on
+  // the load over its weight; 0 when none is tied).
+  double SlingShareOfLoad(int crane) const;
   // World position of the load's bottom (tail) end centre.
   Eigen::Vector3d load_bottom_center_world_m() const;
   const std::vector<CollisionEvent>& events() const { return suspension_->contacts().events(); }

@@ -11,6 +11,8 @@ const char* ChannelTypeName(std::string_view channel) {
   if (channel == kOperatorCommandChannel) return "lcmt_operator_command";
   if (channel == kEventsChannel) return "lcmt_alarm";
   if (channel == kHeartbeatChannel) return "lcmt_heartbeat";
+  if (channel == kInstructorCommandChannel) return "lcmt_instructor_command";
+  if (channel == kSessionNoticeChannel) return "lcmt_session_notice";
   return nullptr;
 }
 

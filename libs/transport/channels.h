@@ -7,7 +7,10 @@
 //   operator_command    crane_msgs::lcmt_operator_command   operator-console, 50 Hz
 //   events              crane_msgs::lcmt_alarm              physics-proc, on each new event
 //   heartbeat           crane_msgs::lcmt_heartbeat          every process, 2 Hz
-//   instructor_command  reserved: no type yet, nobody publishes or subscribes
+//   instructor_command  crane_msgs::lcmt_instructor_command instructor-console, on each action
+//   session_notice      crane_msgs::lcmt_session_notice     the launcher (supervisor), on failures
+// Every message travels signed inside a crane_msgs::lcmt_envelope (envelope.h); the type above
+// is the envelope's payload.
 //
 // URLs: the rig runs on one host (ttl=0) or one private LAN segment (ttl=1). A larger ttl would
 // let 60 Hz world states and, worse, operator commands leak past the first router, so
@@ -26,15 +29,16 @@ inline constexpr const char* kSceneDescriptionChannel = "scene_description";
 inline constexpr const char* kOperatorCommandChannel = "operator_command";
 inline constexpr const char* kEventsChannel = "events";
 inline constexpr const char* kHeartbeatChannel = "heartbeat";
-inline constexpr const char* kInstructorCommandChannel = "instructor_command";  // reserved
+inline constexpr const char* kInstructorCommandChannel = "instructor_command";
+inline constexpr const char* kSessionNoticeChannel = "session_notice";
 
-// Every channel above, reserved ones included, in that order.
+// Every channel above, in that order.
 inline constexpr const char* kAllChannels[] = {
-    kWorldStateChannel, kSceneDescriptionChannel, kOperatorCommandChannel,
-    kEventsChannel,     kHeartbeatChannel,        kInstructorCommandChannel};
+    kWorldStateChannel, kSceneDescriptionChannel, kOperatorCommandChannel, kEventsChannel,
+    kHeartbeatChannel,  kInstructorCommandChannel, kSessionNoticeChannel};
 
-// The crane_msgs type name carried by `channel` ("lcmt_world_state"), or nullptr for a reserved
-// or unknown channel.
+// The crane_msgs type name carried by `channel` ("lcmt_world_state"; inside the envelope), or
+// nullptr for an unknown channel.
 const char* ChannelTypeName(std::string_view channel);
 
 // Host-private multicast: ttl=0 asks that no router forwards the packets (see above).

@@ -87,7 +87,7 @@ bool Check(const crane_msgs::lcmt_crane_state& m, FieldCheck* c) {
 }
 
 bool Check(const crane_msgs::lcmt_alarm& m, FieldCheck* c) {
-  return c->InRange("code", m.code, 1, 9) && c->InRange("severity", m.severity, 0, 2) &&
+  return c->InRange("code", m.code, 1, 10) && c->InRange("severity", m.severity, 0, 2) &&
          c->InRange("crane_index", m.crane_index, -1, 1) &&
          c->MaxChars("object_a", m.object_a, kMaxNameChars) &&
          c->MaxChars("object_b", m.object_b, kMaxNameChars) &&
@@ -120,9 +120,29 @@ bool Check(const crane_msgs::lcmt_operator_command& m, FieldCheck* c) {
          c->Boolean("rigging_release", m.rigging_release);
 }
 
+bool Check(const crane_msgs::lcmt_envelope& m, FieldCheck* c) {
+  return c->NotEmpty("session_id", m.session_id) && c->MaxChars("session_id", m.session_id, kMaxNameChars) &&
+         c->NotEmpty("sender", m.sender) && c->MaxChars("sender", m.sender, kMaxNameChars) &&
+         c->InRange("counter", m.counter, 1, kInt64Max) &&
+         c->CountMatches("payload_size", m.payload_size, "payload", m.payload.size(), kMaxEnvelopePayloadBytes);
+}
+
+bool Check(const crane_msgs::lcmt_instructor_command& m, FieldCheck* c) {
+  return c->NotEmpty("station_id", m.station_id) && c->MaxChars("station_id", m.station_id, kMaxNameChars) &&
+         c->InRange("sequence", m.sequence, 0, kInt64Max) && c->InRange("action", m.action, 1, 9) &&
+         c->InRange("crane_index", m.crane_index, -1, 1) && c->Finite("values", m.values, 4) &&
+         c->MaxChars("text", m.text, kMaxTextChars);
+}
+
+bool Check(const crane_msgs::lcmt_session_notice& m, FieldCheck* c) {
+  return c->InRange("sequence", m.sequence, 0, kInt64Max) && c->InRange("kind", m.kind, 1, 1) &&
+         c->InRange("action", m.action, 0, 2) && c->MaxChars("text", m.text, kMaxTextChars);
+}
+
 bool Check(const crane_msgs::lcmt_world_state& m, FieldCheck* c) {
   return c->AtLeast("real_time_factor", m.real_time_factor, 0.0) &&
          c->InRange("run_state", m.run_state, 0, 3) &&
+         c->MaxChars("session_id", m.session_id, kMaxNameChars) && c->InRange("epoch", m.epoch, 0, kInt32Max) &&
          c->CountMatches("num_cranes", m.num_cranes, "cranes", m.cranes.size(), kMaxCranes) &&
          CheckElements(c, "cranes", m.cranes) &&
          c->CountMatches("num_bodies", m.num_bodies, "bodies", m.bodies.size(), kMaxBodies) &&

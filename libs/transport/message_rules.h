@@ -9,9 +9,12 @@
 #include "crane_msgs/lcmt_body_pose.hpp"
 #include "crane_msgs/lcmt_crane_geometry.hpp"
 #include "crane_msgs/lcmt_crane_state.hpp"
+#include "crane_msgs/lcmt_envelope.hpp"
 #include "crane_msgs/lcmt_heartbeat.hpp"
+#include "crane_msgs/lcmt_instructor_command.hpp"
 #include "crane_msgs/lcmt_operator_command.hpp"
 #include "crane_msgs/lcmt_scene_description.hpp"
+#include "crane_msgs/lcmt_session_notice.hpp"
 #include "crane_msgs/lcmt_steel_element.hpp"
 #include "crane_msgs/lcmt_world_state.hpp"
 #include "transport/wire_walk.h"
@@ -28,9 +31,12 @@ RIG_TRANSPORT_DECLARE_RULES(lcmt_alarm)
 RIG_TRANSPORT_DECLARE_RULES(lcmt_body_pose)
 RIG_TRANSPORT_DECLARE_RULES(lcmt_crane_geometry)
 RIG_TRANSPORT_DECLARE_RULES(lcmt_crane_state)
+RIG_TRANSPORT_DECLARE_RULES(lcmt_envelope)
 RIG_TRANSPORT_DECLARE_RULES(lcmt_heartbeat)
+RIG_TRANSPORT_DECLARE_RULES(lcmt_instructor_command)
 RIG_TRANSPORT_DECLARE_RULES(lcmt_operator_command)
 RIG_TRANSPORT_DECLARE_RULES(lcmt_scene_description)
+RIG_TRANSPORT_DECLARE_RULES(lcmt_session_notice)
 RIG_TRANSPORT_DECLARE_RULES(lcmt_steel_element)
 RIG_TRANSPORT_DECLARE_RULES(lcmt_world_state)
 

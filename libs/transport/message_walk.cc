@@ -28,7 +28,10 @@ int64_t MaxEncodedSize(const crane_msgs::lcmt_crane_state*) { return 512; }     
 int64_t MaxEncodedSize(const crane_msgs::lcmt_alarm*) { return 1024; }              // <= 434
 int64_t MaxEncodedSize(const crane_msgs::lcmt_heartbeat*) { return 512; }           // <= 167
 int64_t MaxEncodedSize(const crane_msgs::lcmt_operator_command*) { return 512; }    // <= 118
-int64_t MaxEncodedSize(const crane_msgs::lcmt_world_state*) { return 32 * 1024; }   // <= 22611
+int64_t MaxEncodedSize(const crane_msgs::lcmt_world_state*) { return 32 * 1024; }
+int64_t MaxEncodedSize(const crane_msgs::lcmt_envelope*) { return kMaxEnvelopePayloadBytes + 512; }
+int64_t MaxEncodedSize(const crane_msgs::lcmt_instructor_command*) { return 1024; }  // <= 406
+int64_t MaxEncodedSize(const crane_msgs::lcmt_session_notice*) { return 512; }       // <= 279   // <= 22611
 // One scene chunk: 1500 elements of 37 bytes plus the cranes and saddles, <= 56373 bytes.
 int64_t MaxEncodedSize(const crane_msgs::lcmt_scene_description*) { return 64 * 1024; }
 
@@ -89,13 +92,33 @@ bool Walk(const crane_msgs::lcmt_operator_command*, WireWalk* w) {
          w->Fixed("rigging_tie", 1) && w->Fixed("rigging_release", 1);
 }
 
+bool Walk(const crane_msgs::lcmt_envelope*, WireWalk* w) {
+  int64_t payload_size = 0;
+  return w->Fixed("utime", 8) && w->String("session_id", kMaxNameChars) &&
+         w->String("sender", kMaxNameChars) && w->Fixed("counter", 8) &&
+         w->Count("payload_size", 4, kMaxEnvelopePayloadBytes, 1, &payload_size) &&
+         w->Fixed("payload", payload_size) && w->Fixed("signature", 64);
+}
+
+bool Walk(const crane_msgs::lcmt_instructor_command*, WireWalk* w) {
+  return w->Fixed("utime", 8) && w->Fixed("sequence", 8) && w->String("station_id", kMaxNameChars) &&
+         w->Fixed("action", 1) && w->Fixed("crane_index", 1) && w->Fixed("argument", 4) &&
+         w->Fixed("values", 4 * 8) && w->String("text", kMaxTextChars);
+}
+
+bool Walk(const crane_msgs::lcmt_session_notice*, WireWalk* w) {
+  return w->Fixed("utime", 8) && w->Fixed("sequence", 8) && w->Fixed("kind", 1) && w->Fixed("action", 1) &&
+         w->String("text", kMaxTextChars);
+}
+
 bool Walk(const crane_msgs::lcmt_world_state*, WireWalk* w) {
   using crane_msgs::lcmt_alarm;
   using crane_msgs::lcmt_body_pose;
   using crane_msgs::lcmt_crane_state;
   int64_t num_cranes = 0, num_bodies = 0, num_alarms = 0;
   return w->Fixed("utime", 8) && w->Fixed("step", 8) && w->Fixed("real_time_factor", 8) &&
-         w->Fixed("run_state", 1) &&
+         w->Fixed("run_state", 1) && w->String("session_id", kMaxNameChars) && w->Fixed("boot_id", 8) &&
+         w->Fixed("epoch", 4) &&
          w->Count("num_cranes", 1, kMaxCranes, MinWireSize<lcmt_crane_state>(), &num_cranes) &&
          WalkElements<lcmt_crane_state>(w, "cranes", num_cranes) &&
          w->Count("num_bodies", 2, kMaxBodies, MinWireSize<lcmt_body_pose>(), &num_bodies) &&

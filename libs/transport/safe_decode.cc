@@ -18,6 +18,13 @@ const char* DecodeErrorName(DecodeError error) {
     case DecodeError::kDecodeFailed: return "kDecodeFailed";
     case DecodeError::kNonFinite: return "kNonFinite";
     case DecodeError::kOutOfRange: return "kOutOfRange";
+    case DecodeError::kUnsigned: return "kUnsigned";
+    case DecodeError::kWrongSession: return "kWrongSession";
+    case DecodeError::kUnknownSender: return "kUnknownSender";
+    case DecodeError::kNotAllowed: return "kNotAllowed";
+    case DecodeError::kReplayed: return "kReplayed";
+    case DecodeError::kRateLimited: return "kRateLimited";
+    case DecodeError::kBadSignature: return "kBadSignature";
   }
   return "kUnknown";
 }
@@ -34,9 +41,12 @@ const char* TypeNameOfFingerprint(int64_t fingerprint) {
       {lcmt_body_pose::getHash(), lcmt_body_pose::getTypeName()},
       {lcmt_crane_geometry::getHash(), lcmt_crane_geometry::getTypeName()},
       {lcmt_crane_state::getHash(), lcmt_crane_state::getTypeName()},
+      {lcmt_envelope::getHash(), lcmt_envelope::getTypeName()},
       {lcmt_heartbeat::getHash(), lcmt_heartbeat::getTypeName()},
+      {lcmt_instructor_command::getHash(), lcmt_instructor_command::getTypeName()},
       {lcmt_operator_command::getHash(), lcmt_operator_command::getTypeName()},
       {lcmt_scene_description::getHash(), lcmt_scene_description::getTypeName()},
+      {lcmt_session_notice::getHash(), lcmt_session_notice::getTypeName()},
       {lcmt_steel_element::getHash(), lcmt_steel_element::getTypeName()},
       {lcmt_world_state::getHash(), lcmt_world_state::getTypeName()},
   };
@@ -143,9 +153,12 @@ RIG_TRANSPORT_INSTANTIATE(lcmt_alarm)
 RIG_TRANSPORT_INSTANTIATE(lcmt_body_pose)
 RIG_TRANSPORT_INSTANTIATE(lcmt_crane_geometry)
 RIG_TRANSPORT_INSTANTIATE(lcmt_crane_state)
+RIG_TRANSPORT_INSTANTIATE(lcmt_envelope)
 RIG_TRANSPORT_INSTANTIATE(lcmt_heartbeat)
+RIG_TRANSPORT_INSTANTIATE(lcmt_instructor_command)
 RIG_TRANSPORT_INSTANTIATE(lcmt_operator_command)
 RIG_TRANSPORT_INSTANTIATE(lcmt_scene_description)
+RIG_TRANSPORT_INSTANTIATE(lcmt_session_notice)
 RIG_TRANSPORT_INSTANTIATE(lcmt_steel_element)
 RIG_TRANSPORT_INSTANTIATE(lcmt_world_state)
 

@@ -36,10 +36,18 @@ enum class DecodeError : int {
   kDecodeFailed,     // the generated decoder reported an error or threw
   kNonFinite,        // a NaN or infinite number where a finite one is required
   kOutOfRange,       // a value outside the field's documented range
+  // Trust (envelope.h): the packet decodes, but nobody entitled to it signed it.
+  kUnsigned,         // not a signed envelope (a plain message, or garbage)
+  kWrongSession,     // signed for another session
+  kUnknownSender,    // the sender is not in the roster
+  kNotAllowed,       // the sender's role may not publish on this channel, or for this crane
+  kReplayed,         // the counter is not newer than the last one accepted from that sender
+  kRateLimited,      // the sender is over its signature-check budget
+  kBadSignature,     // the signature does not verify with the sender's roster key
 };
 
 // Number of DecodeError values, for per-reason counters.
-inline constexpr int kDecodeErrorCount = 8;
+inline constexpr int kDecodeErrorCount = 15;
 
 const char* DecodeErrorName(DecodeError error);
 
@@ -53,6 +61,7 @@ inline constexpr int kMaxSaddles = 8;                  // lcmt_scene_description
 inline constexpr int kMaxElementsPerChunk = 1500;      // lcmt_scene_description.elements
 inline constexpr int kMaxNameChars = 64;               // names and ids, NUL not counted
 inline constexpr int kMaxTextChars = 256;              // lcmt_alarm.text, NUL not counted
+inline constexpr int kMaxEnvelopePayloadBytes = 131072; // lcmt_envelope.payload
 inline constexpr double kAxisSlack = 0.01;             // |operator axis| <= 1 + kAxisSlack
 inline constexpr double kQuaternionNormSlack = 0.01;   // |norm(q) - 1| <= this
 
@@ -67,8 +76,9 @@ struct LengthField {
 };
 
 // Per-type limits and validation; defined in safe_decode.cc for every crane_msgs type:
-// lcmt_alarm, lcmt_body_pose, lcmt_crane_geometry, lcmt_crane_state, lcmt_heartbeat,
-// lcmt_operator_command, lcmt_scene_description, lcmt_steel_element, lcmt_world_state.
+// lcmt_alarm, lcmt_body_pose, lcmt_crane_geometry, lcmt_crane_state, lcmt_envelope,
+// lcmt_heartbeat, lcmt_instructor_command, lcmt_operator_command, lcmt_scene_description,
+// lcmt_session_notice, lcmt_steel_element, lcmt_world_state.
 template <typename T>
 struct MessageLimits {
   // Bytes, fingerprint included: 64 KiB for a scene chunk, well under that for periodic types.

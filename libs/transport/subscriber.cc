@@ -44,6 +44,23 @@ void SafeSubscriber::AddChannel(const std::string& channel, const char* type_nam
   channels_.emplace(channel, std::move(state));
 }
 
+DecodeError SafeSubscriber::Unwrap(const std::string& channel, const lcm::ReceiveBuffer& buffer,
+                                   const uint8_t** data, int64_t* size, std::string* detail) {
+  sender_ = nullptr;
+  refused_ = DecodeError::kOk;
+  if (!options_.verifier) {
+    *data = static_cast<const uint8_t*>(buffer.data);
+    *size = buffer.data_size;
+    return DecodeError::kOk;
+  }
+  return options_.verifier->Open(channel, buffer.data, buffer.data_size, NowUs(), data, size, &sender_, detail);
+}
+
+void SafeSubscriber::Refuse(DecodeError reason, const std::string& detail) {
+  refused_ = reason;
+  refused_detail_ = detail;
+}
+
 // Called from inside lcm_handle (C code): nothing may propagate out of here.
 void SafeSubscriber::OnPacket(const lcm::ReceiveBuffer* buffer, const std::string& channel_name,
                               Channel* channel) {
@@ -65,6 +82,12 @@ void SafeSubscriber::OnPacket(const lcm::ReceiveBuffer* buffer, const std::strin
     channel->accepted.fetch_add(1, std::memory_order_relaxed);
     channel->handler_failures.fetch_add(1, std::memory_order_relaxed);
     return;
+  }
+  self.sender_ = nullptr;
+  if (error == DecodeError::kOk && self.refused_ != DecodeError::kOk) {
+    error = self.refused_;
+    channel->detail = self.refused_detail_;
+    self.refused_ = DecodeError::kOk;
   }
   if (error == DecodeError::kOk) {
     channel->accepted.fetch_add(1, std::memory_order_relaxed);

@@ -6,11 +6,21 @@
 // logs at most one line per channel per log interval (the line says how many were suppressed).
 // A handler that throws is caught and counted; nothing ever escapes into LCM.
 //
+// Trust: with a verifier (every process on a live rig has one, built from the session roster),
+// every packet must be a signed envelope that the verifier opens (envelope.h) before the inner
+// message is decoded; a handler never sees an unverified message, and sender() names the roster
+// member that signed the one it is handling. A handler may still refuse what it was given
+// (Refuse(): a command for a crane the sender may not drive); that packet is then counted and
+// logged as rejected like any other. Without a verifier packets are plain messages: for
+// in-process tests and for reading logs recorded before signing.
+//
 // Parameters (SafeSubscriberOptions, defaults from DefaultSafeSubscriberOptions()):
 //   queue_capacity   64     packets LCM queues per channel before it drops (LCM's default: 30)
 //   log_interval_us  1 s    at most one rejection line per channel per interval
 //   log              stderr where the lines go
 //   now_us           steady clock, microseconds (tests inject a fake)
+//   verifier         null   the session's Verifier; shared so that several subscribers (or a
+//                           log reader) of one process share its replay counters
 //
 // Thread rules: construct, Subscribe and Handle* from one thread; handlers run on that thread
 // inside Handle*. The counters are atomics: rejected(), accepted() and rejected_total() may be
@@ -26,6 +36,7 @@
 #include <memory>
 #include <string>
 
+#include "transport/envelope.h"
 #include "transport/safe_decode.h"
 
 namespace rig::transport {
@@ -35,6 +46,7 @@ struct SafeSubscriberOptions {
   int64_t log_interval_us = 1000000;
   std::function<void(const std::string& line)> log;  // empty: one line to stderr
   std::function<int64_t()> now_us;                   // empty: std::chrono::steady_clock
+  std::shared_ptr<Verifier> verifier;                // null: plain messages (see above)
 };
 
 SafeSubscriberOptions DefaultSafeSubscriberOptions();
@@ -68,6 +80,12 @@ class SafeSubscriber {
   // Accepted packets whose handler threw (also counted in accepted()).
   int64_t handler_failures(const std::string& channel) const;
 
+  // During a handler: the roster member that signed the message (null without a verifier).
+  const RosterMember* sender() const { return sender_; }
+  // During a handler: count and log the message being handled as rejected for `reason`.
+  void Refuse(DecodeError reason, const std::string& detail);
+  bool verifying() const { return options_.verifier != nullptr; }
+
   // One line per channel: "world_state lcmt_world_state: 120 accepted, 3 rejected
   // (kBadArrayLength 2, kNonFinite 1)". Also written to the log by LogSummary().
   std::string Summary() const;
@@ -78,6 +96,10 @@ class SafeSubscriber {
   using Decoder = std::function<DecodeError(const lcm::ReceiveBuffer&, std::string*)>;
 
   void AddChannel(const std::string& channel, const char* type_name, Decoder decoder);
+  // Opens the envelope (with a verifier) or passes the packet through: *data, *size are the
+  // bytes to decode as the inner message.
+  DecodeError Unwrap(const std::string& channel, const lcm::ReceiveBuffer& buffer, const uint8_t** data,
+                     int64_t* size, std::string* detail);
   static void OnPacket(const lcm::ReceiveBuffer* buffer, const std::string& channel_name,
                        Channel* channel);
   void Log(const std::string& line) const;
@@ -87,6 +109,9 @@ class SafeSubscriber {
   SafeSubscriberOptions options_;
   std::map<std::string, std::unique_ptr<Channel>> channels_;
   std::atomic<int64_t> rejected_total_{0};
+  const RosterMember* sender_ = nullptr;  // during a handler
+  DecodeError refused_ = DecodeError::kOk;  // set by Refuse() during a handler
+  std::string refused_detail_;
 };
 
 // Per-channel state; the address is LCM's callback context, so it never moves.
@@ -112,10 +137,13 @@ void SafeSubscriber::Subscribe(const std::string& channel,
   // One message object per channel, reused so that steady traffic does not reallocate.
   auto message = std::make_shared<T>();
   AddChannel(channel, T::getTypeName(),
-             [message, handler = std::move(handler)](const lcm::ReceiveBuffer& buffer,
-                                                     std::string* detail) {
-               const DecodeError error =
-                   SafeDecode<T>(buffer.data, buffer.data_size, message.get(), detail);
+             [this, channel, message, handler = std::move(handler)](const lcm::ReceiveBuffer& buffer,
+                                                                    std::string* detail) {
+               const uint8_t* data = nullptr;
+               int64_t size = 0;
+               DecodeError error = Unwrap(channel, buffer, &data, &size, detail);
+               if (error != DecodeError::kOk) return error;
+               error = SafeDecode<T>(data, size, message.get(), detail);
                if (error == DecodeError::kOk && handler) handler(*message, buffer);
                return error;
              });

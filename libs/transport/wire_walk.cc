@@ -226,6 +226,17 @@ bool FieldCheck::MaxChars(const char* field, const std::string& value, int64_t m
                                                   std::to_string(value.size()) +
                                                   " characters, limit " + std::to_string(max_chars));
   }
+  // Every string of crane_msgs is a name, an id or a short text shown to people and written to
+  // logs: printable ASCII only, so that no control byte or escape sequence reaches a terminal.
+  for (size_t i = 0; i < value.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(value[i]);
+    if (c < 0x20 || c > 0x7e) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02x", c);
+      return Fail(DecodeError::kOutOfRange,
+                  path_.Format(field) + " has the non-printable byte " + hex + " at " + std::to_string(i));
+    }
+  }
   return true;
 }
 

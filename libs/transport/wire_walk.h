@@ -97,6 +97,7 @@ class FieldCheck {
   bool AtLeast(const char* field, double value, double low);               // also finite
   bool Boolean(const char* field, int8_t value) { return InRange(field, value, 0, 1); }
   bool NotEmpty(const char* field, const std::string& value);
+  // At most max_chars characters, each printable ASCII (0x20..0x7e; kOutOfRange otherwise).
   bool MaxChars(const char* field, const std::string& value, int64_t max_chars);
   // num_* field against the vector it counts (kBadArrayLength), and against its bound.
   bool CountMatches(const char* count_field, int64_t count, const char* vector_field,

@@ -52,13 +52,14 @@ crane_msgs::lcmt_operator_command CommandBuilder::Next(const StickInput& input, 
   }
 
   crane_msgs::lcmt_operator_command m = Base(utime_us);
-  if (link_ok && !awaiting_neutral_) {
+  // Without a claim a console sends nothing that could drive: neutral sticks, dead-man released.
+  if (link_ok && !awaiting_neutral_ && want_claim_) {
     m.travel_forward = static_cast<float>(crane::SanitizeRate(input.sticks.travel_forward, nullptr));
     m.slew_left = static_cast<float>(crane::SanitizeRate(input.sticks.slew_left, nullptr));
     m.boom_up = static_cast<float>(crane::SanitizeRate(input.sticks.boom_up, nullptr));
     m.hoist_up = static_cast<float>(crane::SanitizeRate(input.sticks.hoist_up, nullptr));
   }
-  m.dead_man = input.dead_man ? 1 : 0;
+  m.dead_man = input.dead_man && want_claim_ ? 1 : 0;
   m.e_stop = input.e_stop ? 1 : 0;
   m.rigging_tie = tie_active(now_us) ? 1 : 0;
   m.rigging_release = release_active(now_us) ? 1 : 0;

@@ -15,6 +15,7 @@
 //   e_stop    the console's latch (OperatorControls): set by the e-stop key or button, cleared
 //             only by the deliberate reset action, which also sends e_stop_reset
 //
+// Without a claim the sticks go out neutral with the dead-man released (the e-stop still counts).
 // Link safety: while the physics link is down every stick is sent neutral. Optionally
 // (require_neutral_after_loss, for a human at the sticks) the sticks stay neutral after the link
 // returns until the operator has brought every stick back to neutral once, so that a stick held
@@ -69,6 +70,8 @@ class CommandBuilder {
   // True while sticks are held neutral after a link loss until they return to neutral.
   bool awaiting_neutral() const { return awaiting_neutral_; }
   bool claimed() const { return want_claim_; }  // the console asks for its crane
+  // Physics restarted: the old claim means nothing in the new world; the operator claims again.
+  void DropClaim() { want_claim_ = false; }
   bool tie_active(int64_t now_us) const { return now_us < tie_until_us_; }
   bool release_active(int64_t now_us) const { return now_us < release_until_us_; }
   int64_t sent() const { return sent_; }

@@ -63,7 +63,8 @@ nlohmann::json CraneJson(const crane_msgs::lcmt_crane_state& c) {
 }  // namespace
 
 ConsoleApp::ConsoleApp(const ConsoleOptions& options, lcm::LCM* lcm, FrontEnd* front_end,
-                       const physics::Scenario* scenario, const physics::Plan* plan, ConsoleAppSettings settings)
+                       const physics::Scenario* scenario, const physics::Plan* plan, ConsoleAppSettings settings,
+                       const transport::SessionIdentity* identity)
     : options_(options),
       lcm_(lcm),
       front_end_(front_end),
@@ -79,7 +80,14 @@ ConsoleApp::ConsoleApp(const ConsoleOptions& options, lcm::LCM* lcm, FrontEnd* f
     plan_world_ = std::make_unique<ConsolePlanWorld>(*scenario, options.crane_index);
     runner_ = std::make_unique<physics::PlanRunner>(*plan, *plan_world_);
   }
-  subscriber_ = std::make_unique<transport::SafeSubscriber>(lcm_);
+  transport::SafeSubscriberOptions subscriber_options = transport::DefaultSafeSubscriberOptions();
+  std::unique_ptr<transport::Signer> signer;
+  if (identity != nullptr) {
+    subscriber_options.verifier = std::make_shared<transport::Verifier>(*identity->roster);
+    signer = std::make_unique<transport::Signer>(*identity->roster, identity->key);
+  }
+  subscriber_ = std::make_unique<transport::SafeSubscriber>(lcm_, subscriber_options);
+  publisher_ = std::make_unique<transport::Publisher>(lcm_, std::move(signer));
   subscriber_->Subscribe<crane_msgs::lcmt_world_state>(
       transport::kWorldStateChannel,
       [this](const crane_msgs::lcmt_world_state& m, const lcm::ReceiveBuffer&) { OnWorldState(m); });
@@ -102,7 +110,12 @@ ConsoleApp::~ConsoleApp() {
 
 void ConsoleApp::OnWorldState(const crane_msgs::lcmt_world_state& world) {
   const int64_t now = SteadyNowUs();
-  model_.OnWorldState(world, now);
+  if (!model_.OnWorldState(world, now)) {
+    subscriber_->Refuse(transport::DecodeError::kOutOfRange, "sim time jumps far ahead of the last world state");
+    return;
+  }
+  const std::string epoch = model_.TakeEpochChange();
+  if (!epoch.empty()) OnEpochChange(epoch);
   if (runner_ == nullptr || plan_done_) return;
   if (!plan_world_->has_world_state() && !plan_->steps.empty() &&
       static_cast<double>(world.utime) * 1e-6 > plan_->steps.front().at_s + kLateStartS) {
@@ -119,12 +132,29 @@ void ConsoleApp::OnWorldState(const crane_msgs::lcmt_world_state& world) {
   Refresh(now, false);  // the new sticks go out with the next command, not a loop later
 }
 
+void ConsoleApp::OnEpochChange(const std::string& reason) {
+  std::fprintf(stderr, "operator-console: %s: %s\n", reason.c_str(),
+               runner_ != nullptr ? "the plan is interrupted (it does not carry on against a reset world)"
+                                  : "crane held; the operator claims it again");
+  if (runner_ != nullptr) {
+    if (!plan_done_) interrupted_ = reason;
+    plan_done_ = true;
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  builder_.DropClaim();
+}
+
 void ConsoleApp::Refresh(int64_t now_us, bool neutral) {
   std::lock_guard<std::mutex> lock(mutex_);
   Shared& s = shared_;
   const StickInput before = s.input;
   if (runner_ != nullptr) {
-    s.input.sticks = plan_world_->own_command();
+    // Like a person after a hold: sticks to neutral with the dead-man held until physics has
+    // re-armed the crane, then the plan's sticks again.
+    const crane_msgs::lcmt_crane_state* own = model_.own_crane();
+    const bool running = own != nullptr && own->control_state == 0;
+    s.input.sticks = running ? plan_world_->own_command() : crane::OperatorCommand();
     s.input.dead_man = true;
     s.input.tie |= plan_world_->TakeTieRequest();
     s.input.release |= plan_world_->TakeReleaseRequest();
@@ -136,9 +166,11 @@ void ConsoleApp::Refresh(int64_t now_us, bool neutral) {
     s.input.claim |= input_.claim;
     s.input.release_claim |= input_.release_claim;
   }
-  // A window keeps its e-stop and reset, also with a script.
-  s.input.e_stop = input_.e_stop;
-  s.input.e_stop_reset |= input_.e_stop_reset;
+  // A window keeps its e-stop and reset, also with a script; a script may press and reset too.
+  const bool script_e_stop = runner_ != nullptr && plan_world_->e_stop();
+  const bool script_reset = runner_ != nullptr && plan_world_->TakeResetRequest();
+  s.input.e_stop = input_.e_stop || script_e_stop;
+  s.input.e_stop_reset |= input_.e_stop_reset || script_reset;
   input_.tie = input_.release = input_.claim = input_.release_claim = input_.e_stop_reset = false;
   s.link_ok = model_.link_ok();
   s.neutral = s.neutral || neutral;
@@ -183,7 +215,7 @@ void ConsoleApp::CommandThread() {
     shared_.last_command = message;
     ++shared_.commands_in_window;
     lock.unlock();
-    if (lcm_->publish(transport::kOperatorCommandChannel, &message) != 0) ++publish_failures_;
+    if (!publisher_->Publish(transport::kOperatorCommandChannel, message)) ++publish_failures_;
     lock.lock();
     if (early) continue;
     next += period_us;
@@ -209,7 +241,7 @@ void ConsoleApp::PublishHeartbeat(int64_t now_us) {
   hb.crane_index = static_cast<int8_t>(options_.crane_index);
   hb.rate_hz = static_cast<float>(command_rate_hz_);
   hb.rejected_packets = subscriber_->rejected_total();
-  if (lcm_->publish(transport::kHeartbeatChannel, &hb) != 0) ++publish_failures_;
+  if (!publisher_->Publish(transport::kHeartbeatChannel, hb)) ++publish_failures_;
   ++heartbeats_sent_;
 }
 
@@ -260,7 +292,9 @@ RunResult ConsoleApp::Run(const std::atomic<bool>* stop) {
     }
     if (plan_done_ && ending_until < 0) ending_until = now + Us(settings_.end_neutral_s);
     if (ending_until >= 0 && now >= ending_until) {
-      if (runner_->failed()) {
+      if (!interrupted_.empty()) {
+        result = {kExitPlanInterrupted, "plan interrupted: " + interrupted_, {}};
+      } else if (runner_->failed()) {
         result = {kExitPlanFailed, "plan failed: " + runner_->failure(), {}};
       } else {
         result = {kExitOk, "plan finished", {}};
@@ -298,6 +332,11 @@ RunResult ConsoleApp::Run(const std::atomic<bool>* stop) {
         if (std::abs(sent[axis]) >= 0.05) local.deflected_mask |= 1 << axis;
       }
       local.e_stop = input_.e_stop;
+      if (!input_.e_stop) e_stop_pressed_us_ = -1;
+      else if (e_stop_pressed_us_ < 0) e_stop_pressed_us_ = now;
+      const crane_msgs::lcmt_crane_state* own = model_.own_crane();
+      local.e_stop_unconfirmed = input_.e_stop && now - e_stop_pressed_us_ > 500000 &&
+                                 (own == nullptr || own->control_state != 2);
       local.dead_man = scripted || input_.dead_man;
       local.scripted = scripted;
       const std::vector<Banner> banners = model_.Banners(local, now);
@@ -332,7 +371,7 @@ RunResult ConsoleApp::Run(const std::atomic<bool>* stop) {
   // A last neutral message with the dead-man and the claim released: physics holds the crane
   // and frees it at once instead of waiting for its watchdog.
   const crane_msgs::lcmt_operator_command last = builder_.Closing(WallNowUs(), input_.e_stop);
-  if (lcm_->publish(transport::kOperatorCommandChannel, &last) != 0) ++publish_failures_;
+  if (!publisher_->Publish(transport::kOperatorCommandChannel, last)) ++publish_failures_;
   shared_.last_command = last;
   result.summary = Summary(result, static_cast<double>(SteadyNowUs() - start_us) * 1e-6);
   return result;
@@ -360,6 +399,9 @@ nlohmann::json ConsoleApp::Summary(const RunResult& result, double wall_s) const
   }
   j["channels"] = by_channel;
   j["physics_link_losses"] = model_.link_losses();
+  j["physics_restarts"] = model_.physics_restarts();
+  j["refused_time_jumps"] = model_.refused_time_jumps();
+  j["signed"] = publisher_->signing();
   j["physics_link_at_exit"] = LinkStateName(model_.link());
   const crane_msgs::lcmt_crane_state* own = model_.own_crane();
   j["final_crane_state"] = own != nullptr ? CraneJson(*own) : nlohmann::json();
@@ -367,7 +409,8 @@ nlohmann::json ConsoleApp::Summary(const RunResult& result, double wall_s) const
   if (runner_ != nullptr) {
     const PlanStatus s = CurrentPlanStatus();
     j["plan"] = {{"file", plan_->source_file}, {"name", s.name},     {"steps", s.steps},     {"next_step", s.next_step},
-                 {"finished", s.finished},     {"failed", s.failed}, {"failure", s.failure}, {"log", *s.log}};
+                 {"finished", s.finished},     {"failed", s.failed}, {"failure", s.failure}, {"log", *s.log},
+                 {"interrupted", interrupted_}};
   }
   return j;
 }
@@ -375,6 +418,7 @@ nlohmann::json ConsoleApp::Summary(const RunResult& result, double wall_s) const
 bool WriteSummary(const std::string& path, const nlohmann::json& summary, std::string* error) {
   std::ofstream out(path);
   if (out) out << summary.dump(2) << "\n";
+  out.close();  // a full disk shows here, not before
   if (!out) {
     *error = "cannot write " + path;
     return false;

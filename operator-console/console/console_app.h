@@ -40,6 +40,7 @@
 #include "console/options.h"
 #include "physics/plan.h"
 #include "physics/scenario.h"
+#include "transport/publisher.h"
 #include "transport/subscriber.h"
 
 namespace rig::console {
@@ -52,6 +53,7 @@ enum ExitCode : int {
   kExitCannotStart = 3,  // LCM or the window could not be opened
   kExitPlanFailed = 4,
   kExitPlanUnfinished = 5,  // duration elapsed, window closed or signal before the plan ended
+  kExitPlanInterrupted = 6,  // physics restarted or backtracked under a running plan
 };
 
 struct ConsoleAppSettings {
@@ -109,8 +111,11 @@ class ConsoleApp {
   // Borrows everything; all must outlive the app. lcm must be good(). front_end may be null
   // (headless). plan null or set (scripted trainee, which needs the scenario); the scenario may
   // also come alone (axis limits for the rates panel).
+  // identity: the session roster and this station's key; every message is then signed and only
+  // verified messages are read. Null only for in-process tests (plain messages on memq://).
   ConsoleApp(const ConsoleOptions& options, lcm::LCM* lcm, FrontEnd* front_end, const physics::Scenario* scenario,
-             const physics::Plan* plan, ConsoleAppSettings settings = ConsoleAppSettings());
+             const physics::Plan* plan, ConsoleAppSettings settings = ConsoleAppSettings(),
+             const transport::SessionIdentity* identity = nullptr);
   ~ConsoleApp();
 
   // Runs until the plan ends, the duration elapses, the session ends (headless without a
@@ -136,6 +141,8 @@ class ConsoleApp {
   };
 
   void OnWorldState(const crane_msgs::lcmt_world_state& world);
+  // Acts on a new epoch: a human's claim is dropped, a plan is interrupted.
+  void OnEpochChange(const std::string& reason);
   // Hands the loop's current input, link state and plan sticks to the command thread.
   void Refresh(int64_t now_us, bool neutral);
   void CommandThread();
@@ -151,6 +158,9 @@ class ConsoleApp {
   ConsoleAppSettings settings_;
   ConsoleModel model_;
   std::unique_ptr<transport::SafeSubscriber> subscriber_;
+  std::unique_ptr<transport::Publisher> publisher_;
+  std::string interrupted_;   // why the plan was interrupted; empty while it is not
+  int64_t e_stop_pressed_us_ = -1;  // when the console's e-stop latched (for "not accepted")
   std::unique_ptr<ConsolePlanWorld> plan_world_;
   std::unique_ptr<physics::PlanRunner> runner_;
   bool plan_done_ = false;

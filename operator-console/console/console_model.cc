@@ -16,17 +16,39 @@ const char* LinkStateName(LinkState state) {
   return "?";
 }
 
-ConsoleModel::ConsoleModel(int own_crane, std::string station_id, double link_timeout_s)
+ConsoleModel::ConsoleModel(int own_crane, std::string station_id, double link_timeout_s, double max_time_jump_s)
     : own_crane_(own_crane),
       station_id_(std::move(station_id)),
-      link_timeout_us_(static_cast<int64_t>(link_timeout_s * 1e6)) {}
+      link_timeout_us_(static_cast<int64_t>(link_timeout_s * 1e6)),
+      max_time_jump_us_(static_cast<int64_t>(max_time_jump_s * 1e6)) {}
 
-void ConsoleModel::OnWorldState(const crane_msgs::lcmt_world_state& world, int64_t now_us) {
+bool ConsoleModel::OnWorldState(const crane_msgs::lcmt_world_state& world, int64_t now_us) {
+  if (has_world_) {
+    if (world.boot_id != world_.boot_id) {
+      epoch_change_ = "physics restarted";
+      restarted_ = true;
+      ++physics_restarts_;
+    } else if (world.epoch != world_.epoch || world.utime < world_.utime) {
+      epoch_change_ = "backtrack";
+    } else if (world.utime - world_.utime > max_time_jump_us_) {
+      ++refused_time_jumps_;
+      return false;
+    }
+  }
   world_ = world;  // reuses the vectors' storage once they have grown
   has_world_ = true;
   last_world_us_ = now_us;
   ++world_states_;
   link_ = LinkState::kUp;
+  const crane_msgs::lcmt_crane_state* own = own_crane();
+  if (own != nullptr && own->owner_station == station_id_) restarted_ = false;
+  return true;
+}
+
+std::string ConsoleModel::TakeEpochChange() {
+  std::string out;
+  out.swap(epoch_change_);
+  return out;
 }
 
 void ConsoleModel::OnEvent(const crane_msgs::lcmt_alarm& alarm, int64_t now_us) {
@@ -110,11 +132,18 @@ std::vector<Banner> ConsoleModel::Banners(const LocalControls& local, int64_t no
   } else if (has_world_ && world_.run_state == 1) {
     info.push_back({Level::kInfo, "Session paused by the instructor"});
   }
+  if (restarted_) {
+    danger.push_back({Level::kDanger, std::string("PHYSICS RESTARTED - the world was reset, crane held: press ") +
+                                          KeyNames::kClaim + " to claim it again"});
+  }
   const std::string reset_hint = std::string("hold ") + KeyNames::kReset + " 1 s to reset";
   if (own != nullptr && own->control_state == 2) {
-    danger.push_back({Level::kDanger, "E-STOP latched by " +
-                                          (own->e_stop_station.empty() ? std::string("?") : own->e_stop_station) +
-                                          " - " + reset_hint});
+    const std::string& by = own->e_stop_station;
+    // Only the station that pressed it (or the instructor) may reset it: say so.
+    danger.push_back({Level::kDanger, "E-STOP latched by " + (by.empty() ? std::string("?") : by) + " - " +
+                                          (by == station_id_ ? reset_hint : "only " + by + " or the instructor can reset it")});
+  } else if (local.e_stop_unconfirmed) {
+    danger.push_back({Level::kDanger, "E-STOP NOT ACCEPTED by physics - the crane is not stopped"});
   } else if (local.e_stop) {
     danger.push_back({Level::kDanger, "E-STOP pressed - " + reset_hint});
   }

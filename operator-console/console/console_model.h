@@ -4,6 +4,13 @@
 //
 // Physics link: kWaiting until the first world state, kUp while world states keep arriving,
 // kLost once none came for link_timeout_s (1 s). Each kUp -> kLost transition is one loss.
+//
+// Epochs: a world state from a new physics boot (boot_id changed: physics-proc restarted, the
+// world was reset), or with a new epoch or sim time going backwards (a backtrack) starts a new
+// epoch: TakeEpochChange() reports it once, with the reason, and the consoles act on it (hold,
+// drop the claim, interrupt a plan). A state more than max_time_jump_s of sim time ahead of the
+// last one (same boot and epoch) is refused and counted, not adopted: one stray far-future state
+// must not freeze a console or end a plan.
 #pragma once
 
 #include <cstdint>
@@ -34,6 +41,7 @@ struct LocalControls {
   bool awaiting_neutral = false;  // sticks held neutral after a link loss (CommandBuilder)
   bool scripted = false;          // a plan drives the sticks (no dead-man hint)
   bool claimed = true;            // the console asks for its crane (claim key pressed)
+  bool e_stop_unconfirmed = false;  // pressed here more than 0.5 s ago, yet physics shows no latch
   int deflected_mask = 0;         // sticks off neutral now, bit per crane::Axis (the interlock
                                   // banner names only the axes the operator must bring back)
 };
@@ -61,9 +69,14 @@ class ConsoleModel {
  public:
   static constexpr size_t kMaxEvents = 32;  // events kept, newest first
 
-  ConsoleModel(int own_crane, std::string station_id, double link_timeout_s = 1.0);
+  ConsoleModel(int own_crane, std::string station_id, double link_timeout_s = 1.0, double max_time_jump_s = 30.0);
 
-  void OnWorldState(const crane_msgs::lcmt_world_state& world, int64_t now_us);
+  // False (and nothing changed) for a state refused as a time jump.
+  bool OnWorldState(const crane_msgs::lcmt_world_state& world, int64_t now_us);
+  // The reason of a new epoch since the last call ("physics restarted", "backtrack"), or empty.
+  std::string TakeEpochChange();
+  int64_t physics_restarts() const { return physics_restarts_; }
+  int64_t refused_time_jumps() const { return refused_time_jumps_; }
   void OnEvent(const crane_msgs::lcmt_alarm& alarm, int64_t now_us);
   void OnHeartbeat(const crane_msgs::lcmt_heartbeat& heartbeat, int64_t now_us);
   // Applies the link timeout. Call every loop, after the handlers.
@@ -102,6 +115,11 @@ class ConsoleModel {
   int own_crane_;
   std::string station_id_;
   int64_t link_timeout_us_;
+  int64_t max_time_jump_us_;
+  std::string epoch_change_;
+  bool restarted_ = false;  // a restart was seen: the banner says so until the crane is claimed again
+  int64_t physics_restarts_ = 0;
+  int64_t refused_time_jumps_ = 0;
   crane_msgs::lcmt_world_state world_;
   bool has_world_ = false;
   int64_t last_world_us_ = 0;

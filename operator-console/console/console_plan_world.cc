@@ -82,8 +82,9 @@ bool ConsolePlanWorld::Tie(int crane) {
   return true;
 }
 
-void ConsolePlanWorld::Release(int crane) {
+bool ConsolePlanWorld::Release(int crane) {
   if (crane == own_crane_) release_requested_ = true;
+  return true;
 }
 
 void ConsolePlanWorld::FillAxes(crane_msgs::lcmt_operator_command* m) const {
@@ -96,6 +97,18 @@ void ConsolePlanWorld::FillAxes(crane_msgs::lcmt_operator_command* m) const {
 bool ConsolePlanWorld::TakeTieRequest() {
   const bool requested = tie_requested_;
   tie_requested_ = false;
+  return requested;
+}
+
+void ConsolePlanWorld::EStop(int crane, bool pressed) {
+  if (crane != own_crane_) return;
+  e_stop_ = pressed;
+  reset_requested_ = !pressed;
+}
+
+bool ConsolePlanWorld::TakeResetRequest() {
+  const bool requested = reset_requested_;
+  reset_requested_ = false;
   return requested;
 }
 

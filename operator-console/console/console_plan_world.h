@@ -51,7 +51,11 @@ class ConsolePlanWorld : public physics::PlanWorld {
   double load_supported_fraction() const override;
   void SetCommand(int crane, const crane::OperatorCommand& command) override;
   bool Tie(int crane) override;
-  void Release(int crane) override;
+  bool Release(int crane) override;  // a request: physics decides (true)
+  // The own crane's e-stop at this console: pressed latches it, reset asks physics to reset.
+  void EStop(int crane, bool pressed) override;
+  bool e_stop() const { return e_stop_; }
+  bool TakeResetRequest();
 
   int own_crane() const { return own_crane_; }
   // The last sticks the plan set for the own crane (operator sense, not sanitised).
@@ -73,6 +77,8 @@ class ConsolePlanWorld : public physics::PlanWorld {
   crane::OperatorCommand own_command_;
   bool tie_requested_ = false;
   bool release_requested_ = false;
+  bool e_stop_ = false;
+  bool reset_requested_ = false;
 };
 
 }  // namespace rig::console

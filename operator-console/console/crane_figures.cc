@@ -88,6 +88,8 @@ const char* AlarmCodeName(int code) {
       return "rigging";
     case 9:
       return "control";
+    case 10:
+      return "session";
   }
   return "?";
 }
@@ -122,7 +124,7 @@ CraneFigures FiguresOf(const crane_msgs::lcmt_crane_state& c) {
 
 std::array<AxisMotion, crane::kAxisCount> MotionOf(const crane_msgs::lcmt_crane_state& own,
                                                    const crane_msgs::lcmt_operator_command& sent,
-                                                   const crane::CraneParams* params) {
+                                                   const crane::CraneParams* params, const std::string& station) {
   // Operator sense = axis sense times this sign (boom up = luff down, hoist up = rope in).
   static constexpr double kSign[crane::kAxisCount] = {1.0, 1.0, -1.0, -1.0};
   static constexpr const char* kNames[crane::kAxisCount] = {"travel", "slew", "boom", "hoist"};
@@ -131,7 +133,7 @@ std::array<AxisMotion, crane::kAxisCount> MotionOf(const crane_msgs::lcmt_crane_
   const double sticks[crane::kAxisCount] = {sent.travel_forward, sent.slew_left, sent.boom_up, sent.hoist_up};
   const double rates[crane::kAxisCount] = {own.travel_rate_m_s, own.slew_rate_rad_s, own.luff_rate_rad_s,
                                            own.rope_rate_m_s};
-  const bool running = own.control_state == 0 && sent.dead_man && !sent.e_stop;
+  const bool running = own.control_state == 0 && own.owner_station == station && sent.dead_man && !sent.e_stop;
   std::array<AxisMotion, crane::kAxisCount> out;
   for (int a = 0; a < crane::kAxisCount; ++a) {
     AxisMotion& m = out[a];
@@ -141,7 +143,10 @@ std::array<AxisMotion, crane::kAxisCount> MotionOf(const crane_msgs::lcmt_crane_
     m.unit = kAngle[a] ? "deg" : "m";
     m.stick = sticks[a];
     m.interlocked = (own.interlock_mask & (1 << a)) != 0;
-    m.effective = running && !m.interlocked ? sticks[a] : 0.0;
+    // The LMI blocks directions in axis sense: the stick's direction times the sign.
+    const int direction = sticks[a] * kSign[a] > 0 ? +1 : -1;
+    m.blocked = sticks[a] != 0.0 && (static_cast<uint32_t>(own.lmi_blocked_mask) & crane::BlockBit(a, direction)) != 0;
+    m.effective = running && !m.interlocked && !m.blocked ? sticks[a] : 0.0;
     m.rate = kSign[a] * rates[a] * to_display;
     m.coasting = m.effective == 0.0 && std::abs(m.rate) > 1e-6;
     if (params != nullptr && params->axes[a].max_accel > 0.0) {

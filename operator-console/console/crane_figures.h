@@ -71,6 +71,7 @@ struct AxisMotion {
   double stick = 0.0;          // sent to physics, -1..1
   double effective = 0.0;      // what physics applies of it (see EffectiveStick)
   bool interlocked = false;    // the stick must return to neutral first
+  bool blocked = false;        // the LMI blocks the direction the stick asks for
   double rate = 0.0;           // measured, unit/s
   double max_rate = 0.0;       // unit/s; 0 if the scenario is not known
   double stop_time_s = 0.0;    // time to stop from `rate` at the axis's acceleration limit
@@ -80,10 +81,11 @@ struct AxisMotion {
 
 // The four axes in crane::Axis order. `sent` is the latest command this console sent; `params`
 // (axis limits) may be null, then max_rate and the stopping figures are 0. A stick counts as
-// applied only while the crane is running (control_state 0) and its axis is not interlocked.
+// applied only while this station (`station`) owns the running crane (control_state 0), its
+// axis is not interlocked and the LMI does not block that direction.
 std::array<AxisMotion, crane::kAxisCount> MotionOf(const crane_msgs::lcmt_crane_state& own,
                                                    const crane_msgs::lcmt_operator_command& sent,
-                                                   const crane::CraneParams* params);
+                                                   const crane::CraneParams* params, const std::string& station);
 
 struct LoadFigures {
   double tilt_deg = 0.0;       // load axis above the horizontal

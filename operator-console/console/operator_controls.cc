@@ -13,7 +13,9 @@ void OperatorControls::Update(const RawControls& raw, int64_t now_us, StickInput
     // Released, or pressed together with the e-stop: no reset from a hand on both.
     reset_down_since_us_ = -1;
     reset_done_ = false;
-  } else if (reset_down_since_us_ < 0) {
+  } else if (reset_down_since_us_ < 0 && !previous_.reset) {
+    // Only a fresh press starts the hold: a reset key already held (stuck, taped, leaned on)
+    // when the e-stop was pressed or released does nothing until it is let go.
     reset_down_since_us_ = now_us;
   }
   if (reset_down_since_us_ >= 0 && !reset_done_ &&

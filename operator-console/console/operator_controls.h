@@ -2,9 +2,10 @@
 // levels) turned into the console's latches and one-shot requests (StickInput).
 //
 //   e-stop   latches on the press of its key or button; a second press changes nothing
-//   reset    a different, deliberate action: the reset key or button held for reset_hold_s
-//            (1 s) clears the console's latch and sends one e_stop_reset request; physics then
-//            wants the sticks at neutral with the dead-man held before the crane moves again
+//   reset    a different, deliberate action: the reset key or button pressed (a fresh press,
+//            with the e-stop key up) and held for reset_hold_s (1 s) clears the console's latch
+//            and sends one e_stop_reset request; physics then wants the sticks at neutral with
+//            the dead-man held before the crane moves again
 //   claim / release claim, tie, release rigging: one request on each press
 //   focus    without keyboard focus the keyboard contributes nothing (its sticks neutral, its
 //            dead-man released), so keys typed into another station's window never reach

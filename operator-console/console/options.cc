@@ -7,7 +7,8 @@
 namespace rig::console {
 
 const char* UsageText() {
-  return "usage: operator-console [--crane main|tail] [--station NAME] [--lcm-url URL]\n"
+  return "usage: operator-console --roster ROSTER.yaml --key STATION.key [--crane main|tail]\n"
+         "                        [--station NAME] [--lcm-url URL]\n"
          "                        [--mapping FILE] [--headless]\n"
          "                        [--scenario SCENARIO.yaml [--script PLAN.yaml]]\n"
          "                        [--duration-s N] [--summary OUT.json] [--screenshot OUT.png]\n"
@@ -37,6 +38,7 @@ bool ParseOptions(int argc, const char* const* argv, ConsoleOptions* o, std::str
     };
     std::string v;
     const bool takes_value = a == "--crane" || a == "--station" || a == "--lcm-url" || a == "--mapping" ||
+                             a == "--roster" || a == "--key" ||
                              a == "--script" || a == "--scenario" || a == "--duration-s" || a == "--summary" ||
                              a == "--screenshot" || a == "--window" || a == "--window-pos" ||
                              a == "--gamepad-index" || a == "--virtual-gamepad";
@@ -55,6 +57,10 @@ bool ParseOptions(int argc, const char* const* argv, ConsoleOptions* o, std::str
       o->station_id = v;
     } else if (a == "--lcm-url") {
       o->lcm_url = v;
+    } else if (a == "--roster") {
+      o->roster_file = v;
+    } else if (a == "--key") {
+      o->key_file = v;
     } else if (a == "--mapping") {
       o->mapping_file = v;
       o->mapping_explicit = true;
@@ -105,7 +111,10 @@ bool ParseOptions(int argc, const char* const* argv, ConsoleOptions* o, std::str
       return fail("unknown argument '" + a + "'");
     }
   }
-  if (o->station_id.empty()) o->station_id = "station-" + o->crane_name;
+  if (o->help) return true;
+  if (o->roster_file.empty() || o->key_file.empty()) {
+    return fail("--roster and --key are required: every message is signed (make a session with rig-keys new-session)");
+  }
   if (!o->script_file.empty() && o->scenario_file.empty()) {
     return fail("--script needs --scenario (the plan's crane names and axis limits)");
   }

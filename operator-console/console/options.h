@@ -1,14 +1,16 @@
 // Command line of operator-console.
 //
-//   operator-console [--crane main|tail] [--station NAME] [--lcm-url URL]
+//   operator-console --roster ROSTER.yaml --key STATION.key [--crane main|tail] [--lcm-url URL]
 //                    [--mapping FILE] [--headless] [--scenario SCENARIO.yaml [--script PLAN.yaml]]
 //                    [--duration-s N] [--summary OUT.json] [--screenshot OUT.png]
 //                    [--window WIDTHxHEIGHT] [--window-pos X,Y] [--gamepad-index N]
 //                    [--virtual-gamepad FILE]
 //
 //   --crane       the crane this console drives: main (crane_index 0, default) or tail (1)
-//   --station     station_id in every message; default "station-<crane>"
-//   --lcm-url     LCM URL; default $LCM_DEFAULT_URL, else udpm://239.255.76.67:7667?ttl=0
+//   --roster      the session roster (rig-keys): who may send what, and the session's LCM URL
+//   --key         this station's private key file (mode 0600); its id is the station id
+//   --station     station_id check: must equal the key's id if given (default: the key's id)
+//   --lcm-url     LCM URL; default the roster's
 //                 (ttl > 1 is refused, see libs/transport/channels.h)
 //   --mapping     gamepad mapping (default configs/input/gamepad.yaml; if that default is
 //                 missing the built-in mapping is used, an explicit file must exist)
@@ -37,7 +39,9 @@ struct ConsoleOptions {
   int crane_index = 0;
   std::string crane_name = "main";
   std::string station_id;  // filled with the default by ParseOptions
-  std::string lcm_url;     // empty: transport::ResolveLcmUrl default
+  std::string lcm_url;     // empty: the roster's URL
+  std::string roster_file;
+  std::string key_file;
   std::string mapping_file = "configs/input/gamepad.yaml";
   bool mapping_explicit = false;  // --mapping given: a missing file is an error
   bool headless = false;

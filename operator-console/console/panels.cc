@@ -183,7 +183,8 @@ void MotionPanel(const FrameView& v, float x, float y, float w, float h) {
                                                                v.model.own_crane_index() <
                                                                    static_cast<int>(v.scenario->cranes.size())
                                                            ? &v.scenario->cranes[v.model.own_crane_index()].crane
-                                                           : nullptr);
+                                                           : nullptr,
+                                 v.model.station_id());
       const ImGuiTableFlags flags = ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_RowBg;
       if (ImGui::BeginTable("motion_table", 3, flags)) {
         ImGui::TableSetupColumn("axis", ImGuiTableColumnFlags_WidthStretch, 0.8f);
@@ -206,6 +207,8 @@ void MotionPanel(const FrameView& v, float x, float y, float w, float h) {
           ImGui::TextColored(moving ? kWhite : kGrey, "%+.3f %s/s", rate, m.unit);
           if (m.interlocked && m.stick != 0.0) {
             ImGui::TextColored(kRed, "INTERLOCK: stick to 0");
+          } else if (m.blocked) {
+            ImGui::TextColored(kRed, "LMI BLOCKED");
           } else if (!moving) {
             ImGui::TextColored(kGrey, "stopped");
           } else if (m.max_rate > 0.0) {

@@ -6,6 +6,7 @@
 #include <stb/stb_image_write.h>
 
 #include <algorithm>
+#include <cstring>
 #include <chrono>
 
 #include "backends/imgui_impl_opengl3.h"
@@ -59,6 +60,13 @@ struct WindowFrontEnd::Impl {
   std::vector<VirtualPadStep> virtual_steps;
   size_t virtual_next = 0;
   double opened_s = 0.0;
+  // The pad this console took first: after an unplug only that device is taken again, never
+  // another station's (SDL renumbers devices on every plug and unplug).
+  SDL_JoystickGUID pad_guid{};
+  bool pad_bound = false;
+  // Keys already down when the window gained the focus (another trainee's hand on the shared
+  // keyboard): ignored until seen released.
+  bool stale_key[SDL_NUM_SCANCODES] = {};
   std::string screenshot_file;
   double last_capture_s = -1e9;
   int capture_width = 0, capture_height = 0;
@@ -86,14 +94,19 @@ struct WindowFrontEnd::Impl {
     return b != SDL_CONTROLLER_BUTTON_INVALID && SDL_GameControllerGetButton(pad, b) != 0;
   }
 
-  // Opens the gamepad_index-th game controller, if there is one and none is open.
+  // Opens the gamepad_index-th game controller at start; later only the same device again.
   void OpenPad() {
     if (pad != nullptr) return;
     int seen = 0;
     for (int i = 0; i < SDL_NumJoysticks(); ++i) {
-      if (!SDL_IsGameController(i) || seen++ != settings.gamepad_index) continue;
+      if (!SDL_IsGameController(i)) continue;
+      const SDL_JoystickGUID guid = SDL_JoystickGetDeviceGUID(i);
+      const bool ours = pad_bound ? std::memcmp(&guid, &pad_guid, sizeof guid) == 0 : seen++ == settings.gamepad_index;
+      if (!ours) continue;
       pad = SDL_GameControllerOpen(i);
       if (pad != nullptr) {
+        pad_guid = guid;
+        pad_bound = true;
         ui.gamepad = SDL_GameControllerName(pad) != nullptr ? SDL_GameControllerName(pad) : "gamepad";
         SDL_Log("operator-console: gamepad '%s'", ui.gamepad.c_str());
       }
@@ -253,7 +266,11 @@ bool WindowFrontEnd::Poll(RawControls* raw) {
         break;
       case SDL_WINDOWEVENT:
         if (event.window.event == SDL_WINDOWEVENT_CLOSE) presses.close_asked = true;
-        if (event.window.event == SDL_WINDOWEVENT_FOCUS_GAINED) m.ui.focused = true;
+        if (event.window.event == SDL_WINDOWEVENT_FOCUS_GAINED) {
+          m.ui.focused = true;
+          const Uint8* down = SDL_GetKeyboardState(nullptr);
+          for (int k = 0; k < SDL_NUM_SCANCODES; ++k) m.stale_key[k] = down[k] != 0;
+        }
         if (event.window.event == SDL_WINDOWEVENT_FOCUS_LOST) m.ui.focused = false;
         break;
       case SDL_MOUSEBUTTONDOWN:
@@ -287,7 +304,7 @@ bool WindowFrontEnd::Poll(RawControls* raw) {
         if (m.pad != nullptr && event.cdevice.which == SDL_JoystickInstanceID(SDL_GameControllerGetJoystick(m.pad))) {
           SDL_GameControllerClose(m.pad);
           m.pad = nullptr;
-          m.ui.gamepad.clear();
+          m.ui.gamepad = "LOST - reconnect it";
           m.OpenPad();
         }
         break;
@@ -303,8 +320,10 @@ bool WindowFrontEnd::Poll(RawControls* raw) {
   // The keyboard only while this window has the focus (SDL keeps the last key state of a window
   // that lost it); nothing of it while the close prompt is up.
   const Uint8* keys = SDL_GetKeyboardState(nullptr);
+  for (int k = 0; k < SDL_NUM_SCANCODES; ++k) m.stale_key[k] = m.stale_key[k] && keys[k] != 0;
   const bool keyboard = m.ui.focused && !m.ui.confirm_close;
-  auto key = [&](SDL_Scancode code) { return keyboard && keys[code] != 0; };
+  auto fresh = [&](SDL_Scancode code) { return m.ui.focused && keys[code] != 0 && !m.stale_key[code]; };
+  auto key = [&](SDL_Scancode code) { return keyboard && fresh(code); };
   const float scale = (key(SDL_SCANCODE_LSHIFT) || key(SDL_SCANCODE_RSHIFT)) ? kFineScale : 1.0f;
   auto key_axis = [&](SDL_Scancode plus, SDL_Scancode minus) {
     return scale * static_cast<float>((key(plus) ? 1 : 0) - (key(minus) ? 1 : 0));
@@ -325,7 +344,8 @@ bool WindowFrontEnd::Poll(RawControls* raw) {
   raw->sticks.boom_up = stick[kBoomUp];
   raw->sticks.hoist_up = stick[kHoistUp];
   raw->dead_man = key(SDL_SCANCODE_SPACE) || m.Pressed(m.mapping.dead_man);
-  raw->e_stop = key(SDL_SCANCODE_E) || m.Pressed(m.mapping.e_stop);
+  // The e-stop counts also while the close prompt is up.
+  raw->e_stop = fresh(SDL_SCANCODE_E) || m.Pressed(m.mapping.e_stop);
   raw->reset = key(SDL_SCANCODE_BACKSPACE) || m.Pressed(m.mapping.e_stop_reset);
   raw->claim = key(SDL_SCANCODE_C) || m.Pressed(m.mapping.claim);
   raw->release_claim = key(SDL_SCANCODE_X);

@@ -14,6 +14,7 @@
 #include "render/crane_mesh.h"
 #include "render/gl.h"
 #include "render/gl_context.h"
+#include "transport/publisher.h"
 #include "render/lcm_input.h"
 #include "render/log_player.h"
 #include "render/renderer.h"
@@ -95,13 +96,30 @@ void DrawFrame(Session* s, const RenderState& state) {
 
 bool Setup(Session* s) {
   std::string error;
+  transport::SessionIdentity identity;
+  try {
+    if (!s->options.key_file.empty()) {
+      identity = transport::LoadSessionIdentity(s->options.roster_file, s->options.key_file);
+    } else if (!s->options.roster_file.empty()) {
+      identity.roster = std::make_shared<const transport::Roster>(transport::LoadRoster(s->options.roster_file));
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "render-proc: %s\n", e.what());
+    return false;
+  }
   if (!s->options.log_file.empty()) {
     s->replay = true;
     if (!s->log.Open(s->options.log_file, &error)) {
       std::fprintf(stderr, "render-proc: %s\n", error.c_str());
       return false;
     }
-  } else if (!s->live.Start(s->options.lcm_url, &s->feed, &error)) {
+    if (identity.roster != nullptr) {
+      s->feed.set_verifier(std::make_shared<transport::Verifier>(*identity.roster));
+    } else {
+      std::fprintf(stderr, "render-proc: replaying %s without its roster: signatures are not checked\n",
+                   s->options.log_file.c_str());
+    }
+  } else if (!s->live.Start(s->options.lcm_url, identity, &s->feed, &error)) {
     std::fprintf(stderr, "render-proc: %s\n", error.c_str());
     return false;
   }

@@ -1,41 +1,39 @@
 #include "render/lcm_input.h"
 
-#include <unistd.h>
-
 #include <chrono>
 #include <stdexcept>
 
 #include "crane_msgs/lcmt_heartbeat.hpp"
-#ifdef RIG_RENDER_HAVE_TRANSPORT
 #include "transport/channels.h"
-#endif
 
 namespace rig::render {
 
-bool LcmInput::Start(const std::string& flag_url, SiteFeed* feed, std::string* error) {
-  std::string url = flag_url;
-#ifdef RIG_RENDER_HAVE_TRANSPORT
-  // The rig's URL rules (flag, then $LCM_DEFAULT_URL, then the host-private default; ttl 0 or 1).
+bool LcmInput::Start(const std::string& flag_url, const transport::SessionIdentity& identity, SiteFeed* feed,
+                     std::string* error) {
+  if (identity.roster == nullptr || identity.key.id.empty()) {
+    *error = "live input needs --roster and --key";
+    return false;
+  }
+  std::string url;
+  // The rig's URL rules (flag, else the session's; ttl 0 or 1).
   try {
-    url = rig::transport::ResolveLcmUrl(flag_url);
+    url = rig::transport::ResolveLcmUrl(flag_url.empty() ? identity.roster->lcm_url : flag_url);
   } catch (const std::invalid_argument& e) {
     *error = e.what();
     return false;
   }
-#endif
   lcm_ = std::make_unique<lcm::LCM>(url);
   if (!lcm_->good()) {
     *error = "cannot start LCM" + (url.empty() ? std::string(" with the default URL") : " with URL '" + url + "'");
     lcm_.reset();
     return false;
   }
+  feed->set_verifier(std::make_shared<transport::Verifier>(*identity.roster));
+  publisher_ = std::make_unique<transport::Publisher>(
+      lcm_.get(), std::make_unique<transport::Signer>(*identity.roster, identity.key));
   lcm_->subscribeFunction(kWorldStateChannel, &LcmInput::Handle, feed);
   lcm_->subscribeFunction(kSceneChannel, &LcmInput::Handle, feed);
-  char host[256] = {0};
-  if (gethostname(host, sizeof(host) - 1) != 0) {
-    host[0] = 0;
-  }
-  station_id_ = host[0] ? host : "render";
+  station_id_ = identity.key.id;
   return true;
 }
 
@@ -72,7 +70,7 @@ void LcmInput::MaybePublishHeartbeat(double rate_hz, int64_t rejected_packets) {
   heartbeat.crane_index = -1;
   heartbeat.rate_hz = static_cast<float>(rate_hz);
   heartbeat.rejected_packets = rejected_packets;
-  lcm_->publish(kHeartbeatChannel, &heartbeat);
+  publisher_->Publish(kHeartbeatChannel, heartbeat);
 }
 
 }  // namespace rig::render

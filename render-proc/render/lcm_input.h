@@ -1,5 +1,6 @@
 // Live input: subscribes untyped to world_state and scene_description (every packet goes
-// through the SiteFeed's decoder) and publishes render-proc's heartbeat at 2 Hz.
+// through the SiteFeed, which verifies it against the session roster before decoding) and
+// publishes render-proc's heartbeat at 2 Hz, signed with its own roster key.
 #pragma once
 
 #include <chrono>
@@ -8,15 +9,16 @@
 #include <string>
 
 #include "render/site_feed.h"
+#include "transport/publisher.h"
 
 namespace rig::render {
 
 class LcmInput {
  public:
-  // flag_url empty = the default: with libs/transport the rig's ResolveLcmUrl rules ($LCM_DEFAULT_URL,
-  // else the host-private udpm URL; ttl above 1 refused), else LCM's own default. False with
-  // *error on failure.
-  bool Start(const std::string& flag_url, SiteFeed* feed, std::string* error);
+  // flag_url empty = the roster's URL (ttl above 1 refused). Installs a verifier of the roster
+  // in `feed`. False with *error on failure.
+  bool Start(const std::string& flag_url, const transport::SessionIdentity& identity, SiteFeed* feed,
+             std::string* error);
   // Handles every packet that is waiting, waiting at most max_wait_ms for the first one.
   void Poll(int max_wait_ms);
   // Publishes a heartbeat if half a second passed since the last one.
@@ -26,6 +28,7 @@ class LcmInput {
   static void Handle(const lcm::ReceiveBuffer* buffer, const std::string& channel, SiteFeed* feed);
 
   std::unique_ptr<lcm::LCM> lcm_;
+  std::unique_ptr<transport::Publisher> publisher_;
   std::chrono::steady_clock::time_point last_heartbeat_{};
   std::string station_id_;
 };

@@ -21,7 +21,7 @@ bool ParseDouble(const std::string& text, double* value) {
 }  // namespace
 
 const char* UsageText() {
-  return "usage: render-proc [--headless] [--log FILE] [--lcm-url URL]\n"
+  return "usage: render-proc [--headless] [--roster FILE --key FILE] [--log FILE] [--lcm-url URL]\n"
          "                   [--screenshot FILE.png --at SIM_SECONDS] [--timeout-s S]\n"
          "                   [--bench SECONDS [--bench-times FILE]] [--width 1280] [--height 720]\n"
          "                   [--camera orbit|cab-main|cab-tail|hook-main|hook-tail|free]\n"
@@ -61,6 +61,10 @@ bool ParseOptions(int argc, const char* const* argv, Options* o, std::string* er
       o->lcm_url = value;
     } else if (flag == "--log") {
       o->log_file = value;
+    } else if (flag == "--roster") {
+      o->roster_file = value;
+    } else if (flag == "--key") {
+      o->key_file = value;
     } else if (flag == "--screenshot") {
       o->screenshot_file = value;
     } else if (flag == "--at") {
@@ -160,6 +164,14 @@ bool ParseOptions(int argc, const char* const* argv, Options* o, std::string* er
   }
   if (!o->screenshot_file.empty() && o->bench_s > 0.0) {
     *error = "--screenshot and --bench cannot be combined";
+    return false;
+  }
+  if (o->log_file.empty() && o->bench_s <= 0.0 && !o->help && (o->roster_file.empty() || o->key_file.empty())) {
+    *error = "live input needs --roster and --key (every message is signed; make a session with rig-keys)";
+    return false;
+  }
+  if (!o->key_file.empty() && o->roster_file.empty()) {
+    *error = "--key needs --roster";
     return false;
   }
   if (!o->log_file.empty() && !o->lcm_url.empty()) {

@@ -1,6 +1,8 @@
 // render-proc's command line. Parameters and defaults:
-//   --lcm-url URL            LCM provider URL; default $LCM_DEFAULT_URL, else the rig default
-//                            udpm://239.255.76.67:7667?ttl=0 (ttl above 1 is refused)
+//   --roster FILE --key FILE  the session roster and this renderer's key (live input: required;
+//                            every packet is verified, the heartbeat signed). With --log, a
+//                            roster alone verifies the recorded envelopes.
+//   --lcm-url URL            LCM provider URL; default the roster's (ttl above 1 is refused)
 //   --log FILE               replay an lcm-logger file by sim time instead of listening
 //   --screenshot FILE.png    render the state at --at, write a PNG, exit 0
 //   --at SIM_SECONDS         sim time of the screenshot (required with --screenshot)
@@ -30,6 +32,8 @@ namespace rig::render {
 
 struct Options {
   std::string lcm_url;
+  std::string roster_file;
+  std::string key_file;
   std::string log_file;
   std::string screenshot_file;
   double at_s = -1.0;  // < 0: not given

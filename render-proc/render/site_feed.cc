@@ -4,17 +4,70 @@
 #include <cstdio>
 
 #include "render/decode.h"
+#include "transport/safe_decode.h"
 
 namespace rig::render {
 
-void SiteFeed::OnPacket(const std::string& channel, const void* data, int64_t size) {
+bool SiteFeed::Open(const std::string& channel, const void* data, int64_t size, const void** inner,
+                    int64_t* inner_size) {
+  if (verifier_ != nullptr) {
+    const uint8_t* payload = nullptr;
+    const transport::RosterMember* sender = nullptr;
+    std::string why;
+    const transport::DecodeError e = verifier_->Open(
+        channel, data, size,
+        std::chrono::duration_cast<std::chrono::microseconds>(Clock::now().time_since_epoch()).count(), &payload,
+        inner_size, &sender, &why);
+    if (e != transport::DecodeError::kOk) {
+      Reject(channel, std::string(transport::DecodeErrorName(e)) + ": " + why);
+      return false;
+    }
+    *inner = payload;
+    return true;
+  }
+  // A log without a roster: an envelope's payload as it is, or a plain message of an old log.
+  if (transport::SafeDecode(data, size, &envelope_scratch_, nullptr) == transport::DecodeError::kOk) {
+    *inner = envelope_scratch_.payload.data();
+    *inner_size = envelope_scratch_.payload_size;
+  } else {
+    *inner = data;
+    *inner_size = size;
+  }
+  return true;
+}
+
+bool SiteFeed::AcceptEpoch(const crane_msgs::lcmt_world_state& w) {
+  if (w.boot_id != boot_id_ || w.epoch != epoch_) {
+    if (epoch_ >= 0) {
+      states_.Reset();  // restart or backtrack: draw the new epoch at once
+      std::fprintf(stderr, "render-proc: %s: drawing the new world from sim t = %.2f s\n",
+                   w.boot_id != boot_id_ ? "physics restarted" : "backtrack", static_cast<double>(w.utime) * 1e-6);
+    }
+    boot_id_ = w.boot_id;
+    epoch_ = w.epoch;
+    ++epochs_;
+    return true;
+  }
+  if (states_.has_state() && w.utime - states_.latest_utime() > static_cast<int64_t>(kMaxTimeJumpS * 1e6)) {
+    Reject(kWorldStateChannel, "sim time jumps " + std::to_string((w.utime - states_.latest_utime()) / 1000000) +
+                                   " s ahead of the newest state: refused");
+    return false;
+  }
+  return true;
+}
+
+void SiteFeed::OnPacket(const std::string& channel, const void* packet, int64_t packet_size) {
   std::string why;
+  if (channel != kWorldStateChannel && channel != kSceneChannel) return;
+  const void* data = nullptr;
+  int64_t size = 0;
+  if (!Open(channel, packet, packet_size, &data, &size)) return;
   if (channel == kWorldStateChannel) {
     if (!DecodeOrReject(data, size, &world_scratch_, &why)) {
       Reject(channel, why);
       return;
     }
-    if (!accept_states_) {
+    if (!accept_states_ || !AcceptEpoch(world_scratch_)) {
       return;
     }
     if (!states_.Push(world_scratch_)) {

@@ -1,16 +1,27 @@
-// Where packets enter render-proc, from the network or from a log: decodes them, files scene
-// chunks with the SceneAssembler and world states with the StateInterpolator, and counts and
-// reports (rate-limited, one line each) what it rejects. Owned by the render loop thread.
+// Where packets enter render-proc, from the network or from a log: opens their signed envelope,
+// decodes them, files scene chunks with the SceneAssembler and world states with the
+// StateInterpolator, and counts and reports (rate-limited, one line each) what it rejects.
+// Owned by the render loop thread.
+//
+// Trust: live input has a verifier (the session roster): a packet that is not a valid envelope
+// signed by physics for this session is rejected. A log read without a roster is unwrapped
+// without verification (the file was chosen by the user; logs recorded before signing, with
+// plain messages, still play); with a roster it is verified like live input.
+// Epochs: a world state of another physics boot or epoch (restart, backtrack) drops what was
+// interpolated and is drawn at once; one more than kMaxTimeJumpS ahead of the newest state in the
+// same epoch is refused (a stray far-future state must not freeze the view).
 #pragma once
 
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "crane_msgs/lcmt_scene_description.hpp"
 #include "crane_msgs/lcmt_world_state.hpp"
 #include "render/interpolation.h"
 #include "render/scene_cache.h"
+#include "transport/envelope.h"
 
 namespace rig::render {
 
@@ -24,8 +35,15 @@ class SiteFeed {
  public:
   using Clock = std::chrono::steady_clock;
 
+  static constexpr double kMaxTimeJumpS = 30.0;
+
+  // Every packet must be an envelope this verifier opens (live input, or a log with a roster).
+  void set_verifier(std::shared_ptr<transport::Verifier> verifier) { verifier_ = std::move(verifier); }
+  transport::Verifier* verifier() const { return verifier_.get(); }
+
   // One packet as received. Other channels are ignored. Never throws.
   void OnPacket(const std::string& channel, const void* data, int64_t size);
+  int64_t epochs_seen() const { return epochs_; }
 
   // While false, world states are decoded but not kept (used to finish a scene after a
   // screenshot's state has been taken).
@@ -51,6 +69,17 @@ class SiteFeed {
   crane_msgs::lcmt_world_state world_scratch_;
   crane_msgs::lcmt_scene_description scene_scratch_;
   bool accept_states_ = true;
+  // The inner message's bytes: opened by the verifier, unwrapped, or the packet itself (a plain
+  // message in an old log). False (and rejected) if the verifier refuses it.
+  bool Open(const std::string& channel, const void* data, int64_t size, const void** inner, int64_t* inner_size);
+  // A world state of a new boot or epoch resets the interpolation; a far-future one is refused.
+  bool AcceptEpoch(const crane_msgs::lcmt_world_state& world);
+
+  std::shared_ptr<transport::Verifier> verifier_;
+  crane_msgs::lcmt_envelope envelope_scratch_;
+  int64_t boot_id_ = 0;
+  int32_t epoch_ = -1;
+  int64_t epochs_ = 0;
   int64_t rejected_ = 0;
   int64_t out_of_order_ = 0;
   double real_time_factor_ = 1.0;

@@ -18,3 +18,13 @@ rig_integration_test(hostile_packets_rig integration)
 # The windowed human session under Xvfb: keyboard (xdotool) and the virtual gamepad (below).
 rig_integration_test(human_keyboard "integration;human")
 rig_integration_test(human_gamepad "integration;human")
+
+# Session authority (signed messages, roster, e-stops, restart, recording failures, two rigs).
+add_executable(rig-forge forge.cc)
+target_link_libraries(rig-forge PRIVATE rig_transport lcmtypes PkgConfig::SODIUM)
+rig_integration_test(authority_impostors "integration;authority")
+rig_integration_test(authority_estop "integration;authority")
+rig_integration_test(authority_restart "integration;authority")
+rig_integration_test(authority_full_disk "integration;authority")
+rig_integration_test(authority_two_rigs "integration;authority")
+rig_integration_test(authority_tandem "integration;authority")

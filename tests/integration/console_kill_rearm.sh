@@ -3,15 +3,18 @@
 # restarted console takes the crane back and finishes the lift; an intruding station is refused.
 # All processes in one private network namespace (tools/netns/run_private.sh), time scale 8:
 #   1. physics-proc + lcm-logger + scripted consoles main (station-a) and tail (station-b).
-#   2. Once the main hoist runs (sim 30 s), station-c starts a scripted console for the MAIN
-#      crane for 4 s while station-a owns it: physics must reject it (commands_rejected.not_owner
+#   2. Once the main hoist runs (sim 30 s), station-c (in the roster as a second operator of the
+#      main crane) starts a scripted console for it for 4 s while station-a owns it: physics must
+#      reject it (commands_rejected.not_owner
 #      > 0) and the main crane's owner_station must never be station-c (world states in the log).
 #   3. At sim 100 s (mid main hoist) station-a's console is killed with SIGKILL (no goodbye).
 #      From the log: the wall time from station-a's last operator_command to the first world_state
-#      with the main crane held (control_state not 0) must be at most 500 ms (watchdog) + 16.7 ms (one
-#      world-state period at 60 Hz) + 10 ms (physics-proc waits for traffic in slices of <= 5 ms,
-#      and the two log timestamps are taken by lcm-logger, after LCM delivery). The physics summary
-#      must count the loss (link_losses >= 1, last_link_loss_detect_s in [0.5, 0.55]) and the log
+#      with the main crane held (control_state not 0) must be at most the watchdog (0.5 s of wall
+#      time or 1 s of simulated time, whichever comes first: 0.125 s of wall time at time scale 8)
+#      + 16.7 ms (one world-state period at 60 Hz) + 10 ms (physics-proc waits for traffic in
+#      slices of <= 5 ms, and the two log timestamps are taken by lcm-logger, after LCM delivery).
+#      The physics summary must count the loss (link_losses >= 1, last_link_loss_detect_s in
+#      [0.125, 0.175]) and the log
 #      must hold exactly one "link to station-a lost" event before the restart.
 #   4. 2 s later station-a's console restarts with configs/plans/tailing_lift_resume_main.yaml
 #      (the main crane's steps from the big hoist on): it re-claims and re-arms the crane and the
@@ -25,16 +28,18 @@ readonly INTRUDER_AT_SIM_S=30
 readonly KILL_AT_SIM_S=100
 readonly RESTART_AFTER_S=2
 readonly LIFT_TIMEOUT_S=180
-readonly HOLD_LIMIT_S=0.5267   # 0.500 watchdog + 0.0167 world-state period + 0.010 loop / logging
+readonly WATCHDOG_S=0.125       # min(0.5 s wall, 1.0 s sim / time scale 8)
+readonly HOLD_LIMIT_S=0.1517    # 0.125 watchdog + 0.0167 world-state period + 0.010 loop / logging
 
 rig_require_root
 rig_in_private_netns "$0" "$@"
 rig_init console_kill_rearm "$1"
 url="$RIG_URL_PRIVATE"
 w="$RIG_WORK"
+rig_make_session "$url" station-c:operator:main  # a second operator roster-entitled to main
 
 console() {  # console NAME CRANE STATION PLAN DURATION_S
-  rig_start "$1" - "$RIG_CONSOLE" --crane "$2" --station "$3" --lcm-url "$url" --headless \
+  rig_start "$1" - "$RIG_CONSOLE" --crane "$2" $(rig_id "$3") --lcm-url "$url" --headless \
     --script "$4" --scenario "$RIG_SCENARIO" --duration-s "$5" --summary "$w/$1.json"
 }
 
@@ -44,8 +49,8 @@ rig_start logger - lcm-logger "--lcm-url=$url" -q "$w/session.lcmlog"
 console console_a main station-a "$RIG_PLAN" "$LIFT_TIMEOUT_S"
 console console_b tail station-b "$RIG_PLAN" "$LIFT_TIMEOUT_S"
 rig_start_physics_last physics - "$RIG_PHYSICS" --scenario "$RIG_SCENARIO" --lcm-url "$url" \
-  --time-scale "$TIME_SCALE" --end-after-set-down-s 1 --watchdog-ms 500 \
-  --summary "$w/physics_summary.json" --station physics
+  --time-scale "$TIME_SCALE" --end-after-set-down-s 1 --watchdog-ms 500 --watchdog-sim-ms 1000 \
+  --summary "$w/physics_summary.json" $(rig_id physics)
 t0=$(date +%s.%N)
 
 # 2. The intruder.
@@ -74,8 +79,8 @@ rig_check_lift_completed "$s"
 rig_check "physics-proc counted the intruder: commands_rejected.not_owner > 0" \
   's["commands_rejected"]["not_owner"] > 0' "$s"
 rig_check "physics-proc counted the link loss: link_losses >= 1" 's["link_losses"] >= 1' "$s"
-rig_check "watchdog detected it within 0.5..0.55 s of the last command (last_link_loss_detect_s)" \
-  '0.5 <= s["last_link_loss_detect_s"] <= 0.55' "$s"
+rig_check "watchdog detected it within 0.115..0.175 s (1 s of sim time at 8x, steps run in batches) of the last command" \
+  '0.115 <= s["last_link_loss_detect_s"] <= 0.175' "$s"
 rig_check_console station-a "${RIG_RC[console_a2]}" "$w/console_a2.json" "$RIG_RESUME_PLAN"
 rig_check_console station-b "${RIG_RC[console_b]}" "$w/console_b.json"
 rig_check "station-c's console ran (sent commands) and exited without a crash" \

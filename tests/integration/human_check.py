@@ -158,10 +158,17 @@ def main():
     r6, r7 = joint_at(states, down, 0, "rope_length_m"), joint_at(states, up + 1500000, 0, "rope_length_m")
     check(r6 - r7 > 0.05, f"after the reset and re-arm W hoists again ({r6:.4f} -> {r7:.4f} m)")
 
-    # 4. Closing station-b releases its claim.
+    # 4. Closing station-b releases its claim: its own release message, not the watchdog.
     close, end = phases["tail_closed"]
-    tail_owner = [ws["cranes"][1]["owner_station"] for ts, ws in states if ts > close + 1500000]
-    check(tail_owner and all(o == "" for o in tail_owner), "closing station-b's console released the tail crane")
+    events = [(ts, m["text"]) for ts, channel, m in rig_lcmlog.messages(log, decoder, {"events"})
+              if close < ts < end + 1000000]
+    released = [ts for ts, text in events if text == "station-b released tail"]
+    lost = [text for ts, text in events if text.startswith("link to station-b lost")]
+    check(bool(released), "closing station-b's console sent the release of the tail crane")
+    check(not lost, f"... and the watchdog had nothing to do ({lost})")
+    after = [ws["cranes"][1] for ts, ws in states if released and released[0] < ts < end]
+    check(after and all(c["owner_station"] == "" and c["control_state"] == 4 for c in after),
+          "the tail crane is free once station-b closed")
 
     print(f"{len(FAILURES)} check(s) failed" if FAILURES else "all checks passed")
     return 1 if FAILURES else 0

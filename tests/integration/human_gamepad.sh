@@ -19,6 +19,7 @@ rig_in_private_netns "$0" "$@"
 rig_init human_gamepad "$1"
 w="$RIG_WORK"
 url="$RIG_URL_PRIVATE"
+rig_make_session "$url"
 cat >"$w/pad.yaml" <<'PAD'
 virtual_gamepad:
   - {at_s: 1.0, buttons: {y: 1}}
@@ -32,6 +33,8 @@ virtual_gamepad:
   - {at_s: 14.3, buttons: {back: 0}}
   - {at_s: 15.0, axes: {lefty: -0.8}}
   - {at_s: 16.5, axes: {lefty: 0.0}}
+  - {at_s: 16.6, buttons: {start: 1}}
+  - {at_s: 16.9, buttons: {start: 0}}
   - {at_s: 17.0, buttons: {start: 1}}
   - {at_s: 18.5, buttons: {start: 0}}
   - {at_s: 19.0, axes: {lefty: -0.5}}
@@ -40,11 +43,11 @@ PAD
 
 rig_x_up 1280x720
 rig_start logger - lcm-logger "--lcm-url=$url" -q "$w/session.lcmlog"
-rig_start console - "$RIG_CONSOLE" --crane main --station station-a --lcm-url "$url" --scenario "$RIG_SCENARIO" \
+rig_start console - "$RIG_CONSOLE" --crane main $(rig_id station-a) --lcm-url "$url" --scenario "$RIG_SCENARIO" \
   --mapping "$RIG_SRC/configs/input/gamepad.yaml" --virtual-gamepad "$w/pad.yaml" --duration-s 25 \
   --window 960x540 --window-pos 0,0 --summary "$w/console.json" --screenshot "$w/console_gamepad.png"
 rig_start physics - "$RIG_PHYSICS" --scenario "$RIG_SCENARIO" --lcm-url "$url" --summary "$w/physics_summary.json" \
-  --station physics
+  $(rig_id physics)
 rig_wait console 40 || { rig_fail "the console did not end after its 25 s"; rig_stop console; }
 [[ "${RIG_RC[console]:-}" == 0 ]] || rig_fail "console exit ${RIG_RC[console]:-?}"
 grep -q "gamepad 'rig virtual gamepad'" "$w/console.log" || rig_fail "the console did not open the virtual gamepad"

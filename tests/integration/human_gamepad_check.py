@@ -88,7 +88,9 @@ def main():
         elif msg["station_id"] == "station-a":
             commands.append((ts, msg))
     check(commands and states, f"{len(commands)} commands and {len(states)} world states logged")
-    check(any(c["claim"] for _, c in commands), "the y button claimed the crane")
+    first_claim = next((i for i, (_, c) in enumerate(commands) if c["claim"]), None)
+    check(first_claim is not None and first_claim > 10,
+          f"the console claimed only when y was pressed (first claim in command {first_claim})")
 
     hoist = runs(commands, "hoist_up")
     slew = runs(commands, "slew_left")
@@ -136,7 +138,8 @@ def main():
     r0, r1 = joint_at(states, first, "rope_length_m"), joint_at(states, last + 500000, "rope_length_m")
     check(abs(r1 - r0) < 1e-6, f"under the e-stop the stick moved nothing ({r0:.5f} -> {r1:.5f} m)")
     resets = [ts for ts, c in commands if c["e_stop_reset"]]
-    check(bool(resets) and resets[0] > last, "the start button, held, sent the e-stop reset")
+    check(bool(resets) and resets[0] > last + 1200000,
+          "a 0.3 s press of start reset nothing; held 1.5 s it sent the e-stop reset")
     _, first, last, _ = hoist[2]
     r2, r3 = joint_at(states, first - 20000, "rope_length_m"), joint_at(states, last + 1000000, "rope_length_m")
     check(r3 - r2 > 0.05, f"after the reset the stick hoists down again ({r2:.4f} -> {r3:.4f} m)")

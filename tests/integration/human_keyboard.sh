@@ -42,6 +42,12 @@ rig_x_window "station-b - tail crane - cab-tail view" 30 >/dev/null || rig_fail 
 rig_lcmlog wait-sim "$w/session/session.lcmlog" 2 --timeout-s 30 || rig_fail "physics never reached sim 2 s"
 rig_x_shot root "$w/screen_start.png"
 
+# station-b claims its crane first (not armed: no dead-man in its window), so that any key that
+# leaked into its window while station-a types would arm and move the tail crane.
+rig_x_focus "$b"
+rig_x_tap "$b" c
+sleep 0.3
+
 # 1. station-a drives the main crane.
 rig_x_focus "$a"
 rig_x_tap "$a" c

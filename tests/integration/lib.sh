@@ -12,6 +12,11 @@
 #                                    (tools/netns/run_private.sh: loopback only); exit 77 if none
 #   rig_lan_up                       tools/netns/lan.sh up (exit 77 if that fails); the LAN is
 #                                    torn down by the cleanup trap, also on failure or signal
+#   rig_make_session URL [EXTRA...]  a fresh session with rig-keys (EXTRA: more ID:ROLE[:CRANE]
+#                                    members): RIG_ROSTER (also copied to
+#                                    $RIG_WORK/roster.yaml) and RIG_KEYS (a temporary folder
+#                                    outside the repository, removed by the cleanup trap)
+#   rig_id MEMBER                    "--roster $RIG_ROSTER --key $RIG_KEYS/MEMBER.key"
 # Processes (bookkeeping in RIG_PID / RIG_RC, output in $RIG_WORK/NAME.log)
 #   rig_start NAME HOST CMD...       CMD in the background, in lan.sh host HOST (rig-phys,
 #                                    rig-sta-a, rig-sta-b) or "-" for this namespace. The process is
@@ -63,13 +68,14 @@ rig_init() {
   RIG_CONSOLE="$RIG_BIN/operator-console/operator-console"
   RIG_RENDER="$RIG_BIN/render-proc/render-proc"
   RIG_HOSTILE="$RIG_BIN/libs/transport/tools/hostile-sender"
+  RIG_KEYGEN="$RIG_BIN/libs/transport/tools/rig-keys"
   RIG_SCENARIO="$RIG_SRC/configs/tailing_lift.yaml"
   # RIG_TEST_PLAN / RIG_TEST_RESUME_PLAN: run the tests with other plans (default: the repository's).
   RIG_PLAN="${RIG_TEST_PLAN:-$RIG_SRC/configs/plans/tailing_lift.yaml}"
   RIG_RESUME_PLAN="${RIG_TEST_RESUME_PLAN:-$RIG_SRC/configs/plans/tailing_lift_resume_main.yaml}"
   RIG_LAN="$RIG_SRC/tools/netns/lan.sh"
   local b
-  for b in "$RIG_PHYSICS" "$RIG_CONSOLE" "$RIG_RENDER" "$RIG_HOSTILE"; do
+  for b in "$RIG_PHYSICS" "$RIG_CONSOLE" "$RIG_RENDER" "$RIG_HOSTILE" "$RIG_KEYGEN"; do
     [[ -x "$b" ]] || { echo "FAIL: $b is not built"; exit 1; }
   done
   command -v lcm-logger >/dev/null || { echo "FAIL: lcm-logger not found (Debian liblcm-bin)"; exit 1; }
@@ -79,6 +85,23 @@ rig_init() {
   trap rig_cleanup EXIT
   trap 'rig_fail "interrupted by a signal"; exit 1' INT TERM HUP
 }
+
+RIG_KEYS=""
+RIG_OLD_KEYS=()
+rig_make_session() {
+  local url="$1" extra=() spec
+  shift
+  for spec in "$@"; do extra+=(--extra-member "$spec"); done
+  [[ -n "$RIG_KEYS" ]] && RIG_OLD_KEYS+=("$RIG_KEYS")  # a second session: delete both at the end
+  RIG_KEYS="$(mktemp -d /tmp/crane-rig-keys-XXXXXX)"
+  "$RIG_KEYGEN" new-session --out "$RIG_KEYS" --lcm-url "$url" "${extra[@]}" >/dev/null ||
+    { rig_fail "rig-keys new-session failed"; exit 1; }
+  RIG_ROSTER="$RIG_KEYS/roster.yaml"
+  cp "$RIG_ROSTER" "$RIG_WORK/roster.yaml"
+  rig_note "session $(sed -n 's/^ *session_id: //p' "$RIG_ROSTER") (keys in $RIG_KEYS)"
+}
+
+rig_id() { echo "--roster $RIG_ROSTER --key $RIG_KEYS/$1.key"; }
 
 rig_require_root() {
   [[ "$(id -u)" -eq 0 ]] || { echo "SKIP: needs root (network namespaces)"; exit 77; }
@@ -218,6 +241,7 @@ rig_cleanup() {
   for name in "${!RIG_PID[@]}"; do
     if rig_alive "$name"; then rig_stop "$name" 3; fi
   done
+  [[ -n "$RIG_KEYS" ]] && rm -rf "$RIG_KEYS" "${RIG_OLD_KEYS[@]}"
   if ((RIG_LAN_UP)); then
     "$RIG_LAN" down || true
     RIG_LAN_UP=0

@@ -25,19 +25,20 @@ rig_init networked_lift "$1"
 rig_lan_up
 url="$RIG_URL_LAN"
 w="$RIG_WORK"
+rig_make_session "$url"
 
 rig_start logger rig-phys lcm-logger "--lcm-url=$url" -q "$w/session.lcmlog"
-rig_start console_a rig-sta-a "$RIG_CONSOLE" --crane main --station station-a --lcm-url "$url" \
+rig_start console_a rig-sta-a "$RIG_CONSOLE" --crane main $(rig_id station-a) --lcm-url "$url" \
   --headless --script "$RIG_PLAN" --scenario "$RIG_SCENARIO" --duration-s "$LIFT_TIMEOUT_S" \
   --summary "$w/console_station-a.json"
-rig_start render_a rig-sta-a "$RIG_RENDER" --lcm-url "$url" --headless --camera orbit \
+rig_start render_a rig-sta-a "$RIG_RENDER" $(rig_id render-station-a) --lcm-url "$url" --headless --camera orbit \
   --screenshot "$w/shot_vertical.png" --at "$SHOT_AT_S" --timeout-s "$LIFT_TIMEOUT_S"
-rig_start console_b rig-sta-b "$RIG_CONSOLE" --crane tail --station station-b --lcm-url "$url" \
+rig_start console_b rig-sta-b "$RIG_CONSOLE" --crane tail $(rig_id station-b) --lcm-url "$url" \
   --headless --script "$RIG_PLAN" --scenario "$RIG_SCENARIO" --duration-s "$LIFT_TIMEOUT_S" \
   --summary "$w/console_station-b.json"
 rig_start_physics_last physics rig-phys "$RIG_PHYSICS" --scenario "$RIG_SCENARIO" --lcm-url "$url" \
   --time-scale "$TIME_SCALE" --end-after-set-down-s 1 --watchdog-ms 500 \
-  --summary "$w/physics_summary.json" --station physics-host
+  --summary "$w/physics_summary.json" $(rig_id physics)
 
 t0=$(date +%s.%N)
 rig_wait_lift physics "$LIFT_TIMEOUT_S" console_a console_b || rig_stop physics
@@ -73,7 +74,7 @@ done
 for station in station-a station-b; do
   rig_check "log holds operator_command from $station" "s['command_stations'].get('$station', 0) > 0" "$w/log_summary.json"
 done
-for sender in physics-proc/physics-host operator-console/station-a operator-console/station-b; do
+for sender in physics-proc/physics operator-console/station-a operator-console/station-b; do
   rig_check "log holds heartbeats of $sender" "s['heartbeats'].get('$sender', 0) > 0" "$w/log_summary.json"
 done
 # render-proc has no station flag: its heartbeat carries the host name.

@@ -82,7 +82,13 @@ TEST(ConsoleModelTest, NotArmedAndEStopBannersNameTheKeys) {
   w.cranes[0].e_stop_station = "station-b";
   m.OnWorldState(w, 0);
   banners = m.Banners(local, 0);
-  EXPECT_TRUE(HasBanner(banners, Level::kDanger, "E-STOP latched by station-b - hold BACKSPACE 1 s to reset"))
+  EXPECT_TRUE(HasBanner(banners, Level::kDanger,
+                        "E-STOP latched by station-b - only station-b or the instructor can reset it"))
+      << All(banners);
+  w.cranes[0].e_stop_station = "station-a";
+  m.OnWorldState(w, 0);
+  banners = m.Banners(local, 0);
+  EXPECT_TRUE(HasBanner(banners, Level::kDanger, "E-STOP latched by station-a - hold BACKSPACE 1 s to reset"))
       << All(banners);
   w.cranes[0].control_state = 0;
   w.cranes[0].e_stop_station = "";

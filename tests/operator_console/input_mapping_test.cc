@@ -176,7 +176,7 @@ TEST(GamepadMappingTest, MissingFileAndSyntaxErrorNameTheFile) {
     LoadGamepadMapping("/nonexistent/pad.yaml");
     FAIL() << "no error";
   } catch (const config::ConfigError& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/pad.yaml: cannot open the file");
+    EXPECT_STREQ(e.what(), "/nonexistent/pad.yaml: cannot open the file: not a readable file (it does not exist)");
   }
   const std::string path = ::testing::TempDir() + "/bad_pad.yaml";
   std::ofstream(path) << "gamepad:\n  buttons: {dead_man: a\n";

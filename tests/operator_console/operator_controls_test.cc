@@ -84,5 +84,26 @@ TEST(OperatorControlsTest, RequestsAreEdgesAndKeptUntilSent) {
   EXPECT_TRUE(out.release_claim);
 }
 
+TEST(OperatorControlsTest, AResetKeyHeldFromBeforeTheEStopDoesNothing) {
+  OperatorControls controls;
+  StickInput out;
+  RawControls raw;
+  raw.reset = true;  // held (stuck) from the start
+  controls.Update(raw, 0, &out);
+  raw.e_stop = true;
+  controls.Update(raw, 2000 * kMs, &out);
+  raw.e_stop = false;
+  for (int64_t t = 2100; t <= 6000; t += 100) controls.Update(raw, t * kMs, &out);
+  EXPECT_TRUE(out.e_stop) << "a held reset key cleared the next e-stop by itself";
+  EXPECT_FALSE(out.e_stop_reset);
+  raw.reset = false;
+  controls.Update(raw, 6100 * kMs, &out);
+  raw.reset = true;  // a fresh press
+  controls.Update(raw, 6200 * kMs, &out);
+  controls.Update(raw, 7200 * kMs, &out);
+  EXPECT_FALSE(out.e_stop);
+  EXPECT_TRUE(out.e_stop_reset);
+}
+
 }  // namespace
 }  // namespace rig::console

@@ -181,18 +181,42 @@ TEST(SnapshotTest, RestoreContinuesBitIdentically) {
 }
 
 TEST(SnapshotTest, RestoreBringsBackReleasedRigging) {
-  const Scenario scenario = config::LoadScenario(kScenario);
+  Scenario scenario = config::LoadScenario(kScenario);
+  scenario.safety.release_max_load_share = 1.0;  // let go under load: this test is about restore
   Simulation sim(scenario);
   ASSERT_TRUE(sim.Tie(0));
   ASSERT_TRUE(sim.Tie(1));
   for (int i = 0; i < 100; ++i) ASSERT_TRUE(sim.Step());
   const SimState tied = sim.Save();
-  sim.Release(1);
+  ASSERT_TRUE(sim.Release(1));
   EXPECT_EQ(sim.readings(1).tied_slings, 0);
   sim.Restore(tied);
   EXPECT_EQ(sim.readings(1).tied_slings, 1);
   for (int i = 0; i < 100; ++i) ASSERT_TRUE(sim.Step());
   EXPECT_LT(sim.max_joint_error_m(), 1e-3);
+}
+
+// The release interlock: a crane's rigging is not let go while its slings carry the load. The
+// tail carries about half of the lying vessel's weight (the reference is the lug statics: tail
+// lug 14 m one side of the CoG, trunnions 13.5 m the other), far above the 5 % limit.
+TEST(ReleaseInterlockTest, RefusedAboveTheShareLimitAllowedBelow) {
+  Scenario scenario = config::LoadScenario(kScenario);
+  Simulation sim(scenario);
+  ASSERT_TRUE(sim.Tie(0));
+  ASSERT_TRUE(sim.Tie(1));
+  // Lift the vessel a little off its saddles: both cranes hoist for 6 s.
+  for (int c = 0; c < 2; ++c) sim.SetCommand(c, crane::OperatorCommand{0, 0, 0, 1.0});
+  for (int i = 0; i < 6000; ++i) ASSERT_TRUE(sim.Step());
+  for (int c = 0; c < 2; ++c) sim.SetCommand(c, crane::OperatorCommand{});
+  for (int i = 0; i < 4000; ++i) ASSERT_TRUE(sim.Step());
+  const double share = sim.SlingShareOfLoad(1);
+  const double lever_statics = 13.5 / (13.5 + 14.0);  // tail share of a level vessel, CoG at 0
+  EXPECT_NEAR(share, lever_statics, 0.05) << "tail sling share vs the lug lever statics";
+  EXPECT_FALSE(sim.Release(1)) << "rigging let go with " << 100 * share << " % of the load on it";
+  EXPECT_EQ(sim.readings(1).tied_slings, 1);
+  Simulation relaxed(scenario);  // same 5 % limit, the vessel still on its saddles
+  ASSERT_TRUE(relaxed.Tie(1));
+  EXPECT_TRUE(relaxed.Release(1)) << "a rope with no load on it may always be let go";
 }
 
 }  // namespace

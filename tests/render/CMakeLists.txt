@@ -17,7 +17,7 @@ target_compile_definitions(render_screenshot_test PRIVATE
   MAKE_TEST_LOG_BIN="$<TARGET_FILE:make-test-log>"
   RENDER_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 
-rig_add_test(render_live_test SOURCES live_test.cc LIBS lcmtypes PkgConfig::LCM)
+rig_add_test(render_live_test SOURCES live_test.cc LIBS lcmtypes PkgConfig::LCM rig_transport)
 add_dependencies(render_live_test render-proc make-test-log)
 target_compile_definitions(render_live_test PRIVATE
   RENDER_PROC_BIN="$<TARGET_FILE:render-proc>"

@@ -13,6 +13,13 @@ rig_add_test(transport_subscriber_test
 rig_add_test(transport_channels_test
   SOURCES channels_test.cc
   LIBS rig_transport lcmtypes)
+# Signed envelopes, the roster and key files (libsodium for the hand-built forgeries).
+rig_add_test(transport_envelope_test
+  SOURCES envelope_test.cc
+  LIBS rig_transport rig_yaml PkgConfig::SODIUM
+  LABELS authority)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/work)
+target_compile_definitions(transport_envelope_test PRIVATE RIG_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/work")
 
 # Receiving process of the integration tests (not a GoogleTest binary).
 add_executable(transport-storm-receiver storm_receiver.cc)

@@ -29,9 +29,10 @@ TEST(Channels, NamesAndTypes) {
                crane_msgs::lcmt_operator_command::getTypeName());
   EXPECT_STREQ(ChannelTypeName(kEventsChannel), crane_msgs::lcmt_alarm::getTypeName());
   EXPECT_STREQ(ChannelTypeName(kHeartbeatChannel), crane_msgs::lcmt_heartbeat::getTypeName());
-  EXPECT_EQ(ChannelTypeName(kInstructorCommandChannel), nullptr);
+  EXPECT_STREQ(ChannelTypeName(kInstructorCommandChannel), "lcmt_instructor_command");
+  EXPECT_STREQ(ChannelTypeName(kSessionNoticeChannel), "lcmt_session_notice");
   EXPECT_EQ(ChannelTypeName("WORLD_STATE"), nullptr);
-  EXPECT_EQ(std::size(kAllChannels), 6u);
+  EXPECT_EQ(std::size(kAllChannels), 7u);
 }
 
 TEST(LcmUrl, DefaultIsHostPrivate) {

@@ -19,6 +19,8 @@
 #include "crane_msgs/lcmt_scene_description.hpp"
 #include "crane_msgs/lcmt_world_state.hpp"
 #include "transport/channels.h"
+#include "crane_msgs/lcmt_instructor_command.hpp"
+#include "crane_msgs/lcmt_session_notice.hpp"
 #include "transport/subscriber.h"
 
 namespace {
@@ -80,6 +82,8 @@ int main(int argc, char** argv) {
   subscriber.Subscribe<lcmt_operator_command>(kOperatorCommandChannel, count);
   subscriber.Subscribe<lcmt_alarm>(kEventsChannel, count);
   subscriber.Subscribe<lcmt_heartbeat>(kHeartbeatChannel, count);
+  subscriber.Subscribe<lcmt_instructor_command>(kInstructorCommandChannel, count);
+  subscriber.Subscribe<lcmt_session_notice>(kSessionNoticeChannel, count);
   if (lcm.getFileno() < 0) {
     std::fprintf(stderr, "transport-storm-receiver: no LCM socket\n");
     return 1;

@@ -9,7 +9,10 @@
 #include "crane_msgs/lcmt_body_pose.hpp"
 #include "crane_msgs/lcmt_crane_geometry.hpp"
 #include "crane_msgs/lcmt_crane_state.hpp"
+#include "crane_msgs/lcmt_envelope.hpp"
 #include "crane_msgs/lcmt_heartbeat.hpp"
+#include "crane_msgs/lcmt_instructor_command.hpp"
+#include "crane_msgs/lcmt_session_notice.hpp"
 #include "crane_msgs/lcmt_operator_command.hpp"
 #include "crane_msgs/lcmt_scene_description.hpp"
 #include "crane_msgs/lcmt_steel_element.hpp"
@@ -107,6 +110,21 @@ void AddMutations(Mutations<lcmt_operator_command>* out) {
           {"rigging_tie", DecodeError::kOutOfRange, [](auto* m) { m->rigging_tie = -1; }},
           {"station_id", DecodeError::kOutOfRange, [](auto* m) { m->station_id.clear(); }}};
 }
+void AddMutations(Mutations<lcmt_envelope>* out) {
+  *out = {{"counter", DecodeError::kOutOfRange, [](auto* m) { m->counter = 0; }},
+          {"sender", DecodeError::kOutOfRange, [](auto* m) { m->sender = "station\x1b[2J"; }},
+          {"session_id", DecodeError::kOutOfRange, [](auto* m) { m->session_id.clear(); }}};
+}
+void AddMutations(Mutations<lcmt_instructor_command>* out) {
+  *out = {{"action", DecodeError::kOutOfRange, [](auto* m) { m->action = 0; }},
+          {"crane_index", DecodeError::kOutOfRange, [](auto* m) { m->crane_index = 2; }},
+          {"values[2]", DecodeError::kNonFinite, [](auto* m) { m->values[2] = kNaN; }},
+          {"station_id", DecodeError::kOutOfRange, [](auto* m) { m->station_id = "instructor\n"; }}};
+}
+void AddMutations(Mutations<lcmt_session_notice>* out) {
+  *out = {{"kind", DecodeError::kOutOfRange, [](auto* m) { m->kind = 0; }},
+          {"action", DecodeError::kOutOfRange, [](auto* m) { m->action = 3; }}};
+}
 void AddMutations(Mutations<lcmt_world_state>* out) {
   *out = {{"real_time_factor", DecodeError::kNonFinite,
            [](auto* m) { m->real_time_factor = kNaN; }},
@@ -174,7 +192,8 @@ std::vector<int64_t> AllFingerprints() {
           lcmt_crane_geometry::getHash(), lcmt_crane_state::getHash(),
           lcmt_heartbeat::getHash(),     lcmt_operator_command::getHash(),
           lcmt_scene_description::getHash(), lcmt_steel_element::getHash(),
-          lcmt_world_state::getHash()};
+          lcmt_world_state::getHash(),   lcmt_envelope::getHash(),
+          lcmt_instructor_command::getHash(), lcmt_session_notice::getHash()};
 }
 
 }  // namespace
@@ -341,6 +360,9 @@ RIG_TRANSPORT_INSTANTIATE(lcmt_alarm)
 RIG_TRANSPORT_INSTANTIATE(lcmt_body_pose)
 RIG_TRANSPORT_INSTANTIATE(lcmt_crane_geometry)
 RIG_TRANSPORT_INSTANTIATE(lcmt_crane_state)
+RIG_TRANSPORT_INSTANTIATE(lcmt_envelope)
+RIG_TRANSPORT_INSTANTIATE(lcmt_instructor_command)
+RIG_TRANSPORT_INSTANTIATE(lcmt_session_notice)
 RIG_TRANSPORT_INSTANTIATE(lcmt_heartbeat)
 RIG_TRANSPORT_INSTANTIATE(lcmt_operator_command)
 RIG_TRANSPORT_INSTANTIATE(lcmt_scene_description)

@@ -11,6 +11,9 @@
 #include "crane_msgs/lcmt_body_pose.hpp"
 #include "crane_msgs/lcmt_crane_geometry.hpp"
 #include "crane_msgs/lcmt_crane_state.hpp"
+#include "crane_msgs/lcmt_envelope.hpp"
+#include "crane_msgs/lcmt_instructor_command.hpp"
+#include "crane_msgs/lcmt_session_notice.hpp"
 #include "crane_msgs/lcmt_heartbeat.hpp"
 #include "crane_msgs/lcmt_operator_command.hpp"
 #include "crane_msgs/lcmt_scene_description.hpp"
@@ -138,6 +141,9 @@ lcmt_world_state World(Values* v, int bodies, int alarms, int name_chars, int te
   m.step = v->Int(0, 1 << 30);
   m.real_time_factor = v->Real(0.9, 1.1);
   m.run_state = static_cast<int8_t>(v->Int(0, 3));
+  m.session_id = Name("session0", name_chars);
+  m.boot_id = v->Int(1, 1 << 30);
+  m.epoch = v->Int(0, 5);
   m.num_cranes = 2;
   m.cranes.resize(2);
   Fill(&m.cranes[0], v, Name("main", name_chars), 0);
@@ -211,6 +217,42 @@ lcmt_operator_command Command(Values* v, int name_chars) {
   return m;
 }
 
+lcmt_envelope Envelope(Values* v, int name_chars, int payload_bytes) {
+  lcmt_envelope m{};
+  m.utime = v->Int(0, 1 << 30);
+  m.session_id = Name("session0", name_chars);
+  m.sender = Name("station-a", name_chars);
+  m.counter = v->Int(1, 1 << 30);
+  m.payload_size = payload_bytes;
+  m.payload.resize(static_cast<size_t>(payload_bytes));
+  for (auto& b : m.payload) b = static_cast<uint8_t>(v->Int(0, 255));
+  for (auto& b : m.signature) b = static_cast<uint8_t>(v->Int(0, 255));
+  return m;
+}
+
+lcmt_instructor_command Instructor(Values* v, int name_chars, int text_chars) {
+  lcmt_instructor_command m{};
+  m.utime = v->Int(0, 1 << 30);
+  m.sequence = v->Int(0, 1 << 30);
+  m.station_id = Name("instructor", name_chars);
+  m.action = static_cast<int8_t>(v->Int(1, 9));
+  m.crane_index = static_cast<int8_t>(v->Int(-1, 1));
+  m.argument = v->Int(0, 100);
+  v->Fill(m.values, 4, -10.0, 10.0);
+  m.text = Name("fault", text_chars);
+  return m;
+}
+
+lcmt_session_notice Notice(Values* v, int text_chars) {
+  lcmt_session_notice m{};
+  m.utime = v->Int(0, 1 << 30);
+  m.sequence = v->Int(0, 1 << 30);
+  m.kind = 1;
+  m.action = static_cast<int8_t>(v->Int(0, 2));
+  m.text = Name("recording failed", text_chars);
+  return m;
+}
+
 // Overloads selected by the message type; SampleMessage / LargestMessage dispatch to them.
 void Sample(lcmt_body_pose* m, Values* v) { Fill(m, v, 7); }
 void Sample(lcmt_steel_element* m, Values* v) { Fill(m, v, 1234); }
@@ -221,6 +263,9 @@ void Sample(lcmt_world_state* m, Values* v) { *m = World(v, 3, 2, 4, 20); }
 void Sample(lcmt_scene_description* m, Values* v) { *m = Scene(v, 2, 4, 4); }
 void Sample(lcmt_heartbeat* m, Values* v) { *m = Heartbeat(v, 9); }
 void Sample(lcmt_operator_command* m, Values* v) { *m = Command(v, 9); }
+void Sample(lcmt_envelope* m, Values* v) { *m = Envelope(v, 12, 40); }
+void Sample(lcmt_instructor_command* m, Values* v) { *m = Instructor(v, 10, 12); }
+void Sample(lcmt_session_notice* m, Values* v) { *m = Notice(v, 30); }
 
 // Fixed-size types have nothing to grow: their sample is their largest message.
 void Largest(lcmt_body_pose* m, Values* v) { Sample(m, v); }
@@ -236,6 +281,9 @@ void Largest(lcmt_scene_description* m, Values* v) {
 }
 void Largest(lcmt_heartbeat* m, Values* v) { *m = Heartbeat(v, kMaxNameChars); }
 void Largest(lcmt_operator_command* m, Values* v) { *m = Command(v, kMaxNameChars); }
+void Largest(lcmt_envelope* m, Values* v) { *m = Envelope(v, kMaxNameChars, kMaxEnvelopePayloadBytes); }
+void Largest(lcmt_instructor_command* m, Values* v) { *m = Instructor(v, kMaxNameChars, kMaxTextChars); }
+void Largest(lcmt_session_notice* m, Values* v) { *m = Notice(v, kMaxTextChars); }
 
 }  // namespace
 
@@ -276,6 +324,9 @@ RIG_TRANSPORT_INSTANTIATE(lcmt_alarm)
 RIG_TRANSPORT_INSTANTIATE(lcmt_body_pose)
 RIG_TRANSPORT_INSTANTIATE(lcmt_crane_geometry)
 RIG_TRANSPORT_INSTANTIATE(lcmt_crane_state)
+RIG_TRANSPORT_INSTANTIATE(lcmt_envelope)
+RIG_TRANSPORT_INSTANTIATE(lcmt_instructor_command)
+RIG_TRANSPORT_INSTANTIATE(lcmt_session_notice)
 RIG_TRANSPORT_INSTANTIATE(lcmt_heartbeat)
 RIG_TRANSPORT_INSTANTIATE(lcmt_operator_command)
 RIG_TRANSPORT_INSTANTIATE(lcmt_scene_description)

@@ -11,7 +11,7 @@ namespace rig::transport::testing {
 
 // A valid message in which every variable-length array and every string is non-empty (so that
 // every length field of the type appears on the wire). Deterministic in `seed`.
-// Defined for the nine crane_msgs types.
+// Defined for the twelve crane_msgs types.
 template <class T>
 T SampleMessage(uint32_t seed);
 

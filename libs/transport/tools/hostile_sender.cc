@@ -43,9 +43,12 @@
 #include "crane_msgs/lcmt_body_pose.hpp"
 #include "crane_msgs/lcmt_crane_geometry.hpp"
 #include "crane_msgs/lcmt_crane_state.hpp"
+#include "crane_msgs/lcmt_envelope.hpp"
 #include "crane_msgs/lcmt_heartbeat.hpp"
+#include "crane_msgs/lcmt_instructor_command.hpp"
 #include "crane_msgs/lcmt_operator_command.hpp"
 #include "crane_msgs/lcmt_scene_description.hpp"
+#include "crane_msgs/lcmt_session_notice.hpp"
 #include "crane_msgs/lcmt_steel_element.hpp"
 #include "crane_msgs/lcmt_world_state.hpp"
 #include "transport/channels.h"
@@ -90,7 +93,8 @@ std::vector<TypeOps> AllTypes() {
           OpsFor<lcmt_crane_geometry>(), OpsFor<lcmt_crane_state>(),
           OpsFor<lcmt_heartbeat>(),    OpsFor<lcmt_operator_command>(),
           OpsFor<lcmt_scene_description>(), OpsFor<lcmt_steel_element>(),
-          OpsFor<lcmt_world_state>()};
+          OpsFor<lcmt_world_state>(),  OpsFor<lcmt_envelope>(),
+          OpsFor<lcmt_instructor_command>(), OpsFor<lcmt_session_notice>()};
 }
 
 [[noreturn]] void Usage(const std::string& problem) {
