@@ -7,7 +7,8 @@ if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
 PKGS=(
   build-essential cmake pkg-config git
   libode-dev            # rigid-body dynamics of the suspension model
-  liblcm-dev liblcm-bin # LCM transport, lcm-gen and lcm-logger
+  liblcm-dev liblcm-bin # LCM transport, lcm-gen, lcm-logger and lcm-logplayer
+  libsodium-dev         # Ed25519 signatures of every rig message (libsodium23 for the Python tools)
   libeigen3-dev         # kinematics linear algebra
   libyaml-cpp-dev       # scenario / plan / mapping configs
   nlohmann-json3-dev    # summary JSON output
