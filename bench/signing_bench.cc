@@ -86,24 +86,29 @@ void BM_OpenAndDecode(benchmark::State& state, const T& message, const transport
   transport::Verifier verifier(F().roster, settings);
   T decoded;
   size_t i = 0;
+  int64_t failures = 0;
   for (auto _ : state) {
-    const std::vector<uint8_t>& bytes = stock[i++ % stock.size()];
-    if (i % stock.size() == 0) {
+    if (i > 0 && i % stock.size() == 0) {
       state.PauseTiming();
       verifier = transport::Verifier(F().roster, settings);  // counters start over with the stock
       state.ResumeTiming();
     }
+    const std::vector<uint8_t>& bytes = stock[i++ % stock.size()];
     if (signed_) {
       const uint8_t* payload = nullptr;
       int64_t size = 0;
       const transport::RosterMember* sender = nullptr;
-      verifier.Open(channel, bytes.data(), static_cast<int64_t>(bytes.size()), static_cast<int64_t>(i), &payload,
-                    &size, &sender, nullptr);
+      if (verifier.Open(channel, bytes.data(), static_cast<int64_t>(bytes.size()), static_cast<int64_t>(i), &payload,
+                        &size, &sender, nullptr) != transport::DecodeError::kOk) {
+        ++failures;  // must stay 0: a refused envelope would time the fast path
+        continue;
+      }
       benchmark::DoNotOptimize(transport::SafeDecode(payload, size, &decoded, nullptr));
     } else {
       benchmark::DoNotOptimize(transport::SafeDecode(bytes.data(), static_cast<int64_t>(bytes.size()), &decoded, nullptr));
     }
   }
+  state.counters["refused"] = static_cast<double>(failures);
 }
 
 void WorldPlain(benchmark::State& s) { BM_EncodePlain(s, F().world); }
