@@ -82,7 +82,8 @@ void BM_OpenAndDecode(benchmark::State& state, const T& message, const transport
     stock.push_back(signed_ ? *out : Plain(message));
   }
   transport::VerifierSettings settings;
-  settings.budget_per_s = 1e12;  // no rate limit here: the cost is what is measured
+  settings.good_budget_per_s = 1e12;  // no rate limit here: the cost is what is measured
+  settings.max_age_s = 0.0;           // the stock is older than a run may last
   transport::Verifier verifier(F().roster, settings);
   T decoded;
   size_t i = 0;

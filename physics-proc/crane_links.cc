@@ -1,5 +1,6 @@
 #include "physics-proc/crane_links.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -39,7 +40,9 @@ const char* ControlStateName(ControlState state) {
 }
 
 CraneLinks::CraneLinks(std::vector<std::string> crane_names, LinkSettings settings)
-    : names_(std::move(crane_names)), settings_(settings), cranes_(names_.size()) {}
+    : names_(std::move(crane_names)), settings_(settings), cranes_(names_.size()) {
+  for (Crane& c : cranes_) c.pressers.reserve(8);
+}
 
 void CraneLinks::Event(int crane, std::string text, bool alarm, int8_t code) {
   events_.push_back({crane, std::move(text), alarm, code});
@@ -113,11 +116,12 @@ void CraneLinks::ReleaseClaim(int index, const std::string& station) {
 
 void CraneLinks::Latch(int index, const std::string& by, int64_t now_us) {
   Crane& c = cranes_[index];
-  if (!c.drive.e_stop) {
+  if (c.pressers.empty()) {
     Event(index, "e-stop on " + names_[index] + " from " + by, true, 6);
-    c.drive.e_stop_station = by;
     c.e_stop_received_us = now_us;
   }
+  if (std::find(c.pressers.begin(), c.pressers.end(), by) == c.pressers.end()) c.pressers.push_back(by);
+  PublishPressers(index);
   c.drive.e_stop = true;
   c.armed = false;
   c.drive.sticks = {};
@@ -125,14 +129,39 @@ void CraneLinks::Latch(int index, const std::string& by, int64_t now_us) {
   UpdateState(index);
 }
 
-void CraneLinks::Clear(int index, const std::string& by) {
+void CraneLinks::PublishPressers(int index) {
   Crane& c = cranes_[index];
-  Event(index, "e-stop on " + names_[index] + " (by " + c.drive.e_stop_station + ") reset by " + by, false, 9);
+  std::string& out = c.drive.e_stop_station;
+  out.clear();
+  const int shown = std::min(static_cast<int>(c.pressers.size()), kMaxPressersShown);
+  for (int i = 0; i < shown; ++i) out += (i > 0 ? ", " : "") + c.pressers[i];
+  if (static_cast<int>(c.pressers.size()) > shown) {
+    out += " +" + std::to_string(c.pressers.size() - shown) + " more";
+  }
+}
+
+bool CraneLinks::Withdraw(int index, const std::string& by, bool all) {
+  Crane& c = cranes_[index];
+  const std::string before = c.drive.e_stop_station;
+  const auto it = std::find(c.pressers.begin(), c.pressers.end(), by);
+  if (!all && it == c.pressers.end()) return false;
+  if (all) {
+    c.pressers.clear();
+  } else {
+    c.pressers.erase(it);
+  }
+  PublishPressers(index);
+  if (!c.pressers.empty()) {
+    Event(index, by + " withdrew its e-stop on " + names_[index] + ": still latched by " + c.drive.e_stop_station,
+          true, 6);
+    return true;
+  }
+  Event(index, "e-stop on " + names_[index] + " (by " + before + ") reset by " + by, false, 9);
   c.drive.e_stop = false;
-  c.drive.e_stop_station.clear();
   c.e_stop_received_us = 0;
   c.armed = false;  // the owner re-arms at neutral with the dead-man held, in a later message
   UpdateState(index);
+  return true;
 }
 
 void CraneLinks::EStop(int crane, const Station& by, int64_t now_us) {
@@ -142,33 +171,48 @@ void CraneLinks::EStop(int crane, const Station& by, int64_t now_us) {
   }
 }
 
-bool CraneLinks::Reset(int crane, const Station& by) {
-  bool refused = false, cleared = false;
-  for (int i = 0; i < static_cast<int>(cranes_.size()); ++i) {
-    Crane& c = cranes_[i];
-    if (!c.drive.e_stop) continue;
-    // A press is reset by whoever pressed it (every latch it made) or by the instructor.
-    const bool pressed_by_them = c.drive.e_stop_station == by.id;
-    const bool addressed = crane < 0 || i == crane || pressed_by_them;
-    if (!addressed) continue;
-    if (by.instructor || pressed_by_them) {
-      Clear(i, by.id);
-      cleared = true;
-    } else {
-      refused = true;
-      Event(i, "e-stop reset by " + by.id + " refused: only " + c.drive.e_stop_station +
-                   " or the instructor may reset the e-stop on " + names_[i],
-            true, 6);
+void CraneLinks::set_shared_load(bool shared, int64_t now_us) {
+  const bool rising = shared && !shared_load_;
+  shared_load_ = shared;
+  if (!rising || !settings_.e_stop_holds_shared_load) return;
+  // Tying a latched crane to the load ties the latch too: every press holds every crane.
+  for (int from = 0; from < static_cast<int>(cranes_.size()); ++from) {
+    for (const std::string& by : std::vector<std::string>(cranes_[from].pressers)) {
+      for (int to = 0; to < static_cast<int>(cranes_.size()); ++to) {
+        if (to != from) Latch(to, by, now_us);
+      }
     }
   }
-  return cleared || !refused;
+}
+
+bool CraneLinks::Reset(int crane, const Station& by) {
+  bool withdrew = false, latched = false;
+  for (int i = 0; i < static_cast<int>(cranes_.size()); ++i) {
+    if (cranes_[i].pressers.empty()) continue;
+    latched = true;
+    if (by.instructor) {
+      // The instructor clears every press on the cranes it names.
+      if (crane < 0 || i == crane) withdrew = Withdraw(i, by.id, true) || withdrew;
+    } else {
+      // An operator withdraws its own presses, wherever they are.
+      withdrew = Withdraw(i, by.id, false) || withdrew;
+    }
+  }
+  if (withdrew || !latched) return true;
+  for (int i = 0; i < static_cast<int>(cranes_.size()); ++i) {
+    if (cranes_[i].pressers.empty() || (crane >= 0 && i != crane && !by.instructor)) continue;
+    Event(i, "e-stop reset by " + by.id + " refused: only " + cranes_[i].drive.e_stop_station +
+                 " or the instructor may reset the e-stop on " + names_[i],
+          true, 6);
+  }
+  return false;
 }
 
 bool CraneLinks::ApplyEStopBits(int index, const crane_msgs::lcmt_operator_command& cmd, const Station& signer,
                                 int64_t now_us) {
-  Crane& c = cranes_[index];
-  const bool reset_edge = cmd.e_stop_reset && !c.prev_reset;
-  c.prev_reset = cmd.e_stop_reset;
+  bool& prev = prev_reset_[signer.id];  // per station: its button, whichever crane it names
+  const bool reset_edge = cmd.e_stop_reset && !prev;
+  prev = cmd.e_stop_reset;
   if (cmd.e_stop) {
     EStop(index, signer, now_us);
     return false;

@@ -17,12 +17,15 @@
 //     dead-man is held.
 //   - E-stop: `e_stop` from any operator or the instructor latches at once, for the crane the
 //     message names (motions stop, the crane disarms); with shared_load set (both cranes tied to
-//     one load) and e_stop_holds_shared_load, one press latches every crane. The latch survives
-//     a second press, a release of the claim, a link loss and a new claim; only a reset clears
-//     it: the rising edge of `e_stop_reset` (with `e_stop` clear) from the station that pressed
-//     it (clearing every latch that press made), or the instructor's reset (any latch). The
-//     crane then stays not armed until its owner re-arms at neutral. A reset by anyone else is
-//     refused with an event naming who may reset it.
+//     one load) and e_stop_holds_shared_load, one press latches every crane, and tying the load
+//     extends a latch already on one crane to the other. Each crane keeps the set of stations
+//     whose presses hold it: the latch survives a second press, a release of the claim, a link
+//     loss and a new claim, and clears only when that set is empty. An operator's reset (the
+//     rising edge of `e_stop_reset` with `e_stop` clear) withdraws that operator's own presses,
+//     on every crane; a crane another station also pressed stays latched (an event says by
+//     whom). The instructor's reset clears every press on the cranes it names. A reset by a
+//     station that pressed nothing is refused with an event naming who may reset it. A cleared
+//     crane stays not armed until its owner re-arms at neutral.
 //   - Zero-position interlock, per axis: after a dead-man release, a hold, an e-stop or a new
 //     claim no axis moves until its stick has been seen at neutral with the dead-man held. The
 //     axes whose sticks are still deflected are reported in interlock_mask. From neutral an axis
@@ -98,8 +101,11 @@ struct CraneDrive {
   bool release_requested = false;
   ControlState state = ControlState::kFree;
   uint8_t interlock_mask = 0;  // bit crane::Axis: that stick must return to neutral first
-  std::string e_stop_station;  // who latched the e-stop; empty when none is latched
+  std::string e_stop_station;  // the stations whose presses hold the latch, ", "-joined (at most
+                               // kMaxPressersShown, then "+N more"); empty when none is latched
 };
+
+inline constexpr int kMaxPressersShown = 3;
 
 struct LinkEvent {
   int crane = -1;
@@ -118,8 +124,11 @@ class CraneLinks {
   // the reset was not this station's to make.
   void EStop(int crane, const Station& by, int64_t now_us);
   bool Reset(int crane, const Station& by);
-  // Whether both cranes hang on one load now (the caller knows the rigging).
-  void set_shared_load(bool shared) { shared_load_ = shared; }
+  // Whether both cranes hang on one load now (the caller knows the rigging). Becoming shared
+  // extends every latched press to every crane (when e_stop_holds_shared_load).
+  void set_shared_load(bool shared, int64_t now_us);
+  // The stations whose presses hold `crane`'s latch (empty: not latched).
+  const std::vector<std::string>& pressers(int crane) const { return cranes_[crane].pressers; }
   // Applies the watchdog. Call every loop.
   void Tick(int64_t now_us, double sim_s);
 
@@ -150,7 +159,8 @@ class CraneLinks {
     bool link_lost = false;  // held by the watchdog since the last owner went silent
     bool prev_dead_man = false;
     uint8_t engaged_mask = 0;  // axes whose stick has left the neutral band since it was free
-    bool prev_tie = false, prev_release = false, prev_reset = false;
+    bool prev_tie = false, prev_release = false;
+    std::vector<std::string> pressers;  // stations whose presses hold the latch (reserved: roster size)
     CraneDrive drive;
   };
 
@@ -162,7 +172,9 @@ class CraneLinks {
   bool ApplyEStopBits(int crane, const crane_msgs::lcmt_operator_command& command, const Station& signer,
                       int64_t now_us);
   void Latch(int crane, const std::string& by, int64_t now_us);
-  void Clear(int crane, const std::string& by);
+  // Withdraws `by`'s press (every press if `all`); true if one was withdrawn.
+  bool Withdraw(int crane, const std::string& by, bool all);
+  void PublishPressers(int crane);
   void ApplySticks(int crane, const crane_msgs::lcmt_operator_command& command, bool may_arm);
   void UpdateState(int crane);
 
@@ -170,6 +182,7 @@ class CraneLinks {
   LinkSettings settings_;
   std::vector<Crane> cranes_;
   std::map<std::string, int64_t> last_sequence_;  // per station
+  std::map<std::string, bool> prev_reset_;        // per station: the reset button's last state
   std::map<LinkVerdict, int64_t> rejected_;
   int64_t link_losses_ = 0;
   double last_loss_detect_s_ = 0.0;

@@ -77,7 +77,8 @@ class Service {
   size_t events_published_ = 0;
   bool paused_ = false, finished_ = false;
   std::string end_reason_;
-  int64_t last_instructor_sequence_ = -1, last_notice_sequence_ = -1;
+  std::map<std::string, int64_t> instructor_sequences_;  // per instructor: the last action's
+  int64_t last_notice_sequence_ = -1;
   std::string recording_alarm_;  // active while the recording is known to have failed
   nlohmann::json e_stops_ = nlohmann::json::array();
   nlohmann::json notices_ = nlohmann::json::array();
@@ -152,8 +153,14 @@ void Service::OnInstructor(const crane_msgs::lcmt_instructor_command& cmd) {
     subscriber_.Refuse(transport::DecodeError::kNotAllowed, "instructor_command station_id is not its signer");
     return;
   }
-  if (cmd.sequence <= last_instructor_sequence_) return;  // the repeat of an action already taken
-  last_instructor_sequence_ = cmd.sequence;
+  int64_t& last = instructor_sequences_[by.id];  // bounded: roster members only
+  if (cmd.sequence == last) return;                 // the repeat of an action already taken
+  if (cmd.sequence < last) {
+    subscriber_.Refuse(transport::DecodeError::kReplayed, "instructor_command sequence " + std::to_string(cmd.sequence) +
+                                                              " from " + by.id + " is older than its last one");
+    return;
+  }
+  last = cmd.sequence;
   switch (cmd.action) {
     case 1:
       links_.EStop(cmd.crane_index, by, WallUs());
@@ -264,7 +271,8 @@ bool Service::StepDue(int64_t now_us) {
   }
   for (int64_t k = 0; k < due; ++k) {
     links_.set_shared_load(sim_->readings(0).tied_slings > 0 && sim_->crane_count() > 1 &&
-                           sim_->readings(1).tied_slings > 0);
+                               sim_->readings(1).tied_slings > 0,
+                           now_us);
     ApplyDrives();
     if (!sim_->Step()) {
       std::fprintf(stderr, "physics-proc: %s\n", sim_->stop_reason().c_str());

@@ -491,9 +491,9 @@ class Launcher:
         raw = rig_lcmlog.printable(text).encode() + b"\0"
         payload = (struct.pack(">Qqqbb", decoder.fingerprints["lcmt_session_notice"], int(time.time() * 1e6),
                                self.notice_sender.counter, 1, action) + struct.pack(">i", len(raw)) + raw)
-        packet = self.notice_sender.seal("session_notice", payload)
+        # Twice, one notice sequence, each copy sealed anew (its own counter: not a replay).
         for _ in range(2):
-            rig_lcmlog.publish_udpm(self.args.lcm_url, "session_notice", packet)
+            rig_lcmlog.publish_udpm(self.args.lcm_url, "session_notice", self.notice_sender.seal("session_notice", payload))
             time.sleep(0.5)
 
     # ------------------------------------------------------------ after the session

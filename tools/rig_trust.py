@@ -4,7 +4,7 @@
 The same format as libs/transport/envelope.h: an lcmt_envelope carries one inner message,
 signed with Ed25519 by its sender's roster key over
     b"crane-rig envelope v1\\0" + channel + b"\\0" + session_id + b"\\0" + sender + b"\\0"
-    + counter (8 bytes big-endian) + payload.
+    + counter (8 bytes big-endian) + utime (8 bytes big-endian, the signed wall time) + payload.
 The signatures themselves are libsodium's (crypto_sign_detached / crypto_sign_verify_detached,
 called through ctypes from Debian's libsodium23): no cryptography is written here.
 
@@ -51,9 +51,9 @@ def sodium():
     return _sodium
 
 
-def signed_bytes(channel, session_id, sender, counter, payload):
+def signed_bytes(channel, session_id, sender, counter, utime, payload):
     return (DOMAIN + channel.encode() + b"\0" + session_id.encode() + b"\0" + sender.encode() + b"\0" +
-            struct.pack(">q", counter) + payload)
+            struct.pack(">qq", counter, utime) + payload)
 
 
 class Roster:
@@ -86,9 +86,13 @@ class Roster:
 
 def load_key(path):
     """(id, secret key bytes) of a rig-keys private key file; refuses group/other access."""
-    st = os.stat(path)
+    st = os.lstat(path)
+    if not stat.S_ISREG(st.st_mode):
+        raise TrustError(f"{path}: the private key must be a regular file (not a link)")
     if st.st_mode & (stat.S_IRWXG | stat.S_IRWXO):
         raise TrustError(f"{path}: private key file has mode {stat.S_IMODE(st.st_mode):04o}: it must be 0600")
+    if st.st_uid != os.geteuid():
+        raise TrustError(f"{path}: private key file is owned by another user")
     ident = secret = None
     with open(path) as f:
         for line in f:
@@ -141,13 +145,13 @@ MAY_PUBLISH = {
 def verify(roster, channel, envelope):
     """True if the envelope is this roster's session, its sender's role may publish on
     `channel`, and it is signed by the sender's key."""
-    session_id, sender, counter, payload, signature, _ = envelope
+    session_id, sender, counter, payload, signature, utime = envelope
     member = roster.members.get(sender)
     if session_id != roster.session_id or member is None:
         return False
     if channel != "heartbeat" and channel not in MAY_PUBLISH.get(member["role"], set()):
         return False
-    message = signed_bytes(channel, session_id, sender, counter, payload)
+    message = signed_bytes(channel, session_id, sender, counter, utime, payload)
     return sodium().crypto_sign_verify_detached(signature, message, len(message), member["public_key"]) == 0
 
 
@@ -164,7 +168,8 @@ class Signer:
 
     def seal(self, channel, payload):
         self.counter += 1
-        message = signed_bytes(channel, self.session_id, self.sender, self.counter, payload)
+        utime = int(time.time() * 1e6)
+        message = signed_bytes(channel, self.session_id, self.sender, self.counter, utime, payload)
         signature = ctypes.create_string_buffer(SIGNATURE_BYTES)
         sodium().crypto_sign_detached(signature, None, message, len(message), self.secret)
 
@@ -172,6 +177,6 @@ class Signer:
             raw = text.encode() + b"\0"
             return struct.pack(">i", len(raw)) + raw
 
-        return (struct.pack(">Qq", self.fingerprint, int(time.time() * 1e6)) + lcm_string(self.session_id) +
+        return (struct.pack(">Qq", self.fingerprint, utime) + lcm_string(self.session_id) +
                 lcm_string(self.sender) + struct.pack(">qi", self.counter, len(payload)) + payload +
                 signature.raw)

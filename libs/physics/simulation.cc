@@ -166,7 +166,8 @@ bool Simulation::Tie(int crane) {
 }
 
 bool Simulation::Release(int crane) {
-  if (SlingShareOfLoad(crane) > scenario_.safety.release_max_load_share) return false;
+  // Fails closed: a share that is not a number (a diverged solver) refuses the release too.
+  if (!(SlingShareOfLoad(crane) <= scenario_.safety.release_max_load_share)) return false;
   suspension_->Release(crane);
   state_.stats[crane].released_at_s = state_.time_s;
   readings_[crane].tied_slings = 0;
@@ -293,11 +294,13 @@ double Simulation::load_supported_fraction() const {
 }
 
 double Simulation::SlingShareOfLoad(int crane) const {
-  double up_n = 0.0;
+  // Tension magnitudes, not their vertical parts: a sling pulling sideways on the load (a tail
+  // sling at a flat angle) still holds it, and releasing it lets the load swing.
+  double tension_n = 0.0;
   for (size_t s = 0; s < suspension_->rig(crane).slings.size(); ++s) {
-    up_n += suspension_->SlingForceOnLoad_n(crane, static_cast<int>(s)).z();
+    tension_n += suspension_->SlingForceOnLoad_n(crane, static_cast<int>(s)).norm();
   }
-  return up_n / load_weight_n();
+  return tension_n / load_weight_n();
 }
 
 Eigen::Vector3d Simulation::load_bottom_center_world_m() const {

@@ -107,8 +107,8 @@ class Simulation {
   double load_speed_m_s() const;
   // Share of the load's weight carried by supports rather than slings, 0..1.
   double load_supported_fraction() const;
-  // Share of the load's weight that crane `crane`'s slings carry now (vertical sling forces on
-  // the load over its weight; 0 when none is tied).
+  // Crane `crane`'s sling tensions on the load over its weight (magnitudes: a sideways pull
+  // holds the load too; 0 when none is tied; NaN if the solver diverged).
   double SlingShareOfLoad(int crane) const;
   // World position of the load's bottom (tail) end centre.
   Eigen::Vector3d load_bottom_center_world_m() const;

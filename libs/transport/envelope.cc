@@ -31,16 +31,18 @@ DecodeError Refuse(DecodeError error, std::string* detail, const std::string& wh
 }  // namespace
 
 void SignedBytes(const std::string& channel, const std::string& session_id, const std::string& sender,
-                 int64_t counter, const uint8_t* payload, int64_t size, std::vector<uint8_t>* out) {
+                 int64_t counter, int64_t utime_us, const uint8_t* payload, int64_t size, std::vector<uint8_t>* out) {
   // Every string with its NUL, so that no two field splits give the same bytes.
-  out->resize(sizeof kDomain + channel.size() + 1 + session_id.size() + 1 + sender.size() + 1 + 8 +
+  out->resize(sizeof kDomain + channel.size() + 1 + session_id.size() + 1 + sender.size() + 1 + 16 +
               static_cast<size_t>(size));
   uint8_t* at = out->data();
   Put(&at, kDomain, sizeof kDomain);
   Put(&at, channel.c_str(), channel.size() + 1);
   Put(&at, session_id.c_str(), session_id.size() + 1);
   Put(&at, sender.c_str(), sender.size() + 1);
-  for (int shift = 56; shift >= 0; shift -= 8) *at++ = static_cast<uint8_t>(static_cast<uint64_t>(counter) >> shift);
+  for (int64_t value : {counter, utime_us}) {
+    for (int shift = 56; shift >= 0; shift -= 8) *at++ = static_cast<uint8_t>(static_cast<uint64_t>(value) >> shift);
+  }
   if (size > 0) Put(&at, payload, static_cast<size_t>(size));
 }
 
@@ -59,11 +61,11 @@ Signer::Signer(const Roster& roster, MemberKey key, int64_t first_counter)
 bool Signer::SealBytes(const std::string& channel, const uint8_t* payload, int64_t size, int64_t utime_us,
                        const std::vector<uint8_t>** out) {
   if (size < 0 || size > kMaxPayloadBytes) return false;
-  envelope_.utime = utime_us;
+  envelope_.utime = utime_us != 0 ? utime_us : WallNowUs();
   envelope_.counter = ++counter_;
   envelope_.payload_size = static_cast<int32_t>(size);
   envelope_.payload.assign(payload, payload + size);
-  SignedBytes(channel, session_id_, key_.id, envelope_.counter, payload, size, &signed_bytes_);
+  SignedBytes(channel, session_id_, key_.id, envelope_.counter, envelope_.utime, payload, size, &signed_bytes_);
   crypto_sign_detached(envelope_.signature, nullptr, signed_bytes_.data(), signed_bytes_.size(), key_.secret.data());
   const int encoded = envelope_.getEncodedSize();
   envelope_bytes_.resize(static_cast<size_t>(encoded));
@@ -72,9 +74,34 @@ bool Signer::SealBytes(const std::string& channel, const uint8_t* payload, int64
   return true;
 }
 
+bool Verifier::Bucket::Has(int64_t now_us, double rate_per_s) {
+  if (refilled_us == 0) {
+    tokens = 2.0 * rate_per_s;
+  } else if (now_us > refilled_us) {
+    tokens = std::min(2.0 * rate_per_s, tokens + (now_us - refilled_us) * 1e-6 * rate_per_s);
+  }
+  refilled_us = std::max(refilled_us, now_us);
+  return tokens >= 1.0;
+}
+
+bool Verifier::Bucket::Take(int64_t now_us, double rate_per_s) {
+  if (!Has(now_us, rate_per_s)) return false;
+  tokens -= 1.0;
+  return true;
+}
+
+void Verifier::ForgetCounters() {
+  for (auto& [id, state] : senders_) state.last_counter.clear();
+}
+
 Verifier::Verifier(Roster roster, VerifierSettings settings) : roster_(std::move(roster)), settings_(settings) {
   InitSodium();
-  for (const RosterMember& m : roster_.members) senders_[m.id].tokens = 2.0 * settings_.budget_per_s;
+  for (const RosterMember& m : roster_.members) senders_[m.id];
+}
+
+int64_t Verifier::bad_signatures(const std::string& sender) const {
+  auto it = senders_.find(sender);
+  return it == senders_.end() ? 0 : it->second.bad_signatures;
 }
 
 DecodeError Verifier::Open(const std::string& channel, const void* data, int64_t size, int64_t now_us,
@@ -94,27 +121,42 @@ DecodeError Verifier::Open(const std::string& channel, const void* data, int64_t
     return Refuse(DecodeError::kNotAllowed, detail,
                   std::string(RoleName(member->role)) + " '" + e.sender + "' may not publish on " + channel);
   }
+  if (settings_.max_age_s > 0.0) {
+    const double age_s = (WallNowUs() - e.utime) * 1e-6;
+    if (age_s > settings_.max_age_s || age_s < -settings_.max_age_s) {
+      return Refuse(DecodeError::kReplayed, detail,
+                    "signed " + std::to_string(static_cast<int64_t>(age_s)) + " s ago by '" + e.sender +
+                        "' (allowed: " + std::to_string(static_cast<int>(settings_.max_age_s)) + " s)");
+    }
+  }
   SenderState& state = senders_[e.sender];
   auto last = state.last_counter.find(channel);
-  if (last != state.last_counter.end() && e.counter <= last->second) {
+  const bool known = last != state.last_counter.end();
+  if (known && e.counter <= last->second) {
     return Refuse(DecodeError::kReplayed, detail,
                   "counter " + std::to_string(e.counter) + " from '" + e.sender + "' is not newer than " +
                       std::to_string(last->second));
   }
-  const double capacity = 2.0 * settings_.budget_per_s;
-  if (state.refilled_us != 0) {
-    state.tokens = std::min(capacity, state.tokens + (now_us - state.refilled_us) * 1e-6 * settings_.budget_per_s);
+  // While forgeries in this sender's name exhaust its failure budget, only an envelope where its
+  // genuine next one would be is still worth a signature check.
+  const bool plausible = known && e.counter - last->second <= settings_.counter_window;
+  const bool may_fail = state.failures.Has(now_us, settings_.failure_budget_per_s) &&
+                        global_failures_.Has(now_us, settings_.global_failure_budget_per_s);
+  if (!may_fail && !plausible) {
+    return Refuse(DecodeError::kRateLimited, detail, "'" + e.sender + "' is over its bad-signature budget");
   }
-  state.refilled_us = now_us;
-  if (state.tokens < 1.0) {
-    return Refuse(DecodeError::kRateLimited, detail, "'" + e.sender + "' is over its signature budget");
+  if (!state.good.Has(now_us, settings_.good_budget_per_s)) {
+    return Refuse(DecodeError::kRateLimited, detail, "'" + e.sender + "' sends more than its budget");
   }
-  state.tokens -= 1.0;
-  SignedBytes(channel, e.session_id, e.sender, e.counter, e.payload.data(), e.payload_size, &signed_bytes_);
+  SignedBytes(channel, e.session_id, e.sender, e.counter, e.utime, e.payload.data(), e.payload_size, &signed_bytes_);
   if (crypto_sign_verify_detached(e.signature, signed_bytes_.data(), signed_bytes_.size(),
                                   member->public_key.data()) != 0) {
+    ++state.bad_signatures;
+    state.failures.Take(now_us, settings_.failure_budget_per_s);
+    global_failures_.Take(now_us, settings_.global_failure_budget_per_s);
     return Refuse(DecodeError::kBadSignature, detail, "bad signature for sender '" + e.sender + "'");
   }
+  state.good.Take(now_us, settings_.good_budget_per_s);
   state.last_counter[channel] = e.counter;
   *payload = e.payload.data();
   *payload_size = e.payload_size;

@@ -8,7 +8,6 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 
 namespace rig::transport {
@@ -53,18 +52,49 @@ void WriteSecretKey(const std::string& path, const MemberKey& key) {
   }
 }
 
-MemberKey LoadSecretKey(const std::string& path) {
+namespace {
+
+// Opens `path` for reading without following a symbolic link and checks, on the open file (no
+// window between the check and the read), that only its owner, this user, can read it. Returns
+// its text (at most 4 KiB: a key file is ~200 bytes).
+std::string ReadPrivateFile(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) {
+    const bool link = errno == ELOOP;
+    throw KeyError(path + (link ? ": the private key must not be a symbolic link"
+                                : ": cannot read the private key file: " + Errno()));
+  }
   struct stat st{};
-  if (::stat(path.c_str(), &st) != 0) throw KeyError(path + ": cannot read the private key file: " + Errno());
-  if (!S_ISREG(st.st_mode)) throw KeyError(path + ": the private key must be a regular file");
-  if ((st.st_mode & 0077) != 0) {
+  std::string why;
+  if (::fstat(fd, &st) != 0) {
+    why = "cannot read the private key file: " + Errno();
+  } else if (!S_ISREG(st.st_mode)) {
+    why = "the private key must be a regular file";
+  } else if ((st.st_mode & 0077) != 0) {
     char mode[8];
     std::snprintf(mode, sizeof mode, "%04o", static_cast<unsigned>(st.st_mode & 07777));
-    throw KeyError(path + ": private key file has mode " + mode +
-                   ": it must not be readable by group or others (chmod 600)");
+    why = std::string("private key file has mode ") + mode + ": it must not be readable by group or others (chmod 600)";
+  } else if (st.st_uid != ::geteuid()) {
+    why = "private key file is owned by another user";
+  } else if (st.st_size > 4096) {
+    why = "private key file is larger than 4 KiB: not a key file";
   }
-  if (st.st_uid != ::geteuid()) throw KeyError(path + ": private key file is owned by another user");
-  std::ifstream in(path);
+  std::string text;
+  if (why.empty()) {
+    char buffer[4097];
+    ssize_t got = 0;
+    while ((got = ::read(fd, buffer, sizeof buffer)) > 0 && text.size() <= 4096) text.append(buffer, got);
+    if (got < 0) why = "cannot read the private key file: " + Errno();
+  }
+  ::close(fd);
+  if (!why.empty()) throw KeyError(path + ": " + why);
+  return text;
+}
+
+}  // namespace
+
+MemberKey LoadSecretKey(const std::string& path) {
+  std::istringstream in(ReadPrivateFile(path));
   MemberKey key;
   bool have_secret = false;
   std::string line;
@@ -88,6 +118,15 @@ MemberKey LoadSecretKey(const std::string& path) {
   }
   if (key.id.empty() || !have_secret) throw KeyError(path + ": needs both 'id' and 'secret_key'");
   InitSodium();
+  // An Ed25519 secret key is its 32-byte seed followed by the public key: the public half must
+  // be the one the seed makes, or signatures would not verify against the roster (a corrupt or
+  // hand-edited file).
+  PublicKey pk{};
+  SecretKey again{};
+  crypto_sign_seed_keypair(pk.data(), again.data(), key.secret.data());
+  const bool same = sodium_memcmp(again.data(), key.secret.data(), key.secret.size()) == 0;
+  sodium_memzero(again.data(), again.size());
+  if (!same) throw KeyError(path + ": secret_key's public half does not match its seed: a corrupt key file");
   return key;
 }
 

@@ -83,7 +83,7 @@ bool Check(const crane_msgs::lcmt_crane_state& m, FieldCheck* c) {
          c->InRange("control_state", m.control_state, 0, 5) &&
          c->InRange("interlock_mask", m.interlock_mask, 0, 15) &&
          c->MaxChars("owner_station", m.owner_station, kMaxNameChars) &&
-         c->MaxChars("e_stop_station", m.e_stop_station, kMaxNameChars);
+         c->MaxChars("e_stop_station", m.e_stop_station, kMaxStationListChars);
 }
 
 bool Check(const crane_msgs::lcmt_alarm& m, FieldCheck* c) {

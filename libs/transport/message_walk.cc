@@ -24,7 +24,7 @@ bool WalkElements(WireWalk* walk, const char* array, int64_t count) {
 int64_t MaxEncodedSize(const crane_msgs::lcmt_body_pose*) { return 64; }            // 40 used
 int64_t MaxEncodedSize(const crane_msgs::lcmt_steel_element*) { return 64; }        // 45 used
 int64_t MaxEncodedSize(const crane_msgs::lcmt_crane_geometry*) { return 256; }      // <= 197
-int64_t MaxEncodedSize(const crane_msgs::lcmt_crane_state*) { return 512; }         // <= 425
+int64_t MaxEncodedSize(const crane_msgs::lcmt_crane_state*) { return 768; }         // <= 617
 int64_t MaxEncodedSize(const crane_msgs::lcmt_alarm*) { return 1024; }              // <= 434
 int64_t MaxEncodedSize(const crane_msgs::lcmt_heartbeat*) { return 512; }           // <= 167
 int64_t MaxEncodedSize(const crane_msgs::lcmt_operator_command*) { return 512; }    // <= 118
@@ -67,7 +67,7 @@ bool Walk(const crane_msgs::lcmt_crane_state*, WireWalk* w) {
          w->Fixed("lmi_state", 1) && w->Fixed("lmi_blocked_mask", 4) &&
          w->Fixed("tandem_ok", 1) && w->Fixed("rigging_attached", 1) &&
          w->Fixed("control_state", 1) && w->Fixed("interlock_mask", 1) &&
-         w->String("owner_station", kMaxNameChars) && w->String("e_stop_station", kMaxNameChars);
+         w->String("owner_station", kMaxNameChars) && w->String("e_stop_station", kMaxStationListChars);
 }
 
 bool Walk(const crane_msgs::lcmt_alarm*, WireWalk* w) {

@@ -1,20 +1,18 @@
 #include "transport/roster.h"
 
-#include <fstream>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <set>
+#include <sstream>
 
 #include "config/yaml_reader.h"
 #include "transport/channels.h"
 
 namespace rig::transport {
 namespace {
-
-bool Printable(const std::string& text) {
-  for (unsigned char c : text) {
-    if (c < 0x20 || c > 0x7e) return false;
-  }
-  return true;
-}
 
 Role ParseRole(config::MapReader* member, const std::string& name) {
   if (name == "physics") return Role::kPhysics;
@@ -28,8 +26,8 @@ Role ParseRole(config::MapReader* member, const std::string& name) {
 RosterMember ReadMember(config::MapReader* m, std::set<std::string>* ids) {
   RosterMember member;
   m->String("id", &member.id, true);
-  if (member.id.empty() || member.id.size() > 64 || !Printable(member.id) || member.id.find(' ') != std::string::npos) {
-    m->Fail("id", "expected 1 to 64 printable characters without spaces");
+  if (!ValidMemberId(member.id)) {
+    m->Fail("id", "expected 1 to 64 of the characters A-Z a-z 0-9 . _ - (ids name key files and appear in lists)");
   }
   if (!ids->insert(member.id).second) m->Fail("id", "'" + member.id + "' is already a member");
   std::string role;
@@ -38,6 +36,9 @@ RosterMember ReadMember(config::MapReader* m, std::set<std::string>* ids) {
   m->String("crane", &member.crane, false);
   if (member.role == Role::kOperator && member.crane.empty()) m->Fail("crane", "an operator needs the crane it drives");
   if (member.role != Role::kOperator && !member.crane.empty()) m->Fail("crane", "only an operator drives a crane");
+  if (!member.crane.empty() && !ValidMemberId(member.crane)) {
+    m->Fail("crane", "expected 1 to 64 of the characters A-Z a-z 0-9 . _ -");
+  }
   std::string hex;
   m->String("public_key", &hex, true);
   if (!FromHex(hex, member.public_key.data(), member.public_key.size())) {
@@ -58,6 +59,16 @@ const char* RoleName(Role role) {
     case Role::kSupervisor: return "supervisor";
   }
   return "?";
+}
+
+bool ValidMemberId(const std::string& id) {
+  if (id.empty() || id.size() > 64 || id == "." || id == "..") return false;
+  for (char c : id) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
+                    c == '_' || c == '-';
+    if (!ok) return false;
+  }
+  return true;
 }
 
 const RosterMember* Roster::Find(const std::string& id) const {
@@ -86,8 +97,8 @@ Roster LoadRoster(const std::string& path) {
   Roster roster;
   roster.source_file = path;
   r.String("session_id", &roster.session_id, true);
-  if (roster.session_id.size() < 8 || roster.session_id.size() > 64 || !Printable(roster.session_id)) {
-    r.Fail("session_id", "expected 8 to 64 printable characters");
+  if (roster.session_id.size() < 8 || !ValidMemberId(roster.session_id)) {
+    r.Fail("session_id", "expected 8 to 64 of the characters A-Z a-z 0-9 . _ -");
   }
   r.String("lcm_url", &roster.lcm_url, true);
   std::string why;
@@ -101,7 +112,7 @@ Roster LoadRoster(const std::string& path) {
 }
 
 void WriteRoster(const Roster& roster, const std::string& path) {
-  std::ofstream out(path);
+  std::ostringstream out;
   out << "# Roster of one crane-rig session: members, roles and public keys (no secrets).\n"
       << "roster:\n  session_id: " << roster.session_id << "\n  lcm_url: " << roster.lcm_url << "\n  members:\n";
   for (const RosterMember& m : roster.members) {
@@ -109,8 +120,17 @@ void WriteRoster(const Roster& roster, const std::string& path) {
     if (!m.crane.empty()) out << ", crane: " << m.crane;
     out << ", public_key: " << ToHex(m.public_key.data(), m.public_key.size()) << "}\n";
   }
-  out.flush();
-  if (!out) throw std::runtime_error(path + ": cannot write the roster");
+  const std::string text = out.str();
+  // A new file only: an existing roster (or a link planted in its place) is never overwritten.
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0644);
+  if (fd < 0) throw std::runtime_error(path + ": cannot create the roster: " + std::strerror(errno));
+  const bool ok = ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size()) && ::fsync(fd) == 0;
+  const std::string why = ok ? "" : std::strerror(errno);
+  ::close(fd);
+  if (!ok) {
+    ::unlink(path.c_str());
+    throw std::runtime_error(path + ": cannot write the roster: " + why);
+  }
 }
 
 }  // namespace rig::transport

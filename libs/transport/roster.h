@@ -58,12 +58,16 @@ struct Roster {
 // Whether a member of `role` may publish on `channel`.
 bool MayPublish(Role role, const std::string& channel);
 
-// Reads a roster file (format above). Ids must be unique, printable and 1..64 characters;
+// Ids and session ids: 1..64 (session ids 8..64) of A-Z a-z 0-9 . _ - (they name key files).
+bool ValidMemberId(const std::string& id);
+
+// Reads a roster file (format above). Ids must be unique and valid (above);
 // an operator needs a crane, others must not have one; keys are 64 hex digits; the URL passes
 // CheckLcmUrl. Throws config::ConfigError naming file:line, key and the rule.
 Roster LoadRoster(const std::string& path);
 
-// Writes it in the same format. Throws std::runtime_error naming the file if it cannot.
+// Writes it in the same format to a new file (an existing one is not overwritten). Throws
+// std::runtime_error naming the file if it cannot.
 void WriteRoster(const Roster& roster, const std::string& path);
 
 }  // namespace rig::transport

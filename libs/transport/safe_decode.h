@@ -60,6 +60,7 @@ inline constexpr int kMaxAlarms = 32;                  // lcmt_world_state.alarm
 inline constexpr int kMaxSaddles = 8;                  // lcmt_scene_description saddles
 inline constexpr int kMaxElementsPerChunk = 1500;      // lcmt_scene_description.elements
 inline constexpr int kMaxNameChars = 64;               // names and ids, NUL not counted
+inline constexpr int kMaxStationListChars = 256;       // ids joined by ", " (e-stop pressers)
 inline constexpr int kMaxTextChars = 256;              // lcmt_alarm.text, NUL not counted
 inline constexpr int kMaxEnvelopePayloadBytes = 131072; // lcmt_envelope.payload
 inline constexpr double kAxisSlack = 0.01;             // |operator axis| <= 1 + kAxisSlack

@@ -96,7 +96,8 @@ ConsoleApp::ConsoleApp(const ConsoleOptions& options, lcm::LCM* lcm, FrontEnd* f
       [this](const crane_msgs::lcmt_alarm& m, const lcm::ReceiveBuffer&) { model_.OnEvent(m, SteadyNowUs()); });
   subscriber_->Subscribe<crane_msgs::lcmt_heartbeat>(
       transport::kHeartbeatChannel,
-      [this](const crane_msgs::lcmt_heartbeat& m, const lcm::ReceiveBuffer&) { model_.OnHeartbeat(m, SteadyNowUs()); });
+      [this](const crane_msgs::lcmt_heartbeat& m, const lcm::ReceiveBuffer&) { model_.OnHeartbeat(m, subscriber_->sender() != nullptr ? subscriber_->sender()->id : "", SteadyNowUs());
+      });
 }
 
 ConsoleApp::~ConsoleApp() {

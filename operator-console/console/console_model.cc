@@ -1,6 +1,8 @@
 #include "console/console_model.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <vector>
 
 namespace rig::console {
 
@@ -31,10 +33,19 @@ bool ConsoleModel::OnWorldState(const crane_msgs::lcmt_world_state& world, int64
     } else if (world.epoch != world_.epoch || world.utime < world_.utime) {
       epoch_change_ = "backtrack";
     } else if (world.utime - world_.utime > max_time_jump_us_) {
-      ++refused_time_jumps_;
-      return false;
+      const bool agrees = far_run_ > 0 && world.utime > far_last_utime_ &&
+                          world.utime - far_last_utime_ <= max_time_jump_us_;
+      far_run_ = agrees ? far_run_ + 1 : 1;
+      far_last_utime_ = world.utime;
+      const bool after_loss = now_us - last_world_us_ > link_timeout_us_;
+      if (!after_loss && far_run_ < kReanchorAfter) {
+        ++refused_time_jumps_;
+        return false;
+      }
+      ++reanchors_;  // a real jump: adopt it
     }
   }
+  far_run_ = 0;
   world_ = world;  // reuses the vectors' storage once they have grown
   has_world_ = true;
   last_world_us_ = now_us;
@@ -57,9 +68,18 @@ void ConsoleModel::OnEvent(const crane_msgs::lcmt_alarm& alarm, int64_t now_us) 
   events_.push_front({now_us, alarm});
 }
 
-void ConsoleModel::OnHeartbeat(const crane_msgs::lcmt_heartbeat& heartbeat, int64_t now_us) {
+void ConsoleModel::OnHeartbeat(const crane_msgs::lcmt_heartbeat& heartbeat, const std::string& signer,
+                               int64_t now_us) {
   ++heartbeats_received_;
-  HeartbeatEntry& entry = heartbeats_[heartbeat.process + "/" + heartbeat.station_id];
+  const std::string key = (signer.empty() ? heartbeat.station_id : signer) + "/" + heartbeat.process;
+  if (heartbeats_.size() >= kMaxHeartbeatSources && heartbeats_.count(key) == 0) {
+    auto oldest = heartbeats_.begin();
+    for (auto it = heartbeats_.begin(); it != heartbeats_.end(); ++it) {
+      if (it->second.received_us < oldest->second.received_us) oldest = it;
+    }
+    heartbeats_.erase(oldest);
+  }
+  HeartbeatEntry& entry = heartbeats_[key];
   entry.received_us = now_us;
   entry.heartbeat = heartbeat;
 }
@@ -108,6 +128,25 @@ std::string InterlockedAxes(int mask) {
   return out;
 }
 
+// The e-stop banner for a latch held by `pressers` (", "-joined, from physics): who holds it and
+// what this station may do about it.
+std::string EStopBanner(const std::string& pressers, const std::string& station, const std::string& reset_hint) {
+  std::vector<std::string> ids;
+  for (size_t start = 0; start <= pressers.size();) {
+    const size_t comma = pressers.find(", ", start);
+    const size_t end = comma == std::string::npos ? pressers.size() : comma;
+    if (end > start) ids.push_back(pressers.substr(start, end - start));
+    if (comma == std::string::npos) break;
+    start = comma + 2;
+  }
+  const std::string by = pressers.empty() ? std::string("?") : pressers;
+  const bool mine = std::find(ids.begin(), ids.end(), station) != ids.end();
+  std::string text = "E-STOP latched by " + by + " - ";
+  if (!mine) return text + "only " + by + " or the instructor can reset it";
+  if (ids.size() == 1) return text + reset_hint;
+  return text + reset_hint + " your press; the others' presses hold it until they reset theirs";
+}
+
 }  // namespace
 
 std::vector<Banner> ConsoleModel::Banners(const LocalControls& local, int64_t now_us) const {
@@ -138,10 +177,7 @@ std::vector<Banner> ConsoleModel::Banners(const LocalControls& local, int64_t no
   }
   const std::string reset_hint = std::string("hold ") + KeyNames::kReset + " 1 s to reset";
   if (own != nullptr && own->control_state == 2) {
-    const std::string& by = own->e_stop_station;
-    // Only the station that pressed it (or the instructor) may reset it: say so.
-    danger.push_back({Level::kDanger, "E-STOP latched by " + (by.empty() ? std::string("?") : by) + " - " +
-                                          (by == station_id_ ? reset_hint : "only " + by + " or the instructor can reset it")});
+    danger.push_back({Level::kDanger, EStopBanner(own->e_stop_station, station_id_, reset_hint)});
   } else if (local.e_stop_unconfirmed) {
     danger.push_back({Level::kDanger, "E-STOP NOT ACCEPTED by physics - the crane is not stopped"});
   } else if (local.e_stop) {

@@ -10,7 +10,12 @@
 // epoch: TakeEpochChange() reports it once, with the reason, and the consoles act on it (hold,
 // drop the claim, interrupt a plan). A state more than max_time_jump_s of sim time ahead of the
 // last one (same boot and epoch) is refused and counted, not adopted: one stray far-future state
-// must not freeze a console or end a plan.
+// must not freeze a console or end a plan. The console re-anchors on a jump that is real: the
+// first state after the link was lost (physics ran on at a high time scale while the console
+// saw nothing), or kReanchorAfter consecutive far states that agree with each other.
+//
+// Heartbeats are kept per signer and process (the signer from the verified envelope, so that a
+// member cannot fill the table in others' names), at most kMaxHeartbeatSources of them.
 #pragma once
 
 #include <cstdint>
@@ -68,6 +73,8 @@ struct HeartbeatEntry {
 class ConsoleModel {
  public:
   static constexpr size_t kMaxEvents = 32;  // events kept, newest first
+  static constexpr size_t kMaxHeartbeatSources = 32;
+  static constexpr int kReanchorAfter = 10;
 
   ConsoleModel(int own_crane, std::string station_id, double link_timeout_s = 1.0, double max_time_jump_s = 30.0);
 
@@ -77,8 +84,10 @@ class ConsoleModel {
   std::string TakeEpochChange();
   int64_t physics_restarts() const { return physics_restarts_; }
   int64_t refused_time_jumps() const { return refused_time_jumps_; }
+  int64_t time_jump_reanchors() const { return reanchors_; }
   void OnEvent(const crane_msgs::lcmt_alarm& alarm, int64_t now_us);
-  void OnHeartbeat(const crane_msgs::lcmt_heartbeat& heartbeat, int64_t now_us);
+  // signer: the roster id that signed it ("" for tests of plain messages).
+  void OnHeartbeat(const crane_msgs::lcmt_heartbeat& heartbeat, const std::string& signer, int64_t now_us);
   // Applies the link timeout. Call every loop, after the handlers.
   void Tick(int64_t now_us);
 
@@ -96,7 +105,7 @@ class ConsoleModel {
   bool owned_by_other() const;
 
   const std::deque<EventEntry>& events() const { return events_; }
-  // Latest heartbeat per "process/station", e.g. "physics-proc/rig-host".
+  // Latest heartbeat per "signer/process", e.g. "physics/physics-proc".
   const std::map<std::string, HeartbeatEntry>& heartbeats() const { return heartbeats_; }
 
   // Banners, most severe first. now_us ages the link-lost text.
@@ -120,6 +129,9 @@ class ConsoleModel {
   bool restarted_ = false;  // a restart was seen: the banner says so until the crane is claimed again
   int64_t physics_restarts_ = 0;
   int64_t refused_time_jumps_ = 0;
+  int64_t reanchors_ = 0;
+  int far_run_ = 0;             // consecutive far-future states that agree with each other
+  int64_t far_last_utime_ = 0;  // the newest of them
   crane_msgs::lcmt_world_state world_;
   bool has_world_ = false;
   int64_t last_world_us_ = 0;

@@ -114,7 +114,8 @@ bool Setup(Session* s) {
       return false;
     }
     if (identity.roster != nullptr) {
-      s->feed.set_verifier(std::make_shared<transport::Verifier>(*identity.roster));
+      s->feed.set_verifier(
+          std::make_shared<transport::Verifier>(*identity.roster, transport::RecordedLogSettings()));
     } else {
       std::fprintf(stderr, "render-proc: replaying %s without its roster: signatures are not checked\n",
                    s->options.log_file.c_str());
@@ -369,6 +370,7 @@ int RunLoop(Session* s) {
           std::string error;
           s->log.Rewind(&error);
           s->feed.mutable_states().Reset();
+          if (s->feed.verifier() != nullptr) s->feed.verifier()->ForgetCounters();
           replay_clock_set = false;
         } else if (s->context->headless()) {
           break;  // a headless replay without a screenshot ends with the log

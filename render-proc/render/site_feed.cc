@@ -48,11 +48,22 @@ bool SiteFeed::AcceptEpoch(const crane_msgs::lcmt_world_state& w) {
     ++epochs_;
     return true;
   }
-  if (states_.has_state() && w.utime - states_.latest_utime() > static_cast<int64_t>(kMaxTimeJumpS * 1e6)) {
-    Reject(kWorldStateChannel, "sim time jumps " + std::to_string((w.utime - states_.latest_utime()) / 1000000) +
-                                   " s ahead of the newest state: refused");
-    return false;
+  const int64_t max_jump_us = static_cast<int64_t>(kMaxTimeJumpS * 1e6);
+  if (states_.has_state() && w.utime - states_.latest_utime() > max_jump_us) {
+    const bool agrees = far_run_ > 0 && w.utime > far_last_utime_ && w.utime - far_last_utime_ <= max_jump_us;
+    far_run_ = agrees ? far_run_ + 1 : 1;
+    far_last_utime_ = w.utime;
+    const bool after_gap = Clock::now() - latest_arrival_ > std::chrono::seconds(1);
+    if (!after_gap && far_run_ < kReanchorAfter) {
+      Reject(kWorldStateChannel, "sim time jumps " + std::to_string((w.utime - states_.latest_utime()) / 1000000) +
+                                     " s ahead of the newest state: refused");
+      return false;
+    }
+    states_.Reset();  // a real jump (after a gap, or confirmed by the states that follow): adopt it
+    std::fprintf(stderr, "render-proc: sim time jumped to t = %.2f s: drawing from there\n",
+                 static_cast<double>(w.utime) * 1e-6);
   }
+  far_run_ = 0;
   return true;
 }
 

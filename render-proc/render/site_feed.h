@@ -9,7 +9,9 @@
 // plain messages, still play); with a roster it is verified like live input.
 // Epochs: a world state of another physics boot or epoch (restart, backtrack) drops what was
 // interpolated and is drawn at once; one more than kMaxTimeJumpS ahead of the newest state in the
-// same epoch is refused (a stray far-future state must not freeze the view).
+// same epoch is refused (a stray far-future state must not freeze the view), unless it comes
+// after a second without states (physics ran on while this station saw nothing) or
+// kReanchorAfter consecutive far states agree with each other: then the view jumps there.
 #pragma once
 
 #include <chrono>
@@ -36,6 +38,7 @@ class SiteFeed {
   using Clock = std::chrono::steady_clock;
 
   static constexpr double kMaxTimeJumpS = 30.0;
+  static constexpr int kReanchorAfter = 10;
 
   // Every packet must be an envelope this verifier opens (live input, or a log with a roster).
   void set_verifier(std::shared_ptr<transport::Verifier> verifier) { verifier_ = std::move(verifier); }
@@ -87,6 +90,8 @@ class SiteFeed {
   Clock::time_point log_window_start_{};
   int log_lines_in_window_ = 0;
   int64_t suppressed_ = 0;
+  int far_run_ = 0;             // consecutive far-future states that agree with each other
+  int64_t far_last_utime_ = 0;  // the newest of them
 };
 
 }  // namespace rig::render

@@ -104,19 +104,21 @@ Flags Parse(int argc, char** argv) {
   return f;
 }
 
+int64_t WallUs();
+
 // Seals `payload` as sender `as` with `key`'s secret under `roster`'s session (the signature
 // verifies only if `as` is the key's own member of that roster).
 std::vector<uint8_t> Seal(const Roster& roster, const MemberKey& key, const std::string& as, const std::string& channel,
                           const std::vector<uint8_t>& payload, int64_t counter) {
   crane_msgs::lcmt_envelope e{};
-  e.utime = counter;
+  e.utime = WallUs();
   e.session_id = roster.session_id;
   e.sender = as;
   e.counter = counter;
   e.payload = payload;
   e.payload_size = static_cast<int32_t>(payload.size());
   std::vector<uint8_t> signed_bytes;
-  SignedBytes(channel, e.session_id, e.sender, e.counter, payload.data(), e.payload_size, &signed_bytes);
+  SignedBytes(channel, e.session_id, e.sender, e.counter, e.utime, payload.data(), e.payload_size, &signed_bytes);
   crypto_sign_detached(e.signature, nullptr, signed_bytes.data(), signed_bytes.size(), key.secret.data());
   std::vector<uint8_t> out(static_cast<size_t>(e.getEncodedSize()));
   e.encode(out.data(), 0, static_cast<int>(out.size()));

@@ -52,6 +52,51 @@ TEST(ConsoleModelTest, LinkWaitsThenGoesUpThenIsLostAfterOneSecond) {
   EXPECT_EQ(m.world_states_received(), 2);
 }
 
+TEST(ConsoleModelTest, AStrayFarFutureStateIsRefusedARealJumpIsAdopted) {
+  ConsoleModel m(0, "station-a");
+  ASSERT_TRUE(m.OnWorldState(WorldState(10.0), 0));
+  // One stray state 100 s ahead while states keep coming: refused, the view stays at 10 s.
+  EXPECT_FALSE(m.OnWorldState(WorldState(110.0), 50000));
+  EXPECT_TRUE(m.OnWorldState(WorldState(10.05), 60000));
+  EXPECT_EQ(m.refused_time_jumps(), 1);
+  // Physics really is far ahead (a high time scale across a short outage): the states that
+  // follow agree with each other, and after kReanchorAfter of them the console follows.
+  int refused = 0;
+  for (int i = 0; i < ConsoleModel::kReanchorAfter; ++i) {
+    if (!m.OnWorldState(WorldState(200.0 + 0.05 * i), 70000 + 20000 * i)) ++refused;
+  }
+  EXPECT_EQ(refused, ConsoleModel::kReanchorAfter - 1);
+  EXPECT_NEAR(m.world()->utime * 1e-6, 200.0 + 0.05 * (ConsoleModel::kReanchorAfter - 1), 1e-6);
+  EXPECT_EQ(m.time_jump_reanchors(), 1);
+  // Alternating strays never agree: never adopted.
+  for (int i = 0; i < 3 * ConsoleModel::kReanchorAfter; ++i) {
+    const double t = i % 2 == 0 ? 1000.0 + i : 5000.0 + i;
+    EXPECT_FALSE(m.OnWorldState(WorldState(t), 400000 + 20000 * i)) << i;
+    m.OnWorldState(WorldState(201.0 + 0.01 * i), 410000 + 20000 * i);
+  }
+  // After a link loss the first state is adopted wherever it is.
+  const int64_t later = 2 * kS;
+  m.Tick(later);
+  EXPECT_TRUE(m.OnWorldState(WorldState(900.0), later));
+  EXPECT_EQ(m.time_jump_reanchors(), 2);
+}
+
+TEST(ConsoleModelTest, HeartbeatsAreKeptPerSignerAndBounded) {
+  ConsoleModel m(0, "station-a");
+  crane_msgs::lcmt_heartbeat h{};
+  for (int i = 0; i < 100; ++i) {
+    h.process = "p" + std::to_string(i);
+    h.station_id = "station-b";  // a member claiming another's name in the payload
+    m.OnHeartbeat(h, "observer", i);
+  }
+  EXPECT_EQ(m.heartbeats().size(), ConsoleModel::kMaxHeartbeatSources);
+  for (const auto& [key, entry] : m.heartbeats()) EXPECT_EQ(key.rfind("observer/", 0), 0u) << key;
+  h.process = "physics-proc";
+  m.OnHeartbeat(h, "physics", 1000);
+  EXPECT_EQ(m.heartbeats().count("physics/physics-proc"), 1u) << "the newest source evicts the oldest";
+  EXPECT_EQ(m.heartbeats().count("observer/p0"), 0u);
+}
+
 TEST(ConsoleModelTest, OwnAndPartnerCranesByIndexNotPosition) {
   ConsoleModel m(1, "station-b");
   auto w = WorldState(1.0);
@@ -90,6 +135,17 @@ TEST(ConsoleModelTest, NotArmedAndEStopBannersNameTheKeys) {
   banners = m.Banners(local, 0);
   EXPECT_TRUE(HasBanner(banners, Level::kDanger, "E-STOP latched by station-a - hold BACKSPACE 1 s to reset"))
       << All(banners);
+  w.cranes[0].e_stop_station = "station-b, station-a";  // both pressed: a resets its own press only
+  m.OnWorldState(w, 0);
+  banners = m.Banners(local, 0);
+  EXPECT_TRUE(HasBanner(banners, Level::kDanger,
+                        "E-STOP latched by station-b, station-a - hold BACKSPACE 1 s to reset your press; the "
+                        "others' presses hold it until they reset theirs"))
+      << All(banners);
+  w.cranes[0].e_stop_station = "station-ab";  // a longer id is not station-a's press
+  m.OnWorldState(w, 0);
+  banners = m.Banners(local, 0);
+  EXPECT_TRUE(HasBanner(banners, Level::kDanger, "E-STOP latched by station-ab - only station-ab or the instructor")) << All(banners);
   w.cranes[0].control_state = 0;
   w.cranes[0].e_stop_station = "";
   m.OnWorldState(w, 0);

@@ -202,7 +202,7 @@ TEST_F(CraneLinksTest, EStopSurvivesReleaseAndReClaimOnlyItsPresserResetsIt) {
 TEST_F(CraneLinksTest, PartnerEStopIsAcceptedAndHoldsBothOnASharedLoad) {
   a.Neutral();
   b.Neutral();
-  links.set_shared_load(true);
+  links.set_shared_load(true, 0);
   b.EStop();
   EXPECT_TRUE(links.drive(0).e_stop) << "the partner's e-stop did not hold the main crane";
   EXPECT_TRUE(links.drive(1).e_stop);
@@ -218,10 +218,65 @@ TEST_F(CraneLinksTest, PartnerEStopIsAcceptedAndHoldsBothOnASharedLoad) {
   EXPECT_FALSE(links.drive(1).e_stop);
 }
 
+TEST_F(CraneLinksTest, OverlappingPressesHoldTheLatchUntilEachPresserWithdraws) {
+  a.Neutral();
+  b.Neutral();
+  links.set_shared_load(true, 0);
+  a.EStop();
+  b.EStop();
+  EXPECT_EQ(links.drive(0).e_stop_station, "station-a, station-b");
+  EXPECT_EQ(links.drive(1).e_stop_station, "station-a, station-b");
+  // station-a's reset withdraws its own press only: station-b's press still holds both cranes.
+  a.Reset();
+  EXPECT_TRUE(links.drive(0).e_stop) << "one presser's reset cleared the other's press";
+  EXPECT_TRUE(links.drive(1).e_stop);
+  EXPECT_EQ(links.drive(0).e_stop_station, "station-b");
+  bool told = false;
+  for (const auto& e : links.TakeEvents()) told |= e.text.find("still latched by station-b") != std::string::npos;
+  EXPECT_TRUE(told) << "the withdrawal must say who still holds the latch";
+  b.Reset();
+  EXPECT_FALSE(links.drive(0).e_stop);
+  EXPECT_FALSE(links.drive(1).e_stop);
+}
+
+TEST_F(CraneLinksTest, ResetMaskingPresserWithdrawsOnlyTheCranesItPressed) {
+  // Not shared: a presses main, the instructor presses tail. a's reset must leave tail latched.
+  a.Neutral();
+  b.Neutral();
+  a.EStop();
+  links.EStop(1, kInstructor, 1000);
+  a.Reset();
+  EXPECT_FALSE(links.drive(0).e_stop);
+  EXPECT_TRUE(links.drive(1).e_stop) << "an operator's reset cleared the instructor's press";
+  b.Reset();
+  EXPECT_TRUE(links.drive(1).e_stop) << "a station that pressed nothing reset a latch";
+  EXPECT_TRUE(links.Reset(1, kInstructor));
+  EXPECT_FALSE(links.drive(1).e_stop);
+}
+
+TEST_F(CraneLinksTest, TyingTheLoadExtendsALatchToTheOtherCrane) {
+  a.Neutral();
+  b.Neutral();
+  b.EStop();
+  ASSERT_FALSE(links.drive(0).e_stop);
+  links.set_shared_load(true, 0);
+  EXPECT_TRUE(links.drive(0).e_stop) << "main tied to a load held by a latched tail crane runs on";
+  EXPECT_EQ(links.drive(0).e_stop_station, "station-b");
+  b.Reset();
+  EXPECT_FALSE(links.drive(0).e_stop);
+  EXPECT_FALSE(links.drive(1).e_stop);
+}
+
+TEST_F(CraneLinksTest, PresserListIsBoundedForTheMessage) {
+  for (int i = 0; i < 6; ++i) links.EStop(0, Station{"instructor-" + std::to_string(i), false, -1, true}, 1000);
+  EXPECT_EQ(links.pressers(0).size(), 6u);
+  EXPECT_EQ(links.drive(0).e_stop_station, "instructor-0, instructor-1, instructor-2 +3 more");
+}
+
 TEST_F(CraneLinksTest, WithoutASharedLoadAnEStopHoldsItsCraneOnly) {
   a.Neutral();
   b.Neutral();
-  links.set_shared_load(false);
+  links.set_shared_load(false, 0);
   b.EStop();
   EXPECT_FALSE(links.drive(0).e_stop);
   EXPECT_TRUE(links.drive(1).e_stop);

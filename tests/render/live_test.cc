@@ -47,6 +47,7 @@ rig::transport::MemberKey MakeSession(const std::string& dir, rig::transport::Ro
   roster->lcm_url = kUrl;
   roster->members = {{"physics", Role::kPhysics, "", physics.public_key()},
                      {"render-station-a", Role::kObserver, "", render.public_key()}};
+  std::remove((dir + "/roster.yaml").c_str());
   WriteRoster(*roster, dir + "/roster.yaml");
   std::remove((dir + "/render.key").c_str());
   WriteSecretKey(dir + "/render.key", render);

@@ -5,8 +5,11 @@
 #include <gtest/gtest.h>
 #include <sodium.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
+#include <random>
 #include <fstream>
 #include <string>
 
@@ -117,13 +120,16 @@ TEST(EnvelopeTest, AHugeCounterFromAForgerLocksNobodyOut) {
   e.session_id = s.roster.session_id;
   e.sender = "station-a";
   e.counter = INT64_MAX - 1;
+  e.utime = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
+                .count();
   const auto inner = Seal(&forger, kOperatorCommandChannel, Command("station-a"));
   crane_msgs::lcmt_envelope opened;
   ASSERT_EQ(SafeDecode(inner.data(), static_cast<int64_t>(inner.size()), &opened, nullptr), DecodeError::kOk);
   e.payload = opened.payload;
   e.payload_size = opened.payload_size;
   std::vector<uint8_t> msg;
-  SignedBytes(kOperatorCommandChannel, e.session_id, e.sender, e.counter, e.payload.data(), e.payload_size, &msg);
+  SignedBytes(kOperatorCommandChannel, e.session_id, e.sender, e.counter, e.utime, e.payload.data(), e.payload_size,
+              &msg);
   crypto_sign_detached(e.signature, nullptr, msg.data(), msg.size(), s.b.secret.data());
   std::vector<uint8_t> bytes(static_cast<size_t>(e.getEncodedSize()));
   e.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
@@ -181,7 +187,7 @@ TEST(EnvelopeTest, AFloodIsCutAtTheSignatureBudget) {
   Session s;
   Signer a(s.roster, s.a);
   VerifierSettings settings;
-  settings.budget_per_s = 100;
+  settings.good_budget_per_s = 100;  // a runaway member: its own good messages are capped
   Verifier v(s.roster, settings);
   int ok = 0, limited = 0;
   for (int i = 0; i < 300; ++i) {
@@ -195,6 +201,60 @@ TEST(EnvelopeTest, AFloodIsCutAtTheSignatureBudget) {
   EXPECT_EQ(Open(&v, kOperatorCommandChannel, Seal(&a, kOperatorCommandChannel, Command("station-a")), 2000000),
             DecodeError::kOk)
       << "the budget refills with time";
+}
+
+// Forged envelopes in station-a's name (random signatures, its real session id), 3000 a second,
+// around its genuine 50 Hz commands: every genuine one still passes, the forger's cost is capped.
+TEST(EnvelopeTest, ForgeriesInAMembersNameNeitherLockItOutNorCostUnboundedCpu) {
+  Session s;
+  Signer a(s.roster, s.a);
+  Verifier v(s.roster);
+  std::mt19937_64 random(7);
+  auto forged = [&](int64_t counter) {
+    auto bytes = Seal(&a, kOperatorCommandChannel, Command("station-a"));
+    crane_msgs::lcmt_envelope e;
+    SafeDecode(bytes.data(), static_cast<int64_t>(bytes.size()), &e, nullptr);
+    e.counter = counter;
+    for (auto& b : e.signature) b = static_cast<uint8_t>(random());
+    std::vector<uint8_t> out(static_cast<size_t>(e.getEncodedSize()));
+    e.encode(out.data(), 0, static_cast<int>(out.size()));
+    return out;
+  };
+  int genuine_ok = 0, checked_forgeries = 0, forgeries = 0;
+  int64_t now_us = 1000000;
+  for (int tick = 0; tick < 100; ++tick) {  // 2 s
+    for (int k = 0; k < 60; ++k) {           // 60 forgeries per 20 ms = 3000 per second
+      now_us += 333;
+      const int64_t counter = static_cast<int64_t>(random() >> 2);  // a blind forger's counter
+      const DecodeError e = Open(&v, kOperatorCommandChannel, forged(counter), now_us);
+      ++forgeries;
+      checked_forgeries += e == DecodeError::kBadSignature;
+      EXPECT_NE(e, DecodeError::kOk);
+    }
+    genuine_ok += Open(&v, kOperatorCommandChannel, Seal(&a, kOperatorCommandChannel, Command("station-a")), now_us) ==
+                  DecodeError::kOk;
+  }
+  EXPECT_EQ(genuine_ok, 100) << "genuine commands were refused during the flood";
+  EXPECT_LE(checked_forgeries, 200 + 100 * 2 + 10) << "forgeries checked: " << checked_forgeries << " of " << forgeries;
+  EXPECT_EQ(v.bad_signatures("station-a"), checked_forgeries);
+}
+
+TEST(EnvelopeTest, AnOldRecordingIsRefusedByItsSignedTime) {
+  Session s;
+  Signer a(s.roster, s.a);
+  const int64_t long_ago = std::chrono::duration_cast<std::chrono::microseconds>(
+                               std::chrono::system_clock::now().time_since_epoch())
+                               .count() -
+                           3600LL * 1000000;
+  const std::vector<uint8_t>* out = nullptr;
+  ASSERT_TRUE(a.Seal(kOperatorCommandChannel, Command("station-a"), long_ago, &out));
+  const std::vector<uint8_t> old = *out;
+  Verifier fresh(s.roster);  // a receiver that restarted: it remembers no counter
+  EXPECT_EQ(Open(&fresh, kOperatorCommandChannel, old), DecodeError::kReplayed);
+  VerifierSettings log;
+  log.max_age_s = 0;  // reading a recorded log: time is not checked
+  Verifier reader(s.roster, log);
+  EXPECT_EQ(Open(&reader, kOperatorCommandChannel, old), DecodeError::kOk);
 }
 
 std::string Write(const std::string& name, const std::string& text) {
@@ -217,6 +277,38 @@ TEST(KeysTest, AKeyFileReadableByOthersIsRefused) {
               path + ": private key file has mode 0644: it must not be readable by group or others (chmod 600)");
   }
   EXPECT_THROW(WriteSecretKey(path, GenerateKey("x")), KeyError) << "an existing key file was overwritten";
+}
+
+TEST(KeysTest, ALinkedOrCorruptKeyFileIsRefused) {
+  const std::string path = kDir + "/real.key", link = kDir + "/link.key";
+  std::remove(path.c_str());
+  std::remove(link.c_str());
+  MemberKey key = GenerateKey("station-a");
+  WriteSecretKey(path, key);
+  ASSERT_EQ(::symlink(path.c_str(), link.c_str()), 0);
+  try {
+    LoadSecretKey(link);
+    FAIL() << "a key file behind a symbolic link was accepted";
+  } catch (const KeyError& e) {
+    EXPECT_EQ(std::string(e.what()), link + ": the private key must not be a symbolic link");
+  }
+  // The public half of the secret key no longer matches its seed (one byte flipped).
+  const std::string bad = kDir + "/corrupt.key";
+  std::remove(bad.c_str());
+  key.secret[40] ^= 1;
+  WriteSecretKey(bad, key);
+  try {
+    LoadSecretKey(bad);
+    FAIL() << "a corrupt key file was accepted";
+  } catch (const KeyError& e) {
+    EXPECT_EQ(std::string(e.what()), bad + ": secret_key's public half does not match its seed: a corrupt key file");
+  }
+}
+
+TEST(RosterTest, IdsThatCouldNameOtherFilesOrBreakListsAreRefused) {
+  for (const char* id : {"../physics", "a/b", "a,b", "a b", "..", "", "x:y"}) EXPECT_FALSE(ValidMemberId(id)) << id;
+  for (const char* id : {"station-a", "render.station_b", "A9"}) EXPECT_TRUE(ValidMemberId(id)) << id;
+  EXPECT_FALSE(ValidMemberId(std::string(65, 'a')));
 }
 
 TEST(RosterTest, ErrorsNameFileLineKeyAndRule) {
@@ -247,7 +339,9 @@ TEST(RosterTest, ErrorsNameFileLineKeyAndRule) {
 TEST(RosterTest, WrittenRosterReadsBack) {
   Session s;
   const std::string path = kDir + "/roster_ok.yaml";
+  std::remove(path.c_str());
   WriteRoster(s.roster, path);
+  EXPECT_THROW(WriteRoster(s.roster, path), std::runtime_error) << "an existing roster was overwritten";
   const Roster back = LoadRoster(path);
   EXPECT_EQ(back.session_id, s.roster.session_id);
   ASSERT_EQ(back.members.size(), 3u);

@@ -120,7 +120,9 @@ void Fill(lcmt_crane_state* m, Values* v, const std::string& name, int index) {
   m->interlock_mask = static_cast<int8_t>(v->Int(0, 15));
   // As long as the name (the largest message has both at kMaxNameChars), at least "station-b".
   m->owner_station = Name("station-b", std::max(9, static_cast<int>(name.size())));
-  m->e_stop_station = m->owner_station;  // longest case: both names at their maximum
+  // The presser list scales with the names: kMaxStationListChars in the largest message.
+  m->e_stop_station = Name("station-a, station-b",
+                           std::max(20, static_cast<int>(name.size()) * kMaxStationListChars / kMaxNameChars));
 }
 
 void Fill(lcmt_alarm* m, Values* v, int text_chars, int name_chars) {

@@ -18,6 +18,7 @@
 // (group or port) so that sessions do not share traffic at all.
 // Exit: 0 done, 1 failure (the message names the file and the reason), 2 bad arguments.
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -63,8 +64,13 @@ bool ParseMember(const std::string& spec, RosterMember* m, std::string* error) {
   m->id = spec.substr(0, a);
   const std::string role = a == std::string::npos ? "" : spec.substr(a + 1, b == std::string::npos ? b : b - a - 1);
   m->crane = b == std::string::npos ? "" : spec.substr(b + 1);
-  if (m->id.empty() || !ParseRole(role, &m->role)) {
-    *error = "--member '" + spec + "': expected ID:ROLE[:CRANE], ROLE one of physics, operator, instructor, observer, supervisor";
+  if (!ValidMemberId(m->id) || !ParseRole(role, &m->role)) {
+    *error = "--member '" + spec + "': expected ID:ROLE[:CRANE], ID of A-Z a-z 0-9 . _ - (at most 64), ROLE one of "
+             "physics, operator, instructor, observer, supervisor";
+    return false;
+  }
+  if (!m->crane.empty() && !ValidMemberId(m->crane)) {
+    *error = "--member '" + spec + "': the crane name must be A-Z a-z 0-9 . _ - (at most 64)";
     return false;
   }
   if ((m->role == Role::kOperator) != !m->crane.empty()) {
@@ -109,24 +115,47 @@ int NewSession(int argc, char** argv) {
     return 2;
   }
   std::string why;
+  if (!session_id.empty() && (session_id.size() < 8 || !ValidMemberId(session_id))) {
+    std::fprintf(stderr, "rig-keys: --session-id '%s': expected 8 to 64 of A-Z a-z 0-9 . _ -\n", session_id.c_str());
+    return 2;
+  }
   if (!CheckLcmUrl(lcm_url, &why)) {
     std::fprintf(stderr, "rig-keys: %s\n", why.c_str());
     return 2;
   }
   if (specs.empty()) specs.assign(std::begin(kDefaultMembers), std::end(kDefaultMembers));
   specs.insert(specs.end(), extra.begin(), extra.end());
-  const std::string tree = GitWorkTreeOf(out);
-  if (!tree.empty()) {
-    std::fprintf(stderr, "rig-keys: %s is inside the git working tree %s: private keys must live outside the repository\n",
-                 out.c_str(), tree.c_str());
-    return 1;
-  }
+  // Checked where the directory really is (a link to a folder in a repository is caught), before
+  // anything is made, and again once it exists; only an empty one is used: a session is never
+  // written over another's files.
   std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec || ::chmod(out.c_str(), 0700) != 0) {
-    std::fprintf(stderr, "rig-keys: cannot make %s (mode 0700): %s\n", out.c_str(), ec ? ec.message().c_str() : "chmod failed");
+  for (int pass = 0; pass < 2; ++pass) {
+    const fs::path where = fs::weakly_canonical(out, ec);
+    const std::string tree = ec ? "" : GitWorkTreeOf(where);
+    if (!tree.empty()) {
+      std::fprintf(stderr,
+                   "rig-keys: %s is inside the git working tree %s: private keys must live outside the repository\n",
+                   where.c_str(), tree.c_str());
+      return 1;
+    }
+    if (pass == 0) fs::create_directories(out, ec);
+  }
+  const fs::path real = ec ? fs::path() : fs::canonical(out, ec);
+  if (ec) {
+    std::fprintf(stderr, "rig-keys: cannot make %s: %s\n", out.c_str(), ec.message().c_str());
     return 1;
   }
+  if (!fs::is_empty(real, ec) || ec) {
+    std::fprintf(stderr, "rig-keys: %s is not empty: a new session needs a new or empty directory\n", real.c_str());
+    return 1;
+  }
+  struct stat st{};
+  if (::stat(real.c_str(), &st) != 0 || st.st_uid != ::geteuid() || ::chmod(real.c_str(), 0700) != 0) {
+    std::fprintf(stderr, "rig-keys: %s: not a directory of this user that can be made private (mode 0700)\n",
+                 real.c_str());
+    return 1;
+  }
+  out = real.string();
   Roster roster;
   roster.session_id = session_id.empty() ? RandomSessionId() : session_id;
   roster.lcm_url = lcm_url;
