@@ -7,3 +7,7 @@ rig_add_test(tailing_test SOURCES tailing_test.cc LIBS rig_config)
 rig_add_test(collision_test SOURCES collision_test.cc LIBS rig_physics)
 rig_add_test(lmi_sim_test SOURCES lmi_sim_test.cc LIBS rig_physics)
 rig_add_test(tandem_block_test SOURCES tandem_block_test.cc LIBS rig_config LABELS authority)
+# Fidelity: the simulation against references that do not read its internal directions.
+rig_add_test(tailing_statics_test SOURCES tailing_statics_test.cc LIBS rig_config LABELS fidelity)
+rig_add_test(wind_swing_test SOURCES wind_swing_test.cc LIBS rig_physics LABELS fidelity)
+rig_add_test(load_pendulum_test SOURCES load_pendulum_test.cc LIBS rig_physics LABELS fidelity)
