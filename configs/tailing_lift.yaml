@@ -56,7 +56,14 @@ scenario:
       # 600 t class crawler, 60 m main boom: [working radius m, gross capacity t]
       load_chart_t: [[8, 400], [10, 350], [12, 300], [14, 260], [16, 230], [18, 200], [20, 180],
                      [24, 150], [28, 125], [32, 105], [36, 90], [40, 78], [44, 68], [48, 60], [52, 52]]
-      lmi: {warn_pct: 90.0, block_pct: 100.0, tandem_factor: 1.2}
+      # Load moment indicator (defaults shown). It judges the rope tension at the tip averaged
+      # over the last filter_window_s (0 = the raw tension of each step); warns from warn_pct and
+      # blocks load-moment-raising motions from block_pct of the chart; each clears only below its
+      # release (warn_release_pct, release_pct; default 3 below its threshold), so the rope
+      # unloading while the hoist brakes cannot clear a block. Outside the chart's radius range
+      # the crane is not rated: blocked whatever the load.
+      lmi: {warn_pct: 90.0, warn_release_pct: 87.0, block_pct: 100.0, release_pct: 97.0,
+            filter_window_s: 2.0, tandem_factor: 1.2}
       rigging:
         hook_block_size_m: [1.2, 1.0, 2.0]
         spreader_length_m: 5.1
@@ -78,7 +85,8 @@ scenario:
       # 300 t class crawler, 40 m boom
       load_chart_t: [[6, 200], [8, 160], [10, 130], [12, 110], [14, 95], [16, 82], [18, 72], [20, 63],
                      [24, 50], [28, 40], [32, 32]]
-      lmi: {warn_pct: 90.0, block_pct: 100.0, tandem_factor: 1.2}
+      lmi: {warn_pct: 90.0, warn_release_pct: 87.0, block_pct: 100.0, release_pct: 97.0,
+            filter_window_s: 2.0, tandem_factor: 1.2}
       rigging:
         hook_block_size_m: [1.0, 0.8, 1.6]
         sling_length_m: 3.0

@@ -78,14 +78,30 @@ void ReadLoadChart(MapReader* m, std::vector<crane::LoadChartPoint>* out) {
   CheckLoadChart(*m, *out);
 }
 
+// Each release defaults to kDefaultLmiReleaseBand_pct below its threshold, so that moving a
+// threshold alone keeps a valid pair.
+constexpr double kDefaultLmiReleaseBand_pct = 3.0;
+
 void ReadLmi(MapReader lmi, crane::CraneParams* c) {
   double warn = c->lmi_warn_fraction * 100, block = c->lmi_block_fraction * 100;
   lmi.Number("warn_pct", &warn, 10, 200);
   lmi.Number("block_pct", &block, 10, 200);
+  double warn_release = warn - kDefaultLmiReleaseBand_pct, release = block - kDefaultLmiReleaseBand_pct;
+  lmi.Number("warn_release_pct", &warn_release, 5, 200);
+  lmi.Number("release_pct", &release, 5, 200);
+  lmi.Number("filter_window_s", &c->lmi_filter_window_s, 0.0, 10.0);
   lmi.Number("tandem_factor", &c->tandem_factor, 1.0, 3.0);
   if (block < warn) lmi.Fail("block_pct", "must not be below warn_pct");
+  if (!(release < block)) {
+    lmi.Fail("release_pct", "must be below block_pct (" + FormatNumber(block) + "): the block clears below it");
+  }
+  if (!(warn_release < warn)) {
+    lmi.Fail("warn_release_pct", "must be below warn_pct (" + FormatNumber(warn) + "): the warning clears below it");
+  }
   c->lmi_warn_fraction = warn / 100;
   c->lmi_block_fraction = block / 100;
+  c->lmi_warn_release_fraction = warn_release / 100;
+  c->lmi_release_fraction = release / 100;
   lmi.Finish();
 }
 

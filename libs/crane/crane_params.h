@@ -60,8 +60,14 @@ struct CraneParams {
   double hook_block_mass_kg = 2000.0;
   double rope_mass_kg_per_m = 20.0;  // all falls of the hoist line together
   std::vector<LoadChartPoint> load_chart;  // strictly increasing radius_m
-  double lmi_warn_fraction = 0.9;    // warn at 90 % of the chart
-  double lmi_block_fraction = 1.0;   // block load-moment-raising motions at 100 %
+  // Load moment indicator (lmi.h), judged on the filtered hook load. Each threshold has its own
+  // release below it (hysteresis), so that the unloading of the rope while the hoist brakes
+  // (about a / g) cannot clear the state it caused.
+  double lmi_warn_fraction = 0.9;           // warn at 90 % of the chart
+  double lmi_warn_release_fraction = 0.87;  // the warning clears below 87 %
+  double lmi_block_fraction = 1.0;          // block load-moment-raising motions at 100 %
+  double lmi_release_fraction = 0.97;       // and allow them again only below 97 %
+  double lmi_filter_window_s = 2.0;         // moving-average window of the hook-load reading, s
   double tandem_factor = 1.2;        // tandem lift: factor * hook load must stay within chart
 };
 
