@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "physics/contact.h"
 
@@ -22,6 +23,13 @@ void DrawProgress(double sim_s, double end_s, double wall_s, double tilt_deg) {
                "########################################", width - filled, "", sim_s, wall_s,
                wall_s > 0 ? sim_s / wall_s : 0.0, tilt_deg);
   std::fflush(stderr);
+}
+
+// 2 -> "2", 0.5 -> "0.5".
+std::string FormatSeconds(double s) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", s);
+  return text;
 }
 
 }  // namespace
@@ -77,10 +85,30 @@ nlohmann::json SessionSummary(const physics::Simulation& sim, const LiftTracker&
     const physics::CraneReadings& r = sim.readings(i);
     nlohmann::json c;
     c["name"] = sim.scenario().cranes[i].crane.name;
+    // Two peaks of the hook load: the dynamic one of the raw rope tension (snatches and braking
+    // included) and the quasi-static one of the filtered reading that the LMI judged. The legacy
+    // max_hook_load_kN / max_capacity_pct keep their meaning: the raw peak, the published
+    // percentage (1e9 while not rated).
+    const crane::CraneParams& params = sim.scenario().cranes[i].crane;
+    const double to_t = 1.0 / (sim.scenario().sim.gravity_m_s2 * 1000.0);
     c["max_hook_load_kN"] = s.max_hook_load_n / 1000.0;
     c["max_hook_load_time_s"] = s.max_hook_load_time_s;
     c["max_capacity_pct"] = s.max_capacity_pct;
+    c["lmi_reading"] = params.lmi_filter_window_s > 0.0 ? "filtered: mean rope tension at the tip over the last " +
+                                                              FormatSeconds(params.lmi_filter_window_s) + " s"
+                                                        : std::string("raw: rope tension at the tip of each step");
+    c["dynamic_peak"] = {{"hook_load_kN", s.max_hook_load_n / 1000.0},
+                         {"hook_load_t", s.max_hook_load_n * to_t},
+                         {"time_s", s.max_hook_load_time_s},
+                         {"capacity_pct", s.max_rated_capacity_pct}};
+    c["quasi_static_peak"] = {{"hook_load_kN", s.max_filtered_hook_load_n / 1000.0},
+                              {"hook_load_t", s.max_filtered_hook_load_n * to_t},
+                              {"time_s", s.max_filtered_hook_load_time_s},
+                              {"capacity_pct", s.max_filtered_capacity_pct}};
     c["lmi_blocked_s"] = s.lmi_blocked_s;
+    c["lmi_block_switches"] = s.lmi_block_switches;
+    c["lmi_first_block_s"] = s.lmi_first_block_s;
+    c["lmi_not_rated_s"] = s.lmi_not_rated_s;
     c["lmi_warning_s"] = s.lmi_warning_s;
     c["tandem_exceeded_s"] = s.tandem_exceeded_s;
     c["max_cable_angle_deg"] = s.max_cable_angle_rad * kRadToDeg;
@@ -110,6 +138,7 @@ nlohmann::json SessionSummary(const physics::Simulation& sim, const LiftTracker&
     c["axes"] = axes;
     c["final_joints"] = joints(sim.control(i).joints.position);
     c["final_hook_load_kN"] = r.hook_load_n / 1000.0;
+    c["final_filtered_hook_load_kN"] = r.lmi.filtered_hook_load_n / 1000.0;
     c["rejected_commands"] = sim.control(i).command_stats.non_finite + sim.control(i).command_stats.clamped;
     cranes.push_back(c);
   }
@@ -141,8 +170,9 @@ nlohmann::json RunHeadless(physics::Simulation* sim, const physics::Plan& plan, 
   if (trace) {
     std::fprintf(trace, "time_s,tilt_deg,clearance_m,cog_x_m,cog_y_m,cog_z_m");
     for (const auto& name : sim->crane_names()) {
-      for (const char* col : {"hook_load_kN", "capacity_pct", "lmi_state", "cable_angle_deg", "travel_m", "slew_deg",
-                              "boom_angle_deg", "rope_m", "radius_m", "slings"}) {
+      for (const char* col :
+           {"hook_load_kN", "capacity_pct", "lmi_state", "cable_angle_deg", "travel_m", "slew_deg", "boom_angle_deg",
+            "rope_m", "radius_m", "slings", "filtered_hook_load_kN", "filtered_capacity_pct"}) {
         std::fprintf(trace, ",%s_%s", name.c_str(), col);
       }
     }
@@ -163,6 +193,7 @@ nlohmann::json RunHeadless(physics::Simulation* sim, const physics::Plan& plan, 
         std::fprintf(trace, ",%.3f,%.2f,%d,%.3f,%.4f,%.3f,%.3f,%.4f,%.3f,%d", r.hook_load_n / 1000, r.lmi.capacity_pct,
                      static_cast<int>(r.lmi.state), r.cable_angle_rad * kRadToDeg, q[0], q[1] * kRadToDeg,
                      r.boom.boom_angle_rad * kRadToDeg, q[3], r.boom.working_radius_m, r.tied_slings);
+        std::fprintf(trace, ",%.3f,%.2f", r.lmi.filtered_hook_load_n / 1000, r.lmi.filtered_capacity_pct);
       }
       std::fprintf(trace, ",%lld,%.3e\n", static_cast<long long>(sim->clash_count()), sim->max_joint_error_m());
     }

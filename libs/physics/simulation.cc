@@ -116,16 +116,20 @@ Simulation::Simulation(const Scenario& scenario, BroadPhase broad_phase) : scena
     control.joints.position = setup.initial_joints;
     state_.cranes.push_back(control);
     state_.stats.emplace_back();
+    state_.lmi.push_back(crane::MakeLmiMemory(setup.crane, scenario.sim.dt_s));
     tips.push_back(crane::ComputeBoomPose(setup.crane.geometry, setup.initial_joints).tip_world_m);
     ropes.push_back(setup.initial_joints[crane::kHoist]);
   }
   suspension_ = std::make_unique<Suspension>(scenario, tips, ropes, broad_phase);
   readings_.resize(scenario.cranes.size());
+  blocking_before_.assign(scenario.cranes.size(), 0);
   for (int i = 0; i < crane_count(); ++i) {
     const auto pose = crane::ComputeBoomPose(scenario.cranes[i].crane.geometry, state_.cranes[i].joints.position);
     suspension_->SetBoomLine(i, pose.foot_world_m, pose.tip_world_m);
   }
-  UpdateReadings();
+  // No step has run, so there is no rope tension to read yet: the window is primed by the first
+  // step's reading.
+  UpdateReadings(false);
 }
 
 int Simulation::CraneIndex(const std::string& name) const {
@@ -207,7 +211,10 @@ bool Simulation::Step() {
   }
   state_.time_s = static_cast<double>(state_.step + 1) * dt;  // no drift from repeated adds
   ++state_.step;
-  UpdateReadings();
+  for (size_t i = 0; i < readings_.size(); ++i) {
+    blocking_before_[i] = readings_[i].lmi.state == crane::LmiState::kBlocking;
+  }
+  UpdateReadings(true);
   UpdateStats();
 
   const double error = suspension_->MaxJointError_m();
@@ -225,7 +232,7 @@ bool Simulation::Step() {
   return !state_.stopped;
 }
 
-void Simulation::UpdateReadings() {
+void Simulation::UpdateReadings(bool push_hook_load) {
   // A tandem lift: every crane has slings on the load. Then the scenario may enforce the tandem
   // rule as an LMI block.
   bool tandem = crane_count() > 1;
@@ -239,8 +246,10 @@ void Simulation::UpdateReadings() {
     r.hook_load_n = suspension_->TopTension_n(i);
     const Eigen::Vector3d line = r.boom.tip_world_m - r.hook_world_m;
     r.cable_angle_rad = std::atan2(line.head<2>().norm(), line.z());
-    r.lmi = crane::EvaluateLmi(setup.crane, charts_[i], state_.cranes[i].joints.position, r.hook_load_n,
-                               r.hook_world_m, scenario_.sim.gravity_m_s2, enforce_tandem);
+    crane::LmiMemory& memory = state_.lmi[i];
+    if (push_hook_load) crane::PushHookLoad(r.hook_load_n, &memory.window);
+    r.lmi = crane::EvaluateLmi(setup.crane, charts_[i], state_.cranes[i].joints.position, r.hook_load_n, r.hook_world_m,
+                               scenario_.sim.gravity_m_s2, enforce_tandem, &memory);
     r.tied_slings = suspension_->TiedSlings(i);
   }
 }
@@ -254,9 +263,23 @@ void Simulation::UpdateStats() {
       s.max_hook_load_n = r.hook_load_n;
       s.max_hook_load_time_s = state_.time_s;
     }
+    if (r.lmi.filtered_hook_load_n > s.max_filtered_hook_load_n) {
+      s.max_filtered_hook_load_n = r.lmi.filtered_hook_load_n;
+      s.max_filtered_hook_load_time_s = state_.time_s;
+    }
     s.max_capacity_pct = std::max(s.max_capacity_pct, r.lmi.capacity_pct);
+    if (r.lmi.rated) {
+      s.max_rated_capacity_pct = std::max(s.max_rated_capacity_pct, r.lmi.capacity_pct);
+      s.max_filtered_capacity_pct = std::max(s.max_filtered_capacity_pct, r.lmi.filtered_capacity_pct);
+    } else {
+      s.lmi_not_rated_s += dt;
+    }
     if (r.lmi.state == crane::LmiState::kWarning) s.lmi_warning_s += dt;
-    if (r.lmi.state == crane::LmiState::kBlocking) s.lmi_blocked_s += dt;
+    if (r.lmi.state == crane::LmiState::kBlocking) {
+      s.lmi_blocked_s += dt;
+      if (s.lmi_first_block_s < 0.0) s.lmi_first_block_s = state_.time_s;
+    }
+    if ((r.lmi.state == crane::LmiState::kBlocking) != (blocking_before_[i] != 0)) ++s.lmi_block_switches;
     if (!r.lmi.tandem_ok && r.tied_slings > 0) s.tandem_exceeded_s += dt;
     if (r.tied_slings > 0) s.max_cable_angle_rad = std::max(s.max_cable_angle_rad, r.cable_angle_rad);
     s.min_working_radius_m = std::min(s.min_working_radius_m, r.boom.working_radius_m);
@@ -321,7 +344,12 @@ SimState Simulation::Save() const {
 }
 
 void Simulation::Restore(const SimState& state) {
-  if (state.cranes.size() != state_.cranes.size() || state.bodies.size() != suspension_->SaveBodies().size()) {
+  bool same_lmi = state.lmi.size() == state_.lmi.size();
+  for (size_t i = 0; same_lmi && i < state.lmi.size(); ++i) {
+    same_lmi = state.lmi[i].window.samples_n.size() == state_.lmi[i].window.samples_n.size();
+  }
+  if (state.cranes.size() != state_.cranes.size() || state.bodies.size() != suspension_->SaveBodies().size() ||
+      !same_lmi) {
     throw std::invalid_argument("Simulation::Restore: snapshot is of another scenario");
   }
   state_ = state;
@@ -335,7 +363,9 @@ void Simulation::Restore(const SimState& state) {
     suspension_->RestoreSlings(i, state.sling_lengths_m[i], state.slings_tied[i]);
   }
   suspension_->contacts().TruncateEvents(state.events_seen, state.clash_count);
-  UpdateReadings();
+  // The window and the latches came back with the state; the latch update is idempotent, so
+  // re-reading them here leaves them as saved.
+  UpdateReadings(false);
 }
 
 uint64_t Simulation::StateHash() const {
@@ -349,6 +379,12 @@ uint64_t Simulation::StateHash() const {
     h.Add(static_cast<int64_t>(c.held) | static_cast<int64_t>(c.e_stop) << 1);
     for (bool t : suspension_->SlingsTied(i)) h.Add(static_cast<int64_t>(t));
     for (double l : suspension_->SlingLengths(i)) h.Add(l);
+    const crane::LmiMemory& m = state_.lmi[i];
+    h.Add(m.window.samples_n.data(), sizeof(double) * m.window.samples_n.size());
+    h.Add(static_cast<int64_t>(m.window.next));
+    h.Add(m.window.sum_n);
+    h.Add(static_cast<int64_t>(m.window.primed) | static_cast<int64_t>(m.overload_latched) << 1 |
+          static_cast<int64_t>(m.tandem_latched) << 2 | static_cast<int64_t>(m.warning_latched) << 3);
   }
   for (const BodyState& b : suspension_->SaveBodies()) {
     h.Add(b.position.data(), sizeof(double) * 3);

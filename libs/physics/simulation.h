@@ -30,12 +30,21 @@ struct CraneControl {
 };
 
 // Running figures of one crane over the session (part of SimState).
+// Peaks of the hook load come in two kinds: the dynamic peak of the raw rope tension (snatches,
+// bounces, braking included) and the quasi-static peak of the filtered reading the LMI judges.
 struct CraneStats {
-  double max_hook_load_n = 0.0;
+  double max_hook_load_n = 0.0;       // dynamic peak: raw rope tension at the tip
   double max_hook_load_time_s = 0.0;  // when the peak happened
-  double max_capacity_pct = 0.0;
+  double max_capacity_pct = 0.0;      // raw, as published: the 1e9 of a step not rated included
+  double max_filtered_hook_load_n = 0.0;  // quasi-static peak: the LMI's filtered reading
+  double max_filtered_hook_load_time_s = 0.0;
+  double max_rated_capacity_pct = 0.0;     // raw, over the steps within the chart's radius range
+  double max_filtered_capacity_pct = 0.0;  // filtered, over the steps within the chart's range
   double lmi_warning_s = 0.0;
   double lmi_blocked_s = 0.0;
+  int64_t lmi_block_switches = 0;   // changes of the LMI state into or out of blocking
+  double lmi_first_block_s = -1.0;  // when the LMI first blocked, -1 if never
+  double lmi_not_rated_s = 0.0;     // time outside the chart's radius range
   double tandem_exceeded_s = 0.0;
   double max_cable_angle_rad = 0.0;
   double min_working_radius_m = 1e9;
@@ -48,9 +57,9 @@ struct CraneStats {
 struct CraneReadings {
   crane::BoomPose boom;
   Eigen::Vector3d hook_world_m = Eigen::Vector3d::Zero();
-  double hook_load_n = 0.0;       // rope tension at the boom tip
+  double hook_load_n = 0.0;       // rope tension at the boom tip this step (raw, = lmi.hook_load_n)
   double cable_angle_rad = 0.0;   // hoist line from vertical
-  crane::LmiReading lmi;
+  crane::LmiReading lmi;          // raw and filtered load, % of chart, state, blocked motions
   int tied_slings = 0;
 };
 
@@ -59,6 +68,7 @@ struct SimState {
   int64_t step = 0;
   std::vector<CraneControl> cranes;
   std::vector<CraneStats> stats;
+  std::vector<crane::LmiMemory> lmi;  // per crane: the hook-load window and the LMI's latches
   std::vector<std::vector<double>> sling_lengths_m;
   std::vector<std::vector<bool>> slings_tied;
   std::vector<BodyState> bodies;
@@ -118,12 +128,16 @@ class Simulation {
 
   SimState Save() const;
   void Restore(const SimState& state);
-  // FNV-1a 64-bit over the time, joints, rigging topology and every body's exact state.
+  // FNV-1a 64-bit over the time, joints, rigging topology, the LMI's memory and every body's
+  // exact state.
   uint64_t StateHash() const;
   static std::string HashHex(uint64_t hash);
 
  private:
-  void UpdateReadings();
+  // Readings of every crane from the present state. push_hook_load: add this step's rope tension
+  // to the LMI's window (once per Step); false re-reads a state without advancing the filter
+  // (construction, Restore).
+  void UpdateReadings(bool push_hook_load);
   void UpdateStats();
 
   const Scenario& scenario_;
@@ -132,6 +146,7 @@ class Simulation {
   std::unique_ptr<Suspension> suspension_;
   SimState state_;
   std::vector<CraneReadings> readings_;
+  std::vector<uint8_t> blocking_before_;  // per crane, the LMI state before this step's readings
 };
 
 // Fills the scenario's initial joints that are NaN ("auto"): slew and luff put the boom tip

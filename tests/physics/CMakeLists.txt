@@ -7,6 +7,7 @@ rig_add_test(tailing_test SOURCES tailing_test.cc LIBS rig_config)
 rig_add_test(collision_test SOURCES collision_test.cc LIBS rig_physics)
 rig_add_test(lmi_sim_test SOURCES lmi_sim_test.cc LIBS rig_physics)
 rig_add_test(tandem_block_test SOURCES tandem_block_test.cc LIBS rig_config LABELS authority)
-# The scenario's lmi section.
+# The LMI that holds: a 250 t overload in the full simulation, and the scenario's lmi section.
+rig_add_test(lmi_overload_test SOURCES lmi_overload_test.cc LIBS rig_config LABELS fidelity)
 rig_add_test(lmi_config_test SOURCES lmi_config_test.cc LIBS rig_config GTest::gmock LABELS fidelity)
 target_compile_definitions(lmi_config_test PRIVATE RIG_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/lmi_config_test_work")

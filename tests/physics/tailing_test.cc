@@ -3,6 +3,7 @@
 // save/restore.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <map>
 
@@ -170,12 +171,18 @@ TEST(SnapshotTest, RestoreContinuesBitIdentically) {
         ASSERT_TRUE(sim.Step()) << sim.stop_reason();
       }
     };
+    // The hash covers the LMI's hook-load window and latches; the filtered readings must agree too.
+    auto filtered = [&] {
+      return std::array<double, 2>{sim.readings(0).lmi.filtered_hook_load_n, sim.readings(1).lmi.filtered_hook_load_n};
+    };
     drive();
     const uint64_t after = sim.StateHash();
+    const auto filtered_after = filtered();
     sim.Restore(snapshot);
     EXPECT_EQ(Simulation::HashHex(sim.StateHash()), Simulation::HashHex(at_snapshot)) << "at " << at_s << " s";
     drive();
     EXPECT_EQ(Simulation::HashHex(sim.StateHash()), Simulation::HashHex(after)) << "at " << at_s << " s";
+    EXPECT_EQ(filtered(), filtered_after) << "at " << at_s << " s";
     sim.Restore(snapshot);  // carry on with the plan from the snapshot
   }
 }
