@@ -11,3 +11,7 @@ rig_add_test(tandem_block_test SOURCES tandem_block_test.cc LIBS rig_config LABE
 rig_add_test(tailing_statics_test SOURCES tailing_statics_test.cc LIBS rig_config LABELS fidelity)
 rig_add_test(wind_swing_test SOURCES wind_swing_test.cc LIBS rig_physics LABELS fidelity)
 rig_add_test(load_pendulum_test SOURCES load_pendulum_test.cc LIBS rig_physics LABELS fidelity)
+# The LMI that holds: a 250 t overload in the full simulation, and the scenario's lmi section.
+rig_add_test(lmi_overload_test SOURCES lmi_overload_test.cc LIBS rig_config LABELS fidelity)
+rig_add_test(lmi_config_test SOURCES lmi_config_test.cc LIBS rig_config GTest::gmock LABELS fidelity)
+target_compile_definitions(lmi_config_test PRIVATE RIG_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/lmi_config_test_work")
