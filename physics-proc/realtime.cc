@@ -300,13 +300,16 @@ std::vector<crane_msgs::lcmt_alarm> Service::ActiveAlarms() const {
     const std::string& name = sim_->scenario().cranes[i].crane.name;
     if (r.lmi.state == crane::LmiState::kBlocking) {
       const std::string why = r.lmi.tandem_blocking ? ": tandem rule broken" : "";
-      out.push_back(MakeAlarm(t, kAlarmLmiBlock, 2, i,
-                              name + " at " + std::to_string(int(r.lmi.capacity_pct)) + " % of chart" + why +
-                                  ": motions blocked",
-                              static_cast<float>(r.lmi.capacity_pct)));
+      const std::string where = r.lmi.rated ? " at " + std::to_string(int(r.lmi.filtered_capacity_pct)) + " % of chart"
+                                            : ": radius outside the chart (not rated)";
+      out.push_back(MakeAlarm(t, kAlarmLmiBlock, 2, i, name + where + why + ": moment-raising motions blocked",
+                              static_cast<float>(std::min(r.lmi.filtered_capacity_pct, 1e6))));
     } else if (r.lmi.state == crane::LmiState::kWarning) {
-      out.push_back(MakeAlarm(t, kAlarmLmiWarning, 1, i, name + " above 90 % of chart",
-                              static_cast<float>(r.lmi.capacity_pct)));
+      const int warn_pct = static_cast<int>(std::lround(100.0 * sim_->scenario().cranes[i].crane.lmi_warn_fraction));
+      out.push_back(MakeAlarm(t, kAlarmLmiWarning, 1, i,
+                              name + " above " + std::to_string(warn_pct) + " % of chart (LMI reading " +
+                                  std::to_string(int(r.lmi.filtered_capacity_pct)) + " %)",
+                              static_cast<float>(r.lmi.filtered_capacity_pct)));
     }
     if (!r.lmi.tandem_ok && r.tied_slings > 0) {
       out.push_back(MakeAlarm(t, kAlarmTandem, 1, i, name + ": 1.2 x hook load exceeds chart"));

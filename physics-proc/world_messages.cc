@@ -55,7 +55,9 @@ crane_msgs::lcmt_world_state MakeWorldState(const physics::Simulation& sim, doub
     c.cable_angle_rad = r.cable_angle_rad;
     c.hook_load_n = r.hook_load_n;
     c.rated_capacity_n = r.lmi.rated_capacity_n;
-    c.capacity_pct = std::min(r.lmi.capacity_pct, 1e6);
+    c.capacity_pct = std::min(r.lmi.filtered_capacity_pct, 1e6);
+    c.dynamic_capacity_pct = std::min(r.lmi.capacity_pct, 1e6);
+    c.lmi_rated = r.lmi.rated;
     c.lmi_state = static_cast<int8_t>(r.lmi.state);
     c.lmi_blocked_mask = static_cast<int32_t>(r.lmi.blocked_mask);
     c.tandem_ok = r.lmi.tandem_ok;

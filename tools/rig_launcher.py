@@ -126,6 +126,20 @@ PHYSICS_GRACE_S = 15.0        # after both consoles ended, physics gets this lon
 PHYSICS_SILENT_S = 3.0        # station roles: physics-proc heartbeats stopped this long: it is gone
 
 
+
+def lmi_peak_pct(crane):
+    """The peak of the reading the LMI judged (% of chart): the quasi-static (filtered) one."""
+    q = crane.get("quasi_static_peak") or {}
+    return q.get("capacity_pct", crane.get("max_capacity_pct", 0.0))
+
+
+def peaks(crane):
+    """'LMI peak 57.5 % of chart (1297 kN), dynamic 57.6 % (1298 kN)'."""
+    q, d = crane.get("quasi_static_peak") or {}, crane.get("dynamic_peak") or {}
+    return (f"LMI peak {lmi_peak_pct(crane):.1f} % of chart ({q.get('hook_load_kN', 0):.0f} kN), "
+            f"dynamic {d.get('capacity_pct', crane.get('max_capacity_pct', 0)):.1f} % "
+            f"({d.get('hook_load_kN', crane.get('max_hook_load_kN', 0)):.0f} kN)")
+
 class HeartbeatWatch:
     """Listens (receive only) to the heartbeat channel of a udpm LCM network, so that a station
     launcher, which has no physics-proc of its own to wait for, sees when the session is over.
@@ -560,8 +574,7 @@ class Launcher:
         self.log(f"  load: final tilt {load.get('final_tilt_deg', float('nan')):.2f} deg, "
                  f"set-down error {load.get('set_down_error_m', float('nan')):.3f} m")
         for c in s.get("cranes", []):
-            self.log(f"  {c.get('name'):>5}: peak {c.get('max_capacity_pct', 0):.1f} % of chart "
-                     f"({c.get('max_hook_load_kN', 0):.0f} kN), released at {c.get('released_at_s', 0):.1f} s")
+            self.log(f"  {c.get('name'):>5}: {peaks(c)}, released at {c.get('released_at_s', 0):.1f} s")
         self.log(f"  link losses {s.get('link_losses')}, overruns {s.get('overruns')}, "
                  f"rejected packets {s.get('rejected_packets')}, commands rejected {s.get('commands_rejected')}")
         result["physics"] = {"lift_ended": ended, "exploded": exploded,
@@ -580,8 +593,10 @@ class Launcher:
         if tilt is None or abs(tilt - 90.0) > self.args.max_tilt_error_deg:
             reasons.append(f"final tilt {tilt} deg more than {self.args.max_tilt_error_deg} deg off vertical")
         for c in s.get("cranes", []):
-            if c.get("max_capacity_pct", 0) > 100.0:
-                reasons.append(f"{c.get('name')} overloaded: peak {c.get('max_capacity_pct'):.1f} % of chart")
+            # The LMI judges the filtered reading (a snatch it rightly ignored is no overload).
+            pct = lmi_peak_pct(c)
+            if pct > 100.0:
+                reasons.append(f"{c.get('name')} overloaded: LMI reading peaked at {pct:.1f} % of chart")
         for r in reasons:
             self.log(f"  NOT OK: {r}")
         result["physics"]["not_ok"] = reasons
@@ -604,8 +619,8 @@ class Launcher:
                               f" {'m' if key.endswith('_m') else 'deg'}"
                               for key in ("travel_m", "slew_deg", "boom_angle_deg", "rope_length_m")
                               if abs(b.get(key, 0) - a.get(key, 0)) > 1e-3)
-            self.log(f"  {c.get('name'):>5}: {moved or 'not moved'}; peak {c.get('max_capacity_pct', 0):.1f} % of "
-                     f"chart, rigging tied {c.get('final_tied_slings')}")
+            self.log(f"  {c.get('name'):>5}: {moved or 'not moved'}; {peaks(c)}, "
+                     f"rigging tied {c.get('final_tied_slings')}")
         self.log(f"  collisions {s.get('collisions')}, link losses {s.get('link_losses')}, "
                  f"commands rejected {s.get('commands_rejected')}")
         if exploded:

@@ -193,6 +193,13 @@ LmiReading EvaluateLmi(const CraneParams& params, const LoadChart& chart, const 
                                             reading.load_moment_n_m);
   reading.blocked_mask |=
       RaisingDirections(params.geometry, joints, kSlew, kSlewProbe_rad, load_n, hook_world_m, reading.load_moment_n_m);
+  // A boom steeper than the chart (below its first radius) has one way back into it: boom down.
+  // It stays open while the load is within the first radius's rating, which is the highest the
+  // boom meets on the way out; above that rating boom down would overload it and stays blocked.
+  if (reading.chart_range == ChartRange::kBelowFirstRadius &&
+      load_n <= chart.points().front().capacity_kg * gravity_m_s2 * params.lmi_block_fraction) {
+    reading.blocked_mask &= ~BlockBit(kLuff, +1);
+  }
   return reading;
 }
 

@@ -77,7 +77,8 @@ bool Check(const crane_msgs::lcmt_crane_state& m, FieldCheck* c) {
          c->Finite("cable_angle_rad", m.cable_angle_rad) &&
          c->Finite("hook_load_n", m.hook_load_n) &&
          c->Finite("rated_capacity_n", m.rated_capacity_n) &&
-         c->Finite("capacity_pct", m.capacity_pct) && c->InRange("lmi_state", m.lmi_state, 0, 2) &&
+         c->Finite("capacity_pct", m.capacity_pct) && c->Finite("dynamic_capacity_pct", m.dynamic_capacity_pct) &&
+         c->Boolean("lmi_rated", m.lmi_rated) && c->InRange("lmi_state", m.lmi_state, 0, 2) &&
          c->Boolean("tandem_ok", m.tandem_ok) &&
          c->InRange("rigging_attached", m.rigging_attached, 0, 16) &&
          c->InRange("control_state", m.control_state, 0, 5) &&

@@ -64,6 +64,7 @@ bool Walk(const crane_msgs::lcmt_crane_state*, WireWalk* w) {
          w->Fixed("working_radius_m", 8) && w->Fixed("hook_world_m", 3 * 8) &&
          w->Fixed("cable_angle_rad", 8) && w->Fixed("hook_load_n", 8) &&
          w->Fixed("rated_capacity_n", 8) && w->Fixed("capacity_pct", 8) &&
+         w->Fixed("dynamic_capacity_pct", 8) && w->Fixed("lmi_rated", 1) &&
          w->Fixed("lmi_state", 1) && w->Fixed("lmi_blocked_mask", 4) &&
          w->Fixed("tandem_ok", 1) && w->Fixed("rigging_attached", 1) &&
          w->Fixed("control_state", 1) && w->Fixed("interlock_mask", 1) &&

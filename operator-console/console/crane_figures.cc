@@ -12,10 +12,9 @@ constexpr double kStandardGravity_m_s2 = 9.80665;  // tonnes shown are masses at
 
 }  // namespace
 
-Level LmiLevel(double capacity_pct) {
-  if (capacity_pct < 90.0) return Level::kOk;
-  if (capacity_pct < 100.0) return Level::kWarning;
-  return Level::kDanger;
+Level LmiLevelOf(int lmi_state, bool rated) {
+  if (!rated || lmi_state >= 2) return Level::kDanger;
+  return lmi_state == 1 ? Level::kWarning : Level::kOk;
 }
 
 std::string BlockedMotions(int32_t mask) {
@@ -104,7 +103,9 @@ CraneFigures FiguresOf(const crane_msgs::lcmt_crane_state& c) {
   f.hook_load_t = c.hook_load_n / kStandardGravity_m_s2 / 1000.0;
   f.rated_capacity_t = c.rated_capacity_n / kStandardGravity_m_s2 / 1000.0;
   f.capacity_pct = c.capacity_pct;
-  f.lmi_level = LmiLevel(c.capacity_pct);
+  f.dynamic_capacity_pct = c.dynamic_capacity_pct;
+  f.lmi_rated = c.lmi_rated != 0;
+  f.lmi_level = LmiLevelOf(c.lmi_state, f.lmi_rated);
   f.blocked = BlockedMotions(c.lmi_blocked_mask);
   f.tandem_ok = c.tandem_ok != 0;
   f.cable_angle_deg = c.cable_angle_rad * kDegPerRad;

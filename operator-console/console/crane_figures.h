@@ -16,9 +16,9 @@ namespace rig::console {
 // Severity of a figure or banner: green, neutral, amber, red.
 enum class Level { kOk, kInfo, kWarning, kDanger };
 
-// LMI bar colour from the percentage of the rated capacity: kOk below 90, kWarning from 90 to
-// below 100, kDanger at 100 and above (and for a NaN, which a valid message cannot carry).
-Level LmiLevel(double capacity_pct);
+// LMI colour from the LMI's own state (physics applies the thresholds and their hysteresis from
+// the crane's lmi section): ok, warning, blocking = danger; outside the chart (not rated) = danger.
+Level LmiLevelOf(int lmi_state, bool rated);
 
 // Blocked directions of lmi_blocked_mask in the operator's words, comma separated, in axis
 // order: "travel forward, slew left, boom down, hoist up". Empty if none. Bits are
@@ -41,7 +41,9 @@ struct CraneFigures {
   double rope_length_m = 0.0;     // hoist rope paid out
   double hook_load_t = 0.0;       // rope tension at the tip / g, tonnes (1000 kg)
   double rated_capacity_t = 0.0;  // load chart at the working radius, tonnes
-  double capacity_pct = 0.0;
+  double capacity_pct = 0.0;          // the LMI's (filtered) reading, %
+  double dynamic_capacity_pct = 0.0;  // the raw reading, %
+  bool lmi_rated = true;              // false: outside the chart's radius range
   Level lmi_level = Level::kOk;
   std::string blocked;  // BlockedMotions()
   bool tandem_ok = true;

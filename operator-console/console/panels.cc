@@ -67,7 +67,11 @@ void TextRow(const char* label, const std::string& value, const ImVec4& colour) 
 void LmiBar(const CraneFigures& f, float height) {
   const float fraction = static_cast<float>(std::clamp(f.capacity_pct / 120.0, 0.0, 1.0));
   char overlay[48];
-  std::snprintf(overlay, sizeof overlay, "%.1f %% of %.1f t", f.capacity_pct, f.rated_capacity_t);
+  if (f.lmi_rated) {
+    std::snprintf(overlay, sizeof overlay, "%.1f %% of %.1f t", f.capacity_pct, f.rated_capacity_t);
+  } else {
+    std::snprintf(overlay, sizeof overlay, "NOT RATED at this radius");
+  }
   ImGui::PushStyleColor(ImGuiCol_PlotHistogram, ColourOf(f.lmi_level));
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const float width = ImGui::GetContentRegionAvail().x;
@@ -85,7 +89,12 @@ void CraneTable(const char* id, const CraneFigures& f, bool full) {
   if (!ImGui::BeginTable(id, 2, ImGuiTableFlags_SizingStretchProp)) return;
   const ImVec4 lmi = ColourOf(f.lmi_level);
   Row("Hook load", "%.2f t", f.hook_load_t);
-  Row("Capacity", "%.1f %%", f.capacity_pct, &lmi);
+  if (f.lmi_rated) {
+    Row("Capacity (LMI)", "%.1f %%", f.capacity_pct, &lmi);
+    Row("Capacity now", "%.1f %%", f.dynamic_capacity_pct);
+  } else {
+    TextRow("Capacity", "not rated: radius outside the chart", ColourOf(Level::kDanger));
+  }
   Row("Boom angle", "%.2f deg", f.boom_angle_deg);
   Row("Working radius", "%.2f m", f.working_radius_m);
   if (full) {

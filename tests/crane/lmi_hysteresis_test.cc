@@ -269,7 +269,9 @@ TEST(LmiHoldsTest, EvaluationIsIdempotentAt97To100Pct) {
 }
 
 // Outside the chart's radius range (5 .. 50 m) the crane is not rated, whatever its load: the
-// reading says so, the capacity is 0, and the motions that raise the load moment are blocked.
+// reading says so, the capacity is 0, and the motions that raise the load moment are blocked;
+// below the first radius boom down (the way back into the chart) stays open while the load is
+// within the first radius's 100 t, and is blocked above it (2e6 N = 204 t).
 TEST(LmiHoldsTest, NotRatedBelow5mAndBeyond50mWhateverTheLoad) {
   struct Case {
     double luff_rad;
@@ -281,7 +283,7 @@ TEST(LmiHoldsTest, NotRatedBelow5mAndBeyond50mWhateverTheLoad) {
                         {std::asin(51.51 / 60.0), ChartRange::kBeyondLastRadius},
                         {1.3, ChartRange::kBeyondLastRadius}};
   for (const Case& c : cases) {
-    for (double load_n : {0.0, 2.0e4, 5.0e5}) {
+    for (double load_n : {0.0, 2.0e4, 5.0e5, 2.0e6}) {
       LmiRig rig(TestParams(), c.luff_rad);
       const LmiReading r = rig.StepLoad(load_n);
       SCOPED_TRACE(::testing::Message() << "radius " << r.working_radius_m << " m, load " << load_n << " N");
@@ -290,7 +292,8 @@ TEST(LmiHoldsTest, NotRatedBelow5mAndBeyond50mWhateverTheLoad) {
       EXPECT_EQ(r.rated_capacity_n, 0.0) << "no made-up capacity";
       EXPECT_EQ(r.state, LmiState::kBlocking);
       EXPECT_TRUE(Blocked(r, kHoist, -1)) << "hoist up";
-      EXPECT_TRUE(Blocked(r, kLuff, +1)) << "boom down";
+      const bool way_back = c.range == ChartRange::kBelowFirstRadius && load_n <= 100000.0 * kStandardGravity_m_s2;
+      EXPECT_EQ(Blocked(r, kLuff, +1), !way_back) << "boom down";
       EXPECT_FALSE(Blocked(r, kHoist, +1)) << "lowering stays allowed";
       EXPECT_FALSE(Blocked(r, kLuff, -1)) << "boom up stays allowed";
       EXPECT_FALSE(r.tandem_ok);

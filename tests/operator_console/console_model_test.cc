@@ -223,12 +223,10 @@ TEST(ConsoleModelTest, EventsAreKeptNewestFirstAndBounded) {
 }
 
 TEST(CraneFiguresTest, LmiColourThresholds) {
-  EXPECT_EQ(LmiLevel(0.0), Level::kOk);
-  EXPECT_EQ(LmiLevel(89.99), Level::kOk);
-  EXPECT_EQ(LmiLevel(90.0), Level::kWarning);
-  EXPECT_EQ(LmiLevel(99.99), Level::kWarning);
-  EXPECT_EQ(LmiLevel(100.0), Level::kDanger);
-  EXPECT_EQ(LmiLevel(250.0), Level::kDanger);
+  EXPECT_EQ(LmiLevelOf(0, true), Level::kOk);
+  EXPECT_EQ(LmiLevelOf(1, true), Level::kWarning);
+  EXPECT_EQ(LmiLevelOf(2, true), Level::kDanger);
+  EXPECT_EQ(LmiLevelOf(0, false), Level::kDanger) << "outside the chart is not rated: never green";
 }
 
 TEST(CraneFiguresTest, BlockedMotionsInOperatorWords) {

@@ -37,7 +37,9 @@ inline crane_msgs::lcmt_crane_state CraneState(int index, const std::string& nam
   c.hook_load_n = 9.80665e5 * k;  // 100 t per k
   c.rated_capacity_n = 2.0 * 9.80665e5;
   c.capacity_pct = 100.0 * c.hook_load_n / c.rated_capacity_n;
-  c.lmi_state = 0;
+  c.dynamic_capacity_pct = c.capacity_pct;
+  c.lmi_rated = 1;
+  c.lmi_state = c.capacity_pct >= 100.0 ? 2 : c.capacity_pct >= 90.0 ? 1 : 0;
   c.tandem_ok = 1;
   c.control_state = 0;
   return c;

@@ -36,7 +36,9 @@ TEST(WorldMessagesTest, WorldStateCarriesTheReadingsAndPassesSafeDecode) {
     const auto& r = sim.readings(i);
     EXPECT_EQ(c.name, s.cranes[i].crane.name);
     EXPECT_DOUBLE_EQ(c.hook_load_n, r.hook_load_n);
-    EXPECT_DOUBLE_EQ(c.capacity_pct, r.lmi.capacity_pct);
+    EXPECT_EQ(c.capacity_pct, r.lmi.filtered_capacity_pct) << "the LMI's reading is the filtered one";
+    EXPECT_EQ(c.dynamic_capacity_pct, r.lmi.capacity_pct);
+    EXPECT_EQ(c.lmi_rated, r.lmi.rated);
     EXPECT_DOUBLE_EQ(c.working_radius_m, r.boom.working_radius_m);
     EXPECT_DOUBLE_EQ(c.rope_length_m, sim.control(i).joints.position[crane::kHoist]);
     EXPECT_DOUBLE_EQ(c.boom_tip_world_m[2], r.boom.tip_world_m.z());

@@ -112,6 +112,8 @@ void Fill(lcmt_crane_state* m, Values* v, const std::string& name, int index) {
   m->hook_load_n = v->Real(1e4, 1e6);
   m->rated_capacity_n = v->Real(1e5, 2e6);
   m->capacity_pct = 100.0 * m->hook_load_n / m->rated_capacity_n;
+  m->dynamic_capacity_pct = m->capacity_pct * 1.01;
+  m->lmi_rated = 1;
   m->lmi_state = static_cast<int8_t>(v->Int(0, 2));
   m->lmi_blocked_mask = v->Int(0, 255);
   m->tandem_ok = static_cast<int8_t>(v->Int(0, 1));
