@@ -206,12 +206,14 @@ void ConsoleApp::CommandThread() {
       input.sticks = crane::OperatorCommand();
       input.tie = input.release = false;
     }
-    if (now - shared_.refreshed_us > stale_us) {  // the loop is stuck: nobody watches the sticks
+    const bool stale = now - shared_.refreshed_us > stale_us;  // the loop is stuck: nobody watches the sticks
+    if (stale) {
       const bool e_stop = shared_.input.e_stop;
       input = StickInput();
       input.e_stop = e_stop;
       link_ok = false;
     }
+    if (stale != shared_.stalled) ReportStall(stale, now - shared_.refreshed_us);
     const crane_msgs::lcmt_operator_command message = builder_.Next(input, link_ok, WallNowUs(), now);
     shared_.last_command = message;
     ++shared_.commands_in_window;
@@ -221,6 +223,23 @@ void ConsoleApp::CommandThread() {
     if (early) continue;
     next += period_us;
     if (next < now) next = now + period_us;  // after a stall: no burst of catch-up messages
+  }
+}
+
+void ConsoleApp::ReportStall(bool stalled, int64_t silent_us) {
+  shared_.stalled = stalled;
+  if (stalled) ++window_stalls_;
+  const double wall_s = static_cast<double>(WallNowUs()) * 1e-6;
+  if (stalled) {
+    std::fprintf(stderr,
+                 "operator-console: [wall %.3f s] the window loop has been silent for %.2f s: sending neutral sticks "
+                 "without the dead-man (stall %lld)\n",
+                 wall_s, static_cast<double>(silent_us) * 1e-6, static_cast<long long>(window_stalls_.load()));
+  } else {
+    std::fprintf(stderr, "operator-console: [wall %.3f s] the window loop is back%s\n", wall_s,
+                 settings_.input_stale_s > 0 && builder_.awaiting_neutral()
+                     ? "; the sticks must return to neutral before they drive again"
+                     : "");
   }
 }
 
@@ -390,6 +409,7 @@ nlohmann::json ConsoleApp::Summary(const RunResult& result, double wall_s) const
   j["commands_sent"] = builder_.sent();
   j["heartbeats_sent"] = heartbeats_sent_;
   j["publish_failures"] = publish_failures_.load();
+  j["window_loop_stalls"] = window_stalls_.load();
   j["world_states_received"] = model_.world_states_received();
   j["events_received"] = model_.events_received();
   j["heartbeats_received"] = model_.heartbeats_received();

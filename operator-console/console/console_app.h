@@ -8,7 +8,8 @@
 // so that a slow frame (software GL draws a frame in tens of ms) does not slow the command rate,
 // and at once on every change of a button (dead-man, e-stop, tie, release).
 // If the loop has not handed over fresh input for input_stale_s, the command thread sends
-// neutral sticks with the dead-man released: a frozen UI must not keep a crane moving.
+// neutral sticks with the dead-man released: a frozen UI must not keep a crane moving. Each such
+// stall is counted and printed (with its wall time) when it begins and when the loop is back.
 // Heartbeats (lcmt_heartbeat on "heartbeat") every 0.5 s (2 Hz); front-end frames at 30 Hz.
 //
 // Scripted trainee (plan and scenario given): the whole plan runs in a physics::PlanRunner on a
@@ -62,7 +63,11 @@ struct ConsoleAppSettings {
   double frame_period_s = 1.0 / 30;  // front-end frames: 30 Hz reads well and spares software GL
   double link_timeout_s = 1.0;       // no world state this long: physics link lost
   double end_neutral_s = 1.0;        // neutral sticks after the plan ends, before exiting
-  double input_stale_s = 0.25;       // loop silent this long: the command thread sends neutral
+  // Loop silent this long: the command thread sends neutral (and, for a human, the sticks must
+  // come back to neutral before they drive again). As long as physics' command watchdog (0.5 s):
+  // a window that the display server starves for a moment is no reason to stop a crane sooner
+  // than a lost link would.
+  double input_stale_s = 0.5;
 };
 
 struct PlanStatus {
@@ -138,6 +143,7 @@ class ConsoleApp {
     bool send_now = false;     // a button changed: send before the next 20 ms tick
     crane_msgs::lcmt_operator_command last_command{};
     int64_t commands_in_window = 0;  // since the last heartbeat
+    bool stalled = false;            // the command thread is sending neutral for a silent loop
   };
 
   void OnWorldState(const crane_msgs::lcmt_world_state& world);
@@ -146,6 +152,8 @@ class ConsoleApp {
   // Hands the loop's current input, link state and plan sticks to the command thread.
   void Refresh(int64_t now_us, bool neutral);
   void CommandThread();
+  void ReportStall(bool stalled, int64_t silent_us);  // under mutex_, from the command thread
+  std::atomic<int64_t> window_stalls_{0};             // silent-loop spells (neutral sent)
   void PublishHeartbeat(int64_t now_us);
   PlanStatus CurrentPlanStatus() const;
   nlohmann::json Summary(const RunResult& result, double wall_s) const;

@@ -170,6 +170,14 @@ def main():
     check(after and all(c["owner_station"] == "" and c["control_state"] == 4 for c in after),
           "the tail crane is free once station-b closed")
 
+    # A console whose window loop the display server starved sends neutral sticks (and then waits
+    # for the sticks to come back to neutral): say so beside any failure it explains.
+    folder = os.path.dirname(log)
+    for name in sorted(os.listdir(folder)):
+        if name.startswith("console") and name.endswith(".log"):
+            for line in open(os.path.join(folder, name), errors="replace"):
+                if "window loop" in line:
+                    print(f"note: {name}: {line.strip()}")
     print(f"{len(FAILURES)} check(s) failed" if FAILURES else "all checks passed")
     return 1 if FAILURES else 0
 

@@ -163,7 +163,7 @@ class FreezingFrontEnd : public HoldingFrontEnd {
   bool Poll(RawControls* input) override {
     if (++polls == 60) {
       freeze_start_us = WallUs();
-      std::this_thread::sleep_for(std::chrono::milliseconds(600));
+      std::this_thread::sleep_for(std::chrono::milliseconds(1000));
       freeze_end_us = WallUs();
     }
     return HoldingFrontEnd::Poll(input);
@@ -176,20 +176,21 @@ TEST_F(ConsoleAppTest, AFrozenLoopMakesTheCommandThreadSendNeutral) {
   FreezingFrontEnd front_end;
   ConsoleApp app(Options(0, 2.5), &lcm_, &front_end, nullptr, nullptr);
   Attach(&app, 2.5);
-  app.Run(nullptr);
+  const RunResult result = app.Run(nullptr);
   ASSERT_GT(front_end.freeze_end_us, 0);
+  EXPECT_EQ(result.summary["window_loop_stalls"], 1);  // counted (and printed) once
   int held_early = 0, neutral_late = 0, late = 0;
   for (const Recorded& r : commands_) {
     const int64_t t = r.command.utime - front_end.freeze_start_us;
-    if (t > 20000 && t < 200000 && r.command.hoist_up == 0.7f && r.command.dead_man) ++held_early;
-    if (t > 300000 && r.command.utime < front_end.freeze_end_us - 10000) {
+    if (t > 20000 && t < 400000 && r.command.hoist_up == 0.7f && r.command.dead_man) ++held_early;
+    if (t > 550000 && r.command.utime < front_end.freeze_end_us - 10000) {
       ++late;
       if (r.command.hoist_up == 0.0f && !r.command.dead_man) ++neutral_late;
     }
   }
   EXPECT_GT(held_early, 5);  // the thread kept its 50 Hz through the freeze...
   EXPECT_GT(late, 10);
-  EXPECT_EQ(neutral_late, late);  // ...and went neutral once the input was 0.25 s old
+  EXPECT_EQ(neutral_late, late);  // ...and went neutral once the input was 0.5 s old
 }
 
 // Toggles the dead-man every 2nd poll: each change goes out at once, between the 50 Hz ticks.
