@@ -21,6 +21,10 @@ plan:
     #    all; then the tail lets go and backs off, and the main crane lifts 1.5 m clear.
     - {crane: main, when: reached, timeout_s: 400}
     - {when: tilt_above_deg, value: 88.0, timeout_s: 120}
+    #    Swinging up to vertical sets the vessel swinging along the track (about 0.7 m, 10 s):
+    #    the main crane catches it by travelling under it, keeping its own line plumb, and drifts
+    #    back to the track mark the set-down was planned from as the swing dies.
+    - {crane: main, action: keep_plumb, max_rate: 1.0, travel_m: 0.0}
     - {crane: tail, action: goto, axis: hoist, delta_m: 1.0, max_rate: 0.2, ramp_s: 2.0}
     - {crane: tail, when: reached, timeout_s: 60}
     - {when: settled_below_m_s, value: 0.01, timeout_s: 120}
@@ -34,6 +38,9 @@ plan:
     - {crane: main, action: goto, axis: slew, target_deg: 40.0, max_rate: 0.8, ramp_s: 13.0}
     - {crane: main, when: reached, timeout_s: 200}
     - {when: settled_below_m_s, value: 0.03, timeout_s: 200}
+    #    Hands off the travel (on its mark by now) before the vessel touches down.
+    - {crane: main, action: goto, axis: travel, target_m: 0.0, max_rate: 0.3, ramp_s: 2.0}
+    - {crane: main, when: reached, timeout_s: 60}
     - {crane: main, action: goto, axis: hoist, delta_m: 3.0, max_rate: 0.2, ramp_s: 3.0}
     - {when: load_supported_above, value: 0.9, timeout_s: 200}
     # Landed: pay out a little more so the slings go slack, then hands off.

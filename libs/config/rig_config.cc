@@ -111,6 +111,9 @@ void ReadRigging(MapReader rig, const physics::LoadParams& load, physics::Riggin
   rig.Number("spreader_mass_kg", &r->spreader_mass_kg, 0, 1e5);
   rig.Number("spreader_section_m", &r->spreader_section_m, 0.05, 5);
   rig.Number("sling_length_m", &r->sling_length_m, 0.2, 50, true);
+  rig.Number("sling_ea_n", &r->sling_ea_n, 1e5, 1e11);
+  rig.Number("sling_damping_s", &r->sling_damping_s, 0, 1);
+  rig.Number("sling_radius_m", &r->sling_radius_m, 0.005, 0.5);
   rig.StringList("lugs", &r->lugs, true);
   CheckRiggingLugs(rig, r->lugs, load);
   if (r->spreader_length_m > 0 && r->spreader_mass_kg <= 0) {
@@ -136,6 +139,16 @@ void ReadInitial(MapReader* crane_map, std::array<double, crane::kAxisCount>* q)
   init.Finish();
 }
 
+void ReadRope(MapReader m, physics::RopeParams* p) {
+  m.Number("wire_ea_n", &p->wire_ea_n, 1e5, 1e10);
+  m.Integer("falls", &p->falls, 1, 40);
+  m.Number("damping_s", &p->damping_s, 0, 1);
+  m.Number("drag_diameter_m", &p->drag_diameter_m, 0, 5);
+  m.Number("drag_coefficient", &p->drag_coefficient, 0, 5);
+  m.Number("radius_m", &p->radius_m, 0.005, 1);
+  m.Finish();
+}
+
 void ReadCrane(MapReader m, const physics::LoadParams& load, physics::CraneSetup* setup) {
   crane::CraneParams& c = setup->crane;
   m.String("name", &c.name, true);
@@ -151,6 +164,7 @@ void ReadCrane(MapReader m, const physics::LoadParams& load, physics::CraneSetup
   ReadLoadChart(&m, &c.load_chart);
   if (m.Has("lmi")) ReadLmi(m.Map("lmi"), &c);
   ReadRigging(m.Map("rigging"), load, &setup->rigging);
+  if (m.Has("rope")) ReadRope(m.Map("rope"), &setup->rope);
   ReadInitial(&m, &setup->initial_joints);
   m.Finish();
 }
@@ -165,6 +179,12 @@ void ReadSim(MapReader sim, physics::SimParams* p) {
   sim.Number("dt_s", &p->dt_s, 1e-5, 0.02);
   sim.Number("gravity_m_s2", &p->gravity_m_s2, 0, 20);
   sim.Integer("rope_pieces", &p->rope_pieces, 1, 100);
+  std::string model = p->elastic_rope ? "elastic" : "rigid";
+  sim.String("rope_model", &model);
+  if (model != "elastic" && model != "rigid") {
+    sim.Fail("rope_model", "unknown rope model '" + model + "' (allowed: elastic, rigid)");
+  }
+  p->elastic_rope = model == "elastic";
   sim.Number("erp", &p->erp, 0, 1);
   sim.Number("cfm", &p->cfm, 0, 1);
   sim.Number("contact_mu", &p->contact_mu, 0, 10);
@@ -172,6 +192,7 @@ void ReadSim(MapReader sim, physics::SimParams* p) {
   sim.Number("contact_cfm", &p->contact_cfm, 0, 1);
   sim.Integer("max_contacts_per_pair", &p->max_contacts_per_pair, 1, 16);
   sim.Number("guard_joint_error_m", &p->guard_joint_error_m, 1e-4, 10);
+  sim.Number("guard_energy_rise_j", &p->guard_energy_rise_j, 1.0, 1e12);
   sim.Number("rope_damping_n_s_m", &p->rope_damping_n_s_m, 0, 1e5);
   sim.Finish();
 }
@@ -395,6 +416,15 @@ physics::Plan LoadPlan(const std::string& path, const physics::Scenario& scenari
       }
     }
     if (step.action == PlanAction::kKeepClearance) st.Number("clearance_m", &step.clearance_m, 0, 100, true);
+    if (step.action == PlanAction::kKeepPlumb) {
+      step.target = std::numeric_limits<double>::quiet_NaN();
+      if (st.Has("travel_m")) {
+        size_t ci = 0;
+        while (ci + 1 < scenario.cranes.size() && scenario.cranes[ci].crane.name != step.crane) ++ci;
+        const auto& lim = scenario.cranes[ci].crane.axes[crane::kTravel];
+        st.Number("travel_m", &step.target, lim.min, lim.max, true);
+      }
+    }
     std::string when;
     st.String("when", &when);
     if (!when.empty()) {
@@ -414,6 +444,8 @@ physics::Plan LoadPlan(const std::string& path, const physics::Scenario& scenari
       }
       if (step.condition != PlanCondition::kReached) st.Number("value", &step.condition_value, -1e6, 1e6, true);
       st.Number("timeout_s", &step.timeout_s, 0, 1e6);
+      step.hold_s = physics::DefaultHold_s(step.condition);
+      st.Number("hold_s", &step.hold_s, 0, 1e4);
     }
     st.Finish();
     plan.steps.push_back(step);

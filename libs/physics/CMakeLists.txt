@@ -7,6 +7,7 @@ add_library(rig_physics STATIC
   geom_tag.cc
   ode_world.cc
   contact.cc
+  rope.cc
   suspension.cc
   simulation.cc
   plan.cc

@@ -14,7 +14,8 @@ GeomTag TagOf(dGeomID geom) {
 }
 
 bool IsRigging(GeomKind k) {
-  return k == GeomKind::kRopePiece || k == GeomKind::kHookBlock || k == GeomKind::kSpreader;
+  return k == GeomKind::kRopePiece || k == GeomKind::kHookBlock || k == GeomKind::kSpreader ||
+         k == GeomKind::kSling;
 }
 
 bool IsSupport(GeomKind k) {
@@ -49,10 +50,17 @@ bool IsClash(const GeomTag& a, const GeomTag& b) {
   return true;
 }
 
-uint64_t PairKey(dGeomID a, dGeomID b) {
-  uint64_t x = reinterpret_cast<uintptr_t>(a), y = reinterpret_cast<uintptr_t>(b);
+// One key per pair of things a person would name: a rope (or a sling) is one thing against a
+// column, whichever of its pieces touches it, so a rope dragged along a member is one event.
+uint64_t PartKey(const GeomTag& t) {
+  const bool whole = t.kind == GeomKind::kRopePiece || t.kind == GeomKind::kSling;
+  return (static_cast<uint64_t>(t.kind) << 48) ^ (static_cast<uint64_t>(static_cast<uint8_t>(t.crane_index)) << 40) ^
+         static_cast<uint64_t>(static_cast<uint32_t>(whole ? 0 : t.index));
+}
+
+uint64_t PairKey(const GeomTag& a, const GeomTag& b) {
+  uint64_t x = PartKey(a), y = PartKey(b);
   if (x > y) std::swap(x, y);
-  // Geoms are heap objects: the low bits carry little information. Mix both into one key.
   return (x * 0x9E3779B97F4A7C15ull) ^ (y + 0x632BE59BD9B4E019ull + (x << 6) + (x >> 2));
 }
 
@@ -65,7 +73,7 @@ std::string DescribeGeom(const GeomTag& tag, const std::vector<std::string>& cra
   }
   name += GeomKindName(tag.kind);
   if (tag.kind == GeomKind::kSteel || tag.kind == GeomKind::kRopePiece ||
-      tag.kind == GeomKind::kBoom || tag.kind == GeomKind::kSaddle) {
+      tag.kind == GeomKind::kBoom || tag.kind == GeomKind::kSaddle || tag.kind == GeomKind::kSling) {
     name += "/" + std::to_string(tag.index);
   }
   return name;
@@ -130,7 +138,7 @@ void ContactTracker::Handle(dGeomID g1, dGeomID g2) {
   const int n = dCollide(g1, g2, max_contacts, &scratch_[0].geom, sizeof(dContact));
   if (n <= 0) return;
 
-  const uint64_t key = PairKey(g1, g2);
+  const uint64_t key = PairKey(t1, t2);
   contact_points_ += n;
   if (!TouchedRecently(key)) {
     CollisionEvent event;
@@ -150,12 +158,14 @@ void ContactTracker::Handle(dGeomID g1, dGeomID g2) {
   }
 
   if (!dynamic1 && !dynamic2) return;  // kinematic or static on both sides: report only
+  auto line = [](const GeomTag& t) { return t.kind == GeomKind::kRopePiece || t.kind == GeomKind::kSling; };
+  const bool soft = line(t1) || line(t2);
   for (int i = 0; i < n; ++i) {
     dContact& contact = scratch_[i];
     contact.surface.mode = dContactSoftERP | dContactSoftCFM | dContactApprox1;
     contact.surface.mu = settings_.mu;
-    contact.surface.soft_erp = settings_.erp;
-    contact.surface.soft_cfm = settings_.cfm;
+    contact.surface.soft_erp = soft ? settings_.line_erp : settings_.erp;
+    contact.surface.soft_cfm = soft ? settings_.line_cfm : settings_.cfm;
     dJointID joint = dJointCreateContact(world_, group_, &contact);
     dJointAttach(joint, dynamic1 ? b1 : nullptr, dynamic2 ? b2 : nullptr);
   }

@@ -36,6 +36,10 @@ struct ContactSettings {
   double erp = 0.2;
   double cfm = 1e-8;
   int max_contacts_per_pair = 4;
+  // Contacts of a rope or sling piece (light beads on tension-only links): soft and damped, so
+  // that a line dragged against a member lies on it instead of bouncing off its edges.
+  double line_erp = 0.1;
+  double line_cfm = 1e-5;
 };
 
 class ContactTracker {

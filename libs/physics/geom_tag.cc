@@ -24,6 +24,8 @@ const char* GeomKindName(GeomKind kind) {
       return "foundation";
     case GeomKind::kCraneBody:
       return "crane_body";
+    case GeomKind::kSling:
+      return "sling";
   }
   // A value outside the enum (a corrupted tag): say so rather than crash in a log line.
   return "unknown";

@@ -17,6 +17,7 @@ enum class GeomKind : int8_t {
   kSaddle = 7,
   kFoundation = 8,
   kCraneBody = 9,   // crawler and superstructure (kinematic)
+  kSling = 10,      // one sling between a crane's spreader (or hook) and its lug on the load
 };
 
 const char* GeomKindName(GeomKind kind);

@@ -9,6 +9,7 @@ namespace {
 
 constexpr double kArrivedTolerance[crane::kAxisCount] = {2e-3, 2e-4, 2e-4, 2e-3};  // m, rad, rad, m
 constexpr double kPlumbGain_1_s = 0.4;      // travel speed per metre of hoist-line offset
+constexpr double kPlumbReturnGain_1_s = 0.05;  // travel speed per metre from the travel mark
 constexpr double kClearanceGain_1_s = 0.5;  // hoist speed per metre of clearance error
 // Final approach of a goto: axis speed per unit of remaining error. A console sees the crane
 // through 60 Hz world states and the network, up to a few tenths of a second of sim time late
@@ -47,6 +48,8 @@ bool PlanRunner::Update(Simulation* sim) {
   SimulationPlanWorld world(sim);
   return Update(&world);
 }
+
+double DefaultHold_s(PlanCondition condition) { return condition == PlanCondition::kSettled ? 2.0 : 0.0; }
 
 bool PlanRunner::ConditionMet(const PlanStep& step, const PlanWorld& sim) const {
   switch (step.condition) {
@@ -114,7 +117,7 @@ void PlanRunner::Apply(const PlanStep& step, PlanWorld* sim) {
                            step.max_rate, step.ramp_s, false};
       break;
     case PlanAction::kKeepPlumb:
-      d.axes[crane::kTravel] = {AxisBehaviour::kPlumb, 0.0, step.max_rate, step.ramp_s, true};
+      d.axes[crane::kTravel] = {AxisBehaviour::kPlumb, step.target, step.max_rate, step.ramp_s, true};
       break;
     case PlanAction::kKeepClearance:
       d.axes[crane::kHoist] = {AxisBehaviour::kClearance, step.clearance_m, step.max_rate, step.ramp_s, true};
@@ -163,7 +166,11 @@ void PlanRunner::Drive(PlanWorld* sim, double dt) {
           const double heading = sim->heading_rad(c);
           const Eigen::Vector2d along(std::cos(heading), std::sin(heading));
           const double offset = (sim->hook_world_m(c) - sim->boom_tip_world_m(c)).head<2>().dot(along);
-          want[a] = std::clamp(kPlumbGain_1_s * offset / vmax, -b.max_rate, b.max_rate);
+          // Following the hook damps its swing (the line's angle is the swing's lag: a first-
+          // order follow at gain k gives a damping ratio of k / 2 omega); a slow drift toward a
+          // travel mark keeps the crane where the lift was planned from once the swing is gone.
+          const double drift = std::isnan(b.value) ? 0.0 : kPlumbReturnGain_1_s * (b.value - joints.position[a]);
+          want[a] = std::clamp((kPlumbGain_1_s * offset + drift) / vmax, -b.max_rate, b.max_rate);
           break;
         }
         case AxisBehaviour::kClearance: {
@@ -195,7 +202,10 @@ bool PlanRunner::Update(PlanWorld* sim) {
     const PlanStep& step = plan_.steps[cursor_];
     if (sim->time_s() + 1e-9 < step.at_s) break;
     if (wait_started_s_ < 0.0) wait_started_s_ = sim->time_s();
-    if (!ConditionMet(step, *sim)) {
+    const bool met = ConditionMet(step, *sim);
+    if (!met) holding_since_s_ = -1.0;
+    if (met && holding_since_s_ < 0.0) holding_since_s_ = sim->time_s();
+    if (!met || sim->time_s() - holding_since_s_ + 1e-9 < step.hold_s) {
       if (sim->time_s() - wait_started_s_ > step.timeout_s) {
         failure_ = "line " + std::to_string(step.line) + ": condition not met within " +
                    std::to_string(step.timeout_s) + " s";
@@ -204,6 +214,7 @@ bool PlanRunner::Update(PlanWorld* sim) {
       break;
     }
     wait_started_s_ = -1.0;
+    holding_since_s_ = -1.0;
     Apply(step, sim);
     ++cursor_;
     if (ended_ || failed()) return false;

@@ -42,7 +42,8 @@ struct PlanStep {
   PlanAction action = PlanAction::kNone;
   crane::OperatorCommand sticks; // kDrive
   int axis = 0;                  // kGoto: crane::Axis
-  double target = 0.0;           // kGoto: axis units (m or rad), absolute or relative
+  double target = 0.0;           // kGoto: axis units (m or rad), absolute or relative;
+                                 // kKeepPlumb: travel position to drift back to (m), NaN: none
   bool relative = false;         // kGoto: target is a change from where the axis is now
   double max_rate = 1.0;         // kGoto, kKeepPlumb, kKeepClearance: stick limit 0..1
   double ramp_s = 0.0;           // stick moved from neutral to full over this time
@@ -50,7 +51,15 @@ struct PlanStep {
   PlanCondition condition = PlanCondition::kNone;
   double condition_value = 0.0;
   double timeout_s = 600.0;      // condition not met within this time: the plan fails
+  // The condition must hold without a break this long before the step is taken. A swinging load
+  // passes through zero speed twice a period, so "settled" means settled for a while: 2 s by
+  // default for kSettled (a turning point of a 10 s swing stays below 0.03 m/s for a fraction of
+  // a second), 0 for the others.
+  double hold_s = 0.0;
 };
+
+// hold_s of a step whose file does not name it.
+double DefaultHold_s(PlanCondition condition);
 
 struct Plan {
   std::string name = "plan";
@@ -80,7 +89,8 @@ class PlanRunner {
  private:
   struct AxisBehaviour {
     enum Mode { kIdle, kFixed, kGoto, kPlumb, kClearance } mode = kIdle;
-    double value = 0.0;      // kFixed: stick (operator sense); kGoto: target; kClearance: height
+    double value = 0.0;      // kFixed: stick (operator sense); kGoto: target; kClearance: height;
+                             // kPlumb: travel to drift back to (NaN: none)
     double max_rate = 1.0;
     double ramp_s = 0.0;
     bool arrived = true;
@@ -98,6 +108,7 @@ class PlanRunner {
   std::vector<CraneDriver> drivers_;
   size_t cursor_ = 0;
   double wait_started_s_ = -1.0;
+  double holding_since_s_ = -1.0;  // the waiting step's condition has held since (-1: not now)
   double last_update_s_ = -1.0;
   bool ended_ = false;
   std::string failure_;

@@ -20,11 +20,31 @@ struct RiggingParams {
   double spreader_section_m = 0.5;    // square section of the bar
   double sling_length_m = 3.0;        // spreader end (or hook bottom) to lug
   std::vector<std::string> lugs;      // load lugs this crane's slings tie to (1 or 2)
+  // Each sling: a wire-rope sling, elastic and tension-only (it goes slack and pushes nothing).
+  double sling_ea_n = 2.0e8;          // axial stiffness E * A of one sling leg; k = EA / length
+  double sling_damping_s = 0.002;     // material damping, stiffness-proportional: c = this * k (s)
+  double sling_radius_m = 0.05;       // collision capsule radius
+};
+
+// The hoist line of one crane: `falls` parts of one wire reeved between the boom tip sheaves
+// and the hook block. Line stiffness k = falls * EA / L for L of line paid out (the tip-to-hook
+// distance), so k changes as the crane hoists; tension-only (a slack line folds).
+struct RopeParams {
+  double wire_ea_n = 5.0e7;       // E * A of the wire (e.g. 34 mm: about 520 mm^2 of steel, 1e11 Pa)
+  int falls = 10;                 // parts of line carrying the hook block
+  // Material damping, stiffness-proportional: c = damping_s * k, a damping ratio of
+  // damping_s * omega / 2 for a mode at omega: 2 % at 3 Hz for the default, within the few per
+  // cent reported for steel wire rope; the fast bead modes are damped hard.
+  double damping_s = 0.002;       // s
+  double drag_diameter_m = 0.2;   // projected width of the reeved line, for air drag
+  double drag_coefficient = 1.2;  // of the line and the hook block (bluff bodies)
+  double radius_m = 0.1;          // collision capsule radius of the reeved line
 };
 
 struct CraneSetup {
   crane::CraneParams crane;
   RiggingParams rigging;
+  RopeParams rope;
   std::array<double, crane::kAxisCount> initial_joints{};  // axis sense (travel, slew, luff, rope)
 };
 
@@ -80,14 +100,21 @@ struct SafetyParams {
 struct SimParams {
   double dt_s = 1e-3;                 // fixed physics step
   double gravity_m_s2 = 9.80665;
-  int rope_pieces = 10;               // rigid bead bodies per hoist rope
+  int rope_pieces = 10;               // bead bodies per hoist rope
+  bool elastic_rope = true;           // rope_model: elastic (default) or rigid (the earlier model:
+                                      // rigid links at erp/cfm, bilateral slings, bead spheres)
   double erp = 0.2;                   // ODE error reduction per step
   double cfm = 1e-10;                 // ODE constraint force mixing
   double contact_mu = 0.6;            // friction coefficient steel on steel / timber
   double contact_erp = 0.2;
   double contact_cfm = 1e-8;
-  int max_contacts_per_pair = 4;
+  // ODE's cylinder-box collider returns the contact ring of a flat end in up to 8 points; fewer
+  // keep an arc of it, and a vessel stood on its foundation then rocks on that arc, gaining
+  // amplitude (seen with 4: +/-0.1 m at the top growing over a minute).
+  int max_contacts_per_pair = 8;
   double guard_joint_error_m = 0.05;  // numerical guard: stop if any joint separates further
+  double guard_energy_rise_j = 2.0e5; // numerical guard (elastic rope): stop if the mechanical energy rises this
+                                      // far above what the inputs put in (tips, hoists, wind)
   double rope_damping_n_s_m = 0.0;    // viscous damping of rope beads against the air
 };
 

@@ -203,6 +203,7 @@ bool Simulation::Step() {
     state_.stop_reason = "numerical guard: non-finite body state at t = " + std::to_string(state_.time_s) + " s";
     return false;
   }
+  const double energy_before_j = suspension_->MechanicalEnergy_j();
   try {
     suspension_->Step(dt, state_.time_s, state_.step);
   } catch (const OdeError& e) {
@@ -217,6 +218,8 @@ bool Simulation::Step() {
   }
   UpdateReadings(true);
   UpdateStats();
+  CheckEnergy(energy_before_j);
+  if (state_.stopped) return false;
 
   const double error = suspension_->MaxJointError_m();
   state_.max_joint_error_m = std::max(state_.max_joint_error_m, std::isfinite(error) ? error : 1e9);
@@ -231,6 +234,25 @@ bool Simulation::Step() {
     state_.stop_reason = text;
   }
   return !state_.stopped;
+}
+
+void Simulation::CheckEnergy(double energy_before_j) {
+  // The rigid rope hoists by its joints' error correction, work the ledger cannot see.
+  if (!scenario_.sim.elastic_rope) return;
+  const double after = suspension_->MechanicalEnergy_j();
+  state_.energy_unexplained_j += after - energy_before_j - suspension_->last_step_input_work_j();
+  state_.energy_unexplained_min_j = std::min(state_.energy_unexplained_min_j, state_.energy_unexplained_j);
+  const double rise = state_.energy_unexplained_j - state_.energy_unexplained_min_j;
+  state_.max_energy_rise_j = std::max(state_.max_energy_rise_j, std::isfinite(rise) ? rise : 1e300);
+  if (!(rise <= scenario_.sim.guard_energy_rise_j)) {
+    state_.stopped = true;
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "numerical guard: mechanical energy rose by %.0f kJ that no input explains (limit %.0f kJ) at "
+                  "t = %.3f s",
+                  rise / 1000.0, scenario_.sim.guard_energy_rise_j / 1000.0, state_.time_s);
+    state_.stop_reason = text;
+  }
 }
 
 void Simulation::UpdateReadings(bool push_hook_load) {

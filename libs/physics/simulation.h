@@ -73,6 +73,13 @@ struct SimState {
   std::vector<std::vector<bool>> slings_tied;
   std::vector<BodyState> bodies;
   double max_joint_error_m = 0.0;
+  // Energy ledger of the guard: the change of mechanical energy during the steps minus the work
+  // the tips and the air did (J). Dissipation (rope and contact damping, drag, the integrator)
+  // lowers it; a rise of more than guard_energy_rise_j above its lowest value has no physical
+  // cause and stops the run.
+  double energy_unexplained_j = 0.0;
+  double energy_unexplained_min_j = 0.0;
+  double max_energy_rise_j = 0.0;
   size_t events_seen = 0;
   int64_t clash_count = 0;
   bool stopped = false;
@@ -92,8 +99,9 @@ class Simulation {
   // scenario.safety.release_max_load_share of the load's weight (then false, nothing changes).
   bool Release(int crane);
 
-  // Advances one fixed step. Returns false once the numerical guard has stopped the run
-  // (NaN or a joint separated by more than SimParams::guard_joint_error_m); see stop_reason().
+  // Advances one fixed step. Returns false once the numerical guard has stopped the run (NaN, a
+  // joint further than SimParams::guard_joint_error_m from its law, or energy rising by more than
+  // guard_energy_rise_j with no input to explain it); see stop_reason().
   bool Step();
 
   const Scenario& scenario() const { return scenario_; }
@@ -137,6 +145,7 @@ class Simulation {
   // Readings of every crane from the present state. push_hook_load: add this step's rope tension
   // to the LMI's window (once per Step); false re-reads a state without advancing the filter
   // (construction, Restore).
+  void CheckEnergy(double energy_before_j);
   void UpdateReadings(bool push_hook_load);
   void UpdateStats();
 

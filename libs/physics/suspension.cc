@@ -54,7 +54,9 @@ void SetBoxMass(dBodyID body, double mass_kg, const Eigen::Vector3d& size_m) {
 
 Suspension::Suspension(const Scenario& scenario, const std::vector<Eigen::Vector3d>& tips_world_m,
                        const std::vector<double>& rope_lengths_m, BroadPhase broad_phase)
-    : scenario_(scenario) {
+    : scenario_(scenario), elastic_(scenario.sim.elastic_rope) {
+  const WindParams& w = scenario.wind;
+  wind_m_s_ = Eigen::Vector3d(w.speed_m_s * std::cos(w.direction_rad), w.speed_m_s * std::sin(w.direction_rad), 0.0);
   if (tips_world_m.size() != scenario.cranes.size() || rope_lengths_m.size() != scenario.cranes.size()) {
     throw std::invalid_argument("Suspension: one boom tip and rope length per crane required");
   }
@@ -132,57 +134,13 @@ void Suspension::BuildCrane(int index, const CraneSetup& setup, const Eigen::Vec
   CraneRig& rig = rigs_[index];
   const int pieces = std::max(1, scenario_.sim.rope_pieces);
   const RiggingParams& rp = setup.rigging;
-  rig.tags.reserve(pieces + 2 + kBoomSegments);  // stable addresses for dGeomSetData
+  rig.tags.reserve(pieces + 3 + kBoomSegments + rp.lugs.size());  // stable addresses for dGeomSetData
   rig.rope_length_m = rope_length_m;
   rig.hook_half_height_m = 0.5 * rp.hook_block_size_m.z();
-  const double link = rope_length_m / (pieces + 1);
-
   rig.tip = dBodyCreate(world_);
   dBodySetKinematic(rig.tip);
   dBodySetPosition(rig.tip, tip.x(), tip.y(), tip.z());
-
-  const double bead_mass = std::max(kMinBeadMass_kg, setup.crane.rope_mass_kg_per_m * rope_length_m / pieces);
-  for (int k = 0; k < pieces; ++k) {
-    dBodyID bead = dBodyCreate(world_);
-    dMass m;
-    dMassSetSphereTotal(&m, bead_mass, kBeadRadius_m);
-    dBodySetMass(bead, &m);
-    const Eigen::Vector3d p = tip - (k + 1) * link * Eigen::Vector3d::UnitZ();
-    dBodySetPosition(bead, p.x(), p.y(), p.z());
-    rig.tags.push_back({GeomKind::kRopePiece, static_cast<int8_t>(index), k});
-    dGeomID g = dCreateSphere(moving_space_, kBeadRadius_m);
-    dGeomSetBody(g, bead);
-    dGeomSetData(g, &rig.tags.back());
-    rig.beads.push_back(bead);
-    bodies_.push_back({bead, BodyKind::kRopePiece, static_cast<int8_t>(index)});
-  }
-
-  rig.hook = dBodyCreate(world_);
-  SetBoxMass(rig.hook, setup.crane.hook_block_mass_kg, rp.hook_block_size_m);
-  const Eigen::Vector3d hook_top = tip - rope_length_m * Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d hook_center = hook_top - rig.hook_half_height_m * Eigen::Vector3d::UnitZ();
-  dBodySetPosition(rig.hook, hook_center.x(), hook_center.y(), hook_center.z());
-  rig.tags.push_back({GeomKind::kHookBlock, static_cast<int8_t>(index), 0});
-  dGeomID hook_geom = dCreateBox(moving_space_, rp.hook_block_size_m.x(), rp.hook_block_size_m.y(),
-                                 rp.hook_block_size_m.z());
-  dGeomSetBody(hook_geom, rig.hook);
-  dGeomSetData(hook_geom, &rig.tags.back());
-  bodies_.push_back({rig.hook, BodyKind::kHookBlock, static_cast<int8_t>(index)});
-
-  // Rope links, top to bottom. body 1 is always the lower body so feedback f1 is the pull on it.
-  for (int k = 0; k <= pieces; ++k) {
-    dBodyID lower = k < pieces ? rig.beads[k] : rig.hook;
-    dBodyID upper = k == 0 ? rig.tip : rig.beads[k - 1];
-    dJointID j = dJointCreateDBall(world_, nullptr);
-    dJointAttach(j, lower, upper);
-    const Eigen::Vector3d a1 = k < pieces ? Position_m(lower) : hook_top;
-    const Eigen::Vector3d a2 = Position_m(upper);
-    dJointSetDBallAnchor1(j, a1.x(), a1.y(), a1.z());
-    dJointSetDBallAnchor2(j, a2.x(), a2.y(), a2.z());
-    dJointSetDBallDistance(j, link);
-    rig.rope_links.push_back(j);
-  }
-  dJointSetFeedback(rig.rope_links[0], &rig.top_feedback);
+  BuildRope(index, setup, tip, rope_length_m);
 
   // Lugs this crane ties to.
   for (const std::string& lug : rp.lugs) {
@@ -194,11 +152,18 @@ void Suspension::BuildCrane(int index, const CraneSetup& setup, const Eigen::Vec
     rig.lug_index.push_back(static_cast<int>(it - scenario_.load.lugs.begin()));
   }
   const int slings = static_cast<int>(rig.lug_index.size());
-  rig.slings.assign(slings, nullptr);
+  rig.slings.assign(slings, ElasticLink{});
   rig.sling_length_m.assign(slings, rp.sling_length_m);
-  rig.sling_feedback.assign(slings, dJointFeedback{});
+  for (int s = 0; s < slings && elastic_; ++s) {
+    rig.tags.push_back({GeomKind::kSling, static_cast<int8_t>(index), s});
+    dGeomID g = dCreateCapsule(moving_space_, rp.sling_radius_m, 1.0);
+    dGeomSetBody(g, load_);
+    dGeomSetData(g, &rig.tags.back());
+    dGeomDisable(g);
+    rig.sling_geoms.push_back(g);
+  }
 
-  const Eigen::Vector3d hook_bottom = hook_center - rig.hook_half_height_m * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d hook_bottom = Position_m(rig.hook) - rig.hook_half_height_m * Eigen::Vector3d::UnitZ();
   if (rp.spreader_length_m > 0.0) {
     rig.spreader = dBodyCreate(world_);
     const Eigen::Vector3d size(rp.spreader_length_m, rp.spreader_section_m, rp.spreader_section_m);
@@ -236,6 +201,78 @@ void Suspension::BuildCrane(int index, const CraneSetup& setup, const Eigen::Vec
   }
 }
 
+void Suspension::BuildRope(int index, const CraneSetup& setup, const Eigen::Vector3d& tip, double rope_length_m) {
+  CraneRig& rig = rigs_[index];
+  const int pieces = std::max(1, scenario_.sim.rope_pieces);
+  const double link = rope_length_m / (pieces + 1);
+  const double bead_mass = std::max(kMinBeadMass_kg, setup.crane.rope_mass_kg_per_m * rope_length_m / pieces);
+  // The line hangs plumb and at rest: each link stretched by the weight below it over its
+  // stiffness (elastic), so that a crane starts without an axial bounce.
+  const double k_link = elastic_ ? setup.rope.falls * setup.rope.wire_ea_n / link : 0.0;
+  auto stretch = [&](int k) {
+    if (k_link <= 0.0) return 0.0;
+    const double spreader_kg = setup.rigging.spreader_length_m > 0.0 ? setup.rigging.spreader_mass_kg : 0.0;
+    const double below_kg =
+        std::max(setup.crane.hook_block_mass_kg, kMinBeadMass_kg) + spreader_kg + (pieces - k) * bead_mass;
+    return below_kg * scenario_.sim.gravity_m_s2 / k_link;
+  };
+  double depth = 0.0;
+  for (int k = 0; k < pieces; ++k) {
+    dBodyID bead = dBodyCreate(world_);
+    dMass m;
+    dMassSetSphereTotal(&m, bead_mass, kBeadRadius_m);
+    dBodySetMass(bead, &m);
+    depth += link + stretch(k);
+    const Eigen::Vector3d p = tip - depth * Eigen::Vector3d::UnitZ();
+    dBodySetPosition(bead, p.x(), p.y(), p.z());
+    rig.beads.push_back(bead);
+    bodies_.push_back({bead, BodyKind::kRopePiece, static_cast<int8_t>(index)});
+  }
+  const RiggingParams& rp = setup.rigging;
+  rig.hook = dBodyCreate(world_);
+  SetBoxMass(rig.hook, setup.crane.hook_block_mass_kg, rp.hook_block_size_m);
+  depth += link + stretch(pieces);
+  const Eigen::Vector3d hook_top = tip - depth * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d hook_center = hook_top - rig.hook_half_height_m * Eigen::Vector3d::UnitZ();
+  dBodySetPosition(rig.hook, hook_center.x(), hook_center.y(), hook_center.z());
+  rig.tags.push_back({GeomKind::kHookBlock, static_cast<int8_t>(index), 0});
+  dGeomID hook_geom = dCreateBox(moving_space_, rp.hook_block_size_m.x(), rp.hook_block_size_m.y(),
+                                 rp.hook_block_size_m.z());
+  dGeomSetBody(hook_geom, rig.hook);
+  dGeomSetData(hook_geom, &rig.tags.back());
+  bodies_.push_back({rig.hook, BodyKind::kHookBlock, static_cast<int8_t>(index)});
+
+  // Links top to bottom; body 1 is always the lower body so that feedback f1 is the pull on it.
+  rig.rope_links.assign(pieces + 1, ElasticLink{});
+  for (int k = 0; k <= pieces; ++k) {
+    dBodyID lower = k < pieces ? rig.beads[k] : rig.hook;
+    dBodyID upper = k == 0 ? rig.tip : rig.beads[k - 1];
+    MakeLink(world_, lower, upper, k < pieces ? Position_m(lower) : hook_top, Position_m(upper), link,
+             &rig.rope_links[k]);
+  }
+  SetRopeSprings(index);
+  // Collision: a capsule along each link (elastic), or a sphere on each bead (rigid, as before).
+  for (int k = 0; k < (elastic_ ? pieces + 1 : pieces); ++k) {
+    rig.tags.push_back({GeomKind::kRopePiece, static_cast<int8_t>(index), k});
+    dGeomID g = elastic_ ? dCreateCapsule(moving_space_, setup.rope.radius_m, link)
+                         : dCreateSphere(moving_space_, kBeadRadius_m);
+    dGeomSetBody(g, k < pieces ? rig.beads[k] : rig.hook);
+    dGeomSetData(g, &rig.tags.back());
+    rig.rope_geoms.push_back(g);
+  }
+}
+
+void Suspension::SetRopeSprings(int crane) {
+  CraneRig& rig = rigs_[crane];
+  const RopeParams& rope = scenario_.cranes[crane].rope;
+  const double rest = rig.rope_length_m / static_cast<double>(rig.rope_links.size());
+  // Each of the n + 1 links in series: falls EA / rest, so that the line is falls EA / L.
+  const double k = elastic_ ? rope.falls * rope.wire_ea_n / rest : 0.0;
+  for (ElasticLink& link : rig.rope_links) {
+    SetSpringDamper(&link, rest, k, rope.damping_s * k, scenario_.sim.dt_s);
+  }
+}
+
 dBodyID Suspension::SlingTopBody(int crane) const {
   const CraneRig& rig = rigs_[crane];
   return rig.spreader ? rig.spreader : rig.hook;
@@ -258,15 +295,14 @@ Eigen::Vector3d Suspension::LugWorld_m(int lug_index) const {
 
 void Suspension::MakeSling(int crane, int sling, double length_m) {
   CraneRig& rig = rigs_[crane];
-  const Eigen::Vector3d lug = LugWorld_m(rig.lug_index[sling]);
-  const Eigen::Vector3d top = SlingTopWorld_m(crane, sling);
-  dJointID j = dJointCreateDBall(world_, nullptr);
-  dJointAttach(j, load_, SlingTopBody(crane));
-  dJointSetDBallAnchor1(j, lug.x(), lug.y(), lug.z());
-  dJointSetDBallAnchor2(j, top.x(), top.y(), top.z());
-  dJointSetDBallDistance(j, length_m);
-  dJointSetFeedback(j, &rig.sling_feedback[sling]);
-  rig.slings[sling] = j;
+  const RiggingParams& rp = scenario_.cranes[crane].rigging;
+  ElasticLink& link = rig.slings[sling];
+  MakeLink(world_, load_, SlingTopBody(crane), LugWorld_m(rig.lug_index[sling]), SlingTopWorld_m(crane, sling),
+           length_m, &link);
+  const double k = elastic_ ? rp.sling_ea_n / length_m : 0.0;
+  link.k_n_m = link.c_n_s_m = 0.0;  // a new joint: set its parameters
+  SetSpringDamper(&link, length_m, k, rp.sling_damping_s * k, scenario_.sim.dt_s);
+  if (elastic_) dGeomEnable(rig.sling_geoms[sling]);
   rig.sling_length_m[sling] = length_m;
 }
 
@@ -280,26 +316,28 @@ bool Suspension::Tie(int crane, double max_distance_m) {
     lengths.push_back(d);
   }
   for (size_t s = 0; s < rig.slings.size(); ++s) {
-    if (!rig.slings[s]) MakeSling(crane, static_cast<int>(s), lengths[s]);
+    if (!rig.slings[s].joint) MakeSling(crane, static_cast<int>(s), lengths[s]);
   }
   return true;
 }
 
 void Suspension::Release(int crane) {
-  for (dJointID& j : rigs_[crane].slings) {
-    if (j) dJointDestroy(j);
-    j = nullptr;
+  CraneRig& rig = rigs_[crane];
+  for (size_t s = 0; s < rig.slings.size(); ++s) {
+    if (rig.slings[s].joint) dJointDestroy(rig.slings[s].joint);
+    rig.slings[s].joint = nullptr;
+    if (elastic_) dGeomDisable(rig.sling_geoms[s]);
   }
 }
 
 int Suspension::TiedSlings(int crane) const {
   return static_cast<int>(std::count_if(rigs_[crane].slings.begin(), rigs_[crane].slings.end(),
-                                        [](dJointID j) { return j != nullptr; }));
+                                        [](const ElasticLink& l) { return l.joint != nullptr; }));
 }
 
 std::vector<bool> Suspension::SlingsTied(int crane) const {
   std::vector<bool> tied;
-  for (dJointID j : rigs_[crane].slings) tied.push_back(j != nullptr);
+  for (const ElasticLink& l : rigs_[crane].slings) tied.push_back(l.joint != nullptr);
   return tied;
 }
 
@@ -309,12 +347,13 @@ void Suspension::RestoreSlings(int crane, const std::vector<double>& lengths_m,
   // its body-relative anchors from world positions and change the last bits of the state.
   CraneRig& rig = rigs_[crane];
   for (size_t s = 0; s < rig.slings.size() && s < tied.size(); ++s) {
-    const bool now = rig.slings[s] != nullptr;
+    const bool now = rig.slings[s].joint != nullptr;
     if (now && (!tied[s] || rig.sling_length_m[s] != lengths_m[s])) {
-      dJointDestroy(rig.slings[s]);
-      rig.slings[s] = nullptr;
+      dJointDestroy(rig.slings[s].joint);
+      rig.slings[s].joint = nullptr;
+      if (elastic_) dGeomDisable(rig.sling_geoms[s]);
     }
-    if (tied[s] && !rig.slings[s]) MakeSling(crane, static_cast<int>(s), lengths_m[s]);
+    if (tied[s] && !rig.slings[s].joint) MakeSling(crane, static_cast<int>(s), lengths_m[s]);
     rig.sling_length_m[s] = lengths_m[s];
   }
 }
@@ -345,10 +384,10 @@ void Suspension::SetBoomLine(int crane, const Eigen::Vector3d& foot_world_m,
 
 void Suspension::SetRopeLength(int crane, double length_m) {
   CraneRig& rig = rigs_[crane];
+  if (rig.rope_length_m == length_m) return;
   rig.rope_length_m = length_m;
+  SetRopeSprings(crane);
   const int pieces = static_cast<int>(rig.beads.size());
-  const double link = length_m / (pieces + 1);
-  for (dJointID j : rig.rope_links) dJointSetDBallDistance(j, link);
   const double bead_mass =
       std::max(kMinBeadMass_kg, scenario_.cranes[crane].crane.rope_mass_kg_per_m * length_m / pieces);
   for (dBodyID bead : rig.beads) {
@@ -358,33 +397,155 @@ void Suspension::SetRopeLength(int crane, double length_m) {
   }
 }
 
-void Suspension::ApplyWind() {
-  const WindParams& w = scenario_.wind;
+void Suspension::AddDrag(dBodyID body, const Eigen::Vector3d& force_n, const Eigen::Vector3d& at_world_m) {
+  dBodyAddForceAtPos(body, force_n.x(), force_n.y(), force_n.z(), at_world_m.x(), at_world_m.y(), at_world_m.z());
+  dVector3 v;
+  dBodyGetPointVel(body, at_world_m.x(), at_world_m.y(), at_world_m.z(), v);
+  aero_power_w_ += force_n.dot(ToEigen(v));
+}
+
+void Suspension::ApplyAero() {
+  aero_power_w_ = 0.0;
+  const double rho = scenario_.wind.air_density_kg_m3;
   const LoadParams& p = scenario_.load;
-  if (w.speed_m_s > 0.0) {
-    const Eigen::Vector3d wind(w.speed_m_s * std::cos(w.direction_rad), w.speed_m_s * std::sin(w.direction_rad), 0.0);
-    const Eigen::Vector3d rel = wind - ToEigen(dBodyGetLinearVel(load_));
-    const Eigen::Vector3d axis = Rotation(load_).col(2);
-    const Eigen::Vector3d cross_flow = rel - rel.dot(axis) * axis;
-    const Eigen::Vector3d f = 0.5 * w.air_density_kg_m3 * p.drag_coefficient * p.length_m * p.diameter_m *
-                              cross_flow.norm() * cross_flow;
-    dBodyAddForce(load_, f.x(), f.y(), f.z());
-  }
+  // The load: cross-flow drag on the shell, at its centre of area (the cylinder's centre).
+  dVector3 centre;
+  dBodyGetRelPointPos(load_, -p.cog_load_m.x(), -p.cog_load_m.y(), -p.cog_load_m.z(), centre);
+  dVector3 v;
+  dBodyGetRelPointVel(load_, -p.cog_load_m.x(), -p.cog_load_m.y(), -p.cog_load_m.z(), v);
+  AddDrag(load_,
+          CylinderCrossflowDrag_n(ToEigen(v) - wind_m_s_, Rotation(load_).col(2), p.length_m, p.diameter_m,
+                                  p.drag_coefficient, rho),
+          ToEigen(centre));
   const double c = scenario_.sim.rope_damping_n_s_m;
-  if (c > 0.0) {
-    for (const CraneRig& rig : rigs_) {
-      for (dBodyID bead : rig.beads) {
-        const dReal* v = dBodyGetLinearVel(bead);
-        dBodyAddForce(bead, -c * v[0], -c * v[1], -c * v[2]);
-      }
+  for (size_t i = 0; i < rigs_.size(); ++i) {
+    const CraneRig& rig = rigs_[i];
+    const CraneSetup& setup = scenario_.cranes[i];
+    const double cd = setup.rope.drag_coefficient;
+    const Eigen::Vector3d hook = Position_m(rig.hook);
+    AddDrag(rig.hook,
+            BoxDrag_n(ToEigen(dBodyGetLinearVel(rig.hook)) - wind_m_s_, Rotation(rig.hook),
+                      setup.rigging.hook_block_size_m, cd, rho),
+            hook);
+    if (rig.spreader) {
+      const Eigen::Vector3d size(setup.rigging.spreader_length_m, setup.rigging.spreader_section_m,
+                                 setup.rigging.spreader_section_m);
+      AddDrag(rig.spreader,
+              BoxDrag_n(ToEigen(dBodyGetLinearVel(rig.spreader)) - wind_m_s_, Rotation(rig.spreader), size, cd, rho),
+              Position_m(rig.spreader));
+    }
+    // Each segment of the line: cross-flow drag at its middle, half to each dynamic end.
+    for (size_t k = 0; k < rig.rope_links.size() && setup.rope.drag_diameter_m > 0.0; ++k) {
+      const LinkGeometry g = Measure(rig.rope_links[k]);
+      if (g.length_m <= 0.0) continue;
+      dBodyID lower = dJointGetBody(rig.rope_links[k].joint, 0), upper = dJointGetBody(rig.rope_links[k].joint, 1);
+      dVector3 vl, vu;
+      dBodyGetPointVel(lower, g.lower_m.x(), g.lower_m.y(), g.lower_m.z(), vl);
+      dBodyGetPointVel(upper, g.upper_m.x(), g.upper_m.y(), g.upper_m.z(), vu);
+      const Eigen::Vector3d relative = 0.5 * (ToEigen(vl) + ToEigen(vu)) - wind_m_s_;
+      const Eigen::Vector3d half =
+          0.5 * CylinderCrossflowDrag_n(relative, (g.upper_m - g.lower_m) / g.length_m, g.length_m,
+                                        setup.rope.drag_diameter_m, cd, rho);
+      AddDrag(lower, half, g.lower_m);
+      if (!dBodyIsKinematic(upper)) AddDrag(upper, half, g.upper_m);
+    }
+    for (dBodyID bead : rig.beads) {  // optional extra viscous damping of the beads (tests)
+      if (c <= 0.0) break;
+      const Eigen::Vector3d f = -c * ToEigen(dBodyGetLinearVel(bead));
+      AddDrag(bead, f, Position_m(bead));
     }
   }
 }
 
+void Suspension::PlaceCapsule(dGeomID capsule, const Eigen::Vector3d& a_m, const Eigen::Vector3d& b_m,
+                              double radius_m) {
+  const Eigen::Vector3d axis = b_m - a_m;
+  const double length = axis.norm();
+  if (length < 1e-6) return;
+  const Eigen::Vector3d mid = 0.5 * (a_m + b_m);
+  dGeomCapsuleSetParams(capsule, radius_m, length);
+  dGeomSetOffsetWorldPosition(capsule, mid.x(), mid.y(), mid.z());
+  const Eigen::Matrix3d r = FrameFromZ(axis / length);
+  dMatrix3 m;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m[i * 4 + j] = r(i, j);
+    m[i * 4 + 3] = 0.0;
+  }
+  dGeomSetOffsetWorldRotation(capsule, m);
+}
+
+void Suspension::PlaceCapsules() {
+  if (!elastic_) return;
+  for (size_t i = 0; i < rigs_.size(); ++i) {
+    const CraneRig& rig = rigs_[i];
+    const CraneSetup& setup = scenario_.cranes[i];
+    for (size_t k = 0; k < rig.rope_links.size(); ++k) {
+      const LinkGeometry g = Measure(rig.rope_links[k]);
+      PlaceCapsule(rig.rope_geoms[k], g.lower_m, g.upper_m, setup.rope.radius_m);
+    }
+    for (size_t s = 0; s < rig.slings.size(); ++s) {
+      if (!rig.slings[s].joint) continue;
+      PlaceCapsule(rig.sling_geoms[s], LugWorld_m(rig.lug_index[s]), SlingTopWorld_m(static_cast<int>(i), static_cast<int>(s)),
+                   setup.rigging.sling_radius_m);
+    }
+  }
+}
+
+void Suspension::UpdateTautLinks() {
+  for (CraneRig& rig : rigs_) {
+    for (ElasticLink& link : rig.rope_links) UpdateTensionOnly(&link);
+    for (ElasticLink& link : rig.slings) {
+      if (link.joint) UpdateTensionOnly(&link);
+    }
+  }
+}
+
+double Suspension::TipWork_j(double dt_s) const {
+  // The tip is body 2 of the top link: f2 is the force on it; the tip does -f2 . v on the rope.
+  double work = 0.0;
+  for (const CraneRig& rig : rigs_) {
+    const ElasticLink& top = rig.rope_links[0];
+    if (!top.taut) continue;
+    work -= ToEigen(top.feedback.f2).dot(ToEigen(dBodyGetLinearVel(rig.tip))) * dt_s;
+  }
+  return work;
+}
+
+double Suspension::MechanicalEnergy_j() const {
+  const double g = scenario_.sim.gravity_m_s2;
+  double e = 0.0;
+  for (const BodyInfo& b : bodies_) {
+    dMass m;
+    dBodyGetMass(b.body, &m);
+    const Eigen::Vector3d v = ToEigen(dBodyGetLinearVel(b.body));
+    const Eigen::Vector3d w = Rotation(b.body).transpose() * ToEigen(dBodyGetAngularVel(b.body));
+    Eigen::Matrix3d inertia;
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) inertia(i, j) = m.I[i * 4 + j];
+    }
+    e += 0.5 * m.mass * v.squaredNorm() + 0.5 * w.dot(inertia * w) + m.mass * g * dBodyGetPosition(b.body)[2];
+  }
+  for (const CraneRig& rig : rigs_) {
+    for (const ElasticLink& link : rig.rope_links) e += SpringEnergy_j(link);
+    for (const ElasticLink& link : rig.slings) {
+      if (link.joint) e += SpringEnergy_j(link);
+    }
+  }
+  return e;
+}
+
 void Suspension::Step(double dt_s, double time_s, int64_t step) {
-  ApplyWind();
+  UpdateTautLinks();
+  PlaceCapsules();
+  ApplyAero();
   ContactSettings settings{scenario_.sim.contact_mu, scenario_.sim.contact_erp, scenario_.sim.contact_cfm,
                            scenario_.sim.max_contacts_per_pair};
+  // A wire rope on a steel edge: k = 5e6 N/m per contact point (the strands crush and the line
+  // bends round the edge), c = 5e4 N s/m (about critical for a few hundred kg of rope piece):
+  // as ODE's erp and cfm, erp = h k / (h k + c), cfm = 1 / (h k + c).
+  constexpr double kLineContactK_n_m = 5e6, kLineContactC_n_s_m = 5e4;
+  settings.line_erp = dt_s * kLineContactK_n_m / (dt_s * kLineContactK_n_m + kLineContactC_n_s_m);
+  settings.line_cfm = 1.0 / (dt_s * kLineContactK_n_m + kLineContactC_n_s_m);
   contacts_.Begin(world_, contact_group_, settings, time_s, step);
   dSpaceCollide(moving_space_, &contacts_, &ContactTracker::NearCallback);
   dSpaceCollide2(reinterpret_cast<dGeomID>(site_space_), reinterpret_cast<dGeomID>(moving_space_), &contacts_,
@@ -394,6 +555,7 @@ void Suspension::Step(double dt_s, double time_s, int64_t step) {
   dWorldStep(world_, dt_s);
   dJointGroupEmpty(contact_group_);
   CanonicalizeRotations();
+  step_input_work_j_ = aero_power_w_ * dt_s + TipWork_j(dt_s);
 }
 
 namespace {
@@ -433,28 +595,25 @@ void Suspension::CanonicalizeRotations() {
   }
 }
 
-double Suspension::TopTension_n(int crane) const {
-  return ToEigen(rigs_[crane].top_feedback.f1).norm();
-}
+double Suspension::TopTension_n(int crane) const { return Tension_n(rigs_[crane].rope_links[0]); }
 
 Eigen::Vector3d Suspension::SlingForceOnLoad_n(int crane, int sling) const {
-  const CraneRig& rig = rigs_[crane];
-  if (!rig.slings[sling]) return Eigen::Vector3d::Zero();
-  return ToEigen(rig.sling_feedback[sling].f1);
+  const ElasticLink& link = rigs_[crane].slings[sling];
+  if (!link.joint || !link.taut) return Eigen::Vector3d::Zero();
+  return ToEigen(link.feedback.f1);
+}
+
+double Suspension::SlingTension_n(int crane, int sling) const {
+  const ElasticLink& link = rigs_[crane].slings[sling];
+  return link.joint ? Tension_n(link) : 0.0;
 }
 
 double Suspension::MaxJointError_m() const {
   double worst = 0.0;
-  auto dball = [&](dJointID j) {
-    dVector3 a, b;
-    dJointGetDBallAnchor1(j, a);
-    dJointGetDBallAnchor2(j, b);
-    worst = std::max(worst, std::abs((ToEigen(a) - ToEigen(b)).norm() - dJointGetDBallDistance(j)));
-  };
   for (const CraneRig& rig : rigs_) {
-    for (dJointID j : rig.rope_links) dball(j);
-    for (dJointID j : rig.slings) {
-      if (j) dball(j);
+    for (const ElasticLink& link : rig.rope_links) worst = std::max(worst, LawError_m(link));
+    for (const ElasticLink& link : rig.slings) {
+      if (link.joint) worst = std::max(worst, LawError_m(link));
     }
     if (rig.hook_spreader) {
       dVector3 a, b;

@@ -3,10 +3,21 @@
 // and slings to the lugs of one shared rigid load. Owns the ODE world, its bodies, joints and
 // collision spaces. No LCM, no crane control: Simulation drives it.
 //
-// Rope: rope_pieces bead bodies, rope_pieces + 1 dJointTypeDBall links of equal length (tip ->
-// bead 0 -> ... -> bead n-1 -> hook top). Hoisting changes the link length each step. Rejected:
-// slider joints between pieces (the paper's choice) — with ODE 0.16 they left the rope stretched
-// under the 1e5 mass ratios here; distance joints on beads hoisted stably.
+// Rope: rope_pieces bead bodies, rope_pieces + 1 dJointTypeDBall links of equal rest length (tip
+// -> bead 0 -> ... -> bead n-1 -> hook top). Hoisting changes the rest length each step. Each
+// link is an elastic, tension-only spring-damper (rope.h): k = falls EA / (rest length), so the
+// line's stiffness is falls EA / L for L paid out; c = damping_s k. Slings are the same with
+// their own EA and damping. The line's collision shape is a capsule per link (on its lower body,
+// moved to span the link before each collision pass), each sling's a capsule on the load.
+// Rejected: slider joints between pieces (the paper's choice) — with ODE 0.16 they left the rope
+// stretched under the 1e5 mass ratios here; distance joints on beads hoisted stably.
+// sim.rope_model: rigid keeps the earlier model (rigid links at the world's ERP/CFM, bilateral
+// slings, a sphere per bead) for comparison.
+// Air drag (every step, wind-relative): the load's cross-flow drag at its centre of area (an
+// off-centre CoG feels the moment), the hook block's and spreader's box drag, and each rope
+// segment's cross-flow drag, half to each end.
+// Energy: MechanicalEnergy_j() is kinetic + gravitational + spring energy; the work the tips and
+// the air put in during a step is last_step_input_work_j(), for the simulation's energy guard.
 // Integrator: dWorldStep (direct solver). Rejected: dWorldQuickStep, whose iterative solver left
 // the rope stretched by centimetres at these mass ratios.
 #pragma once
@@ -22,6 +33,7 @@
 #include "physics/contact.h"
 #include "physics/geom_tag.h"
 #include "physics/ode_world.h"
+#include "physics/rope.h"
 #include "physics/scenario.h"
 #include "physics/steel_collision.h"
 
@@ -48,14 +60,15 @@ struct CraneRig {
   std::vector<dBodyID> beads;            // top to bottom
   dBodyID hook = nullptr;
   dBodyID spreader = nullptr;            // null when the crane has no spreader bar
-  std::vector<dJointID> rope_links;      // DBall, [0] = bead 0 <-> tip
+  std::vector<ElasticLink> rope_links;   // [0] = bead 0 <-> tip, ..., [n] = hook top <-> bead n-1
+                                         // (sized once: ODE holds the feedback addresses)
+  std::vector<dGeomID> rope_geoms;       // elastic: a capsule per link; rigid: a sphere per bead
   dJointID hook_spreader = nullptr;      // ball joint hook bottom <-> spreader centre
-  std::vector<dJointID> slings;          // DBall per lug, null while not tied
-  std::vector<double> sling_length_m;    // rigged length of each sling
+  std::vector<ElasticLink> slings;       // per lug; joint null while not tied (sized once)
+  std::vector<dGeomID> sling_geoms;      // capsule per sling on the load, disabled while not tied
+  std::vector<double> sling_length_m;    // rigged (rest) length of each sling
   std::vector<Eigen::Vector3d> sling_top_body_m;  // sling top anchor in spreader (or hook) frame
   std::vector<int> lug_index;            // index into LoadParams::lugs
-  dJointFeedback top_feedback{};
-  std::vector<dJointFeedback> sling_feedback;
   double rope_length_m = 0.0;
   double hook_half_height_m = 0.0;
   std::vector<GeomTag> tags;             // stable storage for dGeomSetData
@@ -85,14 +98,20 @@ class Suspension {
   void Release(int crane);
   int TiedSlings(int crane) const;
 
-  // Applies wind, collides, steps the world by dt_s, empties contacts. Events go to *contacts.
+  // Decides which links are taut, applies air drag, collides, steps the world by dt_s, empties
+  // contacts. Events go to *contacts.
   void Step(double dt_s, double time_s, int64_t step);
 
   // Measurements after the last Step.
   double TopTension_n(int crane) const;              // rope tension at the boom tip
-  Eigen::Vector3d SlingForceOnLoad_n(int crane, int sling) const;  // zero if not tied
+  Eigen::Vector3d SlingForceOnLoad_n(int crane, int sling) const;  // zero if not tied or slack
+  double SlingTension_n(int crane, int sling) const;  // along the sling; zero if not tied or slack
+  // Kinetic + gravitational (z = 0) + spring energy of every dynamic body and link now, J.
+  double MechanicalEnergy_j() const;
+  // Work the moving boom tips and the air did on the rig during the last step, J.
+  double last_step_input_work_j() const { return step_input_work_j_; }
   Eigen::Vector3d LugWorld_m(int lug_index) const;
-  double MaxJointError_m() const;                    // worst constraint violation now
+  double MaxJointError_m() const;                    // worst departure from a joint's law now
   bool AllFinite() const;
 
   Eigen::Vector3d Position_m(dBodyID body) const;
@@ -118,10 +137,17 @@ class Suspension {
                   double rope_length_m);
   void BuildLoad();
   void BuildSite();
+  void BuildRope(int index, const CraneSetup& setup, const Eigen::Vector3d& tip, double rope_length_m);
   void MakeSling(int crane, int sling, double length_m);
   Eigen::Vector3d SlingTopWorld_m(int crane, int sling) const;
   dBodyID SlingTopBody(int crane) const;
-  void ApplyWind();
+  void SetRopeSprings(int crane);
+  void PlaceCapsules();
+  void PlaceCapsule(dGeomID capsule, const Eigen::Vector3d& a_m, const Eigen::Vector3d& b_m, double radius_m);
+  void UpdateTautLinks();
+  void ApplyAero();
+  void AddDrag(dBodyID body, const Eigen::Vector3d& force_n, const Eigen::Vector3d& at_world_m);
+  double TipWork_j(double dt_s) const;
   void CanonicalizeRotations();
 
   const Scenario& scenario_;
@@ -137,6 +163,10 @@ class Suspension {
   GeomTag load_tag_;
   std::vector<BodyInfo> bodies_;
   ContactTracker contacts_;
+  bool elastic_ = true;             // scenario.sim.rope_model
+  Eigen::Vector3d wind_m_s_ = Eigen::Vector3d::Zero();
+  double aero_power_w_ = 0.0;       // drag and wind power at the start of the step
+  double step_input_work_j_ = 0.0;
 };
 
 }  // namespace rig::physics

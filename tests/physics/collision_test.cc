@@ -14,8 +14,11 @@ using testing::LuffForRadius;
 using testing::TestCrane;
 
 // The crane travels along world +y (heading 90 deg) with its boom slewed to world -x; its hook
-// hangs 5 m above the ground at (-10.5, 0). A column stands square in its path at y = +3 m.
-Scenario HookBesideColumn() {
+// hangs 5 m above the ground at (-10.5, 0). A column (0.4 m along y, 2 m across, `height_m`
+// tall) stands in its path at y = +3 m. Dragged past it, the line from the hook to the tip
+// crosses the column's line at 7 to 9 m up: a 6.5 m column lets the rope over it, a 12 m one
+// catches the rope on its top.
+Scenario HookBesideColumn(double height_m = 6.5) {
   Scenario s = EmptySite();
   CraneSetup c = TestCrane("main", 0.0, 0.0, 30.0);
   c.crane.geometry.theta1_rad = M_PI / 2;
@@ -27,8 +30,8 @@ Scenario HookBesideColumn() {
   column.id = 0;
   column.kind = SteelKind::kColumn;
   column.start_m = Eigen::Vector3d(-10.5, 3.0, 0.0);
-  column.end_m = Eigen::Vector3d(-10.5, 3.0, 12.0);
-  column.depth_m = 0.4;
+  column.end_m = Eigen::Vector3d(-10.5, 3.0, height_m);
+  column.depth_m = 2.0;  // across the hook's path: a narrow one lets the hook slide off its edge
   column.width_m = 0.4;
   s.steel.push_back(column);
   // A second member far away, so the broad phase has something to reject.
@@ -76,6 +79,41 @@ TEST_P(HookIntoColumnTest, RaisesAnEventAndDoesNotPassThrough) {
   EXPECT_TRUE(hook_event);
   EXPECT_EQ(DescribeGeom(GeomTag{GeomKind::kHookBlock, 0, 0}, sim.crane_names()), "main/hook_block");
   EXPECT_EQ(DescribeGeom(GeomTag{GeomKind::kSteel, -1, 7}, sim.crane_names()), "steel/7");
+}
+
+// Rope on steel: the same drag past a 12 m column. The rope (not only the hook) must meet it:
+// a clash of the rope with the column's top, the rope draped over the top (the hook, below the
+// top, stays on its side), not passing through the member between its pieces.
+TEST(RopeOnSteelTest, RopeDraggedOverAColumnTopRaisesARopeClashWithin0p5m) {
+  const Scenario s = HookBesideColumn(12.0);
+  Simulation sim(s);
+  crane::OperatorCommand cmd;
+  cmd.travel_forward = 1.0;
+  double max_hook_y = -1e9;
+  for (int i = 0; i < 40000; ++i) {
+    sim.SetCommand(0, cmd);
+    ASSERT_TRUE(sim.Step()) << sim.stop_reason();
+    max_hook_y = std::max(max_hook_y, sim.readings(0).hook_world_m.y());
+  }
+  const double face_y = 3.0 - 0.2, hook_half_width = 0.5 * s.cranes[0].rigging.hook_block_size_m.y();
+  EXPECT_LT(max_hook_y, face_y - hook_half_width + 0.02);
+  bool rope_on_top = false;
+  for (const CollisionEvent& e : sim.events()) {
+    const bool rope = e.a.kind == GeomKind::kRopePiece || e.b.kind == GeomKind::kRopePiece;
+    const bool steel = e.a.kind == GeomKind::kSteel || e.b.kind == GeomKind::kSteel;
+    if (rope && steel) {
+      EXPECT_TRUE(e.clash);
+      rope_on_top = rope_on_top || std::abs(e.position_m.z() - 12.0) < 0.5;
+    }
+  }
+  EXPECT_TRUE(rope_on_top) << "no clash of the rope with the column's top (12 m)";
+  // Draped over the top: every rope piece's centre is on the crane's side of the column or above it.
+  const CraneRig& rig = sim.suspension().rig(0);
+  for (size_t k = 0; k < rig.beads.size(); ++k) {
+    const Eigen::Vector3d p = sim.suspension().Position_m(rig.beads[k]);
+    const bool inside = p.y() > face_y && p.y() < 3.2 && p.z() < 12.0 && std::abs(p.x() + 10.5) < 1.0;
+    EXPECT_FALSE(inside) << "rope piece " << k << " inside the column at " << p.transpose();
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(BroadPhases, HookIntoColumnTest,

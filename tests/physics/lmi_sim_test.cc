@@ -8,7 +8,9 @@
 namespace rig::physics {
 namespace {
 
+using testing::DampForStatics;
 using testing::EmptySite;
+using testing::StepFor;
 using testing::TestCrane;
 
 // One crane holding a 50 t load in the air; its chart is scaled so the hook load is `pct` %.
@@ -26,6 +28,7 @@ Scenario CraneHoldingLoad(double pct) {
   const double rope = s.cranes[0].initial_joints[crane::kHoist];
   const double gross_kg = 50000.0 + c.crane.hook_block_mass_kg + c.crane.rope_mass_kg_per_m * rope;
   s.cranes[0].crane.load_chart = {{2.0, gross_kg * 100.0 / pct}, {60.0, gross_kg * 100.0 / pct}};
+  DampForStatics(&s);
   return s;
 }
 
@@ -37,7 +40,7 @@ Moved Drive(double pct, const crane::OperatorCommand& cmd) {
   const Scenario s = CraneHoldingLoad(pct);
   Simulation sim(s);
   EXPECT_TRUE(sim.Tie(0));
-  for (int i = 0; i < 300; ++i) EXPECT_TRUE(sim.Step());  // the LMI reads the load
+  EXPECT_TRUE(StepFor(&sim, 4.0));  // the bounce after the tie dies, the LMI's 2 s window fills
   const auto before = sim.control(0).joints.position;
   for (int i = 0; i < 3000; ++i) {
     sim.SetCommand(0, cmd);
@@ -58,7 +61,7 @@ TEST(LmiSimTest, ReadsPercentOfChart) {
   const Scenario s = CraneHoldingLoad(95.0);
   Simulation sim(s);
   ASSERT_TRUE(sim.Tie(0));
-  for (int i = 0; i < 300; ++i) ASSERT_TRUE(sim.Step());
+  ASSERT_TRUE(StepFor(&sim, 4.0));
   EXPECT_NEAR(sim.readings(0).lmi.capacity_pct, 95.0, 0.1);
   EXPECT_EQ(sim.readings(0).lmi.state, crane::LmiState::kWarning);
 }

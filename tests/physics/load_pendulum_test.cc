@@ -22,7 +22,8 @@
 // across it (the load rolls: axial inertia); the two periods differ by 3.5 %.
 //
 // Tolerance 0.05 %, half the 0.1 % of the hook-only period tests (suspension_test.cc). The errors
-// measured are below 0.001 % (ODE's step and the amplitude's second order). It can fail: each
+// measured are about 0.02 % (the elastic rope's stretch under the load lengthens the pendulum by
+// a few mm; ODE's step and the amplitude's second order add under 0.001 %). It can fail: each
 // plane's period is checked to miss, by more than three times the tolerance, the model with the
 // other plane's load inertia (3.4 % along, 3.5 % across), with a point-mass load (4.0 %, 0.46 %)
 // and a simple pendulum to the load's centre of mass (2.9 %, 0.62 %).
@@ -221,7 +222,9 @@ PeriodCase Swing(Plane plane) {
   const Eigen::VectorXd angles = 0.01 / mode.shape.cwiseAbs().maxCoeff() * mode.shape;
   PoseInMode(sim, chain, angles, e);
   out.measured_s = MeasurePeriod_s(&sim, rest, e, 6, 10.0 * out.model_s);
-  EXPECT_LT(sim.max_joint_error_m(), 1e-4) << "the pose broke a joint";
+  // The pose puts each elastic rope link at its plumb stretch; the swing changes the tensions by
+  // a fraction of a per cent, the links' lengths by about 0.1 mm from what their law gives.
+  EXPECT_LT(sim.max_joint_error_m(), 5e-4) << "the pose broke a joint";
   return out;
 }
 

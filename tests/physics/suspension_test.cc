@@ -12,6 +12,8 @@
 namespace rig::physics {
 namespace {
 
+using testing::DampForStatics;
+using testing::StepFor;
 using testing::EmptySite;
 using testing::LuffForRadius;
 using testing::TestCrane;
@@ -156,10 +158,12 @@ Scenario HangingLoad(double a_m, double b_m, bool two_cranes) {
 TEST(LoadShareTest, TwoVerticalRopesMatchLeverArmsWithin0p1Percent) {
   for (auto [a, b] : {std::pair{5.0, 5.0}, std::pair{3.0, 7.0}, std::pair{8.0, 2.5}}) {
     Scenario s = HangingLoad(a, b, true);
+    DampForStatics(&s);
     Simulation sim(s);
     ASSERT_TRUE(sim.Tie(0));
     ASSERT_TRUE(sim.Tie(1));
-    for (int i = 0; i < 500; ++i) ASSERT_TRUE(sim.Step()) << sim.stop_reason();
+    std::string why;
+    ASSERT_TRUE(StepFor(&sim, 5.0, &why)) << why;
     const double fa = sim.suspension().SlingForceOnLoad_n(0, 0).z();
     const double fb = sim.suspension().SlingForceOnLoad_n(1, 0).z();
     const double w = s.load.mass_kg * s.sim.gravity_m_s2;
@@ -180,9 +184,11 @@ TEST(StaticTensionTest, CraneCarryingLoadReadsEverythingBelowTheTip) {
   s.cranes[0].crane.geometry.x0_m = 15.0;
   s.cranes[0].initial_joints = {0.0, NAN, NAN, NAN};
   ResolveInitialJoints(&s);
+  DampForStatics(&s);
   Simulation sim(s);
   ASSERT_TRUE(sim.Tie(0));
-  for (int i = 0; i < 500; ++i) ASSERT_TRUE(sim.Step()) << sim.stop_reason();
+  std::string why;
+  ASSERT_TRUE(StepFor(&sim, 5.0, &why)) << why;
   const double rope = sim.control(0).joints.position[crane::kHoist];
   const double expected = (s.load.mass_kg + s.cranes[0].crane.hook_block_mass_kg +
                            s.cranes[0].crane.rope_mass_kg_per_m * rope) *

@@ -20,7 +20,8 @@
 // 1 m saddles, which the 20 m vessel's tail end passes over). Each reading is taken once the
 // vessel and both cranes have been still for 2 s. The ropes get viscous air damping (scenario
 // sim.rope_damping_n_s_m), which settles the hook and spreader swing in tens of seconds instead
-// of minutes and exerts no force at rest. The steel frame is left out: none of it is near the
+// of minutes and exerts no force at rest, and the elastic ropes and slings strong material
+// damping (testing::DampForStatics), which settles their bounce; neither moves an equilibrium. The steel frame is left out: none of it is near the
 // lift, and colliding against its members every step only costs run time.
 //
 // Tolerance 0.5 % of each crane's share. The worst errors measured are 0.11 %, on the tail's
@@ -45,6 +46,7 @@
 #include "config/rig_config.h"
 #include "fidelity_helpers.h"
 #include "physics/simulation.h"
+#include "test_scenarios.h"
 
 namespace rig::physics {
 namespace {
@@ -232,6 +234,7 @@ Scenario ShippedLift() {
   Scenario s = config::LoadScenario(kScenario);
   s.steel.clear();
   s.sim.rope_damping_n_s_m = kRopeDamping_n_s_m;
+  testing::DampForStatics(&s);
   return s;
 }
 

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "physics/scenario.h"
 #include "physics/simulation.h"
@@ -50,6 +51,29 @@ inline Scenario EmptySite() {
   s.foundation.center_m = Eigen::Vector3d(300.0, 300.0, 0.5);
   s.foundation.size_m = Eigen::Vector3d(2.0, 2.0, 1.0);
   return s;
+}
+
+// Statics tests: the elastic rope and slings of every crane damped hard (a damping ratio near 1
+// on the hook's bounce instead of about 2 %), so that the bounce after a tie dies within a few
+// seconds of simulation. Damping changes no static equilibrium; the dynamics tests keep the
+// shipped damping.
+inline void DampForStatics(Scenario* s) {
+  for (CraneSetup& c : s->cranes) {
+    c.rope.damping_s = 0.1;
+    c.rigging.sling_damping_s = 0.05;
+  }
+}
+
+// Steps `sim` for `seconds` of simulation; false (with the stop reason in *why) if it stopped.
+inline bool StepFor(Simulation* sim, double seconds, std::string* why = nullptr) {
+  const auto steps = static_cast<int64_t>(std::llround(seconds / sim->dt_s()));
+  for (int64_t i = 0; i < steps; ++i) {
+    if (!sim->Step()) {
+      if (why != nullptr) *why = sim->stop_reason();
+      return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace rig::physics::testing

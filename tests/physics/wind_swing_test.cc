@@ -1,8 +1,8 @@
 // A load hanging free from one crane in a steady wind: the static swing of its hoist line from
 // vertical against the closed form.
 //
-// Reference. The wind pushes on the load only (the rope, hook and slings have no drag in the
-// model), with the cross-flow drag of a cylinder: F = 0.5 rho Cd L D v_n^2, v_n the wind's
+// Reference. The wind pushes on the load only (the hoist line's and hook block's own drag,
+// RopeParams::drag_coefficient, is set to 0 here so that the closed form stays the load's), with the cross-flow drag of a cylinder: F = 0.5 rho Cd L D v_n^2, v_n the wind's
 // component normal to the load's axis, acting normal to the axis (the independence principle; the
 // axial component does nothing). Held still, each straight piece of the hanging chain leans by
 // atan(F / weight below it):
@@ -46,8 +46,8 @@ constexpr double kTolerance = 2e-3;  // on measured angle / reference angle
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kSettle_s = 60.0;
 constexpr double kAverage_s = 10.0;
-// Set when Suspension::ApplyWind applies the drag at the load's centre of area (see the last test).
-constexpr bool kWindActsAtCentreOfArea = false;
+// Suspension applies the load's drag at its centre of area (see the last test).
+constexpr bool kWindActsAtCentreOfArea = true;
 
 // An 8 t, 12 m x 3 m cylinder hanging on one sling from a lug on top of its shell, above its
 // centre of mass, its axis along world x, 6.5 m above the ground; the crane's tip about 27 m of
@@ -65,6 +65,7 @@ Scenario HangingInWind(double speed_m_s, double direction_rad) {
   s.wind.direction_rad = direction_rad;
   CraneSetup c = TestCrane("main", 15.0, 0.0);
   c.rigging.lugs = {"top"};
+  c.rope.drag_coefficient = 0.0;
   s.cranes.push_back(c);
   ResolveInitialJoints(&s);
   return s;
