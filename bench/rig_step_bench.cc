@@ -37,6 +37,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "config/rig_config.h"
@@ -63,13 +64,15 @@ std::string& SourceDir() {
 }
 
 // The tailing-lift scenario with the steel of frame_<elements>.yaml, or with no steel at all for
-// elements = 0 (the reference case: the rig alone). Built once per scene and never moved
-// (std::map nodes are stable): a Simulation keeps a reference to its Scenario.
-const Scenario& ScenarioFor(int elements) {
-  static std::map<int, Scenario> scenarios;
-  auto it = scenarios.find(elements);
+// elements = 0 (the reference case: the rig alone), with the elastic rope (the default) or the
+// earlier rigid one (sim.rope_model: rigid). Built once per case and never moved (std::map nodes
+// are stable): a Simulation keeps a reference to its Scenario.
+const Scenario& ScenarioFor(int elements, bool elastic = true) {
+  static std::map<std::pair<int, bool>, Scenario> scenarios;
+  auto it = scenarios.find({elements, elastic});
   if (it == scenarios.end()) {
     Scenario s = config::LoadScenario(SourceDir() + "/configs/tailing_lift.yaml");
+    s.sim.elastic_rope = elastic;
     std::string scene = "(no steel)";
     if (elements > 0) {
       scene = SourceDir() + "/configs/scenes/frame_" + std::to_string(elements) + ".yaml";
@@ -82,7 +85,7 @@ const Scenario& ScenarioFor(int elements) {
       throw std::runtime_error(scene + ": generated " + std::to_string(s.steel.size()) +
                                " elements, expected " + std::to_string(elements));
     }
-    it = scenarios.emplace(elements, std::move(s)).first;
+    it = scenarios.emplace(std::make_pair(elements, elastic), std::move(s)).first;
   }
   return it->second;
 }
@@ -108,8 +111,8 @@ int SteelEvents(const Simulation& sim, size_t from) {
   return n;
 }
 
-void BM_RigStep(benchmark::State& state, int elements, BroadPhase kind) {
-  const Scenario& scenario = ScenarioFor(elements);
+void BM_RigStep(benchmark::State& state, int elements, BroadPhase kind, bool elastic) {
+  const Scenario& scenario = ScenarioFor(elements, elastic);
   const Plan& plan = TailingPlan();
   Simulation sim(scenario, kind);
   PlanRunner runner(plan, sim);
@@ -156,17 +159,20 @@ void BM_RigStep(benchmark::State& state, int elements, BroadPhase kind) {
 }
 
 void RegisterAll() {
-  auto add = [](int elements, BroadPhase kind) {
-    const std::string name = "RigStep/" + std::to_string(elements) + "/" + BroadPhaseName(kind);
-    benchmark::RegisterBenchmark(name.c_str(), BM_RigStep, elements, kind)
+  auto add = [](int elements, BroadPhase kind, bool elastic) {
+    const std::string name = "RigStep/" + std::to_string(elements) + "/" + BroadPhaseName(kind) +
+                             (elastic ? "/elastic" : "/rigid");
+    benchmark::RegisterBenchmark(name.c_str(), BM_RigStep, elements, kind, elastic)
         ->Iterations(1)
         ->Unit(benchmark::kMillisecond);
   };
-  for (int elements : kSceneSizes) add(elements, BroadPhase::kOwnQuadTree);
-  for (BroadPhase kind : kBroadPhases) {
-    if (kind != BroadPhase::kOwnQuadTree) add(kBroadPhaseScene, kind);
+  for (bool elastic : {true, false}) {
+    for (int elements : kSceneSizes) add(elements, BroadPhase::kOwnQuadTree, elastic);
+    add(kNoSteel, BroadPhase::kOwnQuadTree, elastic);
   }
-  add(kNoSteel, BroadPhase::kOwnQuadTree);
+  for (BroadPhase kind : kBroadPhases) {
+    if (kind != BroadPhase::kOwnQuadTree) add(kBroadPhaseScene, kind, true);
+  }
 }
 
 }  // namespace

@@ -62,6 +62,8 @@ crane_msgs::lcmt_world_state MakeWorldState(const physics::Simulation& sim, doub
     c.lmi_blocked_mask = static_cast<int32_t>(r.lmi.blocked_mask);
     c.tandem_ok = r.lmi.tandem_ok;
     c.rigging_attached = static_cast<int8_t>(r.tied_slings);
+    const int slings = static_cast<int>(scenario.cranes[i].rigging.lugs.size());
+    for (int s = 0; s < 2; ++s) c.sling_tension_n[s] = s < slings ? sim.suspension().SlingTension_n(i, s) : 0.0;
     const CraneLinkStatus link = i < static_cast<int>(links.size()) ? links[i] : CraneLinkStatus{};
     c.control_state = link.control_state;
     c.interlock_mask = link.interlock_mask;

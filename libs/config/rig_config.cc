@@ -302,7 +302,9 @@ physics::Scenario LoadScenario(const std::string& path) {
   s.source_file = path;
   m.String("name", &s.name);
   s.scene_file = ReadScenePath(&m, path);
-  if (m.Has("sim")) ReadSim(m.Map("sim"), &s.sim);
+  const bool has_sim = m.Has("sim");
+  MapReader sim_map = has_sim ? m.Map("sim") : m;
+  if (has_sim) ReadSim(sim_map, &s.sim);
   if (m.Has("wind")) ReadWind(m.Map("wind"), &s.wind);
   if (m.Has("safety")) ReadSafety(m.Map("safety"), &s.safety);
   ReadLoad(m.Map("load"), &s.load);
@@ -318,6 +320,7 @@ physics::Scenario LoadScenario(const std::string& path) {
     ReadCrane(c, s.load, &s.cranes.back());
   }
   CheckCraneNames(cranes, s.cranes);
+  CheckStepResolvesRope(sim_map, has_sim ? "dt_s" : "sim", s);
   m.Finish();
   root.Finish();
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <utility>
 
@@ -159,6 +160,28 @@ void CheckInitialJoints(MapReader crane_map, const physics::CraneSetup& setup) {
     where.Fail(key, InitialSource(&where, key, k, InitialKeyValue(k.axis, q)) + " outside the axis limits [" +
                         FormatNumber(lo) + ", " + FormatNumber(hi) + "] " + k.unit + " of crane '" + setup.crane.name +
                         "' (axes." + crane::AxisName(k.axis) + "); initial joints must lie within the axis limits");
+  }
+}
+
+void CheckStepResolvesRope(const MapReader& where, const std::string& key, const physics::Scenario& scenario) {
+  if (!scenario.sim.elastic_rope) return;
+  for (const physics::CraneSetup& c : scenario.cranes) {
+    const double shortest_m = std::max(c.crane.axes[crane::kHoist].min, 0.1);
+    const double k_n_m = c.rope.falls * c.rope.wire_ea_n / shortest_m;
+    const double hook_kg = std::max(c.crane.hook_block_mass_kg, 1.0);
+    const double period_s = 2.0 * M_PI / std::sqrt(k_n_m / hook_kg);
+    const double longest_s = period_s / kStepsPerHookBounce;
+    if (scenario.sim.dt_s > longest_s * (1.0 + 1e-9)) {
+      char text[400];
+      std::snprintf(text, sizeof text,
+                    "step %s ms is too long for crane '%s': its hook block (%s) on the shortest line its hoist "
+                    "allows (%s of %d falls, EA %.3g N) bounces with a period of %.3g ms; the step must be at most "
+                    "1/%d of it, %.3g ms (or shorten the hoist's range, or use sim.rope_model: rigid)",
+                    FormatNumber(scenario.sim.dt_s * 1e3).c_str(), c.crane.name.c_str(), Tonnes(hook_kg).c_str(),
+                    Metres(shortest_m).c_str(), c.rope.falls, c.rope.wire_ea_n, period_s * 1e3, kStepsPerHookBounce,
+                    longest_s * 1e3);
+      where.Fail(key, text);
+    }
   }
 }
 

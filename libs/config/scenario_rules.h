@@ -41,6 +41,16 @@ void CheckCentreOfMass(const MapReader& load, const physics::LoadParams& params)
 // given in the file, and after it for the resolved ones.
 void CheckInitialJoints(MapReader crane_map, const physics::CraneSetup& setup);
 
+// Steps per period of the fastest hook bounce a scenario may have (see CheckStepResolvesRope).
+constexpr int kStepsPerHookBounce = 20;
+
+// The step (sim.dt_s, read from `where` under `key`) must resolve every crane's stiffest hook
+// bounce with the elastic rope: the hook block alone on the shortest line its hoist allows,
+// k = falls EA / L_min, omega = sqrt(k / m_hook), at least kStepsPerHookBounce steps per period.
+// (ODE's spring-damper rows are implicit and stay stable at any step; a longer step damps the
+// bounce away and with it the snatch loads the LMI must read.)
+void CheckStepResolvesRope(const MapReader& where, const std::string& key, const physics::Scenario& scenario);
+
 // steel_frame: at most physics::kMaxSteelFrameMembers members (checked before anything is
 // generated), and element_count no more than the grid holds.
 void CheckSceneSize(const MapReader& frame, const physics::SteelFrameParams& params);

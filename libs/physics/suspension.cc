@@ -313,7 +313,9 @@ bool Suspension::Tie(int crane, double max_distance_m) {
   for (size_t s = 0; s < rig.slings.size(); ++s) {
     const double d = (LugWorld_m(rig.lug_index[s]) - SlingTopWorld_m(crane, static_cast<int>(s))).norm();
     if (std::abs(d - rigged) > max_distance_m) return false;
-    lengths.push_back(d);
+    // An elastic sling keeps its own length: tied with the hook low it hangs slack until the
+    // hoist takes it up. A rigid one can only be made at the distance it spans.
+    lengths.push_back(elastic_ ? std::max(d, rigged) : d);
   }
   for (size_t s = 0; s < rig.slings.size(); ++s) {
     if (!rig.slings[s].joint) MakeSling(crane, static_cast<int>(s), lengths[s]);

@@ -1,5 +1,5 @@
 // The suspension model (paper 5.2 and 6): per crane a kinematic boom-tip body, the hoist rope
-// as a chain of rigid beads joined by distance joints, the hook block, an optional spreader bar
+// as a chain of beads joined by elastic, tension-only links, the hook block, an optional spreader bar
 // and slings to the lugs of one shared rigid load. Owns the ODE world, its bodies, joints and
 // collision spaces. No LCM, no crane control: Simulation drives it.
 //

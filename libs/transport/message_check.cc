@@ -81,6 +81,8 @@ bool Check(const crane_msgs::lcmt_crane_state& m, FieldCheck* c) {
          c->Boolean("lmi_rated", m.lmi_rated) && c->InRange("lmi_state", m.lmi_state, 0, 2) &&
          c->Boolean("tandem_ok", m.tandem_ok) &&
          c->InRange("rigging_attached", m.rigging_attached, 0, 16) &&
+         c->AtLeast("sling_tension_n", m.sling_tension_n[0], 0.0) &&
+         c->AtLeast("sling_tension_n", m.sling_tension_n[1], 0.0) &&
          c->InRange("control_state", m.control_state, 0, 5) &&
          c->InRange("interlock_mask", m.interlock_mask, 0, 15) &&
          c->MaxChars("owner_station", m.owner_station, kMaxNameChars) &&

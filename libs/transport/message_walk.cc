@@ -66,7 +66,7 @@ bool Walk(const crane_msgs::lcmt_crane_state*, WireWalk* w) {
          w->Fixed("rated_capacity_n", 8) && w->Fixed("capacity_pct", 8) &&
          w->Fixed("dynamic_capacity_pct", 8) && w->Fixed("lmi_rated", 1) &&
          w->Fixed("lmi_state", 1) && w->Fixed("lmi_blocked_mask", 4) &&
-         w->Fixed("tandem_ok", 1) && w->Fixed("rigging_attached", 1) &&
+         w->Fixed("tandem_ok", 1) && w->Fixed("rigging_attached", 1) && w->Fixed("sling_tension_n", 2 * 8) &&
          w->Fixed("control_state", 1) && w->Fixed("interlock_mask", 1) &&
          w->String("owner_station", kMaxNameChars) && w->String("e_stop_station", kMaxStationListChars);
 }

@@ -67,6 +67,26 @@ TEST(ConfigRulesTest, DuplicateKeyInASceneIsRefused) {
 
 // --- Load charts ---------------------------------------------------------------------------------
 
+// --- The step against the elastic rope ----------------------------------------------------------
+
+TEST(ConfigRulesTest, StepTooLongForTheHookBounceIsRefusedWithTheFigures) {
+  // The main crane's 5 t hook on 2 m of 10 falls of EA 5e7 N: k = 2.5e8 N/m, period 28.1 ms.
+  for (const char* dt : {"0.005", "0.02"}) {
+    const std::string text = Replace(ShippedScenario(), "    dt_s: 0.001\n", std::string("    dt_s: ") + dt + "\n");
+    EXPECT_THAT(ScenarioError(text),
+                HasSubstr(At(kScenarioFile, LineOf(text, "    dt_s:"), "scenario.sim.dt_s",
+                             "step " + std::to_string(static_cast<int>(std::stod(dt) * 1000)) +
+                                 " ms is too long for crane 'main': its hook block (5 t) on the shortest line its "
+                                 "hoist allows (2 m of 10 falls, EA 5e+07 N) bounces with a period of 28.1")));
+    EXPECT_THAT(ScenarioError(text), HasSubstr("the step must be at most 1/20 of it, 1.4"));
+  }
+  // 1 ms resolves both cranes' (the tail's 3 t hook allows up to 1.09 ms). The rigid rope has no
+  // such bounce.
+  EXPECT_EQ(ScenarioError(ShippedScenario()), "no error");
+  EXPECT_EQ(ScenarioError(Replace(ShippedScenario(), "    dt_s: 0.001\n", "    dt_s: 0.005\n    rope_model: rigid\n")),
+            "no error");
+}
+
 TEST(ConfigRulesTest, LoadChartCapacityRisingWithRadiusIsRefused) {
   const std::string text = Replace(ShippedScenario(), "[10, 350], [12, 300]", "[10, 350], [12, 360]");
   EXPECT_THAT(ScenarioError(text),

@@ -10,7 +10,7 @@ Reference for a motion: a stick held at full deflection for D seconds drives an 
 ramps at `a` toward `v` (AxisController): it accelerates for min(D, v/a), cruises, and after the
 release decelerates at `a` to rest. The distance of that trapezoid (or triangle) is what the
 joint must travel, within 10 %; D is taken from the commands physics received (first to last
-message with the stick over, plus one 20 ms period), and D must match the key's held time
+message with the stick over by the consoles' send times, plus one 20 ms period), and D must match the key's held time
 within 0.15 s (the key reaches the console's 30 Hz poll and its 50 Hz commands with jitter).
 """
 import json
@@ -92,14 +92,21 @@ def main():
 
     for name, station, crane, stick, axis, joint, sign, value in MOTIONS:
         down, up = phases[name]
-        held = [ts for ts, c in commands
+        # The console's own send time (utime, wall clock, signed with the message), not the
+        # logger's receive time: a logger that the display's load delays must not shorten a hold.
+        held = [c["utime"] for ts, c in commands
                 if c["station_id"] == station and c["crane_index"] == crane and c["dead_man"]
-                and abs(c[stick] - value) < 1e-3 and down - 200000 < ts < up + 500000]
+                and abs(c[stick] - value) < 1e-3 and down - 200000 < c["utime"] < up + 1500000]
         if not held:
             check(False, f"{name}: no command from {station} with {stick} = {value:+.0f}")
             continue
         d_cmd = (held[-1] - held[0]) * 1e-6 + COMMAND_PERIOD_S
         d_key = (up - down) * 1e-6
+        # A loaded display server hands the key to the window late (0.6 s seen with two software
+        # renderers on two cores): the command then starts and ends that much later.
+        latency = (held[0] - down) * 1e-6
+        check(-0.2 < latency < 1.0, f"{name}: the first command {latency * 1e3:.0f} ms after the key went down "
+              "(under 1 s)")
         check(abs(d_cmd - d_key) < 0.15,
               f"{name}: command held {d_cmd:.3f} s for a key held {d_key:.3f} s (within 0.15 s)")
         v_max, accel = limits(summary, crane, axis)

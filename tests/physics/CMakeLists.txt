@@ -15,3 +15,6 @@ rig_add_test(load_pendulum_test SOURCES load_pendulum_test.cc LIBS rig_physics L
 rig_add_test(lmi_overload_test SOURCES lmi_overload_test.cc LIBS rig_config LABELS fidelity)
 rig_add_test(lmi_config_test SOURCES lmi_config_test.cc LIBS rig_config GTest::gmock LABELS fidelity)
 target_compile_definitions(lmi_config_test PRIVATE RIG_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/lmi_config_test_work")
+# The elastic line: static stretch against its drawing, a snatch independent of dt, the
+# vibration case of the tail crane's controllers, a free swing's decay under air drag.
+rig_add_test(elastic_rope_test SOURCES elastic_rope_test.cc LIBS rig_config LABELS fidelity)

@@ -43,6 +43,10 @@ TEST(WorldMessagesTest, WorldStateCarriesTheReadingsAndPassesSafeDecode) {
     EXPECT_DOUBLE_EQ(c.rope_length_m, sim.control(i).joints.position[crane::kHoist]);
     EXPECT_DOUBLE_EQ(c.boom_tip_world_m[2], r.boom.tip_world_m.z());
     EXPECT_EQ(c.rigging_attached, r.tied_slings);
+    for (int k = 0; k < 2; ++k) {
+      const bool has = k < static_cast<int>(s.cranes[i].rigging.lugs.size());
+      EXPECT_EQ(c.sling_tension_n[k], has ? sim.suspension().SlingTension_n(i, k) : 0.0);
+    }
   }
   EXPECT_EQ(ws.cranes[0].owner_station, "station-a");
   EXPECT_EQ(ws.cranes[1].control_state, 2);

@@ -118,6 +118,8 @@ void Fill(lcmt_crane_state* m, Values* v, const std::string& name, int index) {
   m->lmi_blocked_mask = v->Int(0, 255);
   m->tandem_ok = static_cast<int8_t>(v->Int(0, 1));
   m->rigging_attached = static_cast<int8_t>(v->Int(0, 4));
+  m->sling_tension_n[0] = 6.2e5;
+  m->sling_tension_n[1] = 5.9e5;
   m->control_state = static_cast<int8_t>(v->Int(0, 5));
   m->interlock_mask = static_cast<int8_t>(v->Int(0, 15));
   // As long as the name (the largest message has both at kMaxNameChars), at least "station-b".
