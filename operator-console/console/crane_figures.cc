@@ -112,6 +112,7 @@ CraneFigures FiguresOf(const crane_msgs::lcmt_crane_state& c) {
   f.travel_m = c.travel_m;
   f.slew_deg = c.slew_rad * kDegPerRad;
   f.rigging_attached = c.rigging_attached;
+  for (int s = 0; s < 2; ++s) f.sling_tension_t[s] = c.sling_tension_n[s] / kStandardGravity_m_s2 / 1000.0;
   f.control_state = c.control_state;
   f.interlock_mask = c.interlock_mask;
   f.owner_station = c.owner_station;

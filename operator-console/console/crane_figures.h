@@ -51,6 +51,7 @@ struct CraneFigures {
   double travel_m = 0.0;
   double slew_deg = 0.0;
   int rigging_attached = 0;
+  double sling_tension_t[2] = {0.0, 0.0};  // each tied sling's pull / g, tonnes (0: slack)
   int control_state = 4;
   int interlock_mask = 0;
   std::string owner_station;

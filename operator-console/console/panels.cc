@@ -104,6 +104,27 @@ void CraneTable(const char* id, const CraneFigures& f, bool full) {
     Row("Travel", "%.2f m", f.travel_m);
     Row("Slew", "%.2f deg", f.slew_deg);
     Row("Slings tied", "%.0f", f.rigging_attached);
+    if (f.rigging_attached > 0) {
+      // A sling below 0.05 t carries nothing: slack (the elastic sling hangs, it cannot push).
+      char text[64];
+      auto sling = [](double t, char* out, size_t n) {
+        if (t < 0.05) {
+          std::snprintf(out, n, "slack");
+        } else {
+          std::snprintf(out, n, "%.1f t", t);
+        }
+      };
+      char a[24], b[24];
+      sling(f.sling_tension_t[0], a, sizeof a);
+      sling(f.sling_tension_t[1], b, sizeof b);
+      if (f.rigging_attached > 1) {
+        std::snprintf(text, sizeof text, "%s / %s", a, b);
+      } else {
+        std::snprintf(text, sizeof text, "%s", a);
+      }
+      const bool any_slack = f.sling_tension_t[0] < 0.05 || (f.rigging_attached > 1 && f.sling_tension_t[1] < 0.05);
+      TextRow("Sling pull", text, any_slack ? kAmber : kWhite);
+    }
   }
   TextRow("Tandem check", f.tandem_ok ? "ok" : "EXCEEDED", f.tandem_ok ? kGreen : kRed);
   TextRow("Blocked", f.blocked.empty() ? "none" : f.blocked, f.blocked.empty() ? kGreen : kRed);
