@@ -71,15 +71,17 @@ crane_msgs::lcmt_world_state MakeWorldState(const physics::Simulation& sim, doub
     c.e_stop_station = link.e_stop_station;
     m.cranes.push_back(c);
   }
-  for (const physics::BodyInfo& b : sim.suspension().bodies()) {
+  const std::vector<physics::BodyInfo>& bodies = sim.suspension().bodies();
+  for (size_t i = 0; i < bodies.size(); ++i) {
     crane_msgs::lcmt_body_pose p;
     p.id = static_cast<int16_t>(m.bodies.size());
-    p.kind = static_cast<int8_t>(b.kind);
-    p.crane_index = b.crane_index;
-    const dReal* pos = dBodyGetPosition(b.body);
-    const dReal* quat = dBodyGetQuaternion(b.body);
-    for (int k = 0; k < 3; ++k) p.position_m[k] = static_cast<float>(pos[k]);
-    for (int k = 0; k < 4; ++k) p.quaternion_wxyz[k] = static_cast<float>(quat[k]);
+    p.kind = static_cast<int8_t>(bodies[i].kind);
+    p.crane_index = bodies[i].crane_index;
+    Eigen::Vector3d position_m;
+    Eigen::Vector4d quaternion_wxyz;
+    sim.suspension().BodyPose(i, &position_m, &quaternion_wxyz);
+    for (int k = 0; k < 3; ++k) p.position_m[k] = static_cast<float>(position_m[k]);
+    for (int k = 0; k < 4; ++k) p.quaternion_wxyz[k] = static_cast<float>(quaternion_wxyz[k]);
     m.bodies.push_back(p);
   }
   m.num_bodies = static_cast<int16_t>(m.bodies.size());

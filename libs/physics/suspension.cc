@@ -691,4 +691,12 @@ void Suspension::RestoreBodies(const std::vector<BodyState>& states) {
   contacts_.ClearTouching();
 }
 
+void Suspension::BodyPose(size_t i, Eigen::Vector3d* position_m, Eigen::Vector4d* quaternion_wxyz) const {
+  const dBodyID body = bodies_[i].body;
+  const dReal* p = dBodyGetPosition(body);
+  const dReal* q = dBodyGetQuaternion(body);
+  *position_m = Eigen::Vector3d(p[0], p[1], p[2]);
+  *quaternion_wxyz = Eigen::Vector4d(q[0], q[1], q[2], q[3]);
+}
+
 }  // namespace rig::physics

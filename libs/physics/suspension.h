@@ -120,6 +120,9 @@ class Suspension {
   const CraneRig& rig(int crane) const { return rigs_[crane]; }
   int crane_count() const { return static_cast<int>(rigs_.size()); }
   const std::vector<BodyInfo>& bodies() const { return bodies_; }
+  // Pose of bodies()[i] for those outside the engine: position (m, world) and orientation as a
+  // unit quaternion (w, x, y, z).
+  void BodyPose(size_t i, Eigen::Vector3d* position_m, Eigen::Vector4d* quaternion_wxyz) const;
   ContactTracker& contacts() { return contacts_; }
   const ContactTracker& contacts() const { return contacts_; }
   double load_tilt_rad() const;  // load axis above the horizontal
