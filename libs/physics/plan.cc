@@ -11,6 +11,7 @@ constexpr double kArrivedTolerance[crane::kAxisCount] = {2e-3, 2e-4, 2e-4, 2e-3}
 constexpr double kPlumbGain_1_s = 0.4;      // travel speed per metre of hoist-line offset
 constexpr double kPlumbReturnGain_1_s = 0.05;  // travel speed per metre from the travel mark
 constexpr double kClearanceGain_1_s = 0.5;  // hoist speed per metre of clearance error
+constexpr double kSlackPull_n = 2000.0;       // slings pulling less than this are slack
 // Final approach of a goto: axis speed per unit of remaining error. A console sees the crane
 // through 60 Hz world states and the network, up to a few tenths of a second of sim time late
 // when the rig runs faster than real time; 0.5 1/s keeps that delayed loop well damped (2 1/s
@@ -176,6 +177,9 @@ void PlanRunner::Drive(PlanWorld* sim, double dt) {
         case AxisBehaviour::kClearance: {
           const double error = sim->load_clearance_m() - b.value;  // + = too high: pay out
           want[a] = std::clamp(kClearanceGain_1_s * error / vmax, -b.max_rate, b.max_rate);
+          // Paying out slack slings lowers nothing (the load hangs from the other crane): a
+          // trainee stops instead of running the hook down to the ground.
+          if (error > 0.0 && sim->sling_pull_n(c) < kSlackPull_n) want[a] = 0.0;
           break;
         }
       }

@@ -22,6 +22,12 @@ double SimulationPlanWorld::load_tilt_rad() const { return sim_->load_tilt_rad()
 double SimulationPlanWorld::load_clearance_m() const { return sim_->load_clearance_m(); }
 double SimulationPlanWorld::load_speed_m_s() const { return sim_->load_speed_m_s(); }
 double SimulationPlanWorld::load_supported_fraction() const { return sim_->load_supported_fraction(); }
+double SimulationPlanWorld::sling_pull_n(int crane) const {
+  double sum = 0.0;
+  const int slings = static_cast<int>(sim_->scenario().cranes[crane].rigging.lugs.size());
+  for (int s = 0; s < slings; ++s) sum += sim_->suspension().SlingTension_n(crane, s);
+  return sum;
+}
 void SimulationPlanWorld::SetCommand(int crane, const crane::OperatorCommand& command) {
   sim_->SetCommand(crane, command);
 }

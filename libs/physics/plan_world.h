@@ -29,6 +29,7 @@ class PlanWorld {
   virtual double load_clearance_m() const = 0;
   virtual double load_speed_m_s() const = 0;
   virtual double load_supported_fraction() const = 0;       // weight on supports, 0..1
+  virtual double sling_pull_n(int crane) const = 0;         // sum of the crane's sling tensions
 
   // Controls. A world may accept them only for the cranes it drives (an operator console drives
   // one); Tie returns false if the slings do not reach.
@@ -57,6 +58,7 @@ class SimulationPlanWorld : public PlanWorld {
   double load_clearance_m() const override;
   double load_speed_m_s() const override;
   double load_supported_fraction() const override;
+  double sling_pull_n(int crane) const override;
   void SetCommand(int crane, const crane::OperatorCommand& command) override;
   bool Tie(int crane) override;
   bool Release(int crane) override;

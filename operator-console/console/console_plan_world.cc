@@ -72,6 +72,10 @@ double ConsolePlanWorld::load_tilt_rad() const { return world_.load_tilt_rad; }
 double ConsolePlanWorld::load_clearance_m() const { return world_.load_clearance_m; }
 double ConsolePlanWorld::load_speed_m_s() const { return world_.load_speed_m_s; }
 double ConsolePlanWorld::load_supported_fraction() const { return world_.load_supported_fraction; }
+double ConsolePlanWorld::sling_pull_n(int crane) const {
+  const crane_msgs::lcmt_crane_state* c = Crane(crane);
+  return c != nullptr ? c->sling_tension_n[0] + c->sling_tension_n[1] : 0.0;
+}
 
 void ConsolePlanWorld::SetCommand(int crane, const crane::OperatorCommand& command) {
   if (crane == own_crane_) own_command_ = command;

@@ -49,6 +49,7 @@ class ConsolePlanWorld : public physics::PlanWorld {
   double load_clearance_m() const override;
   double load_speed_m_s() const override;
   double load_supported_fraction() const override;
+  double sling_pull_n(int crane) const override;
   void SetCommand(int crane, const crane::OperatorCommand& command) override;
   bool Tie(int crane) override;
   bool Release(int crane) override;  // a request: physics decides (true)

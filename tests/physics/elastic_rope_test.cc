@@ -22,6 +22,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <string>
 #include <vector>
@@ -180,7 +182,7 @@ TEST(SnatchTest, PeakHookLoadAgreesWithin5PercentBetween1msAnd0p5ms) {
 //    tip as the LMI reads it, must settle. Amplitude (half the range over 20 s) after 150 s below
 //    2 % of its mean, and no larger than 20 s after the stop (it decays). With rigid links the
 //    tail's followers pumped a 3-6 Hz mode to +/-19 % over the same time.
-TEST(VibrationCaseTest, TailHookLoadAmplitudeAfter150sBelow2PercentAndDecaying) {
+Scenario VibrationScenario() {
   Scenario s = config::LoadScenario(std::string(RIG_SOURCE_DIR) + "/configs/tailing_lift.yaml");
   s.steel.clear();  // none of it near the lift; only run time
   s.load.mass_kg = 156000.0;
@@ -192,7 +194,15 @@ TEST(VibrationCaseTest, TailHookLoadAmplitudeAfter150sBelow2PercentAndDecaying) 
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (int a : {crane::kSlew, crane::kLuff, crane::kHoist}) s.cranes[tail].initial_joints[a] = nan;
   ResolveInitialJoints(&s);
-  const Plan plan = config::LoadPlan(std::string(RIG_SOURCE_DIR) + "/tests/physics/data/vibration_plan.yaml", s);
+  return s;
+}
+
+const char kVibrationPlan[] = RIG_SOURCE_DIR "/tests/physics/data/vibration_plan.yaml";
+
+TEST(VibrationCaseTest, TailHookLoadAmplitudeAfter150sBelow2PercentAndDecaying) {
+  const Scenario s = VibrationScenario();
+  const int tail = 1;
+  const Plan plan = config::LoadPlan(kVibrationPlan, s);
   Simulation sim(s);
   PlanRunner runner(plan, sim);
   double stopped_s = -1.0;
@@ -222,6 +232,50 @@ TEST(VibrationCaseTest, TailHookLoadAmplitudeAfter150sBelow2PercentAndDecaying) 
   std::printf("vibration case: tail hook load %.1f kN, amplitude %.2f kN (%.3f %%) 20-40 s after the stop, %.2f kN "
               "(%.3f %%) 130-150 s after\n",
               late.Mean() / 1e3, early.Amplitude() / 1e3, early_pct, late.Amplitude() / 1e3, late_pct);
+}
+
+// The same vessel with the main crane stopped at 80 deg swings on to hang from the main crane alone,
+// 1.3 m clear, its tail sling slack: the tail's keep_clearance must then stop paying out (it
+// lowers nothing) instead of running the hook down (21 m of rope in 150 s before it did). It may
+// follow the vessel down while its slings still pull (about 2 m in the first 50 s).
+TEST(VibrationCaseTest, SlackTailStopsPayingOutWithin0p2mOverTheLast100s) {
+  const Scenario s = VibrationScenario();
+  const int tail = 1;
+  std::string text;
+  {
+    std::ifstream in(kVibrationPlan);
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const std::string from = "{when: tilt_above_deg, value: 60.0", to = "{when: tilt_above_deg, value: 80.0";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), to);
+  const std::string path = ::testing::TempDir() + "/vibration_plan_80deg.yaml";
+  std::ofstream(path) << text;
+  const Plan plan = config::LoadPlan(path, s);
+  Simulation sim(s);
+  PlanRunner runner(plan, sim);
+  double stopped_s = -1.0, rope_at_stop_m = 0.0, rope_at_50s_m = -1.0;
+  while (runner.Update(&sim) && sim.Step()) {
+    const double rope_m = sim.control(tail).joints.position[crane::kHoist];
+    if (stopped_s < 0.0 && runner.next_step() == plan.steps.size()) {
+      stopped_s = sim.time_s();
+      rope_at_stop_m = rope_m;
+    }
+    if (stopped_s >= 0.0 && rope_at_50s_m < 0.0 && sim.time_s() - stopped_s >= 50.0) rope_at_50s_m = rope_m;
+    if (stopped_s >= 0.0 && sim.time_s() - stopped_s >= 150.0) break;
+  }
+  ASSERT_FALSE(runner.failed()) << runner.failure();
+  ASSERT_FALSE(sim.stopped()) << sim.stop_reason();
+  ASSERT_GT(rope_at_50s_m, 0.0);
+  // While the vessel swings on toward vertical the tail follows it down (its slings still pull);
+  // once they are slack the rope must stand still.
+  const double rope_m = sim.control(tail).joints.position[crane::kHoist];
+  EXPECT_LT(rope_m - rope_at_50s_m, 0.2) << "the tail kept paying out into slack slings";
+  EXPECT_GT(sim.load_clearance_m(), 0.5) << "the vessel must still hang clear";
+  std::printf("slack tail: paid out %.2f m in the first 50 s after the stop, %.3f m in the next 100 s; clearance "
+              "%.2f m, tilt %.1f deg\n",
+              rope_at_50s_m - rope_at_stop_m, rope_m - rope_at_50s_m, sim.load_clearance_m(),
+              sim.load_tilt_rad() * 180.0 / M_PI);
 }
 
 // 4. Free swing under air drag. A light, bulky load (1 t, 10 m x 4 m, lying level) swings across

@@ -1,7 +1,7 @@
 # The vibration case of tests/physics/elastic_rope_test.cc: the tandem tailing lift's first half
 # with the tail crane's followers running and the main crane stopped at 60 deg of tilt
 # (at 80 deg this vessel swings on to hang from the main crane alone, 1.3 m clear, its tail
-# sling slack: the tail then carries nothing and keep_clearance pays out to no effect).
+# sling slack: the tail then carries nothing, and its keep_clearance stops paying out).
 plan:
   name: vibration-case
   end_time_s: 1200
