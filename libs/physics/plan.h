@@ -52,9 +52,10 @@ struct PlanStep {
   double condition_value = 0.0;
   double timeout_s = 600.0;      // condition not met within this time: the plan fails
   // The condition must hold without a break this long before the step is taken. A swinging load
-  // passes through zero speed twice a period, so "settled" means settled for a while: 2 s by
-  // default for kSettled (a turning point of a 10 s swing stays below 0.03 m/s for a fraction of
-  // a second), 0 for the others.
+  // passes through zero speed twice a period, so "settled" means settled for a while. A plan
+  // file that does not name hold_s gets DefaultHold_s (2 s for kSettled: a turning point of a
+  // 10 s swing stays below 0.03 m/s for a fraction of a second, 0 for the others); a step built
+  // in code gets what it sets.
   double hold_s = 0.0;
 };
 

@@ -58,9 +58,8 @@ LinkGeometry Measure(const ElasticLink& link) {
   return g;
 }
 
-void UpdateTensionOnly(ElasticLink* link) {
+void UpdateTensionOnly(const LinkGeometry& g, ElasticLink* link) {
   if (link->k_n_m <= 0.0) return;
-  const LinkGeometry g = Measure(*link);
   const bool pulls = link->k_n_m * (g.length_m - link->rest_m) + link->c_n_s_m * g.rate_m_s > 0.0;
   if (pulls == link->taut) return;
   link->taut = pulls;

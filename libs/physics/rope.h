@@ -47,8 +47,9 @@ void MakeLink(dWorldID world, dBodyID lower, dBodyID upper, const Eigen::Vector3
 // Sets the rest length and, for k > 0, the spring-damper for steps of dt_s.
 void SetSpringDamper(ElasticLink* link, double rest_m, double k_n_m, double c_n_s_m, double dt_s);
 LinkGeometry Measure(const ElasticLink& link);
-// Enables a link that would pull and disables one that would push (elastic links only).
-void UpdateTensionOnly(ElasticLink* link);
+// Enables a link that would pull and disables one that would push (elastic links only); `now`
+// is Measure(*link) of the present state.
+void UpdateTensionOnly(const LinkGeometry& now, ElasticLink* link);
 // Tension along the link after the last step, N (0 while slack).
 double Tension_n(const ElasticLink& link);
 // How far the joint is from its law after the last step, m: for a rigid link |length - rest|;

@@ -203,7 +203,10 @@ bool Simulation::Step() {
     state_.stop_reason = "numerical guard: non-finite body state at t = " + std::to_string(state_.time_s) + " s";
     return false;
   }
-  const double energy_before_j = suspension_->MechanicalEnergy_j();
+  // The energy ledger watches the elastic model only (the rigid rope hoists through its joints'
+  // error correction, work the ledger cannot see).
+  const bool ledger = scenario_.sim.elastic_rope;
+  const double energy_before_j = ledger ? suspension_->MechanicalEnergy_j() : 0.0;
   try {
     suspension_->Step(dt, state_.time_s, state_.step);
   } catch (const OdeError& e) {
@@ -218,7 +221,7 @@ bool Simulation::Step() {
   }
   UpdateReadings(true);
   UpdateStats();
-  CheckEnergy(energy_before_j);
+  if (ledger) CheckEnergy(energy_before_j);
   if (state_.stopped) return false;
 
   const double error = suspension_->MaxJointError_m();
@@ -237,8 +240,6 @@ bool Simulation::Step() {
 }
 
 void Simulation::CheckEnergy(double energy_before_j) {
-  // The rigid rope hoists by its joints' error correction, work the ledger cannot see.
-  if (!scenario_.sim.elastic_rope) return;
   const double after = suspension_->MechanicalEnergy_j();
   state_.energy_unexplained_j += after - energy_before_j - suspension_->last_step_input_work_j();
   state_.energy_unexplained_min_j = std::min(state_.energy_unexplained_min_j, state_.energy_unexplained_j);

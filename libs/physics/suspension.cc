@@ -14,21 +14,23 @@ constexpr int kBoomSegments = 4;
 
 Eigen::Vector3d ToEigen(const dReal* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 
-void SetRotation(dBodyID body, const Eigen::Matrix3d& r) {
-  dMatrix3 m;
+// ODE's row-major 3x4 rotation from an Eigen rotation.
+void ToOde(const Eigen::Matrix3d& r, dMatrix3 m) {
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) m[i * 4 + j] = r(i, j);
     m[i * 4 + 3] = 0.0;
   }
+}
+
+void SetRotation(dBodyID body, const Eigen::Matrix3d& r) {
+  dMatrix3 m;
+  ToOde(r, m);
   dBodySetRotation(body, m);
 }
 
 void SetGeomRotation(dGeomID geom, const Eigen::Matrix3d& r) {
   dMatrix3 m;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) m[i * 4 + j] = r(i, j);
-    m[i * 4 + 3] = 0.0;
-  }
+  ToOde(r, m);
   dGeomSetRotation(geom, m);
 }
 
@@ -244,6 +246,7 @@ void Suspension::BuildRope(int index, const CraneSetup& setup, const Eigen::Vect
 
   // Links top to bottom; body 1 is always the lower body so that feedback f1 is the pull on it.
   rig.rope_links.assign(pieces + 1, ElasticLink{});
+  rig.rope_geometry.assign(pieces + 1, LinkGeometry{});
   for (int k = 0; k <= pieces; ++k) {
     dBodyID lower = k < pieces ? rig.beads[k] : rig.hook;
     dBodyID upper = k == 0 ? rig.tip : rig.beads[k - 1];
@@ -438,7 +441,7 @@ void Suspension::ApplyAero() {
     }
     // Each segment of the line: cross-flow drag at its middle, half to each dynamic end.
     for (size_t k = 0; k < rig.rope_links.size() && setup.rope.drag_diameter_m > 0.0; ++k) {
-      const LinkGeometry g = Measure(rig.rope_links[k]);
+      const LinkGeometry& g = rig.rope_geometry[k];
       if (g.length_m <= 0.0) continue;
       dBodyID lower = dJointGetBody(rig.rope_links[k].joint, 0), upper = dJointGetBody(rig.rope_links[k].joint, 1);
       dVector3 vl, vu;
@@ -467,12 +470,8 @@ void Suspension::PlaceCapsule(dGeomID capsule, const Eigen::Vector3d& a_m, const
   const Eigen::Vector3d mid = 0.5 * (a_m + b_m);
   dGeomCapsuleSetParams(capsule, radius_m, length);
   dGeomSetOffsetWorldPosition(capsule, mid.x(), mid.y(), mid.z());
-  const Eigen::Matrix3d r = FrameFromZ(axis / length);
   dMatrix3 m;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) m[i * 4 + j] = r(i, j);
-    m[i * 4 + 3] = 0.0;
-  }
+  ToOde(FrameFromZ(axis / length), m);
   dGeomSetOffsetWorldRotation(capsule, m);
 }
 
@@ -482,7 +481,7 @@ void Suspension::PlaceCapsules() {
     const CraneRig& rig = rigs_[i];
     const CraneSetup& setup = scenario_.cranes[i];
     for (size_t k = 0; k < rig.rope_links.size(); ++k) {
-      const LinkGeometry g = Measure(rig.rope_links[k]);
+      const LinkGeometry& g = rig.rope_geometry[k];
       PlaceCapsule(rig.rope_geoms[k], g.lower_m, g.upper_m, setup.rope.radius_m);
     }
     for (size_t s = 0; s < rig.slings.size(); ++s) {
@@ -495,9 +494,12 @@ void Suspension::PlaceCapsules() {
 
 void Suspension::UpdateTautLinks() {
   for (CraneRig& rig : rigs_) {
-    for (ElasticLink& link : rig.rope_links) UpdateTensionOnly(&link);
+    for (size_t k = 0; k < rig.rope_links.size(); ++k) {
+      rig.rope_geometry[k] = Measure(rig.rope_links[k]);
+      UpdateTensionOnly(rig.rope_geometry[k], &rig.rope_links[k]);
+    }
     for (ElasticLink& link : rig.slings) {
-      if (link.joint) UpdateTensionOnly(&link);
+      if (link.joint) UpdateTensionOnly(Measure(link), &link);
     }
   }
 }

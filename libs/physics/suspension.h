@@ -60,6 +60,7 @@ struct CraneRig {
   std::vector<dBodyID> beads;            // top to bottom
   dBodyID hook = nullptr;
   dBodyID spreader = nullptr;            // null when the crane has no spreader bar
+  std::vector<LinkGeometry> rope_geometry;  // each rope link measured once before this step
   std::vector<ElasticLink> rope_links;   // [0] = bead 0 <-> tip, ..., [n] = hook top <-> bead n-1
                                          // (sized once: ODE holds the feedback addresses)
   std::vector<dGeomID> rope_geoms;       // elastic: a capsule per link; rigid: a sphere per bead
@@ -145,9 +146,11 @@ class Suspension {
   Eigen::Vector3d SlingTopWorld_m(int crane, int sling) const;
   dBodyID SlingTopBody(int crane) const;
   void SetRopeSprings(int crane);
+  // Before each step, in this order: measure every rope link once (rope_geometry) and switch the
+  // elastic links taut or slack; move the capsules onto the links; add the air's forces.
+  void UpdateTautLinks();
   void PlaceCapsules();
   void PlaceCapsule(dGeomID capsule, const Eigen::Vector3d& a_m, const Eigen::Vector3d& b_m, double radius_m);
-  void UpdateTautLinks();
   void ApplyAero();
   void AddDrag(dBodyID body, const Eigen::Vector3d& force_n, const Eigen::Vector3d& at_world_m);
   double TipWork_j(double dt_s) const;

@@ -288,8 +288,8 @@ TEST(VibrationCaseTest, SlackTailStopsPayingOutWithin0p2mOverTheLast100s) {
 //    square of their share of the load's swing (the hook at l_hook / l_load, the line's mass at
 //    a third of it). Measured: the slope of 1/A over six cycles from the load's turning points,
 //    after a slew sets it swinging. Tolerance 10 % (the load also pitches a little, the chain is
-//    not one rigid pendulum); measured 0.3 %. It can fail: the end-on area (pi D^2 / 4) gives a slope 3 times
-//    smaller, a swing that kept its energy a slope of 0.
+//    not one rigid pendulum); measured 0.3 %. It can fail: the end-on area (pi D^2 / 4) gives a
+//    slope 3 times smaller, a swing that kept its energy a slope of 0.
 TEST(FreeSwingTest, AmplitudeDecaysAsQuadraticAirDragPredictsWithin10Percent) {
   Scenario s = EmptySite();
   s.load.mass_kg = 1000.0;
