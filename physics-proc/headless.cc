@@ -47,8 +47,50 @@ void Track(const physics::Simulation& sim, LiftTracker* track) {
   for (int i = 0; i < sim.crane_count(); ++i) total += sim.readings(i).hook_load_n;
   if (sim.readings(0).tied_slings > 0 && total > 0.9 * sim.load_weight_n()) {
     track->min_clearance_lifted_m = std::min(track->min_clearance_lifted_m, sim.load_clearance_m());
-    track->peak_share_main = std::max(track->peak_share_main, sim.readings(0).hook_load_n / total);
   }
+  // The main crane's share of the load itself: its slings' vertical pull on the load over all
+  // cranes' (the hook blocks, spreader and rope are not the load), while the cranes share it:
+  // every crane's slings hold at least 2 % of its weight (a slack or released tail shares nothing).
+  if (sim.crane_count() < 2) return;
+  double up_main_n = 0.0, up_all_n = 0.0;
+  for (int i = 0; i < sim.crane_count(); ++i) {
+    double up_n = 0.0;
+    for (int s = 0; s < sim.readings(i).tied_slings; ++s) up_n += sim.suspension().SlingForceOnLoad_n(i, s).z();
+    if (up_n < 0.02 * sim.load_weight_n()) return;
+    up_all_n += up_n;
+    if (i == 0) up_main_n = up_n;
+  }
+  if (up_all_n > 0.9 * sim.load_weight_n()) {
+    track->peak_share_main = std::max(track->peak_share_main, up_main_n / up_all_n);
+  }
+}
+
+// Each part's least clearance over the run: how close, to what, where and when.
+nlohmann::json ClearanceSummary(const physics::Simulation& sim) {
+  const physics::ClearanceMonitor& monitor = sim.clearance();
+  nlohmann::json out;
+  out["watch_m"] = monitor.params().watch_m;
+  out["warning_m"] = monitor.params().warning_m;
+  out["alarm_m"] = monitor.params().alarm_m;
+  nlohmann::json parts = nlohmann::json::array();
+  for (size_t p = 0; p < monitor.parts().size(); ++p) {
+    const physics::ClearanceRecord& r = sim.clearance_least()[p];
+    nlohmann::json c;
+    c["part"] = monitor.parts()[p].name;
+    if (r.least.obstacle == physics::ObstacleKind::kNone) {
+      c["least_m"] = nullptr;
+      c["nearest"] = "nothing within watch_m";
+    } else {
+      c["least_m"] = r.least.distance_m;
+      c["nearest"] = monitor.ObstacleName(r.least);
+      c["time_s"] = r.time_s;
+      c["point_part_m"] = {r.least.on_part_m.x(), r.least.on_part_m.y(), r.least.on_part_m.z()};
+      c["point_nearest_m"] = {r.least.on_obstacle_m.x(), r.least.on_obstacle_m.y(), r.least.on_obstacle_m.z()};
+    }
+    parts.push_back(c);
+  }
+  out["parts"] = parts;
+  return out;
 }
 
 nlohmann::json SessionSummary(const physics::Simulation& sim, const LiftTracker& track, double wall_s) {
@@ -75,9 +117,14 @@ nlohmann::json SessionSummary(const physics::Simulation& sim, const LiftTracker&
   load["final_clearance_m"] = sim.load_clearance_m();
   load["min_clearance_while_lifted_m"] = track.min_clearance_lifted_m < 1e8 ? track.min_clearance_lifted_m : -1.0;
   load["peak_main_share"] = track.peak_share_main;
+  load["peak_main_share_basis"] =
+      "main crane's slings' vertical pull on the load over both cranes', while each holds >= 2 % and together >= 90 % of "
+      "its weight";
   const Eigen::Vector3d b = sim.load_bottom_center_world_m();
   load["final_bottom_center_m"] = {b.x(), b.y(), b.z()};
   j["load"] = load;
+
+  j["clearances"] = ClearanceSummary(sim);
 
   nlohmann::json cranes = nlohmann::json::array();
   for (int i = 0; i < sim.crane_count(); ++i) {

@@ -56,6 +56,7 @@ class Service {
   void PublishPeriodic(int64_t now_us);
   void Alarm(int8_t code, int8_t severity, int crane, const std::string& text);
   std::vector<crane_msgs::lcmt_alarm> ActiveAlarms() const;
+  void AddClearanceAlarms(double time_s, std::vector<crane_msgs::lcmt_alarm>* out) const;
   nlohmann::json Summary(double wall_s) const;
 
   physics::Simulation* sim_;
@@ -290,6 +291,24 @@ bool Service::StepDue(int64_t now_us) {
   return true;
 }
 
+// A part within the scenario's warning (severity 1) or alarm (2) distance of steel or the other crane.
+void Service::AddClearanceAlarms(double time_s, std::vector<crane_msgs::lcmt_alarm>* out) const {
+  const physics::ClearanceMonitor& monitor = sim_->clearance();
+  for (size_t p = 0; p < monitor.parts().size(); ++p) {
+    const physics::Clearance& c = monitor.clearances()[p];
+    if (c.level == 0) continue;
+    const std::string& part = monitor.parts()[p].name;
+    char text[160];
+    std::snprintf(text, sizeof text, "%s %.2f m from %s", part.c_str(), c.distance_m, monitor.ObstacleName(c).c_str());
+    crane_msgs::lcmt_alarm a = MakeAlarm(time_s, kAlarmClearance, c.level, static_cast<int8_t>(monitor.parts()[p].crane),
+                                         text, static_cast<float>(c.distance_m));
+    a.object_a = part;
+    a.object_b = monitor.ObstacleName(c);
+    for (int i = 0; i < 3; ++i) a.position_m[i] = static_cast<float>(c.on_obstacle_m[i]);
+    out->push_back(a);
+  }
+}
+
 std::vector<crane_msgs::lcmt_alarm> Service::ActiveAlarms() const {
   std::vector<crane_msgs::lcmt_alarm> out;
   const double t = sim_->time_s();
@@ -321,6 +340,7 @@ std::vector<crane_msgs::lcmt_alarm> Service::ActiveAlarms() const {
       out.push_back(MakeAlarm(t, kAlarmLinkLost, 1, i, name + " held: link to its station lost"));
     }
   }
+  AddClearanceAlarms(t, &out);
   const auto& events = sim_->events();
   for (auto it = events.rbegin(); it != events.rend() && out.size() < 16; ++it) {
     if (it->time_s < t - 2.0) break;

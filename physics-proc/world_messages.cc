@@ -93,6 +93,28 @@ crane_msgs::lcmt_world_state MakeWorldState(const physics::Simulation& sim, doub
   const size_t n = std::min<size_t>(alarms.size(), 16);
   m.alarms.assign(alarms.begin(), alarms.begin() + static_cast<std::ptrdiff_t>(n));
   m.num_alarms = static_cast<int8_t>(n);
+  const physics::ClearanceMonitor& monitor = sim.clearance();
+  for (size_t p = 0; p < monitor.parts().size(); ++p) {
+    m.clearances.push_back(MakeClearance(monitor, p));
+  }
+  m.num_clearances = static_cast<int8_t>(m.clearances.size());
+  return m;
+}
+
+crane_msgs::lcmt_clearance MakeClearance(const physics::ClearanceMonitor& monitor, size_t part) {
+  const physics::ClearancePart& p = monitor.parts()[part];
+  const physics::Clearance& c = monitor.clearances()[part];
+  crane_msgs::lcmt_clearance m;
+  m.part = p.name;
+  m.crane_index = static_cast<int8_t>(p.crane);
+  m.nearest = monitor.ObstacleName(c);
+  m.nearest_kind = static_cast<int8_t>(c.obstacle);
+  m.distance_m = c.distance_m;
+  for (int i = 0; i < 3; ++i) {
+    m.point_part_m[i] = static_cast<float>(c.on_part_m[i]);
+    m.point_nearest_m[i] = static_cast<float>(c.on_obstacle_m[i]);
+  }
+  m.level = c.level;
   return m;
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "crane_msgs/lcmt_alarm.hpp"
+#include "crane_msgs/lcmt_clearance.hpp"
 #include "crane_msgs/lcmt_scene_description.hpp"
 #include "crane_msgs/lcmt_world_state.hpp"
 #include "physics/simulation.h"
@@ -38,6 +39,9 @@ std::vector<crane_msgs::lcmt_scene_description> MakeSceneDescription(const physi
                                                                      int elements_per_chunk = 1500);
 
 // A collision event as an alarm (code 4).
+// Part `part` of the monitor's last measurement as a message.
+crane_msgs::lcmt_clearance MakeClearance(const physics::ClearanceMonitor& monitor, size_t part);
+
 crane_msgs::lcmt_alarm MakeCollisionAlarm(const physics::CollisionEvent& event,
                                           const std::vector<std::string>& crane_names);
 
@@ -57,6 +61,7 @@ enum AlarmCode : int8_t {
   kAlarmRigging = 8,
   kAlarmControl = 9,  // claims, releases, arming, e-stop resets
   kAlarmSession = 10,  // the session itself: physics started, recording failed, paused
+  kAlarmClearance = 11,  // a part within the warning or alarm distance of steel or the other crane
 };
 
 }  // namespace rig::physics_proc

@@ -204,6 +204,16 @@ void ReadSafety(MapReader m, physics::SafetyParams* p) {
   m.Finish();
 }
 
+void ReadClearance(MapReader m, physics::ClearanceParams* p) {
+  m.Number("watch_m", &p->watch_m, 1.0, 200.0);
+  m.Number("warning_m", &p->warning_m, 0.1, 200.0);
+  m.Number("alarm_m", &p->alarm_m, 0.05, 200.0);
+  // The thresholds nest: alarm_m <= warning_m <= watch_m.
+  if (p->warning_m > p->watch_m) m.Fail("warning_m", "must not exceed watch_m");
+  if (p->alarm_m > p->warning_m) m.Fail("alarm_m", "must not exceed warning_m");
+  m.Finish();
+}
+
 void ReadWind(MapReader w, physics::WindParams* p) {
   double dir = 0;
   w.Number("speed_m_s", &p->speed_m_s, 0, 60);
@@ -307,6 +317,7 @@ physics::Scenario LoadScenario(const std::string& path) {
   if (has_sim) ReadSim(sim_map, &s.sim);
   if (m.Has("wind")) ReadWind(m.Map("wind"), &s.wind);
   if (m.Has("safety")) ReadSafety(m.Map("safety"), &s.safety);
+  if (m.Has("clearance")) ReadClearance(m.Map("clearance"), &s.clearance);
   ReadLoad(m.Map("load"), &s.load);
   for (const MapReader& box : m.MapList("saddles")) {
     s.saddles.emplace_back();

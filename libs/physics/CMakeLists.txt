@@ -8,6 +8,8 @@ add_library(rig_physics STATIC
   ode_world.cc
   contact.cc
   rope.cc
+  distance.cc
+  clearance.cc
   suspension.cc
   simulation.cc
   plan.cc

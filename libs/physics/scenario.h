@@ -96,6 +96,14 @@ struct SafetyParams {
                                          // cranes carry the load
 };
 
+// Clearance warnings (the scenario's `clearance:` section): least distances of the load, hooks,
+// ropes and booms to the steel and to the other crane (physics/clearance.h).
+struct ClearanceParams {
+  double watch_m = 20.0;    // searched out to this distance; beyond it "nothing within watch_m"
+  double warning_m = 3.0;   // a part this close is shown amber and raises a warning
+  double alarm_m = 1.0;     // this close: red, an alarm at every station
+};
+
 // Integrator and guard settings. Defaults are the ones the tests and benchmarks use.
 struct SimParams {
   double dt_s = 1e-3;                 // fixed physics step
@@ -128,6 +136,7 @@ struct Scenario {
   BoxSite foundation;                 // set-down target: top centre = center_m + size_m.z/2
   WindParams wind;
   SafetyParams safety;
+  ClearanceParams clearance;
   std::vector<SteelElement> steel;    // generated from the scene file
   std::string scene_file;
 };

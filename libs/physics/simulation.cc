@@ -130,6 +130,26 @@ Simulation::Simulation(const Scenario& scenario, BroadPhase broad_phase) : scena
   // No step has run, so there is no rope tension to read yet: the window is primed by the first
   // step's reading.
   UpdateReadings(false);
+  clearance_ = std::make_unique<ClearanceMonitor>(scenario, scenario.clearance);
+  boom_lines_.resize(scenario.cranes.size());
+  ClearanceRecord never;
+  never.least.distance_m = scenario.clearance.watch_m;
+  state_.clearance_least.assign(clearance_->parts().size(), never);
+  UpdateClearances(true);
+}
+
+void Simulation::UpdateClearances(bool record) {
+  for (int i = 0; i < crane_count(); ++i) boom_lines_[i] = {readings_[i].boom.foot_world_m, readings_[i].boom.tip_world_m};
+  clearance_->Update(*suspension_, boom_lines_);
+  if (!record) return;
+  const std::vector<Clearance>& now = clearance_->clearances();
+  for (size_t p = 0; p < now.size(); ++p) {
+    ClearanceRecord& least = state_.clearance_least[p];
+    if (now[p].obstacle != ObstacleKind::kNone && now[p].distance_m < least.least.distance_m) {
+      least.least = now[p];
+      least.time_s = state_.time_s;
+    }
+  }
 }
 
 int Simulation::CraneIndex(const std::string& name) const {
@@ -221,6 +241,7 @@ bool Simulation::Step() {
   }
   UpdateReadings(true);
   UpdateStats();
+  UpdateClearances(true);
   if (ledger) CheckEnergy(energy_before_j);
   if (state_.stopped) return false;
 
@@ -392,6 +413,7 @@ void Simulation::Restore(const SimState& state) {
   // The window and the latches came back with the state; the latch update is idempotent, so
   // re-reading them here leaves them as saved.
   UpdateReadings(false);
+  UpdateClearances(false);
 }
 
 uint64_t Simulation::StateHash() const {

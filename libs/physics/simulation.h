@@ -15,6 +15,7 @@
 #include "crane/kinematics.h"
 #include "crane/lmi.h"
 #include "crane/load_chart.h"
+#include "physics/clearance.h"
 #include "physics/scenario.h"
 #include "physics/suspension.h"
 
@@ -82,6 +83,7 @@ struct SimState {
   double max_energy_rise_j = 0.0;
   size_t events_seen = 0;
   int64_t clash_count = 0;
+  std::vector<ClearanceRecord> clearance_least;  // per clearance part, over the run
   bool stopped = false;
   std::string stop_reason;
 };
@@ -132,6 +134,10 @@ class Simulation {
   Eigen::Vector3d load_bottom_center_world_m() const;
   const std::vector<CollisionEvent>& events() const { return suspension_->contacts().events(); }
   int64_t clash_count() const { return suspension_->contacts().clash_count(); }
+  // Least distances of the load, hooks, ropes and booms to the steel and the other crane after
+  // the last step (clearance.h), and each part's least over the run.
+  const ClearanceMonitor& clearance() const { return *clearance_; }
+  const std::vector<ClearanceRecord>& clearance_least() const { return state_.clearance_least; }
   std::vector<std::string> crane_names() const;
 
   SimState Save() const;
@@ -148,11 +154,15 @@ class Simulation {
   void CheckEnergy(double energy_before_j);
   void UpdateReadings(bool push_hook_load);
   void UpdateStats();
+  // Measures the clearances of the present state; record: fold them into the run's least.
+  void UpdateClearances(bool record);
 
   const Scenario& scenario_;
   std::vector<crane::AxisController> controllers_;
   std::vector<crane::LoadChart> charts_;
   std::unique_ptr<Suspension> suspension_;
+  std::unique_ptr<ClearanceMonitor> clearance_;
+  std::vector<Segment> boom_lines_;  // per crane, foot pin -> tip, for the clearances
   SimState state_;
   std::vector<CraneReadings> readings_;
   std::vector<uint8_t> blocking_before_;  // per crane, the LMI state before this step's readings

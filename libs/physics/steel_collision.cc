@@ -62,20 +62,11 @@ int AutoOdeQuadTreeDepth(size_t count) {
 // The box of one member, in no space yet, with the section orientation documented in the
 // header.
 dGeomID CreateMemberBox(const SteelElement& element) {
-  const Eigen::Vector3d axis = element.end_m - element.start_m;
-  const double length_m = axis.norm();
-  const Eigen::Vector3d u = axis / length_m;
-  // Beams stand upright: depth along world z made perpendicular to the axis. For a vertical
-  // member that projection vanishes, so use world x instead.
-  const Eigen::Vector3d reference =
-      std::abs(u.z()) > 1.0 - 1e-9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d d = (reference - reference.dot(u) * u).normalized();
-  const Eigen::Vector3d w = d.cross(u);  // so that u x w = d: (u, w, d) is right-handed
+  const double length_m = (element.end_m - element.start_m).norm();
+  const Eigen::Matrix3d axes = MemberAxes(element);
   dMatrix3 rotation;
   for (int i = 0; i < 3; ++i) {
-    rotation[4 * i + 0] = u[i];
-    rotation[4 * i + 1] = w[i];
-    rotation[4 * i + 2] = d[i];
+    for (int j = 0; j < 3; ++j) rotation[4 * i + j] = axes(i, j);
     rotation[4 * i + 3] = 0.0;
   }
   const Eigen::Vector3d centre_m = 0.5 * (element.start_m + element.end_m);

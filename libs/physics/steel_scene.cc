@@ -143,6 +143,18 @@ std::vector<SteelElement> GenerateSteelFrame(const SteelFrameParams& params) {
   return elements;
 }
 
+Eigen::Matrix3d MemberAxes(const SteelElement& element) {
+  const Eigen::Vector3d u = (element.end_m - element.start_m).normalized();
+  const Eigen::Vector3d reference =
+      std::abs(u.z()) > 1.0 - 1e-9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d d = (reference - reference.dot(u) * u).normalized();
+  Eigen::Matrix3d axes;
+  axes.col(0) = u;
+  axes.col(1) = d.cross(u);  // so that u x w = d: (u, w, d) is right-handed
+  axes.col(2) = d;
+  return axes;
+}
+
 Aabb ElementAabb(const SteelElement& element) {
   // The section is a depth x width rectangle perpendicular to the axis; its roll about the
   // axis is a convention of whoever builds the geometry (steel_collision.cc picks one). So

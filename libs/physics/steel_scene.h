@@ -58,6 +58,12 @@ struct Aabb {
   }
 };
 
+// Axes of a member's box as columns, world frame: x along the member (start -> end), z along
+// the section depth (upright for a beam: world z made perpendicular to the axis; world x for a
+// vertical member), y = z x x across the flange width. Half extents: length/2, width/2, depth/2.
+// The collision box and the clearance monitor both use it.
+Eigen::Matrix3d MemberAxes(const SteelElement& element);
+
 // Axis-aligned box around the member's section swept along its axis.
 Aabb ElementAabb(const SteelElement& element);
 

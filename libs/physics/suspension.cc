@@ -9,7 +9,6 @@ namespace {
 
 constexpr double kBeadRadius_m = 0.15;
 constexpr double kMinBeadMass_kg = 1e-3;
-constexpr double kBoomRadius_m = 0.6;
 constexpr int kBoomSegments = 4;
 
 Eigen::Vector3d ToEigen(const dReal* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }

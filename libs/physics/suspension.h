@@ -39,6 +39,9 @@
 
 namespace rig::physics {
 
+// Radius of the booms' collision capsules (a lattice boom's chords and lacing, as one tube).
+inline constexpr double kBoomRadius_m = 0.6;
+
 // Kinematic state of one rigid body, exactly as ODE stores it.
 struct BodyState {
   std::array<double, 3> position{};
@@ -112,6 +115,8 @@ class Suspension {
   // Work the moving boom tips and the air did on the rig during the last step, J.
   double last_step_input_work_j() const { return step_input_work_j_; }
   Eigen::Vector3d LugWorld_m(int lug_index) const;
+  // Where sling `sling` of crane `crane` hangs from (spreader end or hook bottom), world.
+  Eigen::Vector3d SlingTopWorld_m(int crane, int sling) const;
   double MaxJointError_m() const;                    // worst departure from a joint's law now
   bool AllFinite() const;
 
@@ -143,7 +148,6 @@ class Suspension {
   void BuildSite();
   void BuildRope(int index, const CraneSetup& setup, const Eigen::Vector3d& tip, double rope_length_m);
   void MakeSling(int crane, int sling, double length_m);
-  Eigen::Vector3d SlingTopWorld_m(int crane, int sling) const;
   dBodyID SlingTopBody(int crane) const;
   void SetRopeSprings(int crane);
   // Before each step, in this order: measure every rope link once (rope_geometry) and switch the

@@ -89,8 +89,16 @@ bool Check(const crane_msgs::lcmt_crane_state& m, FieldCheck* c) {
          c->MaxChars("e_stop_station", m.e_stop_station, kMaxStationListChars);
 }
 
+bool Check(const crane_msgs::lcmt_clearance& m, FieldCheck* c) {
+  return c->NotEmpty("part", m.part) && c->MaxChars("part", m.part, kMaxNameChars) &&
+         c->InRange("crane_index", m.crane_index, -1, 1) && c->MaxChars("nearest", m.nearest, kMaxNameChars) &&
+         c->InRange("nearest_kind", m.nearest_kind, 0, 2) && c->AtLeast("distance_m", m.distance_m, 0.0) &&
+         c->Finite("point_part_m", m.point_part_m, 3) && c->Finite("point_nearest_m", m.point_nearest_m, 3) &&
+         c->InRange("level", m.level, 0, 2);
+}
+
 bool Check(const crane_msgs::lcmt_alarm& m, FieldCheck* c) {
-  return c->InRange("code", m.code, 1, 10) && c->InRange("severity", m.severity, 0, 2) &&
+  return c->InRange("code", m.code, 1, 11) && c->InRange("severity", m.severity, 0, 2) &&
          c->InRange("crane_index", m.crane_index, -1, 1) &&
          c->MaxChars("object_a", m.object_a, kMaxNameChars) &&
          c->MaxChars("object_b", m.object_b, kMaxNameChars) &&
@@ -155,7 +163,9 @@ bool Check(const crane_msgs::lcmt_world_state& m, FieldCheck* c) {
          c->Finite("load_clearance_m", m.load_clearance_m) &&
          c->Within("load_supported_fraction", m.load_supported_fraction, 0.0, 1.0) &&
          c->CountMatches("num_alarms", m.num_alarms, "alarms", m.alarms.size(), kMaxAlarms) &&
-         CheckElements(c, "alarms", m.alarms);
+         CheckElements(c, "alarms", m.alarms) &&
+         c->CountMatches("num_clearances", m.num_clearances, "clearances", m.clearances.size(), kMaxClearances) &&
+         CheckElements(c, "clearances", m.clearances);
 }
 
 bool Check(const crane_msgs::lcmt_scene_description& m, FieldCheck* c) {

@@ -7,6 +7,7 @@
 
 #include "crane_msgs/lcmt_alarm.hpp"
 #include "crane_msgs/lcmt_body_pose.hpp"
+#include "crane_msgs/lcmt_clearance.hpp"
 #include "crane_msgs/lcmt_crane_geometry.hpp"
 #include "crane_msgs/lcmt_crane_state.hpp"
 #include "crane_msgs/lcmt_envelope.hpp"
@@ -29,6 +30,7 @@ namespace rig::transport::internal {
 
 RIG_TRANSPORT_DECLARE_RULES(lcmt_alarm)
 RIG_TRANSPORT_DECLARE_RULES(lcmt_body_pose)
+RIG_TRANSPORT_DECLARE_RULES(lcmt_clearance)
 RIG_TRANSPORT_DECLARE_RULES(lcmt_crane_geometry)
 RIG_TRANSPORT_DECLARE_RULES(lcmt_crane_state)
 RIG_TRANSPORT_DECLARE_RULES(lcmt_envelope)

@@ -26,6 +26,7 @@ int64_t MaxEncodedSize(const crane_msgs::lcmt_steel_element*) { return 64; }    
 int64_t MaxEncodedSize(const crane_msgs::lcmt_crane_geometry*) { return 256; }      // <= 197
 int64_t MaxEncodedSize(const crane_msgs::lcmt_crane_state*) { return 768; }         // <= 617
 int64_t MaxEncodedSize(const crane_msgs::lcmt_alarm*) { return 1024; }              // <= 434
+int64_t MaxEncodedSize(const crane_msgs::lcmt_clearance*) { return 256; }           // <= 170
 int64_t MaxEncodedSize(const crane_msgs::lcmt_heartbeat*) { return 512; }           // <= 167
 int64_t MaxEncodedSize(const crane_msgs::lcmt_operator_command*) { return 512; }    // <= 118
 int64_t MaxEncodedSize(const crane_msgs::lcmt_world_state*) { return 32 * 1024; }
@@ -43,6 +44,12 @@ bool Walk(const crane_msgs::lcmt_body_pose*, WireWalk* w) {
 bool Walk(const crane_msgs::lcmt_steel_element*, WireWalk* w) {
   return w->Fixed("id", 4) && w->Fixed("kind", 1) && w->Fixed("start_m", 3 * 4) &&
          w->Fixed("end_m", 3 * 4) && w->Fixed("depth_m", 4) && w->Fixed("width_m", 4);
+}
+
+bool Walk(const crane_msgs::lcmt_clearance*, WireWalk* w) {
+  return w->String("part", kMaxNameChars) && w->Fixed("crane_index", 1) && w->String("nearest", kMaxNameChars) &&
+         w->Fixed("nearest_kind", 1) && w->Fixed("distance_m", 8) && w->Fixed("point_part_m", 3 * 4) &&
+         w->Fixed("point_nearest_m", 3 * 4) && w->Fixed("level", 1);
 }
 
 bool Walk(const crane_msgs::lcmt_crane_geometry*, WireWalk* w) {
@@ -115,8 +122,9 @@ bool Walk(const crane_msgs::lcmt_session_notice*, WireWalk* w) {
 bool Walk(const crane_msgs::lcmt_world_state*, WireWalk* w) {
   using crane_msgs::lcmt_alarm;
   using crane_msgs::lcmt_body_pose;
+  using crane_msgs::lcmt_clearance;
   using crane_msgs::lcmt_crane_state;
-  int64_t num_cranes = 0, num_bodies = 0, num_alarms = 0;
+  int64_t num_cranes = 0, num_bodies = 0, num_alarms = 0, num_clearances = 0;
   return w->Fixed("utime", 8) && w->Fixed("step", 8) && w->Fixed("real_time_factor", 8) &&
          w->Fixed("run_state", 1) && w->String("session_id", kMaxNameChars) && w->Fixed("boot_id", 8) &&
          w->Fixed("epoch", 4) &&
@@ -128,7 +136,9 @@ bool Walk(const crane_msgs::lcmt_world_state*, WireWalk* w) {
          w->Fixed("load_speed_m_s", 8) && w->Fixed("load_clearance_m", 8) &&
          w->Fixed("load_supported_fraction", 8) &&
          w->Count("num_alarms", 1, kMaxAlarms, MinWireSize<lcmt_alarm>(), &num_alarms) &&
-         WalkElements<lcmt_alarm>(w, "alarms", num_alarms);
+         WalkElements<lcmt_alarm>(w, "alarms", num_alarms) &&
+         w->Count("num_clearances", 1, kMaxClearances, MinWireSize<lcmt_clearance>(), &num_clearances) &&
+         WalkElements<lcmt_clearance>(w, "clearances", num_clearances);
 }
 
 bool Walk(const crane_msgs::lcmt_scene_description*, WireWalk* w) {

@@ -39,6 +39,7 @@ const char* TypeNameOfFingerprint(int64_t fingerprint) {
   static const Known kKnown[] = {
       {lcmt_alarm::getHash(), lcmt_alarm::getTypeName()},
       {lcmt_body_pose::getHash(), lcmt_body_pose::getTypeName()},
+      {lcmt_clearance::getHash(), lcmt_clearance::getTypeName()},
       {lcmt_crane_geometry::getHash(), lcmt_crane_geometry::getTypeName()},
       {lcmt_crane_state::getHash(), lcmt_crane_state::getTypeName()},
       {lcmt_envelope::getHash(), lcmt_envelope::getTypeName()},
@@ -151,6 +152,7 @@ DecodeError SafeDecode(const void* data, int64_t size, T* out, std::string* deta
 
 RIG_TRANSPORT_INSTANTIATE(lcmt_alarm)
 RIG_TRANSPORT_INSTANTIATE(lcmt_body_pose)
+RIG_TRANSPORT_INSTANTIATE(lcmt_clearance)
 RIG_TRANSPORT_INSTANTIATE(lcmt_crane_geometry)
 RIG_TRANSPORT_INSTANTIATE(lcmt_crane_state)
 RIG_TRANSPORT_INSTANTIATE(lcmt_envelope)

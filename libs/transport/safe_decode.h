@@ -57,6 +57,7 @@ const char* DecodeErrorName(DecodeError error);
 inline constexpr int kMaxCranes = 2;                   // lcmt_world_state, lcmt_scene_description
 inline constexpr int kMaxBodies = 256;                 // lcmt_world_state.bodies (about 30 used)
 inline constexpr int kMaxAlarms = 32;                  // lcmt_world_state.alarms (up to 16 used)
+inline constexpr int kMaxClearances = 16;              // lcmt_world_state.clearances (7 used)
 inline constexpr int kMaxSaddles = 8;                  // lcmt_scene_description saddles
 inline constexpr int kMaxElementsPerChunk = 1500;      // lcmt_scene_description.elements
 inline constexpr int kMaxNameChars = 64;               // names and ids, NUL not counted
@@ -77,7 +78,7 @@ struct LengthField {
 };
 
 // Per-type limits and validation; defined in safe_decode.cc for every crane_msgs type:
-// lcmt_alarm, lcmt_body_pose, lcmt_crane_geometry, lcmt_crane_state, lcmt_envelope,
+// lcmt_alarm, lcmt_body_pose, lcmt_clearance, lcmt_crane_geometry, lcmt_crane_state, lcmt_envelope,
 // lcmt_heartbeat, lcmt_instructor_command, lcmt_operator_command, lcmt_scene_description,
 // lcmt_session_notice, lcmt_steel_element, lcmt_world_state.
 template <typename T>

@@ -18,3 +18,7 @@ target_compile_definitions(lmi_config_test PRIVATE RIG_TEST_WORK_DIR="${CMAKE_CU
 # The elastic line: static stretch against its drawing, a snatch independent of dt, the
 # vibration case of the tail crane's controllers, a free swing's decay under air drag.
 rig_add_test(elastic_rope_test SOURCES elastic_rope_test.cc LIBS rig_config LABELS fidelity)
+# Clearances: the closed-form distances against sampling, the monitor against each scene's
+# drawing and against a brute-force pass over the shipped frame moved beside the lift.
+rig_add_test(distance_test SOURCES distance_test.cc LIBS rig_physics LABELS fidelity)
+rig_add_test(clearance_test SOURCES clearance_test.cc LIBS rig_config LABELS fidelity)

@@ -11,6 +11,7 @@
 
 #include "crane_msgs/lcmt_alarm.hpp"
 #include "crane_msgs/lcmt_body_pose.hpp"
+#include "crane_msgs/lcmt_clearance.hpp"
 #include "crane_msgs/lcmt_crane_geometry.hpp"
 #include "crane_msgs/lcmt_crane_state.hpp"
 #include "crane_msgs/lcmt_heartbeat.hpp"
@@ -36,7 +37,7 @@ using testing::SampleMessage;
 template <class T>
 class SafeDecodeTypedTest : public ::testing::Test {};
 
-using AllTypes = ::testing::Types<lcmt_alarm, lcmt_body_pose, lcmt_crane_geometry,
+using AllTypes = ::testing::Types<lcmt_alarm, lcmt_body_pose, lcmt_clearance, lcmt_crane_geometry,
                                   lcmt_crane_state, lcmt_heartbeat, lcmt_operator_command,
                                   lcmt_scene_description, lcmt_steel_element, lcmt_world_state>;
 TYPED_TEST_SUITE(SafeDecodeTypedTest, AllTypes);

@@ -7,6 +7,7 @@
 
 #include "crane_msgs/lcmt_alarm.hpp"
 #include "crane_msgs/lcmt_body_pose.hpp"
+#include "crane_msgs/lcmt_clearance.hpp"
 #include "crane_msgs/lcmt_crane_geometry.hpp"
 #include "crane_msgs/lcmt_crane_state.hpp"
 #include "crane_msgs/lcmt_envelope.hpp"
@@ -94,6 +95,12 @@ void AddMutations(Mutations<lcmt_alarm>* out) {
           {"code", DecodeError::kOutOfRange, [](auto* m) { m->code = 42; }},
           {"severity", DecodeError::kOutOfRange, [](auto* m) { m->severity = -3; }}};
 }
+void AddMutations(Mutations<lcmt_clearance>* out) {
+  *out = {{"distance_m", DecodeError::kNonFinite, [](auto* m) { m->distance_m = kNaN; }},
+          {"distance_m", DecodeError::kOutOfRange, [](auto* m) { m->distance_m = -2.0; }},
+          {"point_nearest_m[2]", DecodeError::kNonFinite, [](auto* m) { m->point_nearest_m[2] = kInf; }},
+          {"level", DecodeError::kOutOfRange, [](auto* m) { m->level = 3; }}};
+}
 void AddMutations(Mutations<lcmt_heartbeat>* out) {
   *out = {{"rate_hz", DecodeError::kNonFinite, [](auto* m) { m->rate_hz = kNaN; }},
           {"crane_index", DecodeError::kOutOfRange, [](auto* m) { m->crane_index = 7; }},
@@ -143,7 +150,9 @@ void AddMutations(Mutations<lcmt_world_state>* out) {
            [](auto* m) { m->load_clearance_m = kInf; }},
           {"load_supported_fraction", DecodeError::kOutOfRange,
            [](auto* m) { m->load_supported_fraction = 1.5; }},
-          {"alarms[1].code", DecodeError::kOutOfRange, [](auto* m) { m->alarms[1].code = 0; }}};
+          {"alarms[1].code", DecodeError::kOutOfRange, [](auto* m) { m->alarms[1].code = 0; }},
+          {"clearances[2].distance_m", DecodeError::kNonFinite,
+           [](auto* m) { m->clearances[2].distance_m = kNaN; }}};
 }
 void AddMutations(Mutations<lcmt_scene_description>* out) {
   *out = {{"chunk_index", DecodeError::kOutOfRange, [](auto* m) { m->chunk_index = 5; }},
@@ -188,7 +197,7 @@ std::vector<int64_t> Spread(int64_t n, int cap) {
 }
 
 std::vector<int64_t> AllFingerprints() {
-  return {lcmt_alarm::getHash(),         lcmt_body_pose::getHash(),
+  return {lcmt_alarm::getHash(),         lcmt_body_pose::getHash(),  lcmt_clearance::getHash(),
           lcmt_crane_geometry::getHash(), lcmt_crane_state::getHash(),
           lcmt_heartbeat::getHash(),     lcmt_operator_command::getHash(),
           lcmt_scene_description::getHash(), lcmt_steel_element::getHash(),
@@ -358,6 +367,7 @@ std::vector<HostilePacket> MakeHostilePackets(const HostileOptions& options) {
 
 RIG_TRANSPORT_INSTANTIATE(lcmt_alarm)
 RIG_TRANSPORT_INSTANTIATE(lcmt_body_pose)
+RIG_TRANSPORT_INSTANTIATE(lcmt_clearance)
 RIG_TRANSPORT_INSTANTIATE(lcmt_crane_geometry)
 RIG_TRANSPORT_INSTANTIATE(lcmt_crane_state)
 RIG_TRANSPORT_INSTANTIATE(lcmt_envelope)

@@ -9,6 +9,7 @@
 
 #include "crane_msgs/lcmt_alarm.hpp"
 #include "crane_msgs/lcmt_body_pose.hpp"
+#include "crane_msgs/lcmt_clearance.hpp"
 #include "crane_msgs/lcmt_crane_geometry.hpp"
 #include "crane_msgs/lcmt_crane_state.hpp"
 #include "crane_msgs/lcmt_envelope.hpp"
@@ -141,7 +142,18 @@ void Fill(lcmt_alarm* m, Values* v, int text_chars, int name_chars) {
   m->text = Name("collision between hook block and beam", text_chars);
 }
 
-lcmt_world_state World(Values* v, int bodies, int alarms, int name_chars, int text_chars) {
+void Fill(lcmt_clearance* m, Values* v, int name_chars) {
+  m->part = Name("main/rope", name_chars);
+  m->crane_index = static_cast<int8_t>(v->Int(-1, 1));
+  m->nearest = Name("steel/1234 (column)", name_chars);
+  m->nearest_kind = static_cast<int8_t>(v->Int(0, 2));
+  m->distance_m = v->Real(0.0, 20.0);
+  v->Fill(m->point_part_m, 3, -40.0, 40.0);
+  v->Fill(m->point_nearest_m, 3, -40.0, 40.0);
+  m->level = static_cast<int8_t>(v->Int(0, 2));
+}
+
+lcmt_world_state World(Values* v, int bodies, int alarms, int clearances, int name_chars, int text_chars) {
   lcmt_world_state m{};
   m.utime = v->Int(0, 1 << 30);
   m.step = v->Int(0, 1 << 30);
@@ -165,6 +177,9 @@ lcmt_world_state World(Values* v, int bodies, int alarms, int name_chars, int te
   m.num_alarms = static_cast<int8_t>(alarms);
   m.alarms.resize(static_cast<size_t>(alarms));
   for (auto& alarm : m.alarms) Fill(&alarm, v, text_chars, name_chars);
+  m.num_clearances = static_cast<int8_t>(clearances);
+  m.clearances.resize(static_cast<size_t>(clearances));
+  for (auto& c : m.clearances) Fill(&c, v, name_chars);
   return m;
 }
 
@@ -265,7 +280,8 @@ void Sample(lcmt_steel_element* m, Values* v) { Fill(m, v, 1234); }
 void Sample(lcmt_crane_geometry* m, Values* v) { Fill(m, v, "main"); }
 void Sample(lcmt_crane_state* m, Values* v) { Fill(m, v, "tail", 1); }
 void Sample(lcmt_alarm* m, Values* v) { Fill(m, v, 30, 10); }
-void Sample(lcmt_world_state* m, Values* v) { *m = World(v, 3, 2, 4, 20); }
+void Sample(lcmt_clearance* m, Values* v) { Fill(m, v, 9); }
+void Sample(lcmt_world_state* m, Values* v) { *m = World(v, 3, 2, 3, 4, 20); }
 void Sample(lcmt_scene_description* m, Values* v) { *m = Scene(v, 2, 4, 4); }
 void Sample(lcmt_heartbeat* m, Values* v) { *m = Heartbeat(v, 9); }
 void Sample(lcmt_operator_command* m, Values* v) { *m = Command(v, 9); }
@@ -279,8 +295,9 @@ void Largest(lcmt_steel_element* m, Values* v) { Sample(m, v); }
 void Largest(lcmt_crane_geometry* m, Values* v) { Fill(m, v, Name("main", kMaxNameChars)); }
 void Largest(lcmt_crane_state* m, Values* v) { Fill(m, v, Name("main", kMaxNameChars), 0); }
 void Largest(lcmt_alarm* m, Values* v) { Fill(m, v, kMaxTextChars, kMaxNameChars); }
+void Largest(lcmt_clearance* m, Values* v) { Fill(m, v, kMaxNameChars); }
 void Largest(lcmt_world_state* m, Values* v) {
-  *m = World(v, kMaxBodies, kMaxAlarms, kMaxNameChars, kMaxTextChars);
+  *m = World(v, kMaxBodies, kMaxAlarms, kMaxClearances, kMaxNameChars, kMaxTextChars);
 }
 void Largest(lcmt_scene_description* m, Values* v) {
   *m = Scene(v, kMaxSaddles, kMaxElementsPerChunk, kMaxNameChars);
@@ -328,6 +345,7 @@ std::vector<uint8_t> Encode(const T& message) {
 
 RIG_TRANSPORT_INSTANTIATE(lcmt_alarm)
 RIG_TRANSPORT_INSTANTIATE(lcmt_body_pose)
+RIG_TRANSPORT_INSTANTIATE(lcmt_clearance)
 RIG_TRANSPORT_INSTANTIATE(lcmt_crane_geometry)
 RIG_TRANSPORT_INSTANTIATE(lcmt_crane_state)
 RIG_TRANSPORT_INSTANTIATE(lcmt_envelope)

@@ -41,6 +41,7 @@
 
 #include "crane_msgs/lcmt_alarm.hpp"
 #include "crane_msgs/lcmt_body_pose.hpp"
+#include "crane_msgs/lcmt_clearance.hpp"
 #include "crane_msgs/lcmt_crane_geometry.hpp"
 #include "crane_msgs/lcmt_crane_state.hpp"
 #include "crane_msgs/lcmt_envelope.hpp"
@@ -89,7 +90,7 @@ TypeOps OpsFor() {
 
 std::vector<TypeOps> AllTypes() {
   using namespace crane_msgs;
-  return {OpsFor<lcmt_alarm>(),        OpsFor<lcmt_body_pose>(),
+  return {OpsFor<lcmt_alarm>(),        OpsFor<lcmt_body_pose>(),  OpsFor<lcmt_clearance>(),
           OpsFor<lcmt_crane_geometry>(), OpsFor<lcmt_crane_state>(),
           OpsFor<lcmt_heartbeat>(),    OpsFor<lcmt_operator_command>(),
           OpsFor<lcmt_scene_description>(), OpsFor<lcmt_steel_element>(),
