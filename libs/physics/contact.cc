@@ -13,6 +13,36 @@ GeomTag TagOf(dGeomID geom) {
   return data ? *static_cast<const GeomTag*>(data) : GeomTag{};
 }
 
+struct BodyShare {
+  dBodyID body = nullptr;  // null: the world (static, kinematic, or a kinematic link end)
+  double share = 1.0;
+};
+
+constexpr double kMinContactShare = 1e-3;
+
+dBodyID DynamicOrNull(dBodyID b) { return b && !dBodyIsKinematic(b) ? b : nullptr; }
+
+// Who takes a contact at `pos` on geom g. A line capsule (a rope link or sling, on its lower
+// body, z from the lower end to the upper) splits it between its two end bodies by where along
+// it the contact lies: the force is then the gradient of the contact's spring energy in both
+// ends, so the rope is pushed where it is touched and the contact puts no energy in. A share
+// on a kinematic end (the boom tip) is dropped: that end does not move. Returns the count.
+int Shares(dGeomID g, const GeomTag& tag, dBodyID body, bool dynamic, const dReal* pos, BodyShare out[2]) {
+  if (!tag.upper_body || dGeomGetClass(g) != dCapsuleClass) {
+    out[0] = {dynamic ? body : nullptr, 1.0};
+    return 1;
+  }
+  dReal radius = 0, length = 0;
+  dGeomCapsuleGetParams(g, &radius, &length);
+  const dReal* c = dGeomGetPosition(g);
+  const dReal* r = dGeomGetRotation(g);  // row-major 3x4: column 2 is the capsule's z
+  const double along = (pos[0] - c[0]) * r[2] + (pos[1] - c[1]) * r[6] + (pos[2] - c[2]) * r[10];
+  const double s = length > 0 ? std::clamp(0.5 + along / length, 0.0, 1.0) : 0.5;
+  out[0] = {dynamic ? body : nullptr, 1.0 - s};
+  out[1] = {DynamicOrNull(tag.upper_body), s};
+  return 2;
+}
+
 bool IsRigging(GeomKind k) {
   return k == GeomKind::kRopePiece || k == GeomKind::kHookBlock || k == GeomKind::kSpreader ||
          k == GeomKind::kSling;
@@ -165,9 +195,21 @@ void ContactTracker::Handle(dGeomID g1, dGeomID g2) {
     contact.surface.mode = dContactSoftERP | dContactSoftCFM | dContactApprox1;
     contact.surface.mu = settings_.mu;
     contact.surface.soft_erp = soft ? settings_.line_erp : settings_.erp;
-    contact.surface.soft_cfm = soft ? settings_.line_cfm : settings_.cfm;
-    dJointID joint = dJointCreateContact(world_, group_, &contact);
-    dJointAttach(joint, dynamic1 ? b1 : nullptr, dynamic2 ? b2 : nullptr);
+    const double cfm = soft ? settings_.line_cfm : settings_.cfm;
+    // Each side: the body it acts on, or for a line the two ends of the link in shares that
+    // sum to 1 (a spring k split k (1 - s), k s keeps the contact's erp; cfm grows as 1/share).
+    BodyShare side1[2], side2[2];
+    const int n1 = Shares(g1, t1, b1, dynamic1, contact.geom.pos, side1);
+    const int n2 = Shares(g2, t2, b2, dynamic2, contact.geom.pos, side2);
+    for (int j = 0; j < n1; ++j) {
+      for (int k = 0; k < n2; ++k) {
+        const double share = side1[j].share * side2[k].share;
+        if (share < kMinContactShare || (!side1[j].body && !side2[k].body)) continue;
+        contact.surface.soft_cfm = cfm / share;
+        dJointID joint = dJointCreateContact(world_, group_, &contact);
+        dJointAttach(joint, side1[j].body, side2[k].body);
+      }
+    }
   }
 }
 

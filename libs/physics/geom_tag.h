@@ -2,6 +2,8 @@
 // touched what without lookups.
 #pragma once
 
+#include <ode/ode.h>
+
 #include <cstdint>
 
 namespace rig::physics {
@@ -26,6 +28,9 @@ struct GeomTag {
   GeomKind kind = GeomKind::kGround;
   int8_t crane_index = -1;  // owning crane, -1 for none
   int32_t index = 0;        // element id, rope piece index, boom segment index, ...
+  // A rope link's or sling's capsule hangs on the body at its lower end; this is the body at its
+  // upper end (a bead, the boom tip, the spreader or hook), which takes its share of a contact.
+  dBodyID upper_body = nullptr;
 };
 
 }  // namespace rig::physics

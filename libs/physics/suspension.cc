@@ -13,6 +13,18 @@ constexpr int kBoomSegments = 4;
 
 Eigen::Vector3d ToEigen(const dReal* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 
+// A bead stands for the rope round one point: the links meet at its centre and its orientation
+// means nothing. Its collision capsule reaches half a link from it, so with a small sphere's
+// inertia a contact on the capsule spins the bead instead of pushing the line aside (another
+// crane's boom passed through the rope). The inertia is 100 times a rod's of one link about its
+// end: a contact anywhere on the capsule moves the bead; rotation stays negligible.
+void SetBeadMass(dBodyID bead, double mass_kg, double link_m) {
+  const double inertia = 100.0 * mass_kg * std::max(link_m, 2.0 * kBeadRadius_m) * std::max(link_m, 2.0 * kBeadRadius_m) / 3.0;
+  dMass m;
+  dMassSetParameters(&m, mass_kg, 0.0, 0.0, 0.0, inertia, inertia, inertia, 0.0, 0.0, 0.0);
+  dBodySetMass(bead, &m);
+}
+
 // ODE's row-major 3x4 rotation from an Eigen rotation.
 void ToOde(const Eigen::Matrix3d& r, dMatrix3 m) {
   for (int i = 0; i < 3; ++i) {
@@ -200,6 +212,14 @@ void Suspension::BuildCrane(int index, const CraneSetup& setup, const Eigen::Vec
     dGeomSetData(g, &rig.tags.back());
     rig.boom_geoms.push_back(g);
   }
+  // Each line capsule's upper end, which takes its share of a contact (contact.cc).
+  for (GeomTag& tag : rig.tags) {
+    if (tag.kind == GeomKind::kRopePiece && elastic_) {
+      tag.upper_body = tag.index == 0 ? rig.tip : rig.beads[static_cast<size_t>(tag.index - 1)];
+    } else if (tag.kind == GeomKind::kSling) {
+      tag.upper_body = SlingTopBody(index);
+    }
+  }
 }
 
 void Suspension::BuildRope(int index, const CraneSetup& setup, const Eigen::Vector3d& tip, double rope_length_m) {
@@ -220,9 +240,7 @@ void Suspension::BuildRope(int index, const CraneSetup& setup, const Eigen::Vect
   double depth = 0.0;
   for (int k = 0; k < pieces; ++k) {
     dBodyID bead = dBodyCreate(world_);
-    dMass m;
-    dMassSetSphereTotal(&m, bead_mass, kBeadRadius_m);
-    dBodySetMass(bead, &m);
+    SetBeadMass(bead, bead_mass, link);
     depth += link + stretch(k);
     const Eigen::Vector3d p = tip - depth * Eigen::Vector3d::UnitZ();
     dBodySetPosition(bead, p.x(), p.y(), p.z());
@@ -394,11 +412,7 @@ void Suspension::SetRopeLength(int crane, double length_m) {
   const int pieces = static_cast<int>(rig.beads.size());
   const double bead_mass =
       std::max(kMinBeadMass_kg, scenario_.cranes[crane].crane.rope_mass_kg_per_m * length_m / pieces);
-  for (dBodyID bead : rig.beads) {
-    dMass m;
-    dMassSetSphereTotal(&m, bead_mass, kBeadRadius_m);
-    dBodySetMass(bead, &m);
-  }
+  for (dBodyID bead : rig.beads) SetBeadMass(bead, bead_mass, length_m / (pieces + 1));
 }
 
 void Suspension::AddDrag(dBodyID body, const Eigen::Vector3d& force_n, const Eigen::Vector3d& at_world_m) {
@@ -493,6 +507,10 @@ void Suspension::PlaceCapsules() {
 
 void Suspension::UpdateTautLinks() {
   for (CraneRig& rig : rigs_) {
+    // A bead's spin means nothing (its links meet at its centre) but would store the torque of
+    // every contact on its capsule as kinetic energy: stop it each step (energy taken out, never
+    // put in).
+    for (dBodyID bead : rig.beads) dBodySetAngularVel(bead, 0.0, 0.0, 0.0);
     for (size_t k = 0; k < rig.rope_links.size(); ++k) {
       rig.rope_geometry[k] = Measure(rig.rope_links[k]);
       UpdateTensionOnly(rig.rope_geometry[k], &rig.rope_links[k]);

@@ -170,4 +170,20 @@ LoadFigures LoadFiguresOf(const crane_msgs::lcmt_world_state& w) {
   return f;
 }
 
+NearestObstacle NearestOf(const crane_msgs::lcmt_world_state& w, int crane) {
+  NearestObstacle best;
+  for (const crane_msgs::lcmt_clearance& c : w.clearances) {
+    if (c.crane_index != crane) continue;
+    if (best.known && c.distance_m >= best.distance_m) continue;
+    best.known = true;
+    best.within_watch = c.nearest_kind != 0;
+    const size_t slash = c.part.find('/');
+    best.part = slash == std::string::npos ? c.part : c.part.substr(slash + 1);
+    best.obstacle = c.nearest;
+    best.distance_m = c.distance_m;
+    best.level = c.level;
+  }
+  return best;
+}
+
 }  // namespace rig::console

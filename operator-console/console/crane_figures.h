@@ -99,4 +99,17 @@ struct LoadFigures {
 
 LoadFigures LoadFiguresOf(const crane_msgs::lcmt_world_state& world);
 
+// The nearest obstacle to a group of parts (physics' clearances, lcmt_clearance).
+struct NearestObstacle {
+  bool known = false;       // false: the world state carries no clearance for these parts
+  bool within_watch = false;  // false: nothing within distance_m (the watch distance)
+  std::string part;         // "rope" (the crane's name dropped), "load"
+  std::string obstacle;     // "steel/1234 (column)", "tail/boom"
+  double distance_m = 0.0;
+  int level = 0;            // 0 clear, 1 warning, 2 alarm
+};
+
+// The least clearance among crane `crane`'s hook, rope and boom; crane -1: the load's.
+NearestObstacle NearestOf(const crane_msgs::lcmt_world_state& world, int crane);
+
 }  // namespace rig::console

@@ -63,6 +63,23 @@ void TextRow(const char* label, const std::string& value, const ImVec4& colour) 
   ImGui::TextColored(colour, "%s", value.c_str());
 }
 
+// "rope 2.41 m from steel/123 (beam)", amber inside the warning distance, red inside the alarm's.
+void NearestRow(const char* label, const NearestObstacle& n) {
+  char text[160];
+  const ImVec4* colour = &kWhite;
+  if (!n.known) {
+    std::snprintf(text, sizeof text, "no clearance data");
+    colour = &kGrey;
+  } else if (!n.within_watch) {
+    std::snprintf(text, sizeof text, "nothing within %.0f m", n.distance_m);
+    colour = &kGreen;
+  } else {
+    std::snprintf(text, sizeof text, "%s %.2f m from %s", n.part.c_str(), n.distance_m, n.obstacle.c_str());
+    colour = n.level >= 2 ? &kRed : n.level == 1 ? &kAmber : &kWhite;
+  }
+  TextRow(label, text, *colour);
+}
+
 // Horizontal bar 0..120 % coloured by the LMI level, with marks at 90 and 100 %.
 void LmiBar(const CraneFigures& f, float height) {
   const float fraction = static_cast<float>(std::clamp(f.capacity_pct / 120.0, 0.0, 1.0));
@@ -295,6 +312,8 @@ void LoadAndLinkPanel(const FrameView& v, float x, float y, float w, float h) {
       Row("Tilt from horizontal", "%.2f deg", f.tilt_deg);
       const ImVec4 clearance = f.clearance_m < 0.3 ? kAmber : kWhite;
       Row("Load above ground", "%.2f m", f.clearance_m, &clearance);
+      NearestRow("Nearest to own crane", NearestOf(*world, v.model.own_crane_index()));
+      NearestRow("Nearest to load", NearestOf(*world, -1));
       Row("Load speed", "%.3f m/s", f.speed_m_s);
       Row("On supports", "%.0f %%", f.supported_pct);
       Row("Sim time", "%.1f s", static_cast<double>(world->utime) * 1e-6);

@@ -385,6 +385,36 @@ Eigen::Vector3f BoomFoot(const CraneView& crane, const CraneDrawParams& params) 
   return F(crane.base_world_m) + Vector3f(0, 0, params.d1_m) + BoomDirectionHorizontal(crane) * params.a2_m;
 }
 
+namespace {
+
+// The nearest pair of all parts' clearances: a bar between the two closest points with a cube at
+// each end, green, yellow within the warning distance, red within the alarm distance.
+void AppendNearestPair(const RenderState& state, MeshBuffer* out) {
+  const ClearanceView* nearest = nullptr;
+  for (const ClearanceView& c : state.clearances) {
+    if (c.within_watch && (nearest == nullptr || c.distance_m < nearest->distance_m)) nearest = &c;
+  }
+  if (nearest == nullptr) return;
+  const Rgb& colour = nearest->level >= 2   ? palette::kCollision
+                      : nearest->level == 1 ? palette::kClearanceWarning
+                                            : palette::kClearanceClear;
+  const Vector3f a = F(nearest->on_part_m), b = F(nearest->on_obstacle_m);
+  constexpr float kBar_m = 0.15f, kCube_m = 0.35f;  // half widths, m
+  const Eigen::Matrix3f identity = Eigen::Matrix3f::Identity();
+  AppendBox(a, identity, Vector3f::Constant(kCube_m), colour, out);
+  AppendBox(b, identity, Vector3f::Constant(kCube_m), colour, out);
+  const float length = (b - a).norm();
+  if (length < 1e-3f) return;
+  const Vector3f x = (b - a) / length;
+  Eigen::Matrix3f axes;
+  axes.col(0) = x;
+  axes.col(1) = x.unitOrthogonal();
+  axes.col(2) = x.cross(axes.col(1));
+  AppendBox(0.5f * (a + b), axes, Vector3f(0.5f * length, kBar_m, kBar_m), colour, out);
+}
+
+}  // namespace
+
 void BuildDynamicGeometry(const SiteInfo& site, const std::vector<SteelMember>& members, const RenderState& state,
                           const Highlights& highlights, DynamicGeometry* out) {
   out->Clear();
@@ -419,6 +449,7 @@ void BuildDynamicGeometry(const SiteInfo& site, const std::vector<SteelMember>& 
     AppendVessel(F(load->position_m), load->orientation.cast<float>(), site.load_length_m, site.load_diameter_m,
                  highlights.load ? palette::kCollision : palette::kLoad, kVesselSlices, &out->triangles);
   }
+  AppendNearestPair(state, &out->highlight);
   // Steel, saddles and foundation in collision: red copies drawn over the static geometry.
   for (int id : highlights.steel_ids) {
     auto it = std::lower_bound(members.begin(), members.end(), id,

@@ -92,6 +92,18 @@ void ToRenderState(const crane_msgs::lcmt_world_state& message, RenderState* sta
   for (const auto& a : message.alarms) {
     state->alarms.push_back(AlarmView{AsInt(a.code), AsInt(a.crane_index), a.object_a, a.object_b});
   }
+  state->clearances.clear();
+  for (const auto& c : message.clearances) {
+    ClearanceView view;
+    view.on_part_m = Eigen::Vector3f(c.point_part_m[0], c.point_part_m[1], c.point_part_m[2]).cast<double>();
+    view.on_obstacle_m = Eigen::Vector3f(c.point_nearest_m[0], c.point_nearest_m[1], c.point_nearest_m[2]).cast<double>();
+    view.distance_m = c.distance_m;
+    view.level = AsInt(c.level);
+    view.within_watch = c.nearest_kind != 0;
+    if (view.on_part_m.allFinite() && view.on_obstacle_m.allFinite() && std::isfinite(view.distance_m)) {
+      state->clearances.push_back(view);
+    }
+  }
   state->load_tilt_rad = std::isfinite(message.load_tilt_rad) ? message.load_tilt_rad : 0.0;
   state->valid = true;
 }
@@ -132,6 +144,7 @@ void InterpolateStates(const RenderState& a, const RenderState& b, double t, Ren
   out->valid = b.valid;
   out->load_tilt_rad = a.load_tilt_rad + (b.load_tilt_rad - a.load_tilt_rad) * t;
   out->alarms = b.alarms;
+  out->clearances = b.clearances;
   out->cranes.resize(b.cranes.size());
   for (size_t i = 0; i < b.cranes.size(); ++i) {
     const CraneView& cb = b.cranes[i];

@@ -44,12 +44,22 @@ struct AlarmView {
   std::string object_b;
 };
 
+// One part's clearance (lcmt_clearance): the pair of closest points and how near they are.
+struct ClearanceView {
+  Eigen::Vector3d on_part_m = Eigen::Vector3d::Zero();      // world
+  Eigen::Vector3d on_obstacle_m = Eigen::Vector3d::Zero();  // world
+  double distance_m = 0.0;
+  int level = 0;              // 0 clear, 1 warning, 2 alarm
+  bool within_watch = false;  // false: nothing within distance_m
+};
+
 // A snapshot of everything dynamic that render-proc draws. Only finite values get in.
 struct RenderState {
   int64_t utime = 0;  // simulation time, microseconds
   std::vector<CraneView> cranes;
   std::vector<BodyView> bodies;
   std::vector<AlarmView> alarms;  // active alarms of the newer state
+  std::vector<ClearanceView> clearances;  // of the newer state
   double load_tilt_rad = 0.0;
   bool valid = false;
 

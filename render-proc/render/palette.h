@@ -27,6 +27,8 @@ inline constexpr Rgb kSling{0.15f, 0.30f, 0.75f};
 inline constexpr Rgb kHookBlock{0.85f, 0.75f, 0.10f};
 inline constexpr Rgb kSpreader{0.15f, 0.35f, 0.80f};
 inline constexpr Rgb kCollision{1.00f, 0.05f, 0.05f};  // element or object in a collision alarm
+inline constexpr Rgb kClearanceClear{0.10f, 0.80f, 0.25f};    // nearest pair, beyond the warning distance
+inline constexpr Rgb kClearanceWarning{1.00f, 0.85f, 0.00f};  // within it (yellow: not the load's orange)
 inline constexpr Rgb kLmiTint{0.95f, 0.15f, 0.60f};    // blended into a crane at LMI blocking
 inline constexpr float kLmiTintAmount = 0.6f;
 

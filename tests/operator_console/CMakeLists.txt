@@ -12,3 +12,5 @@ rig_add_test(operator_console_app_test
   SOURCES console_app_test.cc LIBS rig_console)
 rig_add_test(operator_console_controls_test
   SOURCES operator_controls_test.cc LIBS rig_console)
+rig_add_test(operator_console_nearest_obstacle_test
+  SOURCES nearest_obstacle_test.cc LIBS rig_console)

@@ -22,3 +22,5 @@ rig_add_test(elastic_rope_test SOURCES elastic_rope_test.cc LIBS rig_config LABE
 # drawing and against a brute-force pass over the shipped frame moved beside the lift.
 rig_add_test(distance_test SOURCES distance_test.cc LIBS rig_physics LABELS fidelity)
 rig_add_test(clearance_test SOURCES clearance_test.cc LIBS rig_config LABELS fidelity)
+# Explosions: a vessel started inside its saddles or the ground stops the run as exploded.
+rig_add_test(explosion_test SOURCES explosion_test.cc LIBS rig_config LABELS fidelity)
