@@ -1,8 +1,11 @@
 // Step time of the full tailing rig: both cranes, hoist ropes, hook blocks, spreader, the
 // 120 t vessel, saddle and ground contacts and steel collision, at the scenario's dt (1 ms),
 // for the steel frames of configs/scenes/frame_{840,1937,2682,26820}.yaml with the default
-// broad phase (our quadtree), for frame_2682 with every BroadPhase, and for the rig with no
-// steel at all (RigStep/0/quadtree, the reference for what steel collision adds). Results:
+// broad phase (our quadtree), for frame_2682 with every BroadPhase, for the rig with no
+// steel at all (RigStep/0/quadtree, the reference for what steel collision adds), and for the
+// lift beside the frame (BesideFrame/...: configs/tailing_lift_beside_frame.yaml, the vessel
+// brushing a row of columns, steel contacts active; with the clearances at 100 Hz and every
+// step). Results:
 // bench/RESULTS.md ("Full rig step time"); bench/run_benchmarks.sh runs it.
 //
 //   rig_step_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
@@ -35,6 +38,7 @@
 #include <cstdio>
 #include <cstring>
 #include <map>
+#include <tuple>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -90,6 +94,27 @@ const Scenario& ScenarioFor(int elements, bool elastic = true) {
   return it->second;
 }
 
+// How often the clearances are measured in a case: the scenario's default (100 Hz), every step,
+// or once a second (about none: the reference for what they cost).
+enum class ClearanceRate { kDefault, kEveryStep, kOncePerSecond };
+
+// The lift beside the frame (configs/tailing_lift_beside_frame.yaml: the vessel's shell brushes
+// a row of columns, steel contacts every step), or the shipped lift with frame_2682, at a
+// clearance rate.
+const Scenario& RateScenario(bool beside_frame, bool elastic, ClearanceRate rate) {
+  static std::map<std::tuple<bool, bool, ClearanceRate>, Scenario> scenarios;
+  auto it = scenarios.find({beside_frame, elastic, rate});
+  if (it == scenarios.end()) {
+    Scenario s = beside_frame ? config::LoadScenario(SourceDir() + "/configs/tailing_lift_beside_frame.yaml")
+                              : ScenarioFor(kBroadPhaseScene, elastic);
+    s.sim.elastic_rope = elastic;
+    if (rate == ClearanceRate::kEveryStep) s.clearance.period_s = 0.0;
+    if (rate == ClearanceRate::kOncePerSecond) s.clearance.period_s = 1.0;
+    it = scenarios.emplace(std::make_tuple(beside_frame, elastic, rate), std::move(s)).first;
+  }
+  return it->second;
+}
+
 const Plan& TailingPlan() {
   static const Plan plan =
       config::LoadPlan(SourceDir() + "/configs/plans/tailing_lift.yaml", ScenarioFor(kBroadPhaseScene));
@@ -111,8 +136,17 @@ int SteelEvents(const Simulation& sim, size_t from) {
   return n;
 }
 
+void RunRigStep(benchmark::State& state, const Scenario& scenario, BroadPhase kind);
+
 void BM_RigStep(benchmark::State& state, int elements, BroadPhase kind, bool elastic) {
-  const Scenario& scenario = ScenarioFor(elements, elastic);
+  RunRigStep(state, ScenarioFor(elements, elastic), kind);
+}
+
+void BM_AtClearanceRate(benchmark::State& state, bool beside_frame, bool elastic, ClearanceRate rate) {
+  RunRigStep(state, RateScenario(beside_frame, elastic, rate), BroadPhase::kOwnQuadTree);
+}
+
+void RunRigStep(benchmark::State& state, const Scenario& scenario, BroadPhase kind) {
   const Plan& plan = TailingPlan();
   Simulation sim(scenario, kind);
   PlanRunner runner(plan, sim);
@@ -173,6 +207,19 @@ void RegisterAll() {
   for (BroadPhase kind : kBroadPhases) {
     if (kind != BroadPhase::kOwnQuadTree) add(kBroadPhaseScene, kind, true);
   }
+  auto add_rate = [](bool beside_frame, bool elastic, ClearanceRate rate) {
+    static const char* const kRateNames[] = {"", "/clearance_every_step", "/clearance_1hz"};
+    const std::string name = std::string(beside_frame ? "BesideFrame" : "RigStep") + "/2682/quadtree" +
+                             (elastic ? "/elastic" : "/rigid") + kRateNames[static_cast<int>(rate)];
+    benchmark::RegisterBenchmark(name.c_str(), BM_AtClearanceRate, beside_frame, elastic, rate)
+        ->Iterations(1)
+        ->Unit(benchmark::kMillisecond);
+  };
+  for (bool elastic : {true, false}) add_rate(true, elastic, ClearanceRate::kDefault);
+  add_rate(true, true, ClearanceRate::kEveryStep);
+  add_rate(true, true, ClearanceRate::kOncePerSecond);
+  add_rate(false, true, ClearanceRate::kEveryStep);
+  add_rate(false, true, ClearanceRate::kOncePerSecond);
 }
 
 }  // namespace
@@ -197,6 +244,7 @@ int main(int argc, char** argv) {
     for (int elements : rig::physics::kSceneSizes) rig::physics::ScenarioFor(elements);
     rig::physics::ScenarioFor(rig::physics::kNoSteel);
     rig::physics::TailingPlan();
+    rig::physics::RateScenario(true, true, rig::physics::ClearanceRate::kDefault);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rig_step_bench: %s\n", e.what());
     return 1;

@@ -19,6 +19,10 @@ scenario:
   # vessel's weight; the LMI blocks load-raising motions of a crane that breaks the tandem rule
   # (tandem_factor x hook load over its chart) while both carry the vessel.
   safety: {e_stop_holds_shared_load: true, release_max_load_share: 0.05, tandem_block: true}
+  # Clearance warnings (defaults shown): the least distance of the load, each hook, rope and boom
+  # to the steel and to the other crane, measured at 100 Hz, searched out to watch_m; amber within
+  # warning_m, an alarm within alarm_m.
+  clearance: {watch_m: 20.0, warning_m: 3.0, alarm_m: 1.0, period_s: 0.01}
   wind:
     speed_m_s: 0.0
     direction_deg: 90.0

@@ -208,6 +208,7 @@ void ReadClearance(MapReader m, physics::ClearanceParams* p) {
   m.Number("watch_m", &p->watch_m, 1.0, 200.0);
   m.Number("warning_m", &p->warning_m, 0.1, 200.0);
   m.Number("alarm_m", &p->alarm_m, 0.05, 200.0);
+  m.Number("period_s", &p->period_s, 0.0, 1.0);
   // The thresholds nest: alarm_m <= warning_m <= watch_m.
   if (p->warning_m > p->watch_m) m.Fail("warning_m", "must not exceed watch_m");
   if (p->alarm_m > p->warning_m) m.Fail("alarm_m", "must not exceed warning_m");

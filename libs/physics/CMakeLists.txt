@@ -10,6 +10,7 @@ add_library(rig_physics STATIC
   rope.cc
   distance.cc
   clearance.cc
+  faults.cc
   suspension.cc
   simulation.cc
   plan.cc

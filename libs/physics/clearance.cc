@@ -62,10 +62,12 @@ ClearanceMonitor::ClearanceMonitor(const Scenario& scenario, const ClearancePara
     steel_.push_back(Box(0.5 * (e.start_m + e.end_m), MemberAxes(e),
                          Vector3d(0.5 * length_m, 0.5 * e.width_m, 0.5 * e.depth_m)));
     steel_bounds_.push_back(ShapeBounds(steel_.back()));
+    steel_cores_.push_back(BoundingCapsule(steel_.back()));
     aabbs.push_back({steel_bounds_.back().min_m, steel_bounds_.back().max_m});
   }
   if (!aabbs.empty()) tree_ = std::make_unique<QuadTree>(std::move(aabbs));
   candidates_.reserve(steel_.size());
+  ranked_.reserve(steel_.size());
 
   auto add = [&](PartKind kind, int crane, std::string name, int shapes) {
     ClearancePart p;
@@ -74,6 +76,7 @@ ClearanceMonitor::ClearanceMonitor(const Scenario& scenario, const ClearancePara
     p.name = std::move(name);
     p.shapes.resize(static_cast<size_t>(shapes));
     p.shape_bounds.resize(static_cast<size_t>(shapes));
+    p.shape_cores.resize(static_cast<size_t>(shapes));
     parts_.push_back(std::move(p));
   };
   add(PartKind::kLoad, -1, "load", 1);
@@ -136,20 +139,22 @@ void ClearanceMonitor::PlaceShapes(const Suspension& s, const std::vector<Segmen
     }
     for (int k = 0; k < part.shape_count; ++k) {
       part.shape_bounds[static_cast<size_t>(k)] = ShapeBounds(part.shapes[static_cast<size_t>(k)]);
+      part.shape_cores[static_cast<size_t>(k)] = BoundingCapsule(part.shapes[static_cast<size_t>(k)]);
       part.bounds = k == 0 ? part.shape_bounds[0] : Merge(part.bounds, part.shape_bounds[static_cast<size_t>(k)]);
     }
   }
 }
 
 Closest ClearanceMonitor::PartToShape(const ClearancePart& part, const ConvexShape& shape, const Bounds& shape_bounds,
-                                      double beat_m) const {
+                                      const ConvexShape& shape_core, double beat_m) const {
   Closest best;
   best.distance_m = beat_m;
   bool found = false;
   for (int k = 0; k < part.shape_count; ++k) {
     const size_t u = static_cast<size_t>(k);
     if (BoundsDistance_m(part.shape_bounds[u], shape_bounds) >= best.distance_m) continue;
-    const Closest c = ShapeDistance(part.shapes[u], shape);
+    if (CapsuleGap_m(part.shape_cores[u], shape_core) >= best.distance_m) continue;
+    const Closest c = ShapeDistance(part.shapes[u], shape, best.distance_m);
     if (c.distance_m < best.distance_m) {
       best = c;
       found = true;
@@ -163,17 +168,37 @@ void ClearanceMonitor::MeasureSteel(int index, Clearance* best) {
   if (!tree_) return;
   const ClearancePart& part = parts_[static_cast<size_t>(index)];
   const double watch = params_.watch_m;
-  double margin = std::min(watch, clearances_[static_cast<size_t>(index)].distance_m + kFirstMargin_m);
+  const Clearance& last = clearances_[static_cast<size_t>(index)];
+  double margin = std::min(watch, last.distance_m + kFirstMargin_m);
+  // Last step's nearest member first: the distance changes little from step to step, so every
+  // other candidate is then rejected by its bounds, and the first query can be that tight.
+  if (last.obstacle == ObstacleKind::kSteel) {
+    const size_t m = static_cast<size_t>(last.obstacle_id);
+    const Closest c = PartToShape(part, steel_[m], steel_bounds_[m], steel_cores_[m], best->distance_m);
+    if (c.distance_m < best->distance_m) {
+      *best = {c.distance_m, ObstacleKind::kSteel, last.obstacle_id, c.on_first_m, c.on_second_m, 0};
+      margin = best->distance_m;
+    }
+  }
   double searched = -1.0;  // members within this axis gap were measured by an earlier query
   while (true) {
     candidates_.clear();
     tree_->Query({part.bounds.min_m - Vector3d::Constant(margin), part.bounds.max_m + Vector3d::Constant(margin)},
                  &candidates_);
+    // Nearest bounds first: once a member's bounds are further than the best found, so are the
+    // rest, and the exact distance is computed for a few members only.
+    ranked_.clear();
     for (int id : candidates_) {
       const Bounds& b = steel_bounds_[static_cast<size_t>(id)];
       if (AxisGap_m(part.bounds, b) <= searched) continue;
-      if (BoundsDistance_m(part.bounds, b) >= best->distance_m) continue;
-      const Closest c = PartToShape(part, steel_[static_cast<size_t>(id)], b, best->distance_m);
+      const double lower_m = BoundsDistance_m(part.bounds, b);
+      if (lower_m < best->distance_m) ranked_.emplace_back(lower_m, id);
+    }
+    std::sort(ranked_.begin(), ranked_.end());
+    for (const auto& [lower_m, id] : ranked_) {
+      if (lower_m >= best->distance_m) break;
+      const size_t m = static_cast<size_t>(id);
+      const Closest c = PartToShape(part, steel_[m], steel_bounds_[m], steel_cores_[m], best->distance_m);
       if (c.distance_m < best->distance_m) {
         *best = {c.distance_m, ObstacleKind::kSteel, id, c.on_first_m, c.on_second_m, 0};
       }
@@ -191,7 +216,8 @@ void ClearanceMonitor::MeasurePart(int index, int other, Clearance* best) const 
   if (BoundsDistance_m(part.bounds, obstacle.bounds) >= best->distance_m) return;
   for (int k = 0; k < obstacle.shape_count; ++k) {
     const size_t u = static_cast<size_t>(k);
-    const Closest c = PartToShape(part, obstacle.shapes[u], obstacle.shape_bounds[u], best->distance_m);
+    const Closest c = PartToShape(part, obstacle.shapes[u], obstacle.shape_bounds[u], obstacle.shape_cores[u],
+                                  best->distance_m);
     if (c.distance_m < best->distance_m) {
       *best = {c.distance_m, ObstacleKind::kCranePart, other, c.on_first_m, c.on_second_m, 0};
     }

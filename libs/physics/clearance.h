@@ -1,5 +1,5 @@
-// Clearances (paper section 8's collision warnings, as distances): after every step, the least
-// distance from each moving part to the steel frame and to the other crane, with the pair of
+// Clearances (paper section 8's collision warnings, as distances): every clearance.period_s
+// (100 Hz by default; every step if asked), the least distance from each moving part to the steel frame and to the other crane, with the pair of
 // points that realises it.
 //
 // Parts, per crane: its hook (hook block and spreader bar, boxes), its rope (every rope link and
@@ -21,6 +21,7 @@
 #include <Eigen/Dense>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "physics/distance.h"
@@ -55,6 +56,7 @@ struct ClearancePart {
   std::string name;         // "load", "main/hook", "main/rope", "main/boom"
   std::vector<ConvexShape> shapes;  // this step's shapes in [0, shape_count) (sized once)
   std::vector<Bounds> shape_bounds;
+  std::vector<ConvexShape> shape_cores;  // BoundingCapsule of each shape
   int shape_count = 0;
   Bounds bounds;            // of the shapes
 };
@@ -78,16 +80,18 @@ class ClearanceMonitor {
   void MeasureSteel(int part, Clearance* best);
   void MeasurePart(int part, int other, Clearance* best) const;
   Closest PartToShape(const ClearancePart& part, const ConvexShape& shape, const Bounds& shape_bounds,
-                      double beat_m) const;
+                      const ConvexShape& shape_core, double beat_m) const;
 
   const Scenario& scenario_;
   ClearanceParams params_;
   std::vector<ConvexShape> steel_;  // a box per member, id = index
   std::vector<Bounds> steel_bounds_;
+  std::vector<ConvexShape> steel_cores_;  // BoundingCapsule of each member
   std::unique_ptr<QuadTree> tree_;  // over the members; null without steel
   std::vector<ClearancePart> parts_;
   std::vector<Clearance> clearances_;
   std::vector<int> candidates_;     // quadtree scratch, reserved to the member count
+  std::vector<std::pair<double, int>> ranked_;  // candidates by their bounds' distance, likewise
 };
 
 }  // namespace rig::physics

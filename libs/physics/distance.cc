@@ -50,10 +50,24 @@ void ForEachEdge(const Vector3d& h, F&& f) {
   }
 }
 
-// SegmentObb with the segment already in the box frame; the result is in the box frame.
-Closest SegmentBoxLocal(const Vector3d& p, const Vector3d& q, const Vector3d& half) {
+// Least distance between the axis-aligned boxes [a_lo, a_hi] and [b_lo, b_hi]: a lower bound of
+// the distance between anything inside them.
+double AlignedGap(const Vector3d& a_lo, const Vector3d& a_hi, const Vector3d& b_lo, const Vector3d& b_hi) {
+  return (a_lo - b_hi).cwiseMax(b_lo - a_hi).cwiseMax(0.0).norm();
+}
+
+// SegmentObb with the segment already in the box frame; the result is in the box frame. An edge
+// whose bounds are further from the segment's than the best found is not measured.
+Closest SegmentBoxLocal(const Vector3d& p, const Vector3d& q, const Vector3d& half, double enough_m = INFINITY) {
   Closest best;
   double t = 0.0;
+  // Not even entering the box grown by enough_m on every side: further than enough_m.
+  if (std::isfinite(enough_m) && !EntersBox(p, q, half + Vector3d::Constant(enough_m), &t)) {
+    best.distance_m = enough_m;
+    best.on_first_m = p;
+    best.on_second_m = p.cwiseMax(-half).cwiseMin(half);
+    return best;
+  }
   if (EntersBox(p, q, half, &t)) {
     best.on_first_m = best.on_second_m = p + t * (q - p);
     return best;
@@ -64,7 +78,9 @@ Closest SegmentBoxLocal(const Vector3d& p, const Vector3d& q, const Vector3d& ha
     const double d = (e - c).norm();
     if (d < best.distance_m) best = {d, e, c};
   }
+  const Vector3d lo = p.cwiseMin(q), hi = p.cwiseMax(q);
   ForEachEdge(half, [&](const Vector3d& a, const Vector3d& b) {
+    if (AlignedGap(lo, hi, a.cwiseMin(b), a.cwiseMax(b)) >= best.distance_m) return;
     const Closest c = SegmentSegment({p, q}, {a, b});
     if (c.distance_m < best.distance_m) best = c;
   });
@@ -130,45 +146,81 @@ Closest PointObb(const Vector3d& p_m, const Obb& box) {
   return {(local - c).norm(), p_m, box.center_m + box.axes * c};
 }
 
-Closest SegmentObb(const Segment& s, const Obb& box) {
+Closest SegmentObb(const Segment& s, const Obb& box, double enough_m) {
   const Eigen::Matrix3d to_box = box.axes.transpose();
   const Vector3d p = to_box * (s.a_m - box.center_m), q = to_box * (s.b_m - box.center_m);
-  return ToWorld(SegmentBoxLocal(p, q, box.half_m), box);
+  return ToWorld(SegmentBoxLocal(p, q, box.half_m, enough_m), box);
 }
 
-Closest ObbObb(const Obb& a, const Obb& b) {
+double ObbGapLowerBound_m(const Obb& a, const Obb& b) {
+  // Separating-axis projections: along a unit axis L, the boxes' centres are |t.L| apart and
+  // reach sum |h_i a_i.L| each; the gap between the projections bounds the distance below.
+  const Eigen::Matrix3d r = a.axes.transpose() * b.axes;  // b's axes in a's frame
+  const Eigen::Matrix3d abs_r = r.cwiseAbs();
+  const Vector3d t = a.axes.transpose() * (b.center_m - a.center_m);
+  const Vector3d& ha = a.half_m;
+  const Vector3d& hb = b.half_m;
+  double gap = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    gap = std::max(gap, std::abs(t[i]) - ha[i] - abs_r.row(i).dot(hb));
+    gap = std::max(gap, std::abs(t.dot(r.col(i))) - abs_r.col(i).dot(ha) - hb[i]);
+  }
+  for (int i = 0; i < 3; ++i) {
+    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+    for (int j = 0; j < 3; ++j) {
+      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      const double norm = std::sqrt(std::max(0.0, 1.0 - r(i, j) * r(i, j)));
+      if (norm < 1e-6) continue;  // parallel axes: covered by the face axes
+      const double centres = std::abs(t[i2] * r(i1, j) - t[i1] * r(i2, j));
+      const double reach = ha[i1] * abs_r(i2, j) + ha[i2] * abs_r(i1, j) + hb[j1] * abs_r(i, j2) + hb[j2] * abs_r(i, j1);
+      gap = std::max(gap, (centres - reach) / norm);
+    }
+  }
+  return gap;
+}
+
+Closest ObbObb(const Obb& a, const Obb& b, double enough_m) {
   Closest best;
   best.distance_m = INFINITY;
+  const double lower_m = ObbGapLowerBound_m(a, b);
+  if (lower_m >= enough_m) {
+    best.distance_m = lower_m;
+    best.on_first_m = a.center_m;
+    best.on_second_m = b.center_m;
+    return best;
+  }
   // a's edges in b's frame, then b's edges in a's frame.
   const Eigen::Matrix3d a_in_b = b.axes.transpose() * a.axes;
   const Vector3d a_center_in_b = b.axes.transpose() * (a.center_m - b.center_m);
   ForEachEdge(a.half_m, [&](const Vector3d& e0, const Vector3d& e1) {
-    if (best.distance_m == 0.0) return;
-    const Closest c = SegmentBoxLocal(a_center_in_b + a_in_b * e0, a_center_in_b + a_in_b * e1, b.half_m);
+    const Vector3d p = a_center_in_b + a_in_b * e0, q = a_center_in_b + a_in_b * e1;
+    if (AlignedGap(p.cwiseMin(q), p.cwiseMax(q), -b.half_m, b.half_m) >= best.distance_m) return;
+    const Closest c = SegmentBoxLocal(p, q, b.half_m, std::min(best.distance_m, enough_m));
     if (c.distance_m < best.distance_m) best = ToWorld(c, b);
   });
   const Eigen::Matrix3d b_in_a = a_in_b.transpose();
   const Vector3d b_center_in_a = a.axes.transpose() * (b.center_m - a.center_m);
   ForEachEdge(b.half_m, [&](const Vector3d& e0, const Vector3d& e1) {
-    if (best.distance_m == 0.0) return;
-    const Closest c = SegmentBoxLocal(b_center_in_a + b_in_a * e0, b_center_in_a + b_in_a * e1, a.half_m);
+    const Vector3d p = b_center_in_a + b_in_a * e0, q = b_center_in_a + b_in_a * e1;
+    if (AlignedGap(p.cwiseMin(q), p.cwiseMax(q), -a.half_m, a.half_m) >= best.distance_m) return;
+    const Closest c = SegmentBoxLocal(p, q, a.half_m, std::min(best.distance_m, enough_m));
     if (c.distance_m < best.distance_m) best = Swapped(ToWorld(c, a));
   });
   return best;
 }
 
-Closest CylinderShape(const ConvexShape& cylinder, const ConvexShape& other) {
+Closest CylinderShape(const ConvexShape& cylinder, const ConvexShape& other, double enough_m) {
   const Segment& axis = cylinder.axis;
   const double r = cylinder.radius_m;
   const bool box = other.kind == ConvexShape::Kind::kBox;
-  const Closest to_axis = box ? SegmentObb(axis, other.box) : SegmentSegment(axis, other.axis);
+  const Closest to_axis = box ? SegmentObb(axis, other.box, enough_m + r) : SegmentSegment(axis, other.axis);
   const double other_r = box ? 0.0 : other.radius_m;
   const Closest capsule = Inflate(to_axis, r, other_r);
   const Vector3d d = axis.b_m - axis.a_m;
   const double length = d.norm();
   const double t = length > 0.0 ? (to_axis.on_first_m - axis.a_m).dot(d) / (length * length) : 0.0;
   constexpr double kEnd = 1e-9;
-  if (t > kEnd && t < 1.0 - kEnd) return capsule;
+  if ((t > kEnd && t < 1.0 - kEnd) || capsule.distance_m >= enough_m) return capsule;
   // Beyond an end: the circumscribed prism, as six boxes.
   constexpr int kBoxes = 6;
   const Vector3d u = length > 0.0 ? Vector3d(d / length) : Vector3d::UnitZ();
@@ -182,29 +234,31 @@ Closest CylinderShape(const ConvexShape& cylinder, const ConvexShape& other) {
     prism.axes.col(1) = u.cross(prism.axes.col(0));
     prism.axes.col(2) = u;
     prism.half_m = Vector3d(r, r, 0.5 * length);
-    const Closest c = box ? ObbObb(prism, other.box) : Inflate(Swapped(SegmentObb(other.axis, prism)), 0.0, other_r);
+    const Closest c = box ? ObbObb(prism, other.box, enough_m)
+                          : Inflate(Swapped(SegmentObb(other.axis, prism)), 0.0, other_r);
     if (c.distance_m > best.distance_m) best = c;
+    if (best.distance_m >= enough_m) break;
   }
   return best;
 }
 
-Closest ShapeDistance(const ConvexShape& first, const ConvexShape& second) {
+Closest ShapeDistance(const ConvexShape& first, const ConvexShape& second, double enough_m) {
   using Kind = ConvexShape::Kind;
   if (first.kind == Kind::kCylinder && second.kind == Kind::kCylinder) {
     return Inflate(SegmentSegment(first.axis, second.axis), first.radius_m, second.radius_m);
   }
-  if (first.kind == Kind::kCylinder) return CylinderShape(first, second);
-  if (second.kind == Kind::kCylinder) return Swapped(CylinderShape(second, first));
+  if (first.kind == Kind::kCylinder) return CylinderShape(first, second, enough_m);
+  if (second.kind == Kind::kCylinder) return Swapped(CylinderShape(second, first, enough_m));
   if (first.kind == Kind::kCapsule && second.kind == Kind::kCapsule) {
     return Inflate(SegmentSegment(first.axis, second.axis), first.radius_m, second.radius_m);
   }
   if (first.kind == Kind::kCapsule) {
-    return Inflate(SegmentObb(first.axis, second.box), first.radius_m, 0.0);
+    return Inflate(SegmentObb(first.axis, second.box, enough_m + first.radius_m), first.radius_m, 0.0);
   }
   if (second.kind == Kind::kCapsule) {
-    return Inflate(Swapped(SegmentObb(second.axis, first.box)), 0.0, second.radius_m);
+    return Inflate(Swapped(SegmentObb(second.axis, first.box, enough_m + second.radius_m)), 0.0, second.radius_m);
   }
-  return ObbObb(first.box, second.box);
+  return ObbObb(first.box, second.box, enough_m);
 }
 
 Bounds ShapeBounds(const ConvexShape& shape) {
@@ -221,6 +275,30 @@ Bounds ShapeBounds(const ConvexShape& shape) {
   }
   const Vector3d reach = shape.box.axes.cwiseAbs() * shape.box.half_m;
   return {shape.box.center_m - reach, shape.box.center_m + reach};
+}
+
+ConvexShape BoundingCapsule(const ConvexShape& shape) {
+  if (shape.kind == ConvexShape::Kind::kCapsule) return shape;
+  ConvexShape c;
+  if (shape.kind == ConvexShape::Kind::kCylinder) {
+    // The rim: sqrt(r^2 + 0) from the end centres, so the axis capsule of radius r holds it.
+    c.axis = shape.axis;
+    c.radius_m = shape.radius_m;
+    return c;
+  }
+  const Obb& b = shape.box;
+  int longest = 0;
+  b.half_m.maxCoeff(&longest);
+  const Vector3d reach = b.axes.col(longest) * b.half_m[longest];
+  c.axis = {b.center_m - reach, b.center_m + reach};
+  Vector3d across = b.half_m;
+  across[longest] = 0.0;
+  c.radius_m = across.norm();
+  return c;
+}
+
+double CapsuleGap_m(const ConvexShape& a, const ConvexShape& b) {
+  return std::max(0.0, SegmentSegment(a.axis, b.axis).distance_m - a.radius_m - b.radius_m);
 }
 
 double BoundsDistance_m(const Bounds& a, const Bounds& b) {

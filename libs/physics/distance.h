@@ -13,6 +13,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <cmath>
 
 namespace rig::physics {
 
@@ -39,8 +40,14 @@ struct Closest {
 
 Closest SegmentSegment(const Segment& s, const Segment& t);
 Closest PointObb(const Eigen::Vector3d& p_m, const Obb& box);
-Closest SegmentObb(const Segment& s, const Obb& box);
-Closest ObbObb(const Obb& a, const Obb& b);
+// enough_m: as for ObbObb.
+Closest SegmentObb(const Segment& s, const Obb& box, double enough_m = INFINITY);
+// enough_m: as for CylinderShape below; a result >= enough_m may be the separating-axis bound
+// (its points are then the centres).
+Closest ObbObb(const Obb& a, const Obb& b, double enough_m = INFINITY);
+// A lower bound of the distance between two boxes from the 15 separating axes (0 if none
+// separates them); cheap, and exact when the nearest features are two faces.
+double ObbGapLowerBound_m(const Obb& a, const Obb& b);
 
 // A convex shape of a part: a capsule (radius 0: a segment, a == b: a sphere), a box, or a
 // flat-ended cylinder (the load).
@@ -58,11 +65,13 @@ struct ConvexShape {
 // that capsule's distance and the distance to the circumscribed 24-sided prism (six boxes turned
 // 15 degrees apart about the axis, each holding the cylinder); never more than the true
 // distance, and short of it by at most (radius + distance) (1 - cos 7.5 deg), 0.86 %.
-Closest CylinderShape(const ConvexShape& cylinder, const ConvexShape& other);
+// enough_m: a caller that only wants to know whether the distance is below it may stop there
+// (the result is then some value >= enough_m).
+Closest CylinderShape(const ConvexShape& cylinder, const ConvexShape& other, double enough_m = INFINITY);
 
 // Surface-to-surface distance (>= 0) and the surface points, for any pair of shapes (two
 // cylinders: the capsules of their axes, a lower bound).
-Closest ShapeDistance(const ConvexShape& first, const ConvexShape& second);
+Closest ShapeDistance(const ConvexShape& first, const ConvexShape& second, double enough_m = INFINITY);
 
 // World-axis bounds of a shape and the least distance between two such bounds (a lower bound
 // of the shapes' distance, 0 when the bounds overlap).
@@ -71,6 +80,12 @@ struct Bounds {
   Eigen::Vector3d max_m = Eigen::Vector3d::Zero();
 };
 Bounds ShapeBounds(const ConvexShape& shape);
+
+// A capsule holding the shape (itself for a capsule; a box's or cylinder's longest axis with the
+// radius that reaches its corners or rim): the capsules' distance bounds the shapes' below, at
+// the cost of one segment-segment distance.
+ConvexShape BoundingCapsule(const ConvexShape& shape);
+double CapsuleGap_m(const ConvexShape& a, const ConvexShape& b);
 double BoundsDistance_m(const Bounds& a, const Bounds& b);
 
 }  // namespace rig::physics

@@ -102,6 +102,11 @@ struct ClearanceParams {
   double watch_m = 20.0;    // searched out to this distance; beyond it "nothing within watch_m"
   double warning_m = 3.0;   // a part this close is shown amber and raises a warning
   double alarm_m = 1.0;     // this close: red, an alarm at every station
+  // Measured every period_s of simulation time (every step if it is below dt): 100 Hz, above
+  // the 60 Hz the stations see them at; parts move a centimetre or less in between at 1 m/s.
+  // Every step costs 2-40 us per step at 1 ms, up to as much as the physics inside the frame
+  // (bench/RESULTS.md).
+  double period_s = 0.01;
 };
 
 // Integrator and guard settings. Defaults are the ones the tests and benchmarks use.

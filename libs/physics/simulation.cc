@@ -131,6 +131,7 @@ Simulation::Simulation(const Scenario& scenario, BroadPhase broad_phase) : scena
   // step's reading.
   UpdateReadings(false);
   clearance_ = std::make_unique<ClearanceMonitor>(scenario, scenario.clearance);
+  clearance_every_ = std::max<int64_t>(1, std::llround(scenario.clearance.period_s / scenario.sim.dt_s));
   boom_lines_.resize(scenario.cranes.size());
   ClearanceRecord never;
   never.least.distance_m = scenario.clearance.watch_m;
@@ -138,7 +139,83 @@ Simulation::Simulation(const Scenario& scenario, BroadPhase broad_phase) : scena
   UpdateClearances(true);
 }
 
+int Simulation::AddFault(const Fault& fault) {
+  const std::string problem = FaultProblem(fault, crane_count());
+  if (!problem.empty()) throw std::invalid_argument(std::string("fault ") + FaultKindName(fault.kind) + ": " + problem);
+  Fault f = fault;
+  f.cleared_at_s = -1.0;
+  state_.faults.push_back(f);
+  return static_cast<int>(state_.faults.size()) - 1;
+}
+
+bool Simulation::ClearFault(int id) {
+  if (id < 0 || id >= static_cast<int>(state_.faults.size())) return false;
+  Fault& f = state_.faults[static_cast<size_t>(id)];
+  const bool running = f.cleared_at_s < 0.0 && (f.duration_s == 0.0 || state_.time_s < f.start_s + f.duration_s);
+  if (!running) return false;
+  f.cleared_at_s = state_.time_s;
+  return true;
+}
+
+Eigen::Vector3d Simulation::WindAt(double time_s) const {
+  const WindParams& w = scenario_.wind;
+  Eigen::Vector3d v(w.speed_m_s * std::cos(w.direction_rad), w.speed_m_s * std::sin(w.direction_rad), 0.0);
+  for (const Fault& f : state_.faults) {
+    const double speed = WindFaultSpeed_m_s(f, time_s);
+    if (speed != 0.0) v += speed * Eigen::Vector3d(std::cos(f.values[1]), std::sin(f.values[1]), 0.0);
+  }
+  return v;
+}
+
+void Simulation::ApplyBrakeSlip(int crane, double rope_before_m, double dt_s) {
+  constexpr double kIdleStick = 0.02;
+  CraneControl& c = state_.cranes[crane];
+  if (std::abs(c.command.hoist_up) >= kIdleStick && !c.e_stop && !c.held) return;  // the trainee hoists
+  double slip_m_s = 0.0;
+  for (const Fault& f : state_.faults) {
+    if (f.kind == FaultKind::kHoistBrakeSlip && f.crane == crane && f.ActiveAt(state_.time_s)) slip_m_s += f.values[0];
+  }
+  if (slip_m_s == 0.0) return;
+  const crane::AxisLimits& limits = scenario_.cranes[crane].crane.axes[crane::kHoist];
+  // The brake does not hold: the rope runs out at the slip speed from where it was (whatever the
+  // drive's ramp to a stop would have done).
+  double& rope_m = c.joints.position[crane::kHoist];
+  rope_m = std::min(limits.max, rope_before_m + slip_m_s * dt_s);
+  c.joints.velocity[crane::kHoist] = rope_m < limits.max ? slip_m_s : 0.0;
+}
+
+crane::BoomPose Simulation::PoseAt(int crane, const std::array<double, crane::kAxisCount>& q, double time_s) const {
+  crane::BoomPose pose = crane::ComputeBoomPose(scenario_.cranes[crane].crane.geometry, q);
+  double tilt_rad = 0.0, axis_heading_rad = 0.0;
+  for (const Fault& f : state_.faults) {
+    if (f.kind != FaultKind::kGroundSettlement || f.crane != crane) continue;
+    tilt_rad += SettlementTilt_rad(f, time_s);
+    axis_heading_rad = f.values[2];
+  }
+  if (tilt_rad == 0.0) return pose;
+  // The whole crane turns about a horizontal axis through its slew axis at ground level.
+  const Eigen::Vector3d pivot = pose.slew_axis_world_m;
+  const Eigen::Matrix3d r =
+      Eigen::AngleAxisd(tilt_rad, Eigen::Vector3d(std::cos(axis_heading_rad), std::sin(axis_heading_rad), 0.0))
+          .toRotationMatrix();
+  auto turn = [&](Eigen::Matrix4d* t) {
+    t->block<3, 3>(0, 0) = r * t->block<3, 3>(0, 0);
+    t->block<3, 1>(0, 3) = pivot + r * (t->block<3, 1>(0, 3) - pivot);
+  };
+  turn(&pose.world_T_tip);
+  turn(&pose.world_T_foot);
+  pose.tip_world_m = pivot + r * (pose.tip_world_m - pivot);
+  pose.foot_world_m = pivot + r * (pose.foot_world_m - pivot);
+  const Eigen::Vector3d boom = pose.tip_world_m - pose.foot_world_m;
+  pose.boom_angle_rad = std::atan2(boom.z(), boom.head<2>().norm());
+  pose.working_radius_m = (pose.tip_world_m - pivot).head<2>().norm();
+  return pose;
+}
+
 void Simulation::UpdateClearances(bool record) {
+  // Every clearance_every_ steps (scenario clearance.period_s); always when not recording (a
+  // new or restored state).
+  if (record && state_.step % clearance_every_ != 0) return;
   for (int i = 0; i < crane_count(); ++i) boom_lines_[i] = {readings_[i].boom.foot_world_m, readings_[i].boom.tip_world_m};
   clearance_->Update(*suspension_, boom_lines_);
   if (!record) return;
@@ -206,17 +283,20 @@ bool Simulation::Step() {
     std::array<double, crane::kAxisCount> rates{};
     if (!c.held && !c.e_stop) rates = crane::ToAxisRates(c.command, &c.command_stats);
     const double travel_before = c.joints.position[crane::kTravel];
+    const double rope_before_m = c.joints.position[crane::kHoist];
     if (c.e_stop) {
       crane::AxisController::StopNow(&c.joints);
     } else {
       controllers_[i].Step(&c.joints, rates, readings_[i].lmi.blocked_mask, dt);
     }
     state_.stats[i].travel_distance_m += std::abs(c.joints.position[crane::kTravel] - travel_before);
-    const auto pose = crane::ComputeBoomPose(scenario_.cranes[i].crane.geometry, c.joints.position);
+    ApplyBrakeSlip(i, rope_before_m, dt);
+    const auto pose = PoseAt(i, c.joints.position, state_.time_s + dt);
     suspension_->SetTipMotion(i, pose.tip_world_m, dt);
     suspension_->SetBoomLine(i, pose.foot_world_m, pose.tip_world_m);
     suspension_->SetRopeLength(i, c.joints.position[crane::kHoist]);
   }
+  suspension_->SetWind(WindAt(state_.time_s));
   // A non-finite body would trip ODE's own assertions inside the step: check first.
   if (!suspension_->AllFinite()) {
     state_.stopped = true;
@@ -286,7 +366,7 @@ void Simulation::UpdateReadings(bool push_hook_load) {
   for (int i = 0; i < crane_count(); ++i) {
     const CraneSetup& setup = scenario_.cranes[i];
     CraneReadings& r = readings_[i];
-    r.boom = crane::ComputeBoomPose(setup.crane.geometry, state_.cranes[i].joints.position);
+    r.boom = PoseAt(i, state_.cranes[i].joints.position, state_.time_s);
     r.hook_world_m = suspension_->Position_m(suspension_->rig(i).hook);
     r.hook_load_n = suspension_->TopTension_n(i);
     const Eigen::Vector3d line = r.boom.tip_world_m - r.hook_world_m;
@@ -402,7 +482,7 @@ void Simulation::Restore(const SimState& state) {
   state_ = state;
   for (int i = 0; i < crane_count(); ++i) {
     suspension_->SetRopeLength(i, state.cranes[i].joints.position[crane::kHoist]);
-    const auto pose = crane::ComputeBoomPose(scenario_.cranes[i].crane.geometry, state.cranes[i].joints.position);
+    const auto pose = PoseAt(i, state.cranes[i].joints.position, state.time_s);
     suspension_->SetBoomLine(i, pose.foot_world_m, pose.tip_world_m);
   }
   suspension_->RestoreBodies(state.bodies);
@@ -433,6 +513,14 @@ uint64_t Simulation::StateHash() const {
     h.Add(m.window.sum_n);
     h.Add(static_cast<int64_t>(m.window.primed) | static_cast<int64_t>(m.overload_latched) << 1 |
           static_cast<int64_t>(m.tandem_latched) << 2 | static_cast<int64_t>(m.warning_latched) << 3);
+  }
+  for (const Fault& f : state_.faults) {
+    h.Add(static_cast<int64_t>(f.kind) | static_cast<int64_t>(f.crane + 1) << 8);
+    h.Add(f.start_s);
+    h.Add(f.duration_s);
+    h.Add(f.values.data(), sizeof(double) * f.values.size());
+    h.Add(f.period_s);
+    h.Add(f.cleared_at_s);
   }
   for (const BodyState& b : suspension_->SaveBodies()) {
     h.Add(b.position.data(), sizeof(double) * 3);

@@ -16,6 +16,7 @@
 #include "crane/lmi.h"
 #include "crane/load_chart.h"
 #include "physics/clearance.h"
+#include "physics/faults.h"
 #include "physics/scenario.h"
 #include "physics/suspension.h"
 
@@ -84,6 +85,7 @@ struct SimState {
   size_t events_seen = 0;
   int64_t clash_count = 0;
   std::vector<ClearanceRecord> clearance_least;  // per clearance part, over the run
+  std::vector<Fault> faults;          // every fault added, active or not (faults.h)
   bool stopped = false;
   std::string stop_reason;
 };
@@ -100,6 +102,15 @@ class Simulation {
   // Lets go of the crane's rigging, unless its slings carry more than
   // scenario.safety.release_max_load_share of the load's weight (then false, nothing changes).
   bool Release(int crane);
+
+  // Faults (faults.h). AddFault returns its id; throws std::invalid_argument with the reason for
+  // a fault that FaultProblem refuses. ClearFault ends one now (false for an unknown id or one
+  // already ended). A fault acts from the step at or after its start_s.
+  int AddFault(const Fault& fault);
+  bool ClearFault(int id);
+  const std::vector<Fault>& faults() const { return state_.faults; }
+  // The wind acting now (scenario steady wind plus wind faults), m/s, world.
+  Eigen::Vector3d wind_m_s() const { return WindAt(state_.time_s); }
 
   // Advances one fixed step. Returns false once the numerical guard has stopped the run (NaN, a
   // joint further than SimParams::guard_joint_error_m from its law, or energy rising by more than
@@ -134,8 +145,9 @@ class Simulation {
   Eigen::Vector3d load_bottom_center_world_m() const;
   const std::vector<CollisionEvent>& events() const { return suspension_->contacts().events(); }
   int64_t clash_count() const { return suspension_->contacts().clash_count(); }
-  // Least distances of the load, hooks, ropes and booms to the steel and the other crane after
-  // the last step (clearance.h), and each part's least over the run.
+  // Least distances of the load, hooks, ropes and booms to the steel and the other crane at the
+  // last measurement (every scenario clearance.period_s; clearance.h), and each part's least over
+  // the measurements of the run.
   const ClearanceMonitor& clearance() const { return *clearance_; }
   const std::vector<ClearanceRecord>& clearance_least() const { return state_.clearance_least; }
   std::vector<std::string> crane_names() const;
@@ -152,6 +164,11 @@ class Simulation {
   // to the LMI's window (once per Step); false re-reads a state without advancing the filter
   // (construction, Restore).
   void CheckEnergy(double energy_before_j);
+  // Crane `crane`'s boom for joints q at time_s, tilted by any ground settlement then.
+  crane::BoomPose PoseAt(int crane, const std::array<double, crane::kAxisCount>& q, double time_s) const;
+  Eigen::Vector3d WindAt(double time_s) const;
+  // Hoist brake slip: pays out crane i's rope while its hoist stick is idle.
+  void ApplyBrakeSlip(int crane, double rope_before_m, double dt_s);
   void UpdateReadings(bool push_hook_load);
   void UpdateStats();
   // Measures the clearances of the present state; record: fold them into the run's least.
@@ -163,6 +180,7 @@ class Simulation {
   std::unique_ptr<Suspension> suspension_;
   std::unique_ptr<ClearanceMonitor> clearance_;
   std::vector<Segment> boom_lines_;  // per crane, foot pin -> tip, for the clearances
+  int64_t clearance_every_ = 1;      // steps between clearance measurements
   SimState state_;
   std::vector<CraneReadings> readings_;
   std::vector<uint8_t> blocking_before_;  // per crane, the LMI state before this step's readings

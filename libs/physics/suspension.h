@@ -91,6 +91,8 @@ class Suspension {
 
   // Drives crane i's tip from its current position to tip_next_world_m over the next step.
   void SetTipMotion(int crane, const Eigen::Vector3d& tip_next_world_m, double dt_s);
+  // Wind at the site for the next steps (m/s, world; it blows toward this vector).
+  void SetWind(const Eigen::Vector3d& wind_m_s) { wind_m_s_ = wind_m_s; }
   // Kinematic boom geoms: the boom axis from foot to tip for collision.
   void SetBoomLine(int crane, const Eigen::Vector3d& foot_world_m, const Eigen::Vector3d& tip_world_m);
   // Rope length reached at the end of the next step; also updates the bead masses.

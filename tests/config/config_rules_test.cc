@@ -262,5 +262,21 @@ TEST(ConfigRulesTest, PlanUnknownCraneNamesFileLineAndKey) {
       HasSubstr(At(kPlanFile, 4, "plan.steps[1].crane", "unknown crane 'nowhere'")));
 }
 
+// --- Clearance thresholds nest: alarm_m <= warning_m <= watch_m ----------------------------------
+
+TEST(ConfigRulesTest, ClearanceWarningBeyondTheWatchDistanceIsRefused) {
+  const std::string text = Replace(ShippedScenario(), "warning_m: 3.0", "warning_m: 30.0");
+  EXPECT_THAT(ScenarioError(text), HasSubstr(At(kScenarioFile, LineOf(text, "  clearance: {"),
+                                                "scenario.clearance.warning_m", "must not exceed watch_m")));
+}
+
+TEST(ConfigRulesTest, ClearanceAlarmBeyondTheWarningIsRefused) {
+  const std::string text = Replace(ShippedScenario(), "alarm_m: 1.0", "alarm_m: 4.0");
+  EXPECT_THAT(ScenarioError(text), HasSubstr(At(kScenarioFile, LineOf(text, "  clearance: {"),
+                                                "scenario.clearance.alarm_m", "must not exceed warning_m")));
+  EXPECT_THAT(ScenarioError(Replace(ShippedScenario(), "period_s: 0.01", "period_s: -1")),
+              HasSubstr("key 'scenario.clearance.period_s': value -1 is outside the allowed range [0, 1]"));
+}
+
 }  // namespace
 }  // namespace rig::config

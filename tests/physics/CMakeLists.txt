@@ -24,3 +24,5 @@ rig_add_test(distance_test SOURCES distance_test.cc LIBS rig_physics LABELS fide
 rig_add_test(clearance_test SOURCES clearance_test.cc LIBS rig_config LABELS fidelity)
 # Explosions: a vessel started inside its saddles or the ground stops the run as exploded.
 rig_add_test(explosion_test SOURCES explosion_test.cc LIBS rig_config LABELS fidelity)
+# Faults in the physics (instructor station): each against a number.
+rig_add_test(fault_test SOURCES fault_test.cc LIBS rig_physics LABELS instructor)

@@ -183,6 +183,31 @@ TEST(ClearanceTest, CraneToCraneMatchesTheDrawingWithin5mm) {
   EXPECT_EQ(load.level, 0);
 }
 
+// Measured every clearance.period_s (10 ms at dt = 1 ms by default), or every step with 0.
+TEST(ClearanceTest, MeasuredEveryPeriodOrEveryStep) {
+  for (double period : {0.01, 0.0}) {
+    Scenario s = EmptySite();
+    s.cranes.push_back(CraneWithHookAt("main", 0.0));
+    s.cranes.push_back(CraneWithHookAt("tail", 3.0));
+    s.clearance.period_s = period;
+    Simulation sim(s);
+    crane::OperatorCommand closer;
+    closer.travel_forward = -1.0;  // the tail toward the main crane
+    ASSERT_TRUE(testing::StepFor(&sim, 1.0));
+    for (int i = 0; i < 20; ++i) {
+      const double before = Of(sim, "main/boom").distance_m;
+      sim.SetCommand(1, closer);
+      ASSERT_TRUE(sim.Step());
+      const bool due = period == 0.0 || sim.step_count() % 10 == 0;
+      if (due) {
+        EXPECT_LT(Of(sim, "main/boom").distance_m, before) << "step " << sim.step_count();
+      } else {
+        EXPECT_EQ(Of(sim, "main/boom").distance_m, before) << "step " << sim.step_count();
+      }
+    }
+  }
+}
+
 // Brute force: every part's shapes against every member and the other crane's parts, with no
 // broad phase and no search margin.
 double BruteForce(const ClearanceMonitor& m, const Scenario& s, int part) {

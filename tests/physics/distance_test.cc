@@ -157,6 +157,7 @@ TEST(DistanceTest, ObbObbMatchesSampledSurfacesWithinHalfACellDiagonal) {
     EXPECT_NEAR(PointBoxReference(c.on_first_m, a), 0.0, 1e-9);
     EXPECT_NEAR(PointBoxReference(c.on_second_m, b), 0.0, 1e-9);
     touching += c.distance_m == 0.0;
+    EXPECT_LE(ObbGapLowerBound_m(a, b), c.distance_m + 1e-9) << "the separating-axis bound must stay below";
   }
   EXPECT_GT(touching, 5) << "the trials must include overlapping boxes";
   // One box inside the other: overlap, though no edge of the outer one meets the inner.

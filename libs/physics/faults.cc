@@ -1,0 +1,76 @@
+#include "physics/faults.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rig::physics {
+
+const char* FaultKindName(FaultKind kind) {
+  switch (kind) {
+    case FaultKind::kWind: return "wind";
+    case FaultKind::kHoistBrakeSlip: return "hoist_brake_slip";
+    case FaultKind::kGroundSettlement: return "ground_settlement";
+  }
+  return "unknown";
+}
+
+namespace {
+
+// When the fault stops acting: cleared, or at the end of its duration; infinity if neither.
+double EndTime_s(const Fault& f) {
+  double end = INFINITY;
+  if (f.duration_s > 0.0) end = f.start_s + f.duration_s;
+  if (f.cleared_at_s >= 0.0) end = std::min(end, f.cleared_at_s);
+  return end;
+}
+
+}  // namespace
+
+bool Fault::ActiveAt(double t_s) const { return t_s >= start_s && t_s < EndTime_s(*this); }
+
+double WindFaultSpeed_m_s(const Fault& f, double t_s) {
+  if (f.kind != FaultKind::kWind || !f.ActiveAt(t_s)) return 0.0;
+  const double steady = f.values[0], gust = f.values[2], length = f.values[3];
+  double tau = t_s - f.start_s;
+  if (f.period_s > 0.0) tau = std::fmod(tau, f.period_s);
+  if (gust == 0.0 || length <= 0.0 || tau >= length) return steady;
+  return steady + gust * 0.5 * (1.0 - std::cos(2.0 * M_PI * tau / length));
+}
+
+double SettlementTilt_rad(const Fault& f, double t_s) {
+  if (f.kind != FaultKind::kGroundSettlement || t_s < f.start_s) return 0.0;
+  const double t = std::min(t_s, EndTime_s(f));
+  const double ramp = f.values[1];
+  const double fraction = ramp > 0.0 ? std::clamp((t - f.start_s) / ramp, 0.0, 1.0) : 1.0;
+  return f.values[0] * fraction;
+}
+
+std::string FaultProblem(const Fault& f, int crane_count) {
+  for (double v : f.values) {
+    if (!std::isfinite(v)) return "values must be finite";
+  }
+  if (!std::isfinite(f.start_s) || f.start_s < 0.0) return "start_s must be >= 0";
+  if (!std::isfinite(f.duration_s) || f.duration_s < 0.0) return "duration_s must be >= 0 (0 = until cleared)";
+  const bool needs_crane = f.kind != FaultKind::kWind;
+  if (needs_crane && (f.crane < 0 || f.crane >= crane_count)) return "needs a target crane";
+  switch (f.kind) {
+    case FaultKind::kWind:
+      if (f.values[0] < 0.0 || f.values[0] > 60.0) return "speed_m_s must be in [0, 60]";
+      if (f.values[2] < 0.0 || f.values[0] + f.values[2] > 60.0) return "gust_m_s must be >= 0, speed + gust <= 60";
+      if (f.values[2] > 0.0 && f.values[3] <= 0.0) return "gust_length_s must be > 0";
+      if (f.period_s < 0.0 || (f.period_s > 0.0 && f.period_s < f.values[3])) {
+        return "gust period_s must be 0 (one gust) or at least gust_length_s";
+      }
+      return "";
+    case FaultKind::kHoistBrakeSlip:
+      if (f.values[0] <= 0.0 || f.values[0] > 2.0) return "slip_m_s must be in (0, 2]";
+      return "";
+    case FaultKind::kGroundSettlement:
+      if (std::abs(f.values[0]) > 10.0 * M_PI / 180.0) return "tilt_rad must be within 10 degrees";
+      if (f.values[1] < 0.0) return "ramp_s must be >= 0";
+      return "";
+  }
+  return "unknown fault kind";
+}
+
+}  // namespace rig::physics

@@ -1,0 +1,57 @@
+// Faults an instructor injects that act in the physics (not in a display): wind with gusts,
+// hoist brake slip and ground settlement under one crane. Each has its target crane where it
+// applies, magnitudes, a start in simulation time and a duration; they are part of the
+// simulation's state, so a snapshot restores them and a re-run from the same inputs repeats them.
+//
+// Models:
+// - Wind: a steady speed toward a direction plus a train of discrete "1 - cos" gusts (the shape of
+//   the certification gust of EASA CS-25.341 and of IEC 61400-1's operating gust): every
+//   gust_period_s the speed rises smoothly by gust_m_s and falls back over gust_length_s,
+//   u(t) = U + G (1 - cos(2 pi tau / T_g)) / 2 for tau = (t - start) mod period in [0, T_g), else U.
+//   It adds to the scenario's steady wind and acts on the load, ropes, hooks and spreader.
+// - Hoist brake slip: while the crane's hoist stick is idle (|stick| < 0.02) and no e-stop holds
+//   it, the rope pays out at slip_m_s (the load creeps down); hoisting overrides it.
+// - Ground settlement: the crane's base tilts about a horizontal axis through its slew axis at
+//   ground level, growing linearly to tilt_rad over ramp_s; the boom foot and tip move with it
+//   (the kinematics take the tilt, the LMI reads the new radius).
+#pragma once
+
+#include <Eigen/Dense>
+#include <array>
+#include <string>
+
+namespace rig::physics {
+
+enum class FaultKind : int8_t {
+  kWind = 1,              // values: speed_m_s, direction_rad (toward, from +x CCW), gust_m_s,
+                          //         gust_length_s; gust_period_s in period_s
+  kHoistBrakeSlip = 2,    // values[0]: slip_m_s (rope paid out per second while idle)
+  kGroundSettlement = 9,  // values: tilt_rad, ramp_s, axis_heading_rad (tilt axis direction)
+};
+
+const char* FaultKindName(FaultKind kind);
+
+struct Fault {
+  FaultKind kind = FaultKind::kWind;
+  int crane = -1;              // target crane; -1 for the site (wind)
+  double start_s = 0.0;        // simulation time it begins
+  double duration_s = 0.0;     // how long it lasts; 0 = until cleared
+  std::array<double, 4> values{};
+  double period_s = 0.0;       // kWind: time between gust starts (0: one gust)
+  double cleared_at_s = -1.0;  // set by Simulation::ClearFault; -1 while not cleared
+
+  // Whether the fault acts at simulation time t_s.
+  bool ActiveAt(double t_s) const;
+};
+
+// Wind speed (m/s) of a kWind fault at t_s, 0 while inactive.
+double WindFaultSpeed_m_s(const Fault& fault, double t_s);
+
+// Tilt (rad) of a kGroundSettlement fault at t_s; it stays at its value after the fault is
+// cleared or ends (the ground does not come back).
+double SettlementTilt_rad(const Fault& fault, double t_s);
+
+// Checks a fault's values; returns "" or what is wrong ("gust_length_s must be > 0").
+std::string FaultProblem(const Fault& fault, int crane_count);
+
+}  // namespace rig::physics

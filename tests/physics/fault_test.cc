@@ -1,0 +1,181 @@
+// Faults act in the physics, each against a number: a slipping hoist brake lowers the hook at the
+// set speed; a wind fault swings a hanging load to drag / weight; its gusts follow the 1 - cos
+// shape; ground settlement moves the boom tip by the tilt's geometry; a snapshot restores faults.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "fidelity_helpers.h"
+#include "physics/faults.h"
+#include "physics/simulation.h"
+#include "test_scenarios.h"
+
+namespace rig::physics {
+namespace {
+
+using testing::EmptySite;
+using testing::LuffForRadius;
+using testing::TestCrane;
+
+// One crane, hook hanging free 5 m above the ground at (-10.5, 0), boom toward world -x.
+Scenario HookHanging() {
+  Scenario s = EmptySite();
+  CraneSetup c = TestCrane("main", 0.0, 0.0, 30.0);
+  c.crane.geometry.theta1_rad = M_PI / 2;
+  const double luff = LuffForRadius(c.crane.geometry, 10.5);
+  c.initial_joints = {0.0, -M_PI / 2, luff, std::cos(luff) * 30.0 + 3.0 - 5.0 - 0.6};
+  s.cranes.push_back(c);
+  return s;
+}
+
+TEST(FaultTest, HoistBrakeSlipLowersTheHookAtTheSetSpeedWithin10Percent) {
+  const Scenario s = HookHanging();
+  Simulation sim(s);
+  ASSERT_TRUE(testing::StepFor(&sim, 1.0));
+  Fault slip;
+  slip.kind = FaultKind::kHoistBrakeSlip;
+  slip.crane = 0;
+  slip.start_s = sim.time_s();
+  slip.values[0] = 0.05;  // m/s
+  sim.AddFault(slip);
+  ASSERT_TRUE(testing::StepFor(&sim, 1.0));  // the hook's bounce as the slip starts dies down
+  const double z0 = sim.readings(0).hook_world_m.z();
+  ASSERT_TRUE(testing::StepFor(&sim, 4.0));
+  const double speed = (z0 - sim.readings(0).hook_world_m.z()) / 4.0;
+  EXPECT_NEAR(speed, 0.05, 0.005) << "hook speed down, m/s";
+  // Hoisting overrides it: the trainee holds the load up.
+  crane::OperatorCommand up;
+  up.hoist_up = 0.5;
+  sim.SetCommand(0, up);
+  ASSERT_TRUE(testing::StepFor(&sim, 3.0));
+  EXPECT_LT(sim.control(0).joints.velocity[crane::kHoist], 0.0) << "hoisting: the rope comes in";
+  // Cleared: an idle hoist holds again.
+  sim.SetCommand(0, crane::OperatorCommand{});
+  ASSERT_TRUE(sim.ClearFault(0));
+  ASSERT_TRUE(testing::StepFor(&sim, 3.0));
+  const double rope = sim.control(0).joints.position[crane::kHoist];
+  ASSERT_TRUE(testing::StepFor(&sim, 2.0));
+  EXPECT_EQ(sim.control(0).joints.position[crane::kHoist], rope);
+}
+
+TEST(FaultTest, GustFollowsTheOneMinusCosineShape) {
+  Fault w;
+  w.kind = FaultKind::kWind;
+  w.start_s = 10.0;
+  w.values = {8.0, 0.0, 6.0, 4.0};  // 8 m/s, +x, gusts of 6 m/s over 4 s
+  w.period_s = 20.0;
+  EXPECT_EQ(WindFaultSpeed_m_s(w, 9.99), 0.0);
+  EXPECT_DOUBLE_EQ(WindFaultSpeed_m_s(w, 10.0), 8.0);
+  EXPECT_NEAR(WindFaultSpeed_m_s(w, 11.0), 8.0 + 3.0, 1e-12);  // a quarter of the gust: half its rise
+  EXPECT_NEAR(WindFaultSpeed_m_s(w, 12.0), 14.0, 1e-12);       // the peak, mid-gust
+  EXPECT_DOUBLE_EQ(WindFaultSpeed_m_s(w, 15.0), 8.0);          // between gusts: steady
+  EXPECT_NEAR(WindFaultSpeed_m_s(w, 32.0), 14.0, 1e-12);       // the next gust's peak
+  w.duration_s = 25.0;
+  EXPECT_EQ(WindFaultSpeed_m_s(w, 35.0), 0.0);
+  EXPECT_EQ(FaultProblem(w, 1), "");
+  w.period_s = 2.0;
+  EXPECT_NE(FaultProblem(w, 1), "") << "gusts overlapping their own period";
+}
+
+// An 8 t, 12 m x 3 m vessel hanging on one sling, axis along x; a 10 m/s wind fault toward +y,
+// acting from t = 1 s. Reference: the chain leans by atan(drag / weight below each piece), with
+// the drag 0.5 rho Cd L D v^2 of the load alone (the line's own drag set to 0); the tip -> hook
+// line is the rope chord and the hook's upper half (wind_swing_test.cc derives it).
+TEST(FaultTest, WindFaultSwingsAHangingLoadToDragOverWeightWithin0p5Percent) {
+  Scenario s = EmptySite();
+  s.sim.rope_damping_n_s_m = 3000.0;
+  s.load.mass_kg = 8000.0;
+  s.load.length_m = 12.0;
+  s.load.diameter_m = 3.0;
+  s.load.drag_coefficient = 0.8;
+  s.load.initial_position_m = Eigen::Vector3d(0.0, 0.0, 8.0);
+  s.load.lugs = {{"top", Eigen::Vector3d(-1.5, 0.0, 0.0)}};
+  CraneSetup c = TestCrane("main", 15.0, 0.0);
+  c.rigging.lugs = {"top"};
+  c.rope.drag_coefficient = 0.0;
+  s.cranes.push_back(c);
+  ResolveInitialJoints(&s);
+  Simulation sim(s);
+  ASSERT_TRUE(sim.Tie(0));
+  Fault wind;
+  wind.kind = FaultKind::kWind;
+  wind.start_s = 1.0;
+  wind.values = {10.0, M_PI / 2, 0.0, 0.0};
+  sim.AddFault(wind);
+  double sum = 0.0;
+  int n = 0;
+  while (sim.time_s() < 70.0) {
+    ASSERT_TRUE(sim.Step()) << sim.stop_reason();
+    if (sim.time_s() > 60.0) {
+      sum += testing::MeasureRopeChord(sim, 0).angle_from_vertical_rad;
+      ++n;
+    }
+  }
+  const double g = s.sim.gravity_m_s2;
+  const double drag = 0.5 * 1.225 * 0.8 * 12.0 * 3.0 * 10.0 * 10.0;
+  const double w_load = 8000.0 * g, w_hook = c.crane.hook_block_mass_kg * g;
+  const double rope_m = s.cranes[0].initial_joints[crane::kHoist];
+  const double w_rope = c.crane.rope_mass_kg_per_m * rope_m * g;
+  const double half_hook = 0.5 * c.rigging.hook_block_size_m.z();
+  const double rope = std::atan(drag / (w_load + w_hook + 0.5 * w_rope)), hook = std::atan(drag / (w_load + 0.5 * w_hook));
+  const double reference = std::atan2(rope_m * std::sin(rope) + half_hook * std::sin(hook),
+                                      rope_m * std::cos(rope) + half_hook * std::cos(hook));
+  const double measured = sum / n;
+  std::printf("wind fault swing: %.4f deg measured, %.4f deg reference\n", measured * 180 / M_PI, reference * 180 / M_PI);
+  EXPECT_NEAR(measured / reference, 1.0, 5e-3);
+  EXPECT_GT(sim.readings(0).hook_world_m.y(), 0.1) << "the load swings downwind (+y)";
+}
+
+// Settlement rolls the crane about the world x axis through its base: the tip, h above the base
+// and at radius r along -x, moves sideways by h sin(tilt) and down by h (1 - cos(tilt)) (and not
+// along x at all).
+TEST(FaultTest, GroundSettlementMovesTheTipByTheTiltGeometryWithin1mm) {
+  const Scenario s = HookHanging();
+  Simulation sim(s);
+  const Eigen::Vector3d tip0 = sim.readings(0).boom.tip_world_m;
+  const double h = tip0.z() - sim.readings(0).boom.slew_axis_world_m.z();
+  Fault settle;
+  settle.kind = FaultKind::kGroundSettlement;
+  settle.crane = 0;
+  settle.start_s = 0.0;
+  settle.values = {1.5 * M_PI / 180.0, 10.0, 0.0, 0.0};  // 1.5 deg over 10 s about world x
+  sim.AddFault(settle);
+  ASSERT_TRUE(testing::StepFor(&sim, 5.0));
+  const double half = 0.75 * M_PI / 180.0;  // halfway through the ramp
+  EXPECT_NEAR(sim.readings(0).boom.tip_world_m.y() - tip0.y(), -h * std::sin(half), 1e-3);
+  ASSERT_TRUE(testing::StepFor(&sim, 10.0));
+  const double tilt = 1.5 * M_PI / 180.0;
+  const Eigen::Vector3d d = sim.readings(0).boom.tip_world_m - tip0;
+  EXPECT_NEAR(d.y(), -h * std::sin(tilt), 1e-3) << "sideways, m";
+  EXPECT_NEAR(d.z(), -h * (1.0 - std::cos(tilt)), 1e-3) << "down, m";
+  EXPECT_NEAR(d.x(), 0.0, 1e-6);
+  // The hook follows its tip (it hangs plumb below it again once the swing is damped).
+  EXPECT_NEAR(sim.readings(0).hook_world_m.y(), sim.readings(0).boom.tip_world_m.y(), 0.5);
+}
+
+// A snapshot holds the faults: restored, the same steps give the same state hash.
+TEST(FaultTest, SnapshotRestoresFaultsBitExactly) {
+  const Scenario s = HookHanging();
+  Simulation sim(s);
+  Fault slip;
+  slip.kind = FaultKind::kHoistBrakeSlip;
+  slip.crane = 0;
+  slip.start_s = 0.5;
+  slip.values[0] = 0.1;
+  sim.AddFault(slip);
+  ASSERT_TRUE(testing::StepFor(&sim, 0.3));
+  const SimState snapshot = sim.Save();
+  ASSERT_TRUE(testing::StepFor(&sim, 2.0));
+  const uint64_t first = sim.StateHash();
+  sim.Restore(snapshot);
+  ASSERT_TRUE(testing::StepFor(&sim, 2.0));
+  EXPECT_EQ(sim.StateHash(), first);
+  // A fault the simulation refuses names its reason.
+  Fault bad = slip;
+  bad.crane = 3;
+  EXPECT_THROW(sim.AddFault(bad), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rig::physics
