@@ -7,17 +7,29 @@
 //     estop  [--crane main|tail|all]   latch the e-stop (default all cranes)
 //     reset  [--crane main|tail|all]   reset e-stops (the instructor may reset any)
 //     pause | resume                   freeze / continue the simulation
-// Exit: 0 done (seen in the world state), 1 cannot send (LCM, key) or not confirmed in time,
-// 2 bad arguments.
+//     fault wind [--speed M/S] [--direction DEG] [--gust M/S] [--gust-length S] [--period S]
+//     fault slip --crane main|tail [--speed M/S]          hoist brake slips while the hoist is idle
+//     fault settle --crane main|tail --tilt DEG [--ramp S] [--axis DEG]   ground settles under it
+//       any fault: [--in S] (start after this much sim time) [--duration S] (0 = until fault-off)
+//     fault-off wind|slip|settle [--crane main|tail|all]
+// A fault is confirmed by physics-proc's signed report on instructor_events (taken or refused,
+// with the reason); the others by the world state.
+// Exit: 0 done, 1 cannot send (LCM, key), not confirmed in time or refused, 2 bad arguments.
 #include <lcm/lcm-cpp.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <iterator>
+#include <map>
+#include <vector>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <string>
 #include <thread>
 
+#include "crane_msgs/lcmt_alarm.hpp"
 #include "crane_msgs/lcmt_instructor_command.hpp"
 #include "crane_msgs/lcmt_world_state.hpp"
 #include "transport/channels.h"
@@ -30,7 +42,12 @@ constexpr const char* kUsage =
     "usage: instructor-console --roster ROSTER --key INSTRUCTOR.key [--lcm-url URL] [--confirm-s S] ACTION\n"
     "                          [--crane C]\n"
     "  ACTION: estop | reset   (--crane main|tail|all, default all)\n"
-    "          pause | resume\n";
+    "          pause | resume\n"
+    "          fault wind [--speed M/S] [--direction DEG] [--gust M/S] [--gust-length S] [--period S]\n"
+    "          fault slip --crane main|tail [--speed M/S]\n"
+    "          fault settle --crane main|tail --tilt DEG [--ramp S] [--axis DEG]\n"
+    "            any fault: [--in S] [--duration S] (0 = until fault-off)\n"
+    "          fault-off wind|slip|settle [--crane main|tail|all]\n";
 
 int Fail(const std::string& why, int code) {
   std::fprintf(stderr, "instructor-console: %s\n%s", why.c_str(), code == 2 ? kUsage : "");
@@ -55,10 +72,30 @@ bool Done(int8_t action, int8_t crane, const crane_msgs::lcmt_world_state& w) {
   return all;
 }
 
+// A number option's value: finite, in [lo, hi].
+bool Number(const std::string& text, double lo, double hi, double* out) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0' || !std::isfinite(v) || v < lo || v > hi) return false;
+  *out = v;
+  return true;
+}
+
+// Fault kind codes of lcmt_instructor_command.argument (libs/physics/faults.h).
+int FaultCode(const std::string& name) {
+  if (name == "wind") return 1;
+  if (name == "slip") return 2;
+  if (name == "settle") return 9;
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string roster, key, url, action, crane = "all", confirm = "3";
+  std::string roster, key, url, action, fault, crane = "all", confirm = "3";
+  std::map<std::string, std::string> numbers;  // fault options, checked below
+  static const char* const kNumberOptions[] = {"--speed", "--direction", "--gust", "--gust-length", "--period",
+                                               "--tilt", "--ramp", "--axis", "--in", "--duration"};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](std::string* out) {
@@ -73,7 +110,10 @@ int main(int argc, char** argv) {
     else if (a == "--crane") ok = value(&crane);
     else if (a == "--confirm-s") ok = value(&confirm);
     else if (a == "--help" || a == "-h") return std::fputs(kUsage, stdout), 0;
-    else if (action.empty() && a.rfind("--", 0) != 0) action = a;
+    else if (std::find(std::begin(kNumberOptions), std::end(kNumberOptions), a) != std::end(kNumberOptions)) {
+      ok = value(&numbers[a]);
+    } else if (action.empty() && a.rfind("--", 0) != 0) action = a;
+    else if ((action == "fault" || action == "fault-off") && fault.empty() && a.rfind("--", 0) != 0) fault = a;
     else return Fail("unknown argument '" + a + "'", 2);
     if (!ok) return Fail(a + " needs a value", 2);
   }
@@ -82,9 +122,54 @@ int main(int argc, char** argv) {
   else if (action == "reset") code = 2;
   else if (action == "pause") code = 3;
   else if (action == "resume") code = 4;
+  else if (action == "fault") code = 7;
+  else if (action == "fault-off") code = 8;
   else return Fail(action.empty() ? "no action" : "unknown action '" + action + "'", 2);
   const int8_t crane_index = crane == "main" ? 0 : crane == "tail" ? 1 : crane == "all" ? -1 : -2;
   if (crane_index == -2) return Fail("--crane '" + crane + "': expected main, tail or all", 2);
+  const bool is_fault = code == 7 || code == 8;
+  if (!is_fault && !numbers.empty()) return Fail(numbers.begin()->first + " applies to faults only", 2);
+  const int fault_code = FaultCode(fault);
+  if (is_fault && fault_code == 0) return Fail("fault: expected wind, slip or settle", 2);
+  if (code == 7 && fault_code != 1 && crane_index < 0) return Fail("fault " + fault + " needs --crane main|tail", 2);
+  // Fault values in SI: option -> (lo, hi, scale to SI, default).
+  struct Spec { const char* option; double lo, hi, scale, fallback; };
+  static const Spec kWind[] = {{"--speed", 0, 60, 1, 10}, {"--direction", -360, 360, M_PI / 180.0, 0},
+                               {"--gust", 0, 60, 1, 0}, {"--gust-length", 0, 120, 1, 0}};
+  static const Spec kSlip[] = {{"--speed", 0.001, 2, 1, 0.05}};
+  static const Spec kSettle[] = {{"--tilt", -10, 10, M_PI / 180.0, NAN}, {"--ramp", 0, 3600, 1, 10},
+                                 {"--axis", -360, 360, M_PI / 180.0, 0}};
+  const Spec* specs = fault_code == 1 ? kWind : fault_code == 2 ? kSlip : kSettle;
+  const size_t spec_count = fault_code == 1 ? std::size(kWind) : fault_code == 2 ? std::size(kSlip)
+                            : fault_code == 9 ? std::size(kSettle) : 0;
+  double values[4] = {0, 0, 0, 0};
+  double timing[3] = {0, 0, 0};
+  if (code == 7) {
+    for (size_t k = 0; k < spec_count; ++k) {
+      const Spec& sp = specs[k];
+      double v = sp.fallback;
+      auto it = numbers.find(sp.option);
+      if (it != numbers.end()) {
+        if (!Number(it->second, sp.lo, sp.hi, &v)) {
+          return Fail(std::string(sp.option) + " '" + it->second + "': expected a number in [" + std::to_string(sp.lo) +
+                          ", " + std::to_string(sp.hi) + "]",
+                      2);
+        }
+        numbers.erase(it);
+      } else if (std::isnan(v)) {
+        return Fail("fault " + fault + " needs " + sp.option, 2);
+      }
+      values[k] = v * sp.scale;
+    }
+    const char* const kTiming[] = {"--in", "--duration", "--period"};
+    for (int k = 0; k < 3; ++k) {
+      auto it = numbers.find(kTiming[k]);
+      if (it == numbers.end()) continue;
+      if (!Number(it->second, 0, 86400, &timing[k])) return Fail(std::string(kTiming[k]) + ": expected seconds >= 0", 2);
+      numbers.erase(it);
+    }
+  }
+  if (!numbers.empty()) return Fail(numbers.begin()->first + " does not apply to " + action + " " + fault, 2);
   if (roster.empty() || key.empty()) return Fail("--roster and --key are required: every action is signed", 2);
   char* end = nullptr;
   const double confirm_s = std::strtod(confirm.c_str(), &end);
@@ -103,6 +188,12 @@ int main(int argc, char** argv) {
     m.station_id = id.key.id;
     m.action = code;
     m.crane_index = crane_index;
+    m.argument = fault_code;
+    for (int k = 0; k < 4; ++k) m.values[k] = values[k];
+    for (int k = 0; k < 3; ++k) m.timing_s[k] = timing[k];
+    const std::string tag = "[seq " + std::to_string(m.sequence) + "]";
+    std::string report;
+    int8_t report_severity = 0;
     rig::transport::SafeSubscriberOptions options = rig::transport::DefaultSafeSubscriberOptions();
     options.verifier = std::make_shared<rig::transport::Verifier>(*id.roster);
     rig::transport::SafeSubscriber subscriber(&lcm, options);
@@ -110,7 +201,15 @@ int main(int argc, char** argv) {
     subscriber.Subscribe<crane_msgs::lcmt_world_state>(
         rig::transport::kWorldStateChannel, [&](const crane_msgs::lcmt_world_state& w, const lcm::ReceiveBuffer&) {
           if (subscriber.sender()->role != rig::transport::Role::kPhysics) return;
-          done = done || Done(code, crane_index, w);
+          if (!is_fault) done = done || Done(code, crane_index, w);
+        });
+    subscriber.Subscribe<crane_msgs::lcmt_alarm>(
+        rig::transport::kInstructorEventsChannel, [&](const crane_msgs::lcmt_alarm& a, const lcm::ReceiveBuffer&) {
+          if (subscriber.sender()->role != rig::transport::Role::kPhysics) return;
+          if (!is_fault || a.text.find(tag) == std::string::npos) return;
+          report = a.text;
+          report_severity = a.severity;
+          done = true;
         });
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(confirm_s);
     while (!done && std::chrono::steady_clock::now() < deadline) {
@@ -122,6 +221,11 @@ int main(int argc, char** argv) {
       return Fail(action + " (" + crane + ") sent as " + id.key.id + " but physics-proc did not show it done within " +
                       confirm + " s (is physics-proc running with this roster?)",
                   1);
+    }
+    if (is_fault) {
+      if (report_severity >= 2) return Fail("physics-proc refused it: " + report, 1);
+      std::printf("instructor-console: physics-proc: %s\n", report.c_str());
+      return 0;
     }
     std::printf("instructor-console: %s (%s) done, as %s\n", action.c_str(), crane.c_str(), id.key.id.c_str());
   } catch (const std::exception& e) {

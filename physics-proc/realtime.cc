@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <thread>
 
 #include "crane_msgs/lcmt_heartbeat.hpp"
@@ -45,6 +46,9 @@ class Service {
   Station StationOf(const transport::RosterMember& member) const;
   void OnCommand(const crane_msgs::lcmt_operator_command& cmd);
   void OnInstructor(const crane_msgs::lcmt_instructor_command& cmd);
+  void FaultOn(const crane_msgs::lcmt_instructor_command& cmd, const std::string& by);
+  void FaultOff(const crane_msgs::lcmt_instructor_command& cmd, const std::string& by);
+  void InstructorEvent(int8_t severity, int crane, const std::string& text);
   void OnNotice(const crane_msgs::lcmt_session_notice& notice);
   // Runs the steps that are due by the wall clock; false once the session is over.
   bool StepDue(int64_t now_us);
@@ -174,10 +178,61 @@ void Service::OnInstructor(const crane_msgs::lcmt_instructor_command& cmd) {
       paused_ = cmd.action == 3;
       Alarm(kAlarmSession, 1, -1, paused_ ? "session paused by the instructor" : "session resumed by the instructor");
       break;
+    case 7:
+      FaultOn(cmd, by.id);
+      break;
+    case 8:
+      FaultOff(cmd, by.id);
+      break;
     default:
       Alarm(kAlarmSession, 1, -1, "instructor action " + std::to_string(cmd.action) + " is not supported here");
       break;
   }
+}
+
+// A fault from the instructor, through the simulation's own fault list (it acts in the physics,
+// is part of a snapshot and of the state hash). Reported on instructor_events only: the
+// trainees see the symptoms.
+void Service::FaultOn(const crane_msgs::lcmt_instructor_command& cmd, const std::string& by) {
+  physics::Fault f;
+  f.kind = static_cast<physics::FaultKind>(cmd.argument);
+  f.crane = cmd.crane_index;
+  f.start_s = sim_->time_s() + cmd.timing_s[0];
+  f.duration_s = cmd.timing_s[1];
+  f.period_s = cmd.timing_s[2];
+  for (int i = 0; i < 4; ++i) f.values[static_cast<size_t>(i)] = cmd.values[i];
+  const char* name = physics::FaultKindName(f.kind);
+  const std::string seq = " [seq " + std::to_string(cmd.sequence) + "]";
+  try {
+    const int id = sim_->AddFault(f);
+    char until[48] = "until fault-off";
+    if (f.duration_s > 0) std::snprintf(until, sizeof until, "for %.1f s", f.duration_s);
+    char text[200];
+    std::snprintf(text, sizeof text, "fault %d on: %s, crane %d, from sim %.3f s %s, by %s%s", id, name, f.crane,
+                  f.start_s, until, by.c_str(), seq.c_str());
+    InstructorEvent(1, f.crane, text);
+  } catch (const std::invalid_argument& e) {
+    InstructorEvent(2, f.crane, std::string("fault refused: ") + e.what() + seq);
+  }
+}
+
+void Service::FaultOff(const crane_msgs::lcmt_instructor_command& cmd, const std::string& by) {
+  int cleared = 0;
+  for (size_t id = 0; id < sim_->faults().size(); ++id) {
+    const physics::Fault& f = sim_->faults()[id];
+    if (static_cast<int>(f.kind) != cmd.argument || (cmd.crane_index >= 0 && f.crane != cmd.crane_index)) continue;
+    cleared += sim_->ClearFault(static_cast<int>(id));
+  }
+  InstructorEvent(1, cmd.crane_index,
+                  "faults off: " + std::to_string(cleared) + " " +
+                      physics::FaultKindName(static_cast<physics::FaultKind>(cmd.argument)) + " by " + by + " [seq " +
+                      std::to_string(cmd.sequence) + "]");
+}
+
+void Service::InstructorEvent(int8_t severity, int crane, const std::string& text) {
+  crane_msgs::lcmt_alarm a = MakeAlarm(sim_->time_s(), kAlarmInstructor, severity, static_cast<int8_t>(crane), text);
+  publisher_.Publish(transport::kInstructorEventsChannel, a);
+  std::fprintf(stderr, "physics-proc: %s\n", text.c_str());
 }
 
 void Service::OnNotice(const crane_msgs::lcmt_session_notice& notice) {

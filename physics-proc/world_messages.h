@@ -62,6 +62,7 @@ enum AlarmCode : int8_t {
   kAlarmControl = 9,  // claims, releases, arming, e-stop resets
   kAlarmSession = 10,  // the session itself: physics started, recording failed, paused
   kAlarmClearance = 11,  // a part within the warning or alarm distance of steel or the other crane
+  kAlarmInstructor = 12,  // an instructor action taken or refused (instructor_events channel only)
 };
 
 }  // namespace rig::physics_proc

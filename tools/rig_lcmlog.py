@@ -65,6 +65,7 @@ CHANNEL_TYPES = {
     "heartbeat": "lcmt_heartbeat",
     "instructor_command": "lcmt_instructor_command",
     "session_notice": "lcmt_session_notice",
+    "instructor_events": "lcmt_alarm",
 }
 
 PRIMITIVES = {

@@ -170,12 +170,23 @@ Eigen::Vector3d Simulation::WindAt(double time_s) const {
 void Simulation::ApplyBrakeSlip(int crane, double rope_before_m, double dt_s) {
   constexpr double kIdleStick = 0.02;
   CraneControl& c = state_.cranes[crane];
-  if (std::abs(c.command.hoist_up) >= kIdleStick && !c.e_stop && !c.held) return;  // the trainee hoists
+  if (std::abs(c.command.hoist_up) >= kIdleStick && !c.e_stop && !c.held) {  // the trainee hoists
+    c.brake_slipping = false;
+    return;
+  }
   double slip_m_s = 0.0;
   for (const Fault& f : state_.faults) {
     if (f.kind == FaultKind::kHoistBrakeSlip && f.crane == crane && f.ActiveAt(state_.time_s)) slip_m_s += f.values[0];
   }
-  if (slip_m_s == 0.0) return;
+  if (slip_m_s == 0.0) {
+    if (c.brake_slipping) {  // the brake grips again: the rope stops where it ran to
+      c.brake_slipping = false;
+      c.joints.position[crane::kHoist] = rope_before_m;
+      c.joints.velocity[crane::kHoist] = 0.0;
+    }
+    return;
+  }
+  c.brake_slipping = true;
   const crane::AxisLimits& limits = scenario_.cranes[crane].crane.axes[crane::kHoist];
   // The brake does not hold: the rope runs out at the slip speed from where it was (whatever the
   // drive's ramp to a stop would have done).
@@ -504,7 +515,7 @@ uint64_t Simulation::StateHash() const {
     const CraneControl& c = state_.cranes[i];
     for (double v : c.joints.position) h.Add(v);
     for (double v : c.joints.velocity) h.Add(v);
-    h.Add(static_cast<int64_t>(c.held) | static_cast<int64_t>(c.e_stop) << 1);
+    h.Add(static_cast<int64_t>(c.held) | static_cast<int64_t>(c.e_stop) << 1 | static_cast<int64_t>(c.brake_slipping) << 2);
     for (bool t : suspension_->SlingsTied(i)) h.Add(static_cast<int64_t>(t));
     for (double l : suspension_->SlingLengths(i)) h.Add(l);
     const crane::LmiMemory& m = state_.lmi[i];

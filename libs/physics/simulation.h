@@ -28,6 +28,7 @@ struct CraneControl {
   crane::OperatorCommand command;  // latest accepted command, operator sense, sanitised
   bool held = false;               // link lost / not armed: motions ramp to zero, brakes hold
   bool e_stop = false;             // motions stopped at once
+  bool brake_slipping = false;     // the hoist brake slipped in the last step (faults.h)
   crane::CommandStats command_stats;
 };
 

@@ -13,6 +13,7 @@ const char* ChannelTypeName(std::string_view channel) {
   if (channel == kHeartbeatChannel) return "lcmt_heartbeat";
   if (channel == kInstructorCommandChannel) return "lcmt_instructor_command";
   if (channel == kSessionNoticeChannel) return "lcmt_session_notice";
+  if (channel == kInstructorEventsChannel) return "lcmt_alarm";
   return nullptr;
 }
 

@@ -9,6 +9,10 @@
 //   heartbeat           crane_msgs::lcmt_heartbeat          every process, 2 Hz
 //   instructor_command  crane_msgs::lcmt_instructor_command instructor-console, on each action
 //   session_notice      crane_msgs::lcmt_session_notice     the launcher (supervisor), on failures
+//   instructor_events   crane_msgs::lcmt_alarm              physics-proc, each instructor action it
+//                                                           took or refused (faults on / off): the
+//                                                           instructor's and the log's, not the
+//                                                           trainees' (they see only the symptoms)
 // Every message travels signed inside a crane_msgs::lcmt_envelope (envelope.h); the type above
 // is the envelope's payload.
 //
@@ -31,11 +35,12 @@ inline constexpr const char* kEventsChannel = "events";
 inline constexpr const char* kHeartbeatChannel = "heartbeat";
 inline constexpr const char* kInstructorCommandChannel = "instructor_command";
 inline constexpr const char* kSessionNoticeChannel = "session_notice";
+inline constexpr const char* kInstructorEventsChannel = "instructor_events";
 
 // Every channel above, in that order.
 inline constexpr const char* kAllChannels[] = {
     kWorldStateChannel, kSceneDescriptionChannel, kOperatorCommandChannel, kEventsChannel,
-    kHeartbeatChannel,  kInstructorCommandChannel, kSessionNoticeChannel};
+    kHeartbeatChannel,  kInstructorCommandChannel, kSessionNoticeChannel, kInstructorEventsChannel};
 
 // The crane_msgs type name carried by `channel` ("lcmt_world_state"; inside the envelope), or
 // nullptr for an unknown channel.

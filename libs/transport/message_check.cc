@@ -98,7 +98,7 @@ bool Check(const crane_msgs::lcmt_clearance& m, FieldCheck* c) {
 }
 
 bool Check(const crane_msgs::lcmt_alarm& m, FieldCheck* c) {
-  return c->InRange("code", m.code, 1, 11) && c->InRange("severity", m.severity, 0, 2) &&
+  return c->InRange("code", m.code, 1, 12) && c->InRange("severity", m.severity, 0, 2) &&
          c->InRange("crane_index", m.crane_index, -1, 1) &&
          c->MaxChars("object_a", m.object_a, kMaxNameChars) &&
          c->MaxChars("object_b", m.object_b, kMaxNameChars) &&
@@ -142,7 +142,8 @@ bool Check(const crane_msgs::lcmt_instructor_command& m, FieldCheck* c) {
   return c->NotEmpty("station_id", m.station_id) && c->MaxChars("station_id", m.station_id, kMaxNameChars) &&
          c->InRange("sequence", m.sequence, 0, kInt64Max) && c->InRange("action", m.action, 1, 9) &&
          c->InRange("crane_index", m.crane_index, -1, 1) && c->Finite("values", m.values, 4) &&
-         c->MaxChars("text", m.text, kMaxTextChars);
+         c->AtLeast("timing_s", m.timing_s[0], 0.0) && c->AtLeast("timing_s", m.timing_s[1], 0.0) &&
+         c->AtLeast("timing_s", m.timing_s[2], 0.0) && c->MaxChars("text", m.text, kMaxTextChars);
 }
 
 bool Check(const crane_msgs::lcmt_session_notice& m, FieldCheck* c) {

@@ -111,7 +111,7 @@ bool Walk(const crane_msgs::lcmt_envelope*, WireWalk* w) {
 bool Walk(const crane_msgs::lcmt_instructor_command*, WireWalk* w) {
   return w->Fixed("utime", 8) && w->Fixed("sequence", 8) && w->String("station_id", kMaxNameChars) &&
          w->Fixed("action", 1) && w->Fixed("crane_index", 1) && w->Fixed("argument", 4) &&
-         w->Fixed("values", 4 * 8) && w->String("text", kMaxTextChars);
+         w->Fixed("values", 4 * 8) && w->Fixed("timing_s", 3 * 8) && w->String("text", kMaxTextChars);
 }
 
 bool Walk(const crane_msgs::lcmt_session_notice*, WireWalk* w) {

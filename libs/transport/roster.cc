@@ -82,7 +82,8 @@ bool MayPublish(Role role, const std::string& channel) {
   if (channel == kHeartbeatChannel) return true;
   switch (role) {
     case Role::kPhysics:
-      return channel == kWorldStateChannel || channel == kSceneDescriptionChannel || channel == kEventsChannel;
+      return channel == kWorldStateChannel || channel == kSceneDescriptionChannel || channel == kEventsChannel ||
+             channel == kInstructorEventsChannel;
     case Role::kOperator: return channel == kOperatorCommandChannel;
     case Role::kInstructor: return channel == kInstructorCommandChannel;
     case Role::kSupervisor: return channel == kSessionNoticeChannel;

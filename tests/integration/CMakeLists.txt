@@ -28,3 +28,6 @@ rig_integration_test(authority_restart "integration;authority")
 rig_integration_test(authority_full_disk "integration;authority")
 rig_integration_test(authority_two_rigs "integration;authority")
 rig_integration_test(authority_tandem "integration;authority")
+
+# The instructor's faults over LCM: taken, refused, cleared, acting in the physics, unseen by trainees.
+rig_integration_test(instructor_faults "integration;instructor")

@@ -44,6 +44,18 @@ TEST(FaultTest, HoistBrakeSlipLowersTheHookAtTheSetSpeedWithin10Percent) {
   ASSERT_TRUE(testing::StepFor(&sim, 4.0));
   const double speed = (z0 - sim.readings(0).hook_world_m.z()) / 4.0;
   EXPECT_NEAR(speed, 0.05, 0.005) << "hook speed down, m/s";
+  // It ends after its duration: the brake grips and the rope stops at once.
+  Fault brief = slip;
+  brief.start_s = sim.time_s();
+  brief.duration_s = 0.5;
+  ASSERT_TRUE(sim.ClearFault(0));
+  sim.AddFault(brief);
+  ASSERT_TRUE(testing::StepFor(&sim, 0.6));
+  const double stopped_at = sim.control(0).joints.position[crane::kHoist];
+  ASSERT_TRUE(testing::StepFor(&sim, 1.0));
+  EXPECT_EQ(sim.control(0).joints.position[crane::kHoist], stopped_at);
+  sim.AddFault(slip);  // slipping again, as id 2
+  slip.start_s = 0.0;
   // Hoisting overrides it: the trainee holds the load up.
   crane::OperatorCommand up;
   up.hoist_up = 0.5;
@@ -52,7 +64,7 @@ TEST(FaultTest, HoistBrakeSlipLowersTheHookAtTheSetSpeedWithin10Percent) {
   EXPECT_LT(sim.control(0).joints.velocity[crane::kHoist], 0.0) << "hoisting: the rope comes in";
   // Cleared: an idle hoist holds again.
   sim.SetCommand(0, crane::OperatorCommand{});
-  ASSERT_TRUE(sim.ClearFault(0));
+  ASSERT_TRUE(sim.ClearFault(2));
   ASSERT_TRUE(testing::StepFor(&sim, 3.0));
   const double rope = sim.control(0).joints.position[crane::kHoist];
   ASSERT_TRUE(testing::StepFor(&sim, 2.0));

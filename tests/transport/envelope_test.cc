@@ -351,6 +351,8 @@ TEST(RosterTest, WrittenRosterReadsBack) {
   EXPECT_FALSE(MayPublish(Role::kOperator, kWorldStateChannel));
   EXPECT_FALSE(MayPublish(Role::kObserver, kOperatorCommandChannel));
   EXPECT_TRUE(MayPublish(Role::kSupervisor, kSessionNoticeChannel));
+  EXPECT_TRUE(MayPublish(Role::kPhysics, kInstructorEventsChannel));
+  EXPECT_FALSE(MayPublish(Role::kOperator, kInstructorEventsChannel));
 }
 
 }  // namespace

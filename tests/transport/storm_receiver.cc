@@ -84,6 +84,7 @@ int main(int argc, char** argv) {
   subscriber.Subscribe<lcmt_heartbeat>(kHeartbeatChannel, count);
   subscriber.Subscribe<lcmt_instructor_command>(kInstructorCommandChannel, count);
   subscriber.Subscribe<lcmt_session_notice>(kSessionNoticeChannel, count);
+  subscriber.Subscribe<lcmt_alarm>(kInstructorEventsChannel, count);
   if (lcm.getFileno() < 0) {
     std::fprintf(stderr, "transport-storm-receiver: no LCM socket\n");
     return 1;

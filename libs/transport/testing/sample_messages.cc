@@ -260,6 +260,7 @@ lcmt_instructor_command Instructor(Values* v, int name_chars, int text_chars) {
   m.crane_index = static_cast<int8_t>(v->Int(-1, 1));
   m.argument = v->Int(0, 100);
   v->Fill(m.values, 4, -10.0, 10.0);
+  v->Fill(m.timing_s, 3, 0.0, 30.0);
   m.text = Name("fault", text_chars);
   return m;
 }

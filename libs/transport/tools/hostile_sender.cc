@@ -17,7 +17,7 @@
 //     --seed               corpus seed (default 1); the same seed sends the same bytes
 //     --pace-us            pause after each packet, microseconds (default 100; plus 1 us per
 //                          100 bytes), so that a receiver's socket buffer is not overrun
-//     --channel            only this channel (repeatable; default: all six rig channels)
+//     --channel            only this channel (repeatable; default: every rig channel)
 //     --dry-run            build the corpus and print the counts; open no socket
 //     --allow-lan          send even though a non-loopback interface is up (lan.sh drills)
 // Output: one line per channel, then KEY=VALUE lines for scripts:
