@@ -162,7 +162,7 @@ int main(int argc, char** argv) {
       values[k] = v * sp.scale;
     }
     const char* const kTiming[] = {"--in", "--duration", "--period"};
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < (fault_code == 1 ? 3 : 2); ++k) {
       auto it = numbers.find(kTiming[k]);
       if (it == numbers.end()) continue;
       if (!Number(it->second, 0, 86400, &timing[k])) return Fail(std::string(kTiming[k]) + ": expected seconds >= 0", 2);

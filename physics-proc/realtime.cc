@@ -48,7 +48,9 @@ class Service {
   void OnInstructor(const crane_msgs::lcmt_instructor_command& cmd);
   void FaultOn(const crane_msgs::lcmt_instructor_command& cmd, const std::string& by);
   void FaultOff(const crane_msgs::lcmt_instructor_command& cmd, const std::string& by);
-  void InstructorEvent(int8_t severity, int crane, const std::string& text);
+  // Publishes an instructor action's outcome on instructor_events and keeps it to answer the
+  // action's repeats (the console re-sends until it hears).
+  void InstructorEvent(const std::string& by, int8_t severity, int crane, const std::string& text);
   void OnNotice(const crane_msgs::lcmt_session_notice& notice);
   // Runs the steps that are due by the wall clock; false once the session is over.
   bool StepDue(int64_t now_us);
@@ -82,6 +84,7 @@ class Service {
   size_t events_published_ = 0;
   bool paused_ = false, finished_ = false;
   std::string end_reason_;
+  std::map<std::string, crane_msgs::lcmt_alarm> last_instructor_event_;  // per instructor (roster)
   std::map<std::string, int64_t> instructor_sequences_;  // per instructor: the last action's
   int64_t last_notice_sequence_ = -1;
   std::string recording_alarm_;  // active while the recording is known to have failed
@@ -159,7 +162,12 @@ void Service::OnInstructor(const crane_msgs::lcmt_instructor_command& cmd) {
     return;
   }
   int64_t& last = instructor_sequences_[by.id];  // bounded: roster members only
-  if (cmd.sequence == last) return;                 // the repeat of an action already taken
+  if (cmd.sequence == last) {  // the repeat of an action already taken: say again how it went
+    if ((cmd.action == 7 || cmd.action == 8) && last_instructor_event_.count(by.id) != 0) {
+      publisher_.Publish(transport::kInstructorEventsChannel, last_instructor_event_[by.id]);
+    }
+    return;
+  }
   if (cmd.sequence < last) {
     subscriber_.Refuse(transport::DecodeError::kReplayed, "instructor_command sequence " + std::to_string(cmd.sequence) +
                                                               " from " + by.id + " is older than its last one");
@@ -194,6 +202,11 @@ void Service::OnInstructor(const crane_msgs::lcmt_instructor_command& cmd) {
 // is part of a snapshot and of the state hash). Reported on instructor_events only: the
 // trainees see the symptoms.
 void Service::FaultOn(const crane_msgs::lcmt_instructor_command& cmd, const std::string& by) {
+  const std::string seq = "[seq " + std::to_string(cmd.sequence) + "] ";
+  if (!physics::IsFaultKind(cmd.argument)) {
+    InstructorEvent(by, 2, cmd.crane_index, seq + "fault refused: unknown fault kind " + std::to_string(cmd.argument));
+    return;
+  }
   physics::Fault f;
   f.kind = static_cast<physics::FaultKind>(cmd.argument);
   f.crane = cmd.crane_index;
@@ -202,36 +215,44 @@ void Service::FaultOn(const crane_msgs::lcmt_instructor_command& cmd, const std:
   f.period_s = cmd.timing_s[2];
   for (int i = 0; i < 4; ++i) f.values[static_cast<size_t>(i)] = cmd.values[i];
   const char* name = physics::FaultKindName(f.kind);
-  const std::string seq = " [seq " + std::to_string(cmd.sequence) + "]";
   try {
     const int id = sim_->AddFault(f);
-    char until[48] = "until fault-off";
-    if (f.duration_s > 0) std::snprintf(until, sizeof until, "for %.1f s", f.duration_s);
-    char text[200];
-    std::snprintf(text, sizeof text, "fault %d on: %s, crane %d, from sim %.3f s %s, by %s%s", id, name, f.crane,
-                  f.start_s, until, by.c_str(), seq.c_str());
-    InstructorEvent(1, f.crane, text);
+    char when[96];
+    if (f.duration_s > 0) {
+      std::snprintf(when, sizeof when, "from sim %.3f s for %.1f s", f.start_s, f.duration_s);
+    } else {
+      std::snprintf(when, sizeof when, "from sim %.3f s until fault-off", f.start_s);
+    }
+    InstructorEvent(by, 1, f.crane,
+                    seq + "fault " + std::to_string(id) + " on: " + name + ", crane " + std::to_string(f.crane) + ", " +
+                        when + ", by " + by);
   } catch (const std::invalid_argument& e) {
-    InstructorEvent(2, f.crane, std::string("fault refused: ") + e.what() + seq);
+    InstructorEvent(by, 2, f.crane, seq + "fault refused: " + e.what());
   }
 }
 
 void Service::FaultOff(const crane_msgs::lcmt_instructor_command& cmd, const std::string& by) {
+  const std::string seq = "[seq " + std::to_string(cmd.sequence) + "] ";
+  if (!physics::IsFaultKind(cmd.argument)) {
+    InstructorEvent(by, 2, cmd.crane_index, seq + "fault-off refused: unknown fault kind " + std::to_string(cmd.argument));
+    return;
+  }
   int cleared = 0;
   for (size_t id = 0; id < sim_->faults().size(); ++id) {
     const physics::Fault& f = sim_->faults()[id];
     if (static_cast<int>(f.kind) != cmd.argument || (cmd.crane_index >= 0 && f.crane != cmd.crane_index)) continue;
     cleared += sim_->ClearFault(static_cast<int>(id));
   }
-  InstructorEvent(1, cmd.crane_index,
-                  "faults off: " + std::to_string(cleared) + " " +
-                      physics::FaultKindName(static_cast<physics::FaultKind>(cmd.argument)) + " by " + by + " [seq " +
-                      std::to_string(cmd.sequence) + "]");
+  InstructorEvent(by, 1, cmd.crane_index,
+                  seq + "faults off: " + std::to_string(cleared) + " " +
+                      physics::FaultKindName(static_cast<physics::FaultKind>(cmd.argument)) + " by " + by);
 }
 
-void Service::InstructorEvent(int8_t severity, int crane, const std::string& text) {
-  crane_msgs::lcmt_alarm a = MakeAlarm(sim_->time_s(), kAlarmInstructor, severity, static_cast<int8_t>(crane), text);
+void Service::InstructorEvent(const std::string& by, int8_t severity, int crane, const std::string& text) {
+  crane_msgs::lcmt_alarm a = MakeAlarm(sim_->time_s(), kAlarmInstructor, severity, static_cast<int8_t>(crane),
+                                       text.substr(0, 200));
   publisher_.Publish(transport::kInstructorEventsChannel, a);
+  last_instructor_event_[by] = a;
   std::fprintf(stderr, "physics-proc: %s\n", text.c_str());
 }
 

@@ -105,6 +105,8 @@ void CheckCraneNames(const std::vector<MapReader>& cranes, const std::vector<phy
   for (size_t i = 0; i < setups.size(); ++i) {
     const std::string& name = setups[i].crane.name;
     if (name.empty()) cranes[i].Fail("name", "the name is empty; every crane needs a non-empty name");
+    // Messages carry "<crane>/<part>" names of at most 64 characters.
+    if (name.size() > 32) cranes[i].Fail("name", "at most 32 characters (messages name its parts '" + name.substr(0, 8) + ".../hook')");
     const auto [it, fresh] = first.emplace(name, i);
     if (!fresh) {
       const MapReader& other = cranes[it->second];

@@ -28,12 +28,6 @@ ConvexShape Capsule(const Vector3d& a_m, const Vector3d& b_m, double radius_m) {
   return s;
 }
 
-// Largest per-axis gap between two bounds: a member is in a quadtree query of bounds grown by
-// m exactly when this is <= m.
-double AxisGap_m(const Bounds& a, const Bounds& b) {
-  return (a.min_m - b.max_m).cwiseMax(b.min_m - a.max_m).cwiseMax(0.0).maxCoeff();
-}
-
 Bounds Merge(const Bounds& a, const Bounds& b) {
   return {a.min_m.cwiseMin(b.min_m), a.max_m.cwiseMax(b.max_m)};
 }
@@ -180,17 +174,19 @@ void ClearanceMonitor::MeasureSteel(int index, Clearance* best) {
       margin = best->distance_m;
     }
   }
-  double searched = -1.0;  // members within this axis gap were measured by an earlier query
+  bool searched = false;  // an earlier query of this step covered `previous`
+  Aabb previous;
   while (true) {
+    const Aabb query{part.bounds.min_m - Vector3d::Constant(margin), part.bounds.max_m + Vector3d::Constant(margin)};
     candidates_.clear();
-    tree_->Query({part.bounds.min_m - Vector3d::Constant(margin), part.bounds.max_m + Vector3d::Constant(margin)},
-                 &candidates_);
+    tree_->Query(query, &candidates_);
     // Nearest bounds first: once a member's bounds are further than the best found, so are the
     // rest, and the exact distance is computed for a few members only.
     ranked_.clear();
     for (int id : candidates_) {
+      // Measured by the earlier query already (the same overlap test the tree made then).
+      if (searched && tree_->box(id).Overlaps(previous)) continue;
       const Bounds& b = steel_bounds_[static_cast<size_t>(id)];
-      if (AxisGap_m(part.bounds, b) <= searched) continue;
       const double lower_m = BoundsDistance_m(part.bounds, b);
       if (lower_m < best->distance_m) ranked_.emplace_back(lower_m, id);
     }
@@ -205,8 +201,9 @@ void ClearanceMonitor::MeasureSteel(int index, Clearance* best) {
     }
     // Every member closer than the margin was a candidate: the best is final once inside it.
     if (best->distance_m <= margin || margin >= watch) return;
-    searched = margin;
-    margin = std::min(watch, 2.0 * margin);
+    searched = true;
+    previous = query;
+    margin = std::min(watch, std::max(2.0 * margin, kFirstMargin_m));
   }
 }
 
@@ -238,7 +235,9 @@ void ClearanceMonitor::Update(const Suspension& suspension, const std::vector<Se
                                                          : other.crane >= 0 && other.crane != part.crane;
       if (obstacle) MeasurePart(static_cast<int>(p), static_cast<int>(q), &best);
     }
-    best.level = best.distance_m <= params_.alarm_m ? 2 : best.distance_m <= params_.warning_m ? 1 : 0;
+    if (best.obstacle != ObstacleKind::kNone) {
+      best.level = best.distance_m <= params_.alarm_m ? 2 : best.distance_m <= params_.warning_m ? 1 : 0;
+    }
     clearances_[p] = best;
   }
 }

@@ -16,6 +16,8 @@ GeomTag TagOf(dGeomID geom) {
 struct BodyShare {
   dBodyID body = nullptr;  // null: the world (static, kinematic, or a kinematic link end)
   double share = 1.0;
+  bool at_end = false;     // a line's end: the force acts where the line is attached
+  dVector3 end{};          // that end, world
 };
 
 constexpr double kMinContactShare = 1e-3;
@@ -38,8 +40,13 @@ int Shares(dGeomID g, const GeomTag& tag, dBodyID body, bool dynamic, const dRea
   const dReal* r = dGeomGetRotation(g);  // row-major 3x4: column 2 is the capsule's z
   const double along = (pos[0] - c[0]) * r[2] + (pos[1] - c[1]) * r[6] + (pos[2] - c[2]) * r[10];
   const double s = length > 0 ? std::clamp(0.5 + along / length, 0.0, 1.0) : 0.5;
-  out[0] = {dynamic ? body : nullptr, 1.0 - s};
-  out[1] = {DynamicOrNull(tag.upper_body), s};
+  out[0] = {dynamic ? body : nullptr, 1.0 - s, true, {}};
+  out[1] = {DynamicOrNull(tag.upper_body), s, true, {}};
+  for (int i = 0; i < 3; ++i) {
+    const double half_axis = 0.5 * length * r[4 * i + 2];
+    out[0].end[i] = c[i] - half_axis;
+    out[1].end[i] = c[i] + half_axis;
+  }
   return 2;
 }
 
@@ -206,7 +213,17 @@ void ContactTracker::Handle(dGeomID g1, dGeomID g2) {
         const double share = side1[j].share * side2[k].share;
         if (share < kMinContactShare || (!side1[j].body && !side2[k].body)) continue;
         contact.surface.soft_cfm = cfm / share;
-        dJointID joint = dJointCreateContact(world_, group_, &contact);
+        // Against the world, a line's share acts at the end it belongs to: the line pulls the
+        // body there (a sling at its lug or spreader end, a rope at its bead), not at the point
+        // touched. Against another moving body the touched point stays (its torque is real).
+        dContact shared = contact;
+        const BodyShare* line_end = !side2[k].body && side1[j].at_end ? &side1[j]
+                                    : !side1[j].body && side2[k].at_end ? &side2[k]
+                                                                        : nullptr;
+        if (line_end) {
+          for (int a = 0; a < 3; ++a) shared.geom.pos[a] = line_end->end[a];
+        }
+        dJointID joint = dJointCreateContact(world_, group_, &shared);
         dJointAttach(joint, side1[j].body, side2[k].body);
       }
     }

@@ -14,6 +14,11 @@ const char* FaultKindName(FaultKind kind) {
   return "unknown";
 }
 
+bool IsFaultKind(int code) {
+  return code == static_cast<int>(FaultKind::kWind) || code == static_cast<int>(FaultKind::kHoistBrakeSlip) ||
+         code == static_cast<int>(FaultKind::kGroundSettlement);
+}
+
 namespace {
 
 // When the fault stops acting: cleared, or at the end of its duration; infinity if neither.
@@ -40,6 +45,7 @@ double WindFaultSpeed_m_s(const Fault& f, double t_s) {
 double SettlementTilt_rad(const Fault& f, double t_s) {
   if (f.kind != FaultKind::kGroundSettlement || t_s < f.start_s) return 0.0;
   const double t = std::min(t_s, EndTime_s(f));
+  if (t <= f.start_s) return 0.0;  // cleared before it began
   const double ramp = f.values[1];
   const double fraction = ramp > 0.0 ? std::clamp((t - f.start_s) / ramp, 0.0, 1.0) : 1.0;
   return f.values[0] * fraction;
@@ -49,7 +55,10 @@ std::string FaultProblem(const Fault& f, int crane_count) {
   for (double v : f.values) {
     if (!std::isfinite(v)) return "values must be finite";
   }
-  if (!std::isfinite(f.start_s) || f.start_s < 0.0) return "start_s must be >= 0";
+  constexpr double kLongest_s = 1e7;  // about four months of simulation
+  if (!std::isfinite(f.start_s) || f.start_s < 0.0 || f.start_s > kLongest_s) return "start_s must be in [0, 1e7] s";
+  if (f.duration_s > kLongest_s) return "duration_s must be at most 1e7 s";
+  if (!std::isfinite(f.period_s)) return "period_s must be finite";
   if (!std::isfinite(f.duration_s) || f.duration_s < 0.0) return "duration_s must be >= 0 (0 = until cleared)";
   const bool needs_crane = f.kind != FaultKind::kWind;
   if (needs_crane && (f.crane < 0 || f.crane >= crane_count)) return "needs a target crane";
@@ -67,7 +76,8 @@ std::string FaultProblem(const Fault& f, int crane_count) {
       return "";
     case FaultKind::kGroundSettlement:
       if (std::abs(f.values[0]) > 10.0 * M_PI / 180.0) return "tilt_rad must be within 10 degrees";
-      if (f.values[1] < 0.0) return "ramp_s must be >= 0";
+      // Ground settles, it does not jump: at most 0.5 deg/s (a 60 m boom's tip then moves 0.5 m/s).
+      if (f.values[1] < std::abs(f.values[0]) / (0.5 * M_PI / 180.0)) return "ramp_s must be >= 2 s per degree of tilt";
       return "";
   }
   return "unknown fault kind";

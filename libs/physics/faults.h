@@ -9,11 +9,13 @@
 //   gust_period_s the speed rises smoothly by gust_m_s and falls back over gust_length_s,
 //   u(t) = U + G (1 - cos(2 pi tau / T_g)) / 2 for tau = (t - start) mod period in [0, T_g), else U.
 //   It adds to the scenario's steady wind and acts on the load, ropes, hooks and spreader.
-// - Hoist brake slip: while the crane's hoist stick is idle (|stick| < 0.02) and no e-stop holds
-//   it, the rope pays out at slip_m_s (the load creeps down); hoisting overrides it.
+// - Hoist brake slip: while the crane's hoist stick is idle (|stick| < 0.02), held or e-stopped
+//   (the brake is what fails), the rope pays out at slip_m_s (the load creeps down); hoisting
+//   overrides it; when it ends the brake grips at once.
 // - Ground settlement: the crane's base tilts about a horizontal axis through its slew axis at
-//   ground level, growing linearly to tilt_rad over ramp_s; the boom foot and tip move with it
-//   (the kinematics take the tilt, the LMI reads the new radius).
+//   ground level, growing linearly to tilt_rad over ramp_s (at most 0.5 deg/s) and staying when the
+//   fault ends; the boom foot and tip move with it (clearances and cable angle see it). The LMI
+//   still computes the moment from the joints (its inclinometer is not modelled).
 #pragma once
 
 #include <Eigen/Dense>
@@ -30,6 +32,8 @@ enum class FaultKind : int8_t {
 };
 
 const char* FaultKindName(FaultKind kind);
+// Whether `code` is one of FaultKind's values (check before casting a number from a message).
+bool IsFaultKind(int code);
 
 struct Fault {
   FaultKind kind = FaultKind::kWind;

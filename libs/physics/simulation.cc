@@ -140,7 +140,13 @@ Simulation::Simulation(const Scenario& scenario, BroadPhase broad_phase) : scena
 }
 
 int Simulation::AddFault(const Fault& fault) {
-  const std::string problem = FaultProblem(fault, crane_count());
+  std::string problem = FaultProblem(fault, crane_count());
+  if (problem.empty() && fault.start_s < state_.time_s - 0.5 * scenario_.sim.dt_s) {
+    problem = "start_s is in the past (a fault acts from now on)";
+  }
+  if (problem.empty() && state_.faults.size() >= kMaxFaults) {
+    problem = "a session holds at most " + std::to_string(kMaxFaults) + " faults";
+  }
   if (!problem.empty()) throw std::invalid_argument(std::string("fault ") + FaultKindName(fault.kind) + ": " + problem);
   Fault f = fault;
   f.cleared_at_s = -1.0;
@@ -197,18 +203,20 @@ void Simulation::ApplyBrakeSlip(int crane, double rope_before_m, double dt_s) {
 
 crane::BoomPose Simulation::PoseAt(int crane, const std::array<double, crane::kAxisCount>& q, double time_s) const {
   crane::BoomPose pose = crane::ComputeBoomPose(scenario_.cranes[crane].crane.geometry, q);
-  double tilt_rad = 0.0, axis_heading_rad = 0.0;
+  // The whole crane turns about horizontal axes through its slew axis at ground level: each
+  // settlement's tilt about its own axis, composed in the order they were added.
+  Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+  bool tilted = false;
   for (const Fault& f : state_.faults) {
     if (f.kind != FaultKind::kGroundSettlement || f.crane != crane) continue;
-    tilt_rad += SettlementTilt_rad(f, time_s);
-    axis_heading_rad = f.values[2];
+    const double tilt_rad = SettlementTilt_rad(f, time_s);
+    if (tilt_rad == 0.0) continue;
+    const Eigen::Vector3d axis(std::cos(f.values[2]), std::sin(f.values[2]), 0.0);
+    r = Eigen::AngleAxisd(tilt_rad, axis).toRotationMatrix() * r;
+    tilted = true;
   }
-  if (tilt_rad == 0.0) return pose;
-  // The whole crane turns about a horizontal axis through its slew axis at ground level.
+  if (!tilted) return pose;
   const Eigen::Vector3d pivot = pose.slew_axis_world_m;
-  const Eigen::Matrix3d r =
-      Eigen::AngleAxisd(tilt_rad, Eigen::Vector3d(std::cos(axis_heading_rad), std::sin(axis_heading_rad), 0.0))
-          .toRotationMatrix();
   auto turn = [&](Eigen::Matrix4d* t) {
     t->block<3, 3>(0, 0) = r * t->block<3, 3>(0, 0);
     t->block<3, 1>(0, 3) = pivot + r * (t->block<3, 1>(0, 3) - pivot);

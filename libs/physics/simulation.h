@@ -105,8 +105,10 @@ class Simulation {
   bool Release(int crane);
 
   // Faults (faults.h). AddFault returns its id; throws std::invalid_argument with the reason for
-  // a fault that FaultProblem refuses. ClearFault ends one now (false for an unknown id or one
-  // already ended). A fault acts from the step at or after its start_s.
+  // a fault that FaultProblem refuses, one that starts in the past, or beyond kMaxFaults.
+  // ClearFault ends one now (false for an unknown id or one already ended). A fault acts from
+  // the step at or after its start_s.
+  static constexpr size_t kMaxFaults = 64;  // per session: each step scans them all
   int AddFault(const Fault& fault);
   bool ClearFault(int id);
   const std::vector<Fault>& faults() const { return state_.faults; }

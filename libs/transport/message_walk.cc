@@ -26,7 +26,7 @@ int64_t MaxEncodedSize(const crane_msgs::lcmt_steel_element*) { return 64; }    
 int64_t MaxEncodedSize(const crane_msgs::lcmt_crane_geometry*) { return 256; }      // <= 197
 int64_t MaxEncodedSize(const crane_msgs::lcmt_crane_state*) { return 768; }         // <= 617
 int64_t MaxEncodedSize(const crane_msgs::lcmt_alarm*) { return 1024; }              // <= 434
-int64_t MaxEncodedSize(const crane_msgs::lcmt_clearance*) { return 256; }           // <= 170
+int64_t MaxEncodedSize(const crane_msgs::lcmt_clearance*) { return 256; }           // <= 173
 int64_t MaxEncodedSize(const crane_msgs::lcmt_heartbeat*) { return 512; }           // <= 167
 int64_t MaxEncodedSize(const crane_msgs::lcmt_operator_command*) { return 512; }    // <= 118
 int64_t MaxEncodedSize(const crane_msgs::lcmt_world_state*) { return 32 * 1024; }

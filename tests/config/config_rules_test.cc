@@ -129,6 +129,11 @@ TEST(ConfigRulesTest, TwoCranesWithTheSameNameAreRefused) {
                                std::to_string(first) + "; crane names must be unique")));
 }
 
+TEST(ConfigRulesTest, CraneNameLongerThan32CharactersIsRefused) {
+  const std::string text = Replace(ShippedScenario(), "    - name: main\n", "    - name: " + std::string(33, 'm') + "\n");
+  EXPECT_THAT(ScenarioError(text), HasSubstr("key 'scenario.cranes[0].name': at most 32 characters"));
+}
+
 TEST(ConfigRulesTest, EmptyCraneNameIsRefused) {
   const std::string text = Replace(ShippedScenario(), "    - name: tail", "    - name: \"\"");
   EXPECT_THAT(ScenarioError(text),

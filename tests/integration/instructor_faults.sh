@@ -35,7 +35,7 @@ instructor fault slip --crane main --speed 0.05 --duration 8 || rig_fail "fault 
 if instructor fault wind --gust 5 --gust-length 10 --period 5; then
   rig_fail "a wind fault whose gusts overlap was confirmed, not refused"
 fi
-grep -q "physics-proc refused it: fault refused: fault wind: gust period_s" "$w/instructor.log" ||
+grep -q "physics-proc refused it: \[seq [0-9]*\] fault refused: fault wind: gust period_s" "$w/instructor.log" ||
   rig_fail "the refusal does not reach the instructor's terminal with its reason"
 instructor fault settle --crane tail --tilt 1 --ramp 2 || rig_fail "fault settle was not confirmed"
 rig_lcmlog wait-sim "$w/session.lcmlog" 14 --timeout-s 30 || rig_fail "sim never reached 14 s"
@@ -57,9 +57,10 @@ def check(ok, text):
     global fails
     print(("PASS: " if ok else "FAIL: ") + text)
     fails += not ok
-texts = [e["text"] for e in instructor_events]
-on = next((e for e in instructor_events if e["text"].startswith("fault 0 on: hoist_brake_slip")), None)
+texts = [e["text"].split("] ", 1)[-1] for e in instructor_events]  # after the "[seq N]" tag
+on = next((e for e, t in zip(instructor_events, texts) if t.startswith("fault 0 on: hoist_brake_slip")), None)
 check(on is not None, "physics reports the slip fault on instructor_events: " + (on["text"] if on else str(texts)))
+check(all(e["text"].startswith("[seq ") for e in instructor_events), "every report carries its action's sequence first")
 check(any(t.startswith("fault refused: fault wind: gust period_s") for t in texts), "the overlapping gusts were refused")
 check(any(t.startswith("fault 1 on: ground_settlement") for t in texts), "the settlement fault was taken")
 check(any(t.startswith("faults off: 1 ground_settlement") for t in texts), "fault-off cleared it")

@@ -181,6 +181,10 @@ TEST(ClearanceTest, CraneToCraneMatchesTheDrawingWithin5mm) {
   EXPECT_EQ(load.obstacle, ObstacleKind::kNone);
   EXPECT_EQ(load.distance_m, s.clearance.watch_m);
   EXPECT_EQ(load.level, 0);
+  // Thresholds equal to the watch distance: "nothing within" is still no warning.
+  s.clearance.warning_m = s.clearance.alarm_m = s.clearance.watch_m;
+  Simulation equal(s);
+  EXPECT_EQ(Of(equal, "load").level, 0);
 }
 
 // Measured every clearance.period_s (10 ms at dt = 1 ms by default), or every step with 0.

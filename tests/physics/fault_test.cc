@@ -54,8 +54,8 @@ TEST(FaultTest, HoistBrakeSlipLowersTheHookAtTheSetSpeedWithin10Percent) {
   const double stopped_at = sim.control(0).joints.position[crane::kHoist];
   ASSERT_TRUE(testing::StepFor(&sim, 1.0));
   EXPECT_EQ(sim.control(0).joints.position[crane::kHoist], stopped_at);
+  slip.start_s = sim.time_s();
   sim.AddFault(slip);  // slipping again, as id 2
-  slip.start_s = 0.0;
   // Hoisting overrides it: the trainee holds the load up.
   crane::OperatorCommand up;
   up.hoist_up = 0.5;
@@ -164,6 +164,38 @@ TEST(FaultTest, GroundSettlementMovesTheTipByTheTiltGeometryWithin1mm) {
   EXPECT_NEAR(d.x(), 0.0, 1e-6);
   // The hook follows its tip (it hangs plumb below it again once the swing is damped).
   EXPECT_NEAR(sim.readings(0).hook_world_m.y(), sim.readings(0).boom.tip_world_m.y(), 0.5);
+}
+
+// A second settlement about another axis, starting later, does not move the tip until it starts
+// (each tilt turns about its own axis); one cleared before it starts never tilts; a ramp faster
+// than 0.5 deg/s and a start in the past are refused.
+TEST(FaultTest, SettlementsComposeAndRefuseJumps) {
+  const Scenario s = HookHanging();
+  Simulation sim(s);
+  Fault a;
+  a.kind = FaultKind::kGroundSettlement;
+  a.crane = 0;
+  a.values = {1.0 * M_PI / 180.0, 2.0, 0.0, 0.0};
+  sim.AddFault(a);
+  ASSERT_TRUE(testing::StepFor(&sim, 3.0));
+  Fault b = a;
+  b.start_s = 10.0;
+  b.values = {1.0 * M_PI / 180.0, 2.0, M_PI / 2, 0.0};  // about world y, from 10 s
+  sim.AddFault(b);
+  const Eigen::Vector3d tip = sim.readings(0).boom.tip_world_m;
+  ASSERT_TRUE(sim.Step());
+  EXPECT_LT((sim.readings(0).boom.tip_world_m - tip).norm(), 1e-9) << "the later settlement moved the tip early";
+  Fault c = a;
+  c.start_s = 20.0;
+  c.values = {2.0 * M_PI / 180.0, 0.0, 0.0, 0.0};
+  EXPECT_THROW(sim.AddFault(c), std::invalid_argument) << "an instant 2 deg tilt";
+  c.values[1] = 4.0;
+  const int id = sim.AddFault(c);
+  ASSERT_TRUE(sim.ClearFault(id));  // cleared before it starts
+  EXPECT_EQ(SettlementTilt_rad(sim.faults()[static_cast<size_t>(id)], 30.0), 0.0);
+  Fault past = a;
+  past.start_s = 1.0;
+  EXPECT_THROW(sim.AddFault(past), std::invalid_argument);
 }
 
 // A snapshot holds the faults: restored, the same steps give the same state hash.
