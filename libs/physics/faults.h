@@ -15,7 +15,8 @@
 // - Ground settlement: the crane's base tilts about a horizontal axis through its slew axis at
 //   ground level, growing linearly to tilt_rad over ramp_s (at most 0.5 deg/s) and staying when the
 //   fault ends; the boom foot and tip move with it (clearances and cable angle see it). The LMI
-//   still computes the moment from the joints (its inclinometer is not modelled).
+//   works in the crane's own frame (the joints, the hook relative to the tilted crane): without an
+//   inclinometer it does not see the tilt's extra moment.
 #pragma once
 
 #include <Eigen/Dense>

@@ -201,21 +201,35 @@ void Simulation::ApplyBrakeSlip(int crane, double rope_before_m, double dt_s) {
   c.joints.velocity[crane::kHoist] = rope_m < limits.max ? slip_m_s : 0.0;
 }
 
-crane::BoomPose Simulation::PoseAt(int crane, const std::array<double, crane::kAxisCount>& q, double time_s) const {
-  crane::BoomPose pose = crane::ComputeBoomPose(scenario_.cranes[crane].crane.geometry, q);
+bool Simulation::SettlementRotation(int crane, double time_s, Eigen::Matrix3d* r) const {
   // The whole crane turns about horizontal axes through its slew axis at ground level: each
   // settlement's tilt about its own axis, composed in the order they were added.
-  Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+  *r = Eigen::Matrix3d::Identity();
   bool tilted = false;
   for (const Fault& f : state_.faults) {
     if (f.kind != FaultKind::kGroundSettlement || f.crane != crane) continue;
     const double tilt_rad = SettlementTilt_rad(f, time_s);
     if (tilt_rad == 0.0) continue;
     const Eigen::Vector3d axis(std::cos(f.values[2]), std::sin(f.values[2]), 0.0);
-    r = Eigen::AngleAxisd(tilt_rad, axis).toRotationMatrix() * r;
+    *r = Eigen::AngleAxisd(tilt_rad, axis).toRotationMatrix() * *r;
     tilted = true;
   }
-  if (!tilted) return pose;
+  return tilted;
+}
+
+Eigen::Vector3d Simulation::UntiltedPoint(int crane, const Eigen::Vector3d& world_m, double time_s) const {
+  Eigen::Matrix3d r;
+  if (!SettlementRotation(crane, time_s, &r)) return world_m;
+  const Eigen::Vector3d pivot = crane::ComputeBoomPose(scenario_.cranes[crane].crane.geometry,
+                                                       state_.cranes[crane].joints.position)
+                                    .slew_axis_world_m;
+  return pivot + r.transpose() * (world_m - pivot);
+}
+
+crane::BoomPose Simulation::PoseAt(int crane, const std::array<double, crane::kAxisCount>& q, double time_s) const {
+  crane::BoomPose pose = crane::ComputeBoomPose(scenario_.cranes[crane].crane.geometry, q);
+  Eigen::Matrix3d r;
+  if (!SettlementRotation(crane, time_s, &r)) return pose;
   const Eigen::Vector3d pivot = pose.slew_axis_world_m;
   auto turn = [&](Eigen::Matrix4d* t) {
     t->block<3, 3>(0, 0) = r * t->block<3, 3>(0, 0);
@@ -392,7 +406,10 @@ void Simulation::UpdateReadings(bool push_hook_load) {
     r.cable_angle_rad = std::atan2(line.head<2>().norm(), line.z());
     crane::LmiMemory& memory = state_.lmi[i];
     if (push_hook_load) crane::PushHookLoad(r.hook_load_n, &memory.window);
-    r.lmi = crane::EvaluateLmi(setup.crane, charts_[i], state_.cranes[i].joints.position, r.hook_load_n, r.hook_world_m,
+    // The LMI works in the crane's own frame (joints, no inclinometer): under ground settlement
+    // it sees the hook where it hangs relative to the tilted crane.
+    const Eigen::Vector3d hook_in_crane_m = UntiltedPoint(i, r.hook_world_m, state_.time_s);
+    r.lmi = crane::EvaluateLmi(setup.crane, charts_[i], state_.cranes[i].joints.position, r.hook_load_n, hook_in_crane_m,
                                scenario_.sim.gravity_m_s2, enforce_tandem, &memory);
     r.tied_slings = suspension_->TiedSlings(i);
   }

@@ -169,6 +169,10 @@ class Simulation {
   void CheckEnergy(double energy_before_j);
   // Crane `crane`'s boom for joints q at time_s, tilted by any ground settlement then.
   crane::BoomPose PoseAt(int crane, const std::array<double, crane::kAxisCount>& q, double time_s) const;
+  // The rotation of crane `crane`'s ground settlements at time_s; false (identity) if none.
+  bool SettlementRotation(int crane, double time_s, Eigen::Matrix3d* r) const;
+  // A world point in the crane's untilted frame (about its slew axis at ground level).
+  Eigen::Vector3d UntiltedPoint(int crane, const Eigen::Vector3d& world_m, double time_s) const;
   Eigen::Vector3d WindAt(double time_s) const;
   // Hoist brake slip: pays out crane i's rope while its hoist stick is idle.
   void ApplyBrakeSlip(int crane, double rope_before_m, double dt_s);
