@@ -301,9 +301,6 @@ double CapsuleGap_m(const ConvexShape& a, const ConvexShape& b) {
   return std::max(0.0, SegmentSegment(a.axis, b.axis).distance_m - a.radius_m - b.radius_m);
 }
 
-double BoundsDistance_m(const Bounds& a, const Bounds& b) {
-  const Vector3d gap = (a.min_m - b.max_m).cwiseMax(b.min_m - a.max_m).cwiseMax(0.0);
-  return gap.norm();
-}
+double BoundsDistance_m(const Bounds& a, const Bounds& b) { return AlignedGap(a.min_m, a.max_m, b.min_m, b.max_m); }
 
 }  // namespace rig::physics

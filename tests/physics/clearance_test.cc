@@ -19,20 +19,8 @@ namespace rig::physics {
 namespace {
 
 using Eigen::Vector3d;
+using testing::CraneWithHookAt;
 using testing::EmptySite;
-using testing::LuffForRadius;
-using testing::TestCrane;
-
-// A crane whose hook hangs 5 m above the ground at (-10.5, y_m) under its tip, boom toward
-// world -x (as in collision_test.cc).
-CraneSetup CraneWithHookAt(const std::string& name, double y_m) {
-  CraneSetup c = TestCrane(name, 0.0, y_m, 30.0);
-  c.crane.geometry.theta1_rad = M_PI / 2;
-  const double luff = LuffForRadius(c.crane.geometry, 10.5);
-  const double tip_z = std::cos(luff) * 30.0 + 3.0;
-  c.initial_joints = {0.0, -M_PI / 2, luff, tip_z - 5.0 - 0.6};
-  return c;
-}
 
 SteelElement Member(int id, SteelKind kind, const Vector3d& start, const Vector3d& end, double depth, double width) {
   SteelElement e;

@@ -15,17 +15,12 @@ namespace rig::physics {
 namespace {
 
 using testing::EmptySite;
-using testing::LuffForRadius;
 using testing::TestCrane;
 
 // One crane, hook hanging free 5 m above the ground at (-10.5, 0), boom toward world -x.
 Scenario HookHanging() {
   Scenario s = EmptySite();
-  CraneSetup c = TestCrane("main", 0.0, 0.0, 30.0);
-  c.crane.geometry.theta1_rad = M_PI / 2;
-  const double luff = LuffForRadius(c.crane.geometry, 10.5);
-  c.initial_joints = {0.0, -M_PI / 2, luff, std::cos(luff) * 30.0 + 3.0 - 5.0 - 0.6};
-  s.cranes.push_back(c);
+  s.cranes.push_back(testing::CraneWithHookAt("main", 0.0));
   return s;
 }
 

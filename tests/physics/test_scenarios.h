@@ -39,6 +39,17 @@ inline double LuffForRadius(const crane::CraneGeometry& g, double radius_m) {
   return std::asin((radius_m + g.a2_m) / g.d4_m);
 }
 
+// A crane at (0, y_m) heading +y (travel along world y) with a 30 m boom slewed to world -x, its
+// hook hanging 5 m above the ground at (-10.5, y_m) under its tip.
+inline CraneSetup CraneWithHookAt(const std::string& name, double y_m) {
+  CraneSetup c = TestCrane(name, 0.0, y_m, 30.0);
+  c.crane.geometry.theta1_rad = M_PI / 2;
+  const double luff = LuffForRadius(c.crane.geometry, 10.5);
+  const double tip_z = std::cos(luff) * 30.0 + 3.0;
+  c.initial_joints = {0.0, -M_PI / 2, luff, tip_z - 5.0 - 0.6};
+  return c;
+}
+
 // A site with no steel, no saddles and a small load parked far away on the ground.
 inline Scenario EmptySite() {
   Scenario s;
