@@ -294,6 +294,20 @@ void CraneLinks::Tick(int64_t now_us, double sim_s) {
   }
 }
 
+void CraneLinks::DisarmAll(double sim_s, const std::string& why) {
+  for (size_t i = 0; i < cranes_.size(); ++i) {
+    Crane& c = cranes_[i];
+    c.armed = false;
+    c.drive.sticks = {};
+    c.drive.interlock_mask = kAllAxesInterlocked;
+    c.engaged_mask = 0;
+    c.drive.tie_requested = c.drive.release_requested = false;
+    c.last_command_sim_s = sim_s;
+    UpdateState(static_cast<int>(i));
+    Event(static_cast<int>(i), names_[i] + " not armed: " + why + " (re-arm at neutral)", false, 9);
+  }
+}
+
 void CraneLinks::TakeRequests(int crane) {
   cranes_[crane].drive.tie_requested = false;
   cranes_[crane].drive.release_requested = false;

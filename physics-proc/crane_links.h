@@ -129,6 +129,10 @@ class CraneLinks {
   void set_shared_load(bool shared, int64_t now_us);
   // The stations whose presses hold `crane`'s latch (empty: not latched).
   const std::vector<std::string>& pressers(int crane) const { return cranes_[crane].pressers; }
+  // After a backtrack to sim time sim_s: every crane keeps its owner and its e-stop latch but is
+  // not armed and fully interlocked (the trainees re-arm at neutral), and the sim watchdog counts
+  // from the restored time.
+  void DisarmAll(double sim_s, const std::string& why);
   // Applies the watchdog. Call every loop.
   void Tick(int64_t now_us, double sim_s);
 

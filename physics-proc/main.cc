@@ -3,7 +3,11 @@
 //       runs a plan as fast as it can and summarises the lift;
 //   physics-proc --scenario FILE --roster ROSTER --key KEY [--lcm-url URL] [--watchdog-ms 500] ...
 //       serves the real-time rig over LCM: consoles drive, renderers and loggers listen; every
-//       message in and out is signed (the session's roster and physics' own key; rig-keys).
+//       message in and out is signed (the session's roster and physics' own key; rig-keys);
+//   physics-proc --resimulate SESSION.lcmlog --scenario FILE --roster ROSTER
+//       re-runs a recorded session from its input journal and reports the first divergence.
+#include <unistd.h>
+
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -15,6 +19,7 @@
 #include "config/rig_config.h"
 #include "physics-proc/headless.h"
 #include "physics-proc/realtime.h"
+#include "physics-proc/resimulate.h"
 #include "physics/steel_collision.h"
 
 namespace {
@@ -29,7 +34,11 @@ void Usage() {
                "                    [--trace OUT.csv] [--trace-period SECONDS]\n"
                "       physics-proc --scenario FILE --roster ROSTER.yaml --key PHYSICS.key [--lcm-url URL]\n"
                "                    [--watchdog-ms MS] [--watchdog-sim-ms MS] [--duration-s S]\n"
-               "                    [--end-after-set-down-s S] [--time-scale X] [--summary OUT.json]\n");
+               "                    [--end-after-set-down-s S] [--time-scale X] [--summary OUT.json]\n"
+               "                    [--snapshot-every-s S] (automatic snapshots, sim time; 0 = none; default 10)\n"
+               "       physics-proc --resimulate SESSION.lcmlog --scenario FILE --roster ROSTER.yaml [--summary OUT.json]\n"
+               "                    re-runs the recorded input journal, compares every recorded world state;\n"
+               "                    exit 0 identical, 6 diverged (the first divergence is printed)\n");
 }
 
 bool ParsePositive(const std::string& flag, const std::string& text, double* out) {
@@ -43,14 +52,59 @@ bool ParsePositive(const std::string& flag, const std::string& text, double* out
   return true;
 }
 
+bool WriteSummary(const std::string& path, const std::string& text) {
+  // Checked to the end: a full disk must not leave a silent 0-byte summary.
+  std::ofstream out(path);
+  out << text << "\n";
+  out.close();
+  if (!out) {
+    std::fprintf(stderr, "physics-proc: cannot write the summary %s (disk full or not writable)\n", path.c_str());
+    return false;
+  }
+  return true;
+}
+
+int Resimulate(const std::string& scenario_path, const std::string& log, const std::string& roster,
+               const std::string& summary_path, bool progress) {
+  if (scenario_path.empty() || roster.empty()) {
+    std::fprintf(stderr, "physics-proc: --resimulate needs --scenario (the session's) and --roster (to verify the log)\n");
+    return 2;
+  }
+  try {
+    const rig::physics::Scenario scenario = rig::config::LoadScenario(scenario_path);
+    rig::physics::Simulation sim(scenario);
+    rig::physics_proc::ResimulateOptions options;
+    options.log_path = log;
+    options.roster_path = roster;
+    options.progress = progress && isatty(2);
+    const nlohmann::json j = rig::physics_proc::Resimulate(&sim, options);
+    if (!summary_path.empty() && !WriteSummary(summary_path, j.dump(2))) return 1;
+    if (j["identical"].get<bool>()) {
+      std::printf("physics-proc: identical: %lld world states compared, %lld inputs applied, sim %.3f s, final state "
+                  "hash %s\n",
+                  j["compared_world_states"].get<long long>(), j["inputs_applied"].get<long long>(),
+                  j["sim_time_s"].get<double>(), j["state_hash"].get<std::string>().c_str());
+      return 0;
+    }
+    const nlohmann::json& d = j["first_divergence"];
+    std::printf("physics-proc: diverged at sim %.3f s (step %lld, epoch %d): %s (body %d, by %.3g m)\n",
+                d["sim_time_s"].get<double>(), d["step"].get<long long>(), d["epoch"].get<int>(),
+                d["what"].get<std::string>().c_str(), d["body_id"].get<int>(), d["by_m"].get<double>());
+    return 6;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "physics-proc: %s\n", e.what());
+    return 1;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string scenario_path, plan_path, summary_path, trace_path, broad_phase = "quadtree", lcm_url, roster_path,
-      key_path;
+      key_path, resimulate_path;
   bool headless = false, progress = true;
   double trace_period_s = 0.5, watchdog_ms = 500, watchdog_sim_ms = 1000, duration_s = 0, end_after_s = -1,
-         time_scale = 1;
+         time_scale = 1, snapshot_every_s = 10;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](std::string* out) {
@@ -81,6 +135,8 @@ int main(int argc, char** argv) {
     else if (a == "--duration-s") number(&duration_s);
     else if (a == "--time-scale") number(&time_scale);
     else if (a == "--end-after-set-down-s") number(&end_after_s);
+    else if (a == "--snapshot-every-s") number(&snapshot_every_s);
+    else if (a == "--resimulate") value(&resimulate_path);
     else if (a == "--help" || a == "-h") {
       Usage();
       return 0;
@@ -94,6 +150,7 @@ int main(int argc, char** argv) {
     Usage();
     return 2;
   }
+  if (!resimulate_path.empty()) return Resimulate(scenario_path, resimulate_path, roster_path, summary_path, progress);
   if (!headless && (roster_path.empty() || key_path.empty())) {
     std::fprintf(stderr,
                  "physics-proc: the real-time service needs --roster and --key (make a session with rig-keys "
@@ -130,19 +187,12 @@ int main(int argc, char** argv) {
       }
       options.time_scale = time_scale;
       options.end_after_set_down_s = end_after_s;
+      options.snapshots.auto_every_s = snapshot_every_s;
       summary = rig::physics_proc::RunRealtime(&sim, options, &g_stop);
     }
     const std::string text = summary.dump(2);
     if (!summary_path.empty()) {
-      // Checked to the end: a full disk must not leave a silent 0-byte summary.
-      std::ofstream out(summary_path);
-      out << text << "\n";
-      out.close();
-      if (!out) {
-        std::fprintf(stderr, "physics-proc: cannot write the summary %s (disk full or not writable)\n",
-                     summary_path.c_str());
-        return 1;
-      }
+      if (!WriteSummary(summary_path, text)) return 1;
     } else if (headless) {
       std::cout << text << "\n";
     }

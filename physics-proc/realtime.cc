@@ -13,6 +13,8 @@
 #include "crane_msgs/lcmt_instructor_command.hpp"
 #include "crane_msgs/lcmt_session_notice.hpp"
 #include "physics-proc/headless.h"
+#include "physics-proc/journal.h"
+#include "session/input_applier.h"
 #include "physics-proc/world_messages.h"
 #include "transport/channels.h"
 #include "transport/subscriber.h"
@@ -46,15 +48,25 @@ class Service {
   Station StationOf(const transport::RosterMember& member) const;
   void OnCommand(const crane_msgs::lcmt_operator_command& cmd);
   void OnInstructor(const crane_msgs::lcmt_instructor_command& cmd);
-  void FaultOn(const crane_msgs::lcmt_instructor_command& cmd, const std::string& by);
-  void FaultOff(const crane_msgs::lcmt_instructor_command& cmd, const std::string& by);
+  // The instructor's action as an input on the queue, for the next step.
+  void PushInstructorInput(const crane_msgs::lcmt_instructor_command& cmd, const std::string& by);
   // Publishes an instructor action's outcome on instructor_events and keeps it to answer the
-  // action's repeats (the console re-sends until it hears).
+  // action's repeats (the console re-sends until it hears). `by` empty: physics-proc's own.
   void InstructorEvent(const std::string& by, int8_t severity, int crane, const std::string& text);
+  // Every input on its way in: journal entry, reports, and what the service itself must follow.
+  void OnApplied(const session::Input& input, const session::Outcome& outcome);
+  void ReportFault(const session::Input& input, const session::Outcome& outcome, const std::string& tag);
+  void ReportRigging(const session::Input& input, const session::Outcome& outcome);
+  void FollowBacktrack(const session::Input& input, const session::Outcome& outcome, const std::string& tag);
+  // The active station fault of `kind` on `crane`, or nullptr.
+  const physics::Fault* StationFault(physics::FaultKind kind, int crane) const;
+  void ApplyDisplayFaults(crane_msgs::lcmt_world_state* ws);
   void OnNotice(const crane_msgs::lcmt_session_notice& notice);
   // Runs the steps that are due by the wall clock; false once the session is over.
   bool StepDue(int64_t now_us);
-  void ApplyDrives();
+  // Each crane's drive (when changed) and rigging requests, from the link layer to the queue.
+  void PushDrives();
+  void ApplyDue();
   void CheckEStops(int64_t now_us);
   void CheckSetDown();
   void PublishWorld(int8_t run_state);
@@ -72,6 +84,14 @@ class Service {
   transport::SafeSubscriber subscriber_;
   transport::Publisher publisher_;
   CraneLinks links_;
+  session::InputQueue queue_;
+  session::InputApplier applier_;
+  std::vector<session::Input> pushed_drive_;  // per crane: the drive last pushed
+  std::vector<bool> drive_pushed_;            // per crane: whether pushed_drive_ holds one
+  std::vector<crane_msgs::lcmt_crane_state> frozen_reading_;  // per crane: LMI sensor fault
+  std::vector<bool> reading_frozen_;
+  std::map<int, LiftTracker> track_at_snapshot_;
+  int64_t journal_index_ = 0, commands_dropped_by_fault_ = 0;
   WorldIdentity identity_;
   std::vector<crane_msgs::lcmt_scene_description> scene_;
   LiftTracker track_;
@@ -83,6 +103,7 @@ class Service {
   double rtf_ = 0.0, supported_since_s_ = -1.0;
   size_t events_published_ = 0;
   bool paused_ = false, finished_ = false;
+  std::string paused_by_;  // what the stations show while paused
   std::string end_reason_;
   std::map<std::string, crane_msgs::lcmt_alarm> last_instructor_event_;  // per instructor (roster)
   std::map<std::string, int64_t> instructor_sequences_;  // per instructor: the last action's
@@ -117,6 +138,12 @@ Service::Service(physics::Simulation* sim, const RealtimeOptions& options)
         l.e_stop_holds_shared_load = sim->scenario().safety.e_stop_holds_shared_load;
         return l;
       }()),
+      queue_(4096),
+      applier_(sim, &queue_, options.snapshots),
+      pushed_drive_(static_cast<size_t>(sim->crane_count())),
+      drive_pushed_(static_cast<size_t>(sim->crane_count()), false),
+      frozen_reading_(static_cast<size_t>(sim->crane_count())),
+      reading_frozen_(static_cast<size_t>(sim->crane_count()), false),
       scene_(MakeSceneDescription(sim->scenario())),
       dt_(sim->dt_s()),
       scale_(std::clamp(options.time_scale, 0.01, 100.0)),
@@ -146,7 +173,12 @@ Station Service::StationOf(const transport::RosterMember& m) const {
 
 void Service::OnCommand(const crane_msgs::lcmt_operator_command& cmd) {
   ++commands_;
-  const LinkVerdict v = links_.OnCommand(cmd, StationOf(*subscriber_.sender()), WallUs(), sim_->time_s());
+  const Station by = StationOf(*subscriber_.sender());
+  if (by.operates && StationFault(physics::FaultKind::kLinkLoss, by.crane) != nullptr) {
+    ++commands_dropped_by_fault_;  // the instructor cut this station's link: its watchdog does the rest
+    return;
+  }
+  const LinkVerdict v = links_.OnCommand(cmd, by, WallUs(), sim_->time_s());
   if (v == LinkVerdict::kRejectedIdentity || v == LinkVerdict::kRejectedWrongCrane ||
       v == LinkVerdict::kRejectedNotOwner || v == LinkVerdict::kRejectedBadCrane) {
     subscriber_.Refuse(transport::DecodeError::kNotAllowed,
@@ -163,7 +195,7 @@ void Service::OnInstructor(const crane_msgs::lcmt_instructor_command& cmd) {
   }
   int64_t& last = instructor_sequences_[by.id];  // bounded: roster members only
   if (cmd.sequence == last) {  // the repeat of an action already taken: say again how it went
-    if ((cmd.action == 7 || cmd.action == 8) && last_instructor_event_.count(by.id) != 0) {
+    if (cmd.action >= 5 && cmd.action <= 8 && last_instructor_event_.count(by.id) != 0) {
       publisher_.Publish(transport::kInstructorEventsChannel, last_instructor_event_[by.id]);
     }
     return;
@@ -183,14 +215,11 @@ void Service::OnInstructor(const crane_msgs::lcmt_instructor_command& cmd) {
       break;
     case 3:
     case 4:
-      paused_ = cmd.action == 3;
-      Alarm(kAlarmSession, 1, -1, paused_ ? "session paused by the instructor" : "session resumed by the instructor");
-      break;
+    case 5:
+    case 6:
     case 7:
-      FaultOn(cmd, by.id);
-      break;
     case 8:
-      FaultOff(cmd, by.id);
+      PushInstructorInput(cmd, by.id);
       break;
     default:
       Alarm(kAlarmSession, 1, -1, "instructor action " + std::to_string(cmd.action) + " is not supported here");
@@ -198,61 +227,173 @@ void Service::OnInstructor(const crane_msgs::lcmt_instructor_command& cmd) {
   }
 }
 
-// A fault from the instructor, through the simulation's own fault list (it acts in the physics,
-// is part of a snapshot and of the state hash). Reported on instructor_events only: the
-// trainees see the symptoms.
-void Service::FaultOn(const crane_msgs::lcmt_instructor_command& cmd, const std::string& by) {
-  const std::string seq = "[seq " + std::to_string(cmd.sequence) + "] ";
-  if (!physics::IsFaultKind(cmd.argument)) {
-    InstructorEvent(by, 2, cmd.crane_index, seq + "fault refused: unknown fault kind " + std::to_string(cmd.argument));
-    return;
+// An instructor action as an input, stamped for the next step: faults go to the simulation's
+// fault list (they act in the physics, are part of a snapshot and of the state hash) and are
+// reported on instructor_events only: the trainees see the symptoms.
+void Service::PushInstructorInput(const crane_msgs::lcmt_instructor_command& cmd, const std::string& by) {
+  session::Input in;
+  in.step = sim_->step_count();
+  in.crane = cmd.crane_index;
+  in.request = cmd.sequence;
+  in.set_origin(by);
+  switch (cmd.action) {
+    case 3: in.kind = session::InputKind::kPause; break;
+    case 4: in.kind = session::InputKind::kResume; break;
+    case 5:
+      in.kind = session::InputKind::kSnapshot;
+      in.set_label(cmd.text);
+      break;
+    case 6:
+      in.kind = session::InputKind::kBacktrack;
+      in.argument = cmd.argument;
+      break;
+    case 7:
+      in.kind = session::InputKind::kFaultOn;
+      if (!physics::IsFaultKind(cmd.argument)) {
+        InstructorEvent(by, 2, cmd.crane_index, "[seq " + std::to_string(cmd.sequence) +
+                                                    "] fault refused: unknown fault kind " + std::to_string(cmd.argument));
+        return;
+      }
+      in.fault.kind = static_cast<physics::FaultKind>(cmd.argument);
+      in.fault.crane = cmd.crane_index;
+      in.fault.start_s = sim_->time_s() + cmd.timing_s[0];
+      in.fault.duration_s = cmd.timing_s[1];
+      in.fault.period_s = cmd.timing_s[2];
+      for (int i = 0; i < 4; ++i) in.fault.values[static_cast<size_t>(i)] = cmd.values[i];
+      break;
+    default:
+      in.kind = session::InputKind::kFaultOff;
+      in.argument = cmd.argument;
+      break;
   }
-  physics::Fault f;
-  f.kind = static_cast<physics::FaultKind>(cmd.argument);
-  f.crane = cmd.crane_index;
-  f.start_s = sim_->time_s() + cmd.timing_s[0];
-  f.duration_s = cmd.timing_s[1];
-  f.period_s = cmd.timing_s[2];
-  for (int i = 0; i < 4; ++i) f.values[static_cast<size_t>(i)] = cmd.values[i];
-  const char* name = physics::FaultKindName(f.kind);
-  try {
-    const int id = sim_->AddFault(f);
-    char when[96];
-    if (f.duration_s > 0) {
-      std::snprintf(when, sizeof when, "from sim %.3f s for %.1f s", f.start_s, f.duration_s);
-    } else {
-      std::snprintf(when, sizeof when, "from sim %.3f s until fault-off", f.start_s);
-    }
-    InstructorEvent(by, 1, f.crane,
-                    seq + "fault " + std::to_string(id) + " on: " + name + ", crane " + std::to_string(f.crane) + ", " +
-                        when + ", by " + by);
-  } catch (const std::invalid_argument& e) {
-    InstructorEvent(by, 2, f.crane, seq + "fault refused: " + e.what());
+  if (!queue_.Push(in)) InstructorEvent(by, 2, cmd.crane_index, "[seq " + std::to_string(cmd.sequence) + "] refused: input queue full");
+}
+
+void Service::OnApplied(const session::Input& in, const session::Outcome& outcome) {
+  JournalStamp stamp{journal_index_++, identity_.boot_id, identity_.epoch, static_cast<double>(in.step) * dt_};
+  publisher_.Publish(transport::kInputJournalChannel, ToJournal(in, outcome, stamp));
+  const std::string by(in.origin_id());
+  const std::string tag = in.request != 0 ? "[seq " + std::to_string(in.request) + "] " : "";
+  char text[200];
+  switch (in.kind) {
+    case session::InputKind::kDrive:
+      return;
+    case session::InputKind::kTie:
+    case session::InputKind::kRelease:
+      ReportRigging(in, outcome);
+      return;
+    case session::InputKind::kFaultOn:
+    case session::InputKind::kFaultOff:
+      ReportFault(in, outcome, tag);
+      return;
+    case session::InputKind::kSnapshot:
+      if (!outcome.applied) {
+        InstructorEvent(by, 2, -1, tag + "snapshot refused: " + outcome.reason);
+        return;
+      }
+      track_at_snapshot_[outcome.value] = track_;
+      for (auto it = track_at_snapshot_.begin(); it != track_at_snapshot_.end();) {
+        it = applier_.snapshots().Find(it->first) == nullptr ? track_at_snapshot_.erase(it) : std::next(it);
+      }
+      std::snprintf(text, sizeof text, "snapshot %d kept at sim %.3f s (step %lld)%s%s", outcome.value, sim_->time_s(),
+                    static_cast<long long>(sim_->step_count()), in.automatic ? ", automatic" : ", by ",
+                    in.automatic ? "" : (by + (in.label_text().empty() ? "" : ": " + std::string(in.label_text()))).c_str());
+      InstructorEvent(by, 1, -1, tag + text);
+      return;
+    case session::InputKind::kBacktrack:
+      FollowBacktrack(in, outcome, tag);
+      return;
+    case session::InputKind::kPause:
+    case session::InputKind::kResume:
+      paused_ = in.kind == session::InputKind::kPause;
+      paused_by_ = "paused by the instructor (" + by + ")";
+      Alarm(kAlarmSession, 1, -1, paused_ ? "session paused by the instructor" : "session resumed by the instructor");
+      return;
   }
 }
 
-void Service::FaultOff(const crane_msgs::lcmt_instructor_command& cmd, const std::string& by) {
-  const std::string seq = "[seq " + std::to_string(cmd.sequence) + "] ";
-  if (!physics::IsFaultKind(cmd.argument)) {
-    InstructorEvent(by, 2, cmd.crane_index, seq + "fault-off refused: unknown fault kind " + std::to_string(cmd.argument));
+void Service::ReportRigging(const session::Input& in, const session::Outcome& outcome) {
+  const int c = in.crane;
+  if (in.kind == session::InputKind::kTie) {
+    if (!outcome.applied) Alarm(kAlarmRigging, 1, c, "tie refused: slings do not reach");
     return;
   }
-  int cleared = 0;
-  for (size_t id = 0; id < sim_->faults().size(); ++id) {
-    const physics::Fault& f = sim_->faults()[id];
-    if (static_cast<int>(f.kind) != cmd.argument || (cmd.crane_index >= 0 && f.crane != cmd.crane_index)) continue;
-    cleared += sim_->ClearFault(static_cast<int>(id));
+  if (outcome.applied) {
+    Alarm(kAlarmRigging, 0, c, sim_->scenario().cranes[c].crane.name + " rigging released");
+    return;
   }
-  InstructorEvent(by, 1, cmd.crane_index,
-                  seq + "faults off: " + std::to_string(cleared) + " " +
-                      physics::FaultKindName(static_cast<physics::FaultKind>(cmd.argument)) + " by " + by);
+  const double share = sim_->SlingShareOfLoad(c);
+  char text[160];
+  std::snprintf(text, sizeof text, "release refused: %s slings carry %.0f %% of the load (limit %.0f %%)",
+                sim_->scenario().cranes[c].crane.name.c_str(), 100.0 * share,
+                100.0 * sim_->scenario().safety.release_max_load_share);
+  Alarm(kAlarmRigging, 2, c, text);
+  refused_releases_.push_back({{"crane", c}, {"sim_time_s", sim_->time_s()}, {"share", share}});
+}
+
+void Service::ReportFault(const session::Input& in, const session::Outcome& outcome, const std::string& tag) {
+  const std::string by(in.origin_id());
+  if (in.kind == session::InputKind::kFaultOff) {
+    if (!outcome.applied) {
+      InstructorEvent(by, 2, in.crane, tag + "fault-off refused: " + outcome.reason);
+      return;
+    }
+    InstructorEvent(by, 1, in.crane,
+                    tag + "faults off: " + std::to_string(outcome.value) + " " +
+                        physics::FaultKindName(static_cast<physics::FaultKind>(in.argument)) + " by " + by);
+    return;
+  }
+  if (!outcome.applied) {
+    InstructorEvent(by, 2, in.fault.crane, tag + "fault refused: " + outcome.reason);
+    return;
+  }
+  const physics::Fault& f = in.fault;
+  char when[96];
+  if (f.duration_s > 0) {
+    std::snprintf(when, sizeof when, "from sim %.3f s for %.1f s", f.start_s, f.duration_s);
+  } else {
+    std::snprintf(when, sizeof when, "from sim %.3f s until fault-off", f.start_s);
+  }
+  InstructorEvent(by, 1, f.crane,
+                  tag + "fault " + std::to_string(outcome.value) + " on: " + physics::FaultKindName(f.kind) + ", crane " +
+                      std::to_string(f.crane) + ", " + when + ", by " + by);
+}
+
+// After a backtrack the service follows the restored state: a new epoch for every station, the
+// drives journalled afresh, the cranes not armed, the lift figures of the snapshot's time.
+void Service::FollowBacktrack(const session::Input& in, const session::Outcome& outcome, const std::string& tag) {
+  const std::string by(in.origin_id());
+  if (!outcome.applied) {
+    InstructorEvent(by, 2, -1, tag + "backtrack refused: " + outcome.reason);
+    return;
+  }
+  ++identity_.epoch;
+  std::fill(drive_pushed_.begin(), drive_pushed_.end(), false);
+  std::fill(reading_frozen_.begin(), reading_frozen_.end(), false);
+  auto it = track_at_snapshot_.find(outcome.value);
+  if (it != track_at_snapshot_.end()) track_ = it->second;
+  events_published_ = std::min(events_published_, sim_->events().size());
+  supported_since_s_ = -1.0;
+  char text[160];
+  std::snprintf(text, sizeof text, "session backtracked to snapshot %d (sim %.3f s) by %s: epoch %d", outcome.value,
+                sim_->time_s(), by.c_str(), identity_.epoch);
+  links_.DisarmAll(sim_->time_s(), "the session was backtracked");
+  Alarm(kAlarmSession, 1, -1, text);
+  InstructorEvent(by, 1, -1, tag + text);
+}
+
+const physics::Fault* Service::StationFault(physics::FaultKind kind, int crane) const {
+  for (const physics::Fault& f : sim_->faults()) {
+    if (f.kind == kind && f.crane == crane && f.ActiveAt(sim_->time_s())) return &f;
+  }
+  return nullptr;
 }
 
 void Service::InstructorEvent(const std::string& by, int8_t severity, int crane, const std::string& text) {
   crane_msgs::lcmt_alarm a = MakeAlarm(sim_->time_s(), kAlarmInstructor, severity, static_cast<int8_t>(crane),
                                        text.substr(0, 200));
   publisher_.Publish(transport::kInstructorEventsChannel, a);
-  last_instructor_event_[by] = a;
+  if (!by.empty()) last_instructor_event_[by] = a;
   std::fprintf(stderr, "physics-proc: %s\n", text.c_str());
 }
 
@@ -265,7 +406,10 @@ void Service::OnNotice(const crane_msgs::lcmt_session_notice& notice) {
   Alarm(kAlarmSession, 2, -1, text);
   std::fprintf(stderr, "physics-proc: %s\n", text.c_str());
   notices_.push_back({{"sim_time_s", sim_->time_s()}, {"text", notice.text}, {"action", notice.action}});
-  if (notice.action == 1) paused_ = true;
+  if (notice.action == 1) {
+    paused_ = true;
+    paused_by_ = "paused: the recording failed";
+  }
   if (notice.action == 2) {
     finished_ = true;
     end_reason_ = "stopped: recording failed (" + notice.text + ")";
@@ -277,29 +421,59 @@ void Service::Alarm(int8_t code, int8_t severity, int crane, const std::string& 
   publisher_.Publish(transport::kEventsChannel, a);
 }
 
-void Service::ApplyDrives() {
-  const physics::SafetyParams& safety = sim_->scenario().safety;
+void Service::PushDrives() {
   for (int c = 0; c < sim_->crane_count(); ++c) {
     const CraneDrive& d = links_.drive(c);
-    if (d.tie_requested && !sim_->Tie(c)) Alarm(kAlarmRigging, 1, c, "tie refused: slings do not reach");
-    if (d.release_requested) {
-      const double share = sim_->SlingShareOfLoad(c);
-      if (!sim_->Release(c)) {
-        char text[160];
-        std::snprintf(text, sizeof text, "release refused: %s slings carry %.0f %% of the load (limit %.0f %%)",
-                      sim_->scenario().cranes[c].crane.name.c_str(), 100.0 * share,
-                      100.0 * safety.release_max_load_share);
-        Alarm(kAlarmRigging, 2, c, text);
-        refused_releases_.push_back({{"crane", c}, {"sim_time_s", sim_->time_s()}, {"share", share}});
+    session::Input in;
+    in.step = sim_->step_count();
+    in.kind = session::InputKind::kDrive;
+    in.crane = c;
+    in.set_origin(links_.owner(c));
+    // Float-rounded, as the journal carries them: a re-run applies exactly these values.
+    in.sticks = {static_cast<float>(d.sticks.travel_forward), static_cast<float>(d.sticks.slew_left),
+                 static_cast<float>(d.sticks.boom_up), static_cast<float>(d.sticks.hoist_up)};
+    in.held = d.held;
+    in.e_stop = d.e_stop;
+    if (const physics::Fault* stuck = StationFault(physics::FaultKind::kStuckControl, c);
+        stuck != nullptr && d.state == ControlState::kRunning) {
+      double* axes[] = {&in.sticks.travel_forward, &in.sticks.slew_left, &in.sticks.boom_up, &in.sticks.hoist_up};
+      *axes[static_cast<int>(stuck->values[0])] = static_cast<float>(stuck->values[1]);
+    }
+    const physics::Fault* late = StationFault(physics::FaultKind::kCommandLatency, c);
+    const int64_t delay = late == nullptr ? 0 : std::llround(late->values[0] / dt_);
+    const session::Input& last = pushed_drive_[static_cast<size_t>(c)];
+    const bool stop = in.e_stop || (in.held && !(drive_pushed_[static_cast<size_t>(c)] && last.held));
+    const bool same = drive_pushed_[static_cast<size_t>(c)] && last.held == in.held && last.e_stop == in.e_stop &&
+                      last.sticks.travel_forward == in.sticks.travel_forward &&
+                      last.sticks.slew_left == in.sticks.slew_left && last.sticks.boom_up == in.sticks.boom_up &&
+                      last.sticks.hoist_up == in.sticks.hoist_up;
+    if (!same) {
+      if (stop) {
+        queue_.Cancel(session::InputKind::kDrive, c);  // a stop never waits behind a delayed drive
       } else {
-        Alarm(kAlarmRigging, 0, c, sim_->scenario().cranes[c].crane.name + " rigging released");
+        in.step += delay;
+      }
+      if (queue_.Push(in)) {
+        pushed_drive_[static_cast<size_t>(c)] = in;
+        drive_pushed_[static_cast<size_t>(c)] = true;
       }
     }
+    for (const auto& [requested, kind] : {std::pair{d.tie_requested, session::InputKind::kTie},
+                                         std::pair{d.release_requested, session::InputKind::kRelease}}) {
+      if (!requested) continue;
+      session::Input r;
+      r.step = sim_->step_count() + delay;
+      r.kind = kind;
+      r.crane = c;
+      r.set_origin(links_.owner(c));
+      queue_.Push(r);
+    }
     links_.TakeRequests(c);
-    sim_->SetEStop(c, d.e_stop);
-    sim_->SetHeld(c, d.held);
-    sim_->SetCommand(c, d.sticks);
   }
+}
+
+void Service::ApplyDue() {
+  applier_.ApplyDue([this](const session::Input& in, const session::Outcome& o) { OnApplied(in, o); });
 }
 
 void Service::CheckEStops(int64_t now_us) {
@@ -334,7 +508,11 @@ void Service::CheckSetDown() {
 }
 
 bool Service::StepDue(int64_t now_us) {
-  if (paused_) {  // no step advances; the clock restarts from now when resumed
+  if (paused_) {  // no step advances; what the instructor does meanwhile (resume, backtrack) applies
+    PushDrives();
+    ApplyDue();
+  }
+  if (paused_) {  // the clock restarts from now when resumed
     clock_origin_us_ = now_us;
     steps_since_origin_ = 0;
     return true;
@@ -350,7 +528,9 @@ bool Service::StepDue(int64_t now_us) {
     links_.set_shared_load(sim_->readings(0).tied_slings > 0 && sim_->crane_count() > 1 &&
                                sim_->readings(1).tied_slings > 0,
                            now_us);
-    ApplyDrives();
+    PushDrives();
+    ApplyDue();
+    if (paused_) break;  // a pause applied before this step: it is not taken
     if (!sim_->Step()) {
       std::fprintf(stderr, "physics-proc: %s\n", sim_->stop_reason().c_str());
       end_reason_ = "stopped by the numerical guard";
@@ -359,6 +539,8 @@ bool Service::StepDue(int64_t now_us) {
     ++steps_since_origin_;
     Track(*sim_, &track_);
     CheckEStops(WallUs());
+    session::Input snapshot;
+    if (applier_.AutomaticSnapshotDue(&snapshot)) queue_.Push(snapshot);
     if (sim_->step_count() % world_every_ == 0) {
       PublishWorld(0);
       PublishEvents();
@@ -389,7 +571,7 @@ std::vector<crane_msgs::lcmt_alarm> Service::ActiveAlarms() const {
   std::vector<crane_msgs::lcmt_alarm> out;
   const double t = sim_->time_s();
   if (!recording_alarm_.empty()) out.push_back(MakeAlarm(t, kAlarmSession, 2, -1, recording_alarm_));
-  if (paused_) out.push_back(MakeAlarm(t, kAlarmSession, 1, -1, "session paused"));
+  if (paused_) out.push_back(MakeAlarm(t, kAlarmSession, 1, -1, paused_by_));
   for (int i = 0; i < sim_->crane_count(); ++i) {
     const auto& r = sim_->readings(i);
     const std::string& name = sim_->scenario().cranes[i].crane.name;
@@ -427,9 +609,35 @@ std::vector<crane_msgs::lcmt_alarm> Service::ActiveAlarms() const {
 
 void Service::PublishWorld(int8_t run_state) {
   const int8_t state = sim_->stopped() ? 3 : (paused_ && run_state == 0 ? 1 : run_state);
-  const crane_msgs::lcmt_world_state ws = MakeWorldState(*sim_, rtf_, state, LinkStatus(links_), ActiveAlarms(), identity_);
+  crane_msgs::lcmt_world_state ws = MakeWorldState(*sim_, rtf_, state, LinkStatus(links_), ActiveAlarms(), identity_);
+  ApplyDisplayFaults(&ws);
   publisher_.Publish(transport::kWorldStateChannel, ws);
   ++world_states_;
+}
+
+// The LMI sensor fault is a display fault by nature: the station's load and % capacity read
+// frozen (at the values of the first world state under the fault) or scaled; the LMI's own
+// judgement (state, blocked motions) and the partner crane's figures stay true.
+void Service::ApplyDisplayFaults(crane_msgs::lcmt_world_state* ws) {
+  for (size_t c = 0; c < ws->cranes.size(); ++c) {
+    crane_msgs::lcmt_crane_state& cs = ws->cranes[c];
+    const physics::Fault* f = StationFault(physics::FaultKind::kLmiSensor, static_cast<int>(c));
+    if (f == nullptr) {
+      reading_frozen_[c] = false;
+      continue;
+    }
+    if (f->values[0] == 0.0) {
+      if (!reading_frozen_[c]) frozen_reading_[c] = cs;
+      reading_frozen_[c] = true;
+      cs.hook_load_n = frozen_reading_[c].hook_load_n;
+      cs.capacity_pct = frozen_reading_[c].capacity_pct;
+      cs.dynamic_capacity_pct = frozen_reading_[c].dynamic_capacity_pct;
+    } else {
+      cs.hook_load_n *= f->values[1];
+      cs.capacity_pct *= f->values[1];
+      cs.dynamic_capacity_pct *= f->values[1];
+    }
+  }
 }
 
 void Service::PublishEvents() {
@@ -543,6 +751,17 @@ nlohmann::json Service::Summary(double wall_s) const {
   j["e_stops"] = e_stops_;
   j["recording_notices"] = notices_;
   j["refused_releases"] = refused_releases_;
+  j["inputs_journalled"] = journal_index_;
+  j["input_queue_dropped"] = queue_.dropped();
+  j["commands_dropped_by_link_loss_fault"] = commands_dropped_by_fault_;
+  j["backtracks"] = applier_.backtracks();
+  j["epoch"] = identity_.epoch;
+  nlohmann::json snaps = nlohmann::json::array();
+  for (const session::Snapshot* s : applier_.snapshots().List()) {
+    snaps.push_back({{"number", s->number}, {"sim_time_s", s->time_s}, {"step", s->step}, {"automatic", s->automatic},
+                     {"label", s->label}});
+  }
+  j["snapshots_kept"] = snaps;
   j["lift_ended"] = finished_ && end_reason_.rfind("lift ended", 0) == 0 && !sim_->stopped();
   return j;
 }

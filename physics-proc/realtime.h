@@ -10,6 +10,18 @@
 // operator, interlocks), instructor_command (e-stop, reset, pause, resume), session_notice
 // (recording failures: alarm every station, then continue, pause or stop as the notice says).
 //
+// One way in: every input that changes the world (a crane's drive as the link layer decides it,
+// rigging requests, the instructor's faults, snapshots, backtracks, pause and resume) is pushed
+// to one session::InputQueue stamped with the step it takes effect and applied by
+// session::InputApplier before that step; each applied input is published on input_journal with
+// its step and outcome, so the log holds what a re-simulation needs. A drive is journalled when
+// it changes. Station faults act here: a link-loss fault drops that station's commands, a
+// latency fault stamps its drives latency_s later (a stop is never delayed: it cancels the
+// drives still waiting), a stuck control holds one stick at a value while the crane is armed,
+// an LMI sensor fault freezes or scales that crane's published load and % capacity (the LMI
+// itself and the partner's figures stay true). A backtrack restores a snapshot bit-exactly, adds
+// one to world_state's epoch, and leaves every crane not armed (the trainees re-arm at neutral).
+//
 // Interlocks applied here: a rigging release is refused while that crane's slings carry more
 // than scenario.safety.release_max_load_share of the load's weight; an e-stop on one crane holds
 // both while they share the load (scenario.safety.e_stop_holds_shared_load); the time from an
@@ -24,6 +36,7 @@
 
 #include "physics-proc/crane_links.h"
 #include "physics/simulation.h"
+#include "session/snapshots.h"
 #include "transport/publisher.h"
 
 namespace rig::physics_proc {
@@ -39,6 +52,7 @@ struct RealtimeOptions {
   double end_after_set_down_s = -1.0;  // >= 0: stop once the load has stood on supports this long
   int max_catch_up_steps = 200;
   LinkSettings links;
+  session::SnapshotSettings snapshots;  // the instructor's marks and the automatic ring
 };
 
 // Runs until *stop becomes true, duration_s passes, the guard stops the simulation, the lift

@@ -16,6 +16,22 @@ void Copy3(const Eigen::Vector3d& v, double (&out)[N]) {
 
 }  // namespace
 
+void FillBodies(const physics::Simulation& sim, std::vector<crane_msgs::lcmt_body_pose>* out) {
+  const std::vector<physics::BodyInfo>& bodies = sim.suspension().bodies();
+  out->resize(bodies.size());
+  for (size_t i = 0; i < bodies.size(); ++i) {
+    crane_msgs::lcmt_body_pose& p = (*out)[i];
+    p.id = static_cast<int16_t>(i);
+    p.kind = static_cast<int8_t>(bodies[i].kind);
+    p.crane_index = bodies[i].crane_index;
+    Eigen::Vector3d position_m;
+    Eigen::Vector4d quaternion_wxyz;
+    sim.suspension().BodyPose(i, &position_m, &quaternion_wxyz);
+    for (int k = 0; k < 3; ++k) p.position_m[k] = static_cast<float>(position_m[k]);
+    for (int k = 0; k < 4; ++k) p.quaternion_wxyz[k] = static_cast<float>(quaternion_wxyz[k]);
+  }
+}
+
 crane_msgs::lcmt_world_state MakeWorldState(const physics::Simulation& sim, double real_time_factor,
                                             int8_t run_state, const std::vector<CraneLinkStatus>& links,
                                             const std::vector<crane_msgs::lcmt_alarm>& alarms,
@@ -71,19 +87,7 @@ crane_msgs::lcmt_world_state MakeWorldState(const physics::Simulation& sim, doub
     c.e_stop_station = link.e_stop_station;
     m.cranes.push_back(c);
   }
-  const std::vector<physics::BodyInfo>& bodies = sim.suspension().bodies();
-  for (size_t i = 0; i < bodies.size(); ++i) {
-    crane_msgs::lcmt_body_pose p;
-    p.id = static_cast<int16_t>(m.bodies.size());
-    p.kind = static_cast<int8_t>(bodies[i].kind);
-    p.crane_index = bodies[i].crane_index;
-    Eigen::Vector3d position_m;
-    Eigen::Vector4d quaternion_wxyz;
-    sim.suspension().BodyPose(i, &position_m, &quaternion_wxyz);
-    for (int k = 0; k < 3; ++k) p.position_m[k] = static_cast<float>(position_m[k]);
-    for (int k = 0; k < 4; ++k) p.quaternion_wxyz[k] = static_cast<float>(quaternion_wxyz[k]);
-    m.bodies.push_back(p);
-  }
+  FillBodies(sim, &m.bodies);
   m.num_bodies = static_cast<int16_t>(m.bodies.size());
   m.load_tilt_rad = sim.load_tilt_rad();
   Copy3(sim.load_cog_world_m(), m.load_cog_world_m);

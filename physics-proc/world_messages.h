@@ -27,6 +27,9 @@ struct WorldIdentity {
   int32_t epoch = 0;    // +1 at every backtrack
 };
 
+// Every body's pose as world_state carries it (float), into *out (resized, reused).
+void FillBodies(const physics::Simulation& sim, std::vector<crane_msgs::lcmt_body_pose>* out);
+
 // World state at the simulation's current time. `alarms` are the active ones (at most 16 used).
 crane_msgs::lcmt_world_state MakeWorldState(const physics::Simulation& sim, double real_time_factor,
                                             int8_t run_state, const std::vector<CraneLinkStatus>& links,

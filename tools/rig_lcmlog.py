@@ -66,6 +66,7 @@ CHANNEL_TYPES = {
     "instructor_command": "lcmt_instructor_command",
     "session_notice": "lcmt_session_notice",
     "instructor_events": "lcmt_alarm",
+    "input_journal": "lcmt_input",
 }
 
 PRIMITIVES = {

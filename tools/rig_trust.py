@@ -134,7 +134,7 @@ def parse_envelope(data, fingerprint):
 
 # What each role may publish (libs/transport/roster.cc, MayPublish); heartbeats: everyone.
 MAY_PUBLISH = {
-    "physics": {"world_state", "scene_description", "events", "instructor_events"},
+    "physics": {"world_state", "scene_description", "events", "instructor_events", "input_journal"},
     "operator": {"operator_command"},
     "instructor": {"instructor_command"},
     "supervisor": {"session_notice"},

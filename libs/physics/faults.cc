@@ -10,13 +10,19 @@ const char* FaultKindName(FaultKind kind) {
     case FaultKind::kWind: return "wind";
     case FaultKind::kHoistBrakeSlip: return "hoist_brake_slip";
     case FaultKind::kGroundSettlement: return "ground_settlement";
+    case FaultKind::kLmiSensor: return "lmi_sensor";
+    case FaultKind::kLinkLoss: return "link_loss";
+    case FaultKind::kCommandLatency: return "command_latency";
+    case FaultKind::kStuckControl: return "stuck_control";
   }
   return "unknown";
 }
 
-bool IsFaultKind(int code) {
-  return code == static_cast<int>(FaultKind::kWind) || code == static_cast<int>(FaultKind::kHoistBrakeSlip) ||
-         code == static_cast<int>(FaultKind::kGroundSettlement);
+bool IsFaultKind(int code) { return code == 1 || code == 2 || (code >= 4 && code <= 7) || code == 9; }
+
+bool IsStationFault(FaultKind kind) {
+  return kind == FaultKind::kLmiSensor || kind == FaultKind::kLinkLoss || kind == FaultKind::kCommandLatency ||
+         kind == FaultKind::kStuckControl;
 }
 
 namespace {
@@ -78,6 +84,21 @@ std::string FaultProblem(const Fault& f, int crane_count) {
       if (std::abs(f.values[0]) > 10.0 * M_PI / 180.0) return "tilt_rad must be within 10 degrees";
       // Ground settles, it does not jump: at most 0.5 deg/s (a 60 m boom's tip then moves 0.5 m/s).
       if (f.values[1] < std::abs(f.values[0]) / (0.5 * M_PI / 180.0)) return "ramp_s must be >= 2 s per degree of tilt";
+      return "";
+    case FaultKind::kLmiSensor:
+      if (f.values[0] != 0.0 && f.values[0] != 1.0) return "mode must be 0 (frozen) or 1 (scaled)";
+      if (f.values[0] == 1.0 && (f.values[1] < 0.0 || f.values[1] > 10.0)) return "factor must be in [0, 10]";
+      return "";
+    case FaultKind::kLinkLoss:
+      return "";
+    case FaultKind::kCommandLatency:
+      if (f.values[0] <= 0.0 || f.values[0] > 5.0) return "latency_s must be in (0, 5]";
+      return "";
+    case FaultKind::kStuckControl:
+      if (f.values[0] != 0.0 && f.values[0] != 1.0 && f.values[0] != 2.0 && f.values[0] != 3.0) {
+        return "axis must be 0 (travel), 1 (slew), 2 (luff) or 3 (hoist)";
+      }
+      if (std::abs(f.values[1]) > 1.0) return "stick value must be in [-1, 1]";
       return "";
   }
   return "unknown fault kind";

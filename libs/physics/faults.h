@@ -17,6 +17,13 @@
 //   fault ends; the boom foot and tip move with it (clearances and cable angle see it). The LMI
 //   works in the crane's own frame (the joints, the hook relative to the tilted crane): without an
 //   inclinometer it does not see the tilt's extra moment.
+// Station faults live in the same list (so that they are journalled, snapshotted, backtracked and
+// shown like the others) but the simulation itself ignores them; physics-proc reads them:
+// - LMI sensor failure: the station's load / % capacity reading freezes (mode 0) or reads
+//   `factor` times the truth (mode 1); the LMI cut-out and the partner's figures stay true.
+// - Link loss: the station's commands are dropped at physics-proc (its watchdog holds the crane).
+// - Command latency: the station's drives take effect latency_s later (a stop never waits).
+// - Stuck control: one stick of the station reads a fixed value while the crane is armed.
 #pragma once
 
 #include <Eigen/Dense>
@@ -29,12 +36,19 @@ enum class FaultKind : int8_t {
   kWind = 1,              // values: speed_m_s, direction_rad (toward, from +x CCW), gust_m_s,
                           //         gust_length_s; gust_period_s in period_s
   kHoistBrakeSlip = 2,    // values[0]: slip_m_s (rope paid out per second while idle)
+  kLmiSensor = 4,         // station fault: values[0] mode (0 frozen, 1 scaled), values[1] factor
+  kLinkLoss = 5,          // station fault: no values
+  kCommandLatency = 6,    // station fault: values[0] latency_s (0, 5]
+  kStuckControl = 7,      // station fault: values[0] axis (0 travel, 1 slew, 2 luff, 3 hoist),
+                          //                values[1] stick value (-1..1)
   kGroundSettlement = 9,  // values: tilt_rad, ramp_s, axis_heading_rad (tilt axis direction)
 };
 
 const char* FaultKindName(FaultKind kind);
 // Whether `code` is one of FaultKind's values (check before casting a number from a message).
 bool IsFaultKind(int code);
+// Whether the kind is a station fault (acts at physics-proc, not in the simulation).
+bool IsStationFault(FaultKind kind);
 
 struct Fault {
   FaultKind kind = FaultKind::kWind;

@@ -14,6 +14,7 @@ const char* ChannelTypeName(std::string_view channel) {
   if (channel == kInstructorCommandChannel) return "lcmt_instructor_command";
   if (channel == kSessionNoticeChannel) return "lcmt_session_notice";
   if (channel == kInstructorEventsChannel) return "lcmt_alarm";
+  if (channel == kInputJournalChannel) return "lcmt_input";
   return nullptr;
 }
 

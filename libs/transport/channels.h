@@ -13,6 +13,8 @@
 //                                                           took or refused (faults on / off): the
 //                                                           instructor's and the log's, not the
 //                                                           trainees' (they see only the symptoms)
+//   input_journal       crane_msgs::lcmt_input              physics-proc, each input it applied,
+//                                                           with its step (the session's record)
 // Every message travels signed inside a crane_msgs::lcmt_envelope (envelope.h); the type above
 // is the envelope's payload.
 //
@@ -36,11 +38,13 @@ inline constexpr const char* kHeartbeatChannel = "heartbeat";
 inline constexpr const char* kInstructorCommandChannel = "instructor_command";
 inline constexpr const char* kSessionNoticeChannel = "session_notice";
 inline constexpr const char* kInstructorEventsChannel = "instructor_events";
+inline constexpr const char* kInputJournalChannel = "input_journal";
 
 // Every channel above, in that order.
 inline constexpr const char* kAllChannels[] = {
     kWorldStateChannel, kSceneDescriptionChannel, kOperatorCommandChannel, kEventsChannel,
-    kHeartbeatChannel,  kInstructorCommandChannel, kSessionNoticeChannel, kInstructorEventsChannel};
+    kHeartbeatChannel,  kInstructorCommandChannel, kSessionNoticeChannel, kInstructorEventsChannel,
+    kInputJournalChannel};
 
 // The crane_msgs type name carried by `channel` ("lcmt_world_state"; inside the envelope), or
 // nullptr for an unknown channel.

@@ -146,6 +146,20 @@ bool Check(const crane_msgs::lcmt_instructor_command& m, FieldCheck* c) {
          c->AtLeast("timing_s", m.timing_s[2], 0.0) && c->MaxChars("text", m.text, kMaxTextChars);
 }
 
+bool Check(const crane_msgs::lcmt_input& m, FieldCheck* c) {
+  constexpr double kAxisLimit = 1.0 + kAxisSlack;
+  return c->InRange("journal_index", m.journal_index, 0, kInt64Max) && c->InRange("step", m.step, 0, kInt64Max) &&
+         c->InRange("epoch", m.epoch, 0, kInt32Max) && c->InRange("kind", m.kind, 1, 9) &&
+         c->InRange("crane_index", m.crane_index, -1, 1) && c->MaxChars("origin", m.origin, kMaxNameChars) &&
+         c->Within("sticks[0]", m.sticks[0], -kAxisLimit, kAxisLimit) &&
+         c->Within("sticks[1]", m.sticks[1], -kAxisLimit, kAxisLimit) &&
+         c->Within("sticks[2]", m.sticks[2], -kAxisLimit, kAxisLimit) &&
+         c->Within("sticks[3]", m.sticks[3], -kAxisLimit, kAxisLimit) && c->Boolean("held", m.held) &&
+         c->Boolean("e_stop", m.e_stop) && c->Finite("fault_values", m.fault_values, 4) &&
+         c->Finite("fault_timing_s", m.fault_timing_s, 3) && c->Boolean("automatic", m.automatic) &&
+         c->Boolean("applied", m.applied) && c->MaxChars("text", m.text, kMaxTextChars);
+}
+
 bool Check(const crane_msgs::lcmt_session_notice& m, FieldCheck* c) {
   return c->InRange("sequence", m.sequence, 0, kInt64Max) && c->InRange("kind", m.kind, 1, 1) &&
          c->InRange("action", m.action, 0, 2) && c->MaxChars("text", m.text, kMaxTextChars);

@@ -12,6 +12,7 @@
 #include "crane_msgs/lcmt_crane_state.hpp"
 #include "crane_msgs/lcmt_envelope.hpp"
 #include "crane_msgs/lcmt_heartbeat.hpp"
+#include "crane_msgs/lcmt_input.hpp"
 #include "crane_msgs/lcmt_instructor_command.hpp"
 #include "crane_msgs/lcmt_operator_command.hpp"
 #include "crane_msgs/lcmt_scene_description.hpp"
@@ -35,6 +36,7 @@ RIG_TRANSPORT_DECLARE_RULES(lcmt_crane_geometry)
 RIG_TRANSPORT_DECLARE_RULES(lcmt_crane_state)
 RIG_TRANSPORT_DECLARE_RULES(lcmt_envelope)
 RIG_TRANSPORT_DECLARE_RULES(lcmt_heartbeat)
+RIG_TRANSPORT_DECLARE_RULES(lcmt_input)
 RIG_TRANSPORT_DECLARE_RULES(lcmt_instructor_command)
 RIG_TRANSPORT_DECLARE_RULES(lcmt_operator_command)
 RIG_TRANSPORT_DECLARE_RULES(lcmt_scene_description)

@@ -32,6 +32,7 @@ int64_t MaxEncodedSize(const crane_msgs::lcmt_operator_command*) { return 512; }
 int64_t MaxEncodedSize(const crane_msgs::lcmt_world_state*) { return 32 * 1024; }
 int64_t MaxEncodedSize(const crane_msgs::lcmt_envelope*) { return kMaxEnvelopePayloadBytes + 512; }
 int64_t MaxEncodedSize(const crane_msgs::lcmt_instructor_command*) { return 1024; }  // <= 406
+int64_t MaxEncodedSize(const crane_msgs::lcmt_input*) { return 1024; }              // <= 467
 int64_t MaxEncodedSize(const crane_msgs::lcmt_session_notice*) { return 512; }       // <= 279   // <= 22611
 // One scene chunk: 1500 elements of 37 bytes plus the cranes and saddles, <= 56373 bytes.
 int64_t MaxEncodedSize(const crane_msgs::lcmt_scene_description*) { return 64 * 1024; }
@@ -112,6 +113,15 @@ bool Walk(const crane_msgs::lcmt_instructor_command*, WireWalk* w) {
   return w->Fixed("utime", 8) && w->Fixed("sequence", 8) && w->String("station_id", kMaxNameChars) &&
          w->Fixed("action", 1) && w->Fixed("crane_index", 1) && w->Fixed("argument", 4) &&
          w->Fixed("values", 4 * 8) && w->Fixed("timing_s", 3 * 8) && w->String("text", kMaxTextChars);
+}
+
+bool Walk(const crane_msgs::lcmt_input*, WireWalk* w) {
+  return w->Fixed("utime", 8) && w->Fixed("journal_index", 8) && w->Fixed("boot_id", 8) && w->Fixed("step", 8) &&
+         w->Fixed("epoch", 4) && w->Fixed("kind", 1) && w->Fixed("crane_index", 1) &&
+         w->String("origin", kMaxNameChars) && w->Fixed("sticks", 4 * 4) && w->Fixed("held", 1) &&
+         w->Fixed("e_stop", 1) && w->Fixed("argument", 4) && w->Fixed("fault_values", 4 * 8) &&
+         w->Fixed("fault_timing_s", 3 * 8) && w->Fixed("automatic", 1) && w->Fixed("applied", 1) &&
+         w->Fixed("result", 4) && w->String("text", kMaxTextChars);
 }
 
 bool Walk(const crane_msgs::lcmt_session_notice*, WireWalk* w) {

@@ -83,7 +83,7 @@ bool MayPublish(Role role, const std::string& channel) {
   switch (role) {
     case Role::kPhysics:
       return channel == kWorldStateChannel || channel == kSceneDescriptionChannel || channel == kEventsChannel ||
-             channel == kInstructorEventsChannel;
+             channel == kInstructorEventsChannel || channel == kInputJournalChannel;
     case Role::kOperator: return channel == kOperatorCommandChannel;
     case Role::kInstructor: return channel == kInstructorCommandChannel;
     case Role::kSupervisor: return channel == kSessionNoticeChannel;

@@ -44,6 +44,7 @@ const char* TypeNameOfFingerprint(int64_t fingerprint) {
       {lcmt_crane_state::getHash(), lcmt_crane_state::getTypeName()},
       {lcmt_envelope::getHash(), lcmt_envelope::getTypeName()},
       {lcmt_heartbeat::getHash(), lcmt_heartbeat::getTypeName()},
+      {lcmt_input::getHash(), lcmt_input::getTypeName()},
       {lcmt_instructor_command::getHash(), lcmt_instructor_command::getTypeName()},
       {lcmt_operator_command::getHash(), lcmt_operator_command::getTypeName()},
       {lcmt_scene_description::getHash(), lcmt_scene_description::getTypeName()},
@@ -157,6 +158,7 @@ RIG_TRANSPORT_INSTANTIATE(lcmt_crane_geometry)
 RIG_TRANSPORT_INSTANTIATE(lcmt_crane_state)
 RIG_TRANSPORT_INSTANTIATE(lcmt_envelope)
 RIG_TRANSPORT_INSTANTIATE(lcmt_heartbeat)
+RIG_TRANSPORT_INSTANTIATE(lcmt_input)
 RIG_TRANSPORT_INSTANTIATE(lcmt_instructor_command)
 RIG_TRANSPORT_INSTANTIATE(lcmt_operator_command)
 RIG_TRANSPORT_INSTANTIATE(lcmt_scene_description)

@@ -31,3 +31,5 @@ rig_integration_test(authority_tandem "integration;authority")
 
 # The instructor's faults over LCM: taken, refused, cleared, acting in the physics, unseen by trainees.
 rig_integration_test(instructor_faults "integration;instructor")
+# Snapshot, pause, backtrack over LCM: the journal, the epoch, the same states from the same inputs.
+rig_integration_test(instructor_session "integration;instructor")

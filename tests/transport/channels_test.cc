@@ -31,9 +31,10 @@ TEST(Channels, NamesAndTypes) {
   EXPECT_STREQ(ChannelTypeName(kHeartbeatChannel), crane_msgs::lcmt_heartbeat::getTypeName());
   EXPECT_STREQ(ChannelTypeName(kInstructorCommandChannel), "lcmt_instructor_command");
   EXPECT_STREQ(ChannelTypeName(kSessionNoticeChannel), "lcmt_session_notice");
+  EXPECT_STREQ(ChannelTypeName(kInputJournalChannel), "lcmt_input");
   EXPECT_STREQ(ChannelTypeName(kInstructorEventsChannel), crane_msgs::lcmt_alarm::getTypeName());
   EXPECT_EQ(ChannelTypeName("WORLD_STATE"), nullptr);
-  EXPECT_EQ(std::size(kAllChannels), 8u);
+  EXPECT_EQ(std::size(kAllChannels), 9u);
 }
 
 TEST(LcmUrl, DefaultIsHostPrivate) {

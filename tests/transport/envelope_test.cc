@@ -353,6 +353,8 @@ TEST(RosterTest, WrittenRosterReadsBack) {
   EXPECT_TRUE(MayPublish(Role::kSupervisor, kSessionNoticeChannel));
   EXPECT_TRUE(MayPublish(Role::kPhysics, kInstructorEventsChannel));
   EXPECT_FALSE(MayPublish(Role::kOperator, kInstructorEventsChannel));
+  EXPECT_TRUE(MayPublish(Role::kPhysics, kInputJournalChannel));
+  EXPECT_FALSE(MayPublish(Role::kInstructor, kInputJournalChannel));
 }
 
 }  // namespace

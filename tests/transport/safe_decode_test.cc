@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "crane_msgs/lcmt_input.hpp"
 #include "crane_msgs/lcmt_alarm.hpp"
 #include "crane_msgs/lcmt_body_pose.hpp"
 #include "crane_msgs/lcmt_clearance.hpp"
@@ -39,7 +40,7 @@ class SafeDecodeTypedTest : public ::testing::Test {};
 
 using AllTypes = ::testing::Types<lcmt_alarm, lcmt_body_pose, lcmt_clearance, lcmt_crane_geometry,
                                   lcmt_crane_state, lcmt_heartbeat, lcmt_operator_command,
-                                  lcmt_scene_description, lcmt_steel_element, lcmt_world_state>;
+                                  lcmt_scene_description, lcmt_steel_element, lcmt_world_state, lcmt_input>;
 TYPED_TEST_SUITE(SafeDecodeTypedTest, AllTypes);
 
 // Valid samples decode and re-encode to the same bytes. This also catches a walker in

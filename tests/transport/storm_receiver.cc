@@ -20,6 +20,7 @@
 #include "crane_msgs/lcmt_world_state.hpp"
 #include "transport/channels.h"
 #include "crane_msgs/lcmt_instructor_command.hpp"
+#include "crane_msgs/lcmt_input.hpp"
 #include "crane_msgs/lcmt_session_notice.hpp"
 #include "transport/subscriber.h"
 
@@ -85,6 +86,7 @@ int main(int argc, char** argv) {
   subscriber.Subscribe<lcmt_instructor_command>(kInstructorCommandChannel, count);
   subscriber.Subscribe<lcmt_session_notice>(kSessionNoticeChannel, count);
   subscriber.Subscribe<lcmt_alarm>(kInstructorEventsChannel, count);
+  subscriber.Subscribe<lcmt_input>(kInputJournalChannel, count);
   if (lcm.getFileno() < 0) {
     std::fprintf(stderr, "transport-storm-receiver: no LCM socket\n");
     return 1;

@@ -13,6 +13,7 @@
 #include "crane_msgs/lcmt_envelope.hpp"
 #include "crane_msgs/lcmt_heartbeat.hpp"
 #include "crane_msgs/lcmt_instructor_command.hpp"
+#include "crane_msgs/lcmt_input.hpp"
 #include "crane_msgs/lcmt_session_notice.hpp"
 #include "crane_msgs/lcmt_operator_command.hpp"
 #include "crane_msgs/lcmt_scene_description.hpp"
@@ -128,6 +129,13 @@ void AddMutations(Mutations<lcmt_instructor_command>* out) {
           {"values[2]", DecodeError::kNonFinite, [](auto* m) { m->values[2] = kNaN; }},
           {"station_id", DecodeError::kOutOfRange, [](auto* m) { m->station_id = "instructor\n"; }}};
 }
+void AddMutations(Mutations<lcmt_input>* out) {
+  *out = {{"kind", DecodeError::kOutOfRange, [](auto* m) { m->kind = 10; }},
+          {"step", DecodeError::kOutOfRange, [](auto* m) { m->step = -1; }},
+          {"sticks[3]", DecodeError::kOutOfRange, [](auto* m) { m->sticks[3] = 4.0f; }},
+          {"fault_values", DecodeError::kNonFinite, [](auto* m) { m->fault_values[1] = kNaN; }},
+          {"origin", DecodeError::kOutOfRange, [](auto* m) { m->origin = "station\x1b[2J"; }}};
+}
 void AddMutations(Mutations<lcmt_session_notice>* out) {
   *out = {{"kind", DecodeError::kOutOfRange, [](auto* m) { m->kind = 0; }},
           {"action", DecodeError::kOutOfRange, [](auto* m) { m->action = 3; }}};
@@ -202,7 +210,7 @@ std::vector<int64_t> AllFingerprints() {
           lcmt_heartbeat::getHash(),     lcmt_operator_command::getHash(),
           lcmt_scene_description::getHash(), lcmt_steel_element::getHash(),
           lcmt_world_state::getHash(),   lcmt_envelope::getHash(),
-          lcmt_instructor_command::getHash(), lcmt_session_notice::getHash()};
+          lcmt_instructor_command::getHash(), lcmt_session_notice::getHash(), lcmt_input::getHash()};
 }
 
 }  // namespace
@@ -373,6 +381,7 @@ RIG_TRANSPORT_INSTANTIATE(lcmt_crane_state)
 RIG_TRANSPORT_INSTANTIATE(lcmt_envelope)
 RIG_TRANSPORT_INSTANTIATE(lcmt_instructor_command)
 RIG_TRANSPORT_INSTANTIATE(lcmt_session_notice)
+RIG_TRANSPORT_INSTANTIATE(lcmt_input)
 RIG_TRANSPORT_INSTANTIATE(lcmt_heartbeat)
 RIG_TRANSPORT_INSTANTIATE(lcmt_operator_command)
 RIG_TRANSPORT_INSTANTIATE(lcmt_scene_description)

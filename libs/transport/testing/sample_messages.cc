@@ -14,6 +14,7 @@
 #include "crane_msgs/lcmt_crane_state.hpp"
 #include "crane_msgs/lcmt_envelope.hpp"
 #include "crane_msgs/lcmt_instructor_command.hpp"
+#include "crane_msgs/lcmt_input.hpp"
 #include "crane_msgs/lcmt_session_notice.hpp"
 #include "crane_msgs/lcmt_heartbeat.hpp"
 #include "crane_msgs/lcmt_operator_command.hpp"
@@ -265,6 +266,29 @@ lcmt_instructor_command Instructor(Values* v, int name_chars, int text_chars) {
   return m;
 }
 
+lcmt_input JournalEntry(Values* v, int name_chars, int text_chars) {
+  lcmt_input m{};
+  m.utime = v->Int(0, 1 << 30);
+  m.journal_index = v->Int(0, 1 << 30);
+  m.boot_id = v->Int(1, 1 << 30);
+  m.step = v->Int(0, 1 << 30);
+  m.epoch = v->Int(0, 5);
+  m.kind = static_cast<int8_t>(v->Int(1, 9));
+  m.crane_index = static_cast<int8_t>(v->Int(-1, 1));
+  m.origin = Name("station-a", name_chars);
+  v->Fill(m.sticks, 4, -1.0, 1.0);
+  m.held = static_cast<int8_t>(v->Int(0, 1));
+  m.e_stop = static_cast<int8_t>(v->Int(0, 1));
+  m.argument = v->Int(0, 9);
+  v->Fill(m.fault_values, 4, -10.0, 10.0);
+  v->Fill(m.fault_timing_s, 3, 0.0, 30.0);
+  m.automatic = static_cast<int8_t>(v->Int(0, 1));
+  m.applied = static_cast<int8_t>(v->Int(0, 1));
+  m.result = v->Int(0, 20);
+  m.text = Name("refused", text_chars);
+  return m;
+}
+
 lcmt_session_notice Notice(Values* v, int text_chars) {
   lcmt_session_notice m{};
   m.utime = v->Int(0, 1 << 30);
@@ -289,6 +313,7 @@ void Sample(lcmt_operator_command* m, Values* v) { *m = Command(v, 9); }
 void Sample(lcmt_envelope* m, Values* v) { *m = Envelope(v, 12, 40); }
 void Sample(lcmt_instructor_command* m, Values* v) { *m = Instructor(v, 10, 12); }
 void Sample(lcmt_session_notice* m, Values* v) { *m = Notice(v, 30); }
+void Sample(lcmt_input* m, Values* v) { *m = JournalEntry(v, 9, 12); }
 
 // Fixed-size types have nothing to grow: their sample is their largest message.
 void Largest(lcmt_body_pose* m, Values* v) { Sample(m, v); }
@@ -308,6 +333,7 @@ void Largest(lcmt_operator_command* m, Values* v) { *m = Command(v, kMaxNameChar
 void Largest(lcmt_envelope* m, Values* v) { *m = Envelope(v, kMaxNameChars, kMaxEnvelopePayloadBytes); }
 void Largest(lcmt_instructor_command* m, Values* v) { *m = Instructor(v, kMaxNameChars, kMaxTextChars); }
 void Largest(lcmt_session_notice* m, Values* v) { *m = Notice(v, kMaxTextChars); }
+void Largest(lcmt_input* m, Values* v) { *m = JournalEntry(v, kMaxNameChars, kMaxTextChars); }
 
 }  // namespace
 
@@ -352,6 +378,7 @@ RIG_TRANSPORT_INSTANTIATE(lcmt_crane_state)
 RIG_TRANSPORT_INSTANTIATE(lcmt_envelope)
 RIG_TRANSPORT_INSTANTIATE(lcmt_instructor_command)
 RIG_TRANSPORT_INSTANTIATE(lcmt_session_notice)
+RIG_TRANSPORT_INSTANTIATE(lcmt_input)
 RIG_TRANSPORT_INSTANTIATE(lcmt_heartbeat)
 RIG_TRANSPORT_INSTANTIATE(lcmt_operator_command)
 RIG_TRANSPORT_INSTANTIATE(lcmt_scene_description)

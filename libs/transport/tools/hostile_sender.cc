@@ -46,6 +46,7 @@
 #include "crane_msgs/lcmt_crane_state.hpp"
 #include "crane_msgs/lcmt_envelope.hpp"
 #include "crane_msgs/lcmt_heartbeat.hpp"
+#include "crane_msgs/lcmt_input.hpp"
 #include "crane_msgs/lcmt_instructor_command.hpp"
 #include "crane_msgs/lcmt_operator_command.hpp"
 #include "crane_msgs/lcmt_scene_description.hpp"
@@ -95,7 +96,7 @@ std::vector<TypeOps> AllTypes() {
           OpsFor<lcmt_heartbeat>(),    OpsFor<lcmt_operator_command>(),
           OpsFor<lcmt_scene_description>(), OpsFor<lcmt_steel_element>(),
           OpsFor<lcmt_world_state>(),  OpsFor<lcmt_envelope>(),
-          OpsFor<lcmt_instructor_command>(), OpsFor<lcmt_session_notice>()};
+          OpsFor<lcmt_instructor_command>(), OpsFor<lcmt_session_notice>(), OpsFor<lcmt_input>()};
 }
 
 [[noreturn]] void Usage(const std::string& problem) {

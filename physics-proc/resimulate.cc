@@ -1,0 +1,181 @@
+#include "physics-proc/resimulate.h"
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include "crane_msgs/lcmt_input.hpp"
+#include "crane_msgs/lcmt_world_state.hpp"
+#include "physics-proc/journal.h"
+#include "physics-proc/world_messages.h"
+#include "session/input_applier.h"
+#include "transport/channels.h"
+#include "transport/envelope.h"
+#include "transport/roster.h"
+#include "transport/safe_decode.h"
+
+namespace rig::physics_proc {
+namespace {
+
+using Key = std::pair<int32_t, int64_t>;  // epoch, step
+
+struct Recording {
+  std::vector<crane_msgs::lcmt_input> journal;
+  std::map<Key, std::vector<crane_msgs::lcmt_body_pose>> bodies;  // running world states
+  int64_t boot_id = 0;
+  int64_t last_step = 0;  // of the last world state (the session's end)
+  int32_t last_epoch = 0;
+  nlohmann::json problems = nlohmann::json::array();
+};
+
+// Reads the signed journal and world states of physics' first boot in the log.
+Recording ReadRecording(const ResimulateOptions& o) {
+  lcm::LogFile log(o.log_path, "r");
+  if (!log.good()) throw std::runtime_error("cannot open LCM log '" + o.log_path + "'");
+  transport::Verifier verifier(transport::LoadRoster(o.roster_path), transport::RecordedLogSettings());
+  Recording r;
+  int64_t rejected = 0;
+  for (const lcm::LogEvent* e = log.readNextEvent(); e != nullptr; e = log.readNextEvent()) {
+    const bool journal = e->channel == transport::kInputJournalChannel;
+    if (!journal && e->channel != transport::kWorldStateChannel) continue;
+    const uint8_t* payload = nullptr;
+    int64_t size = 0;
+    const transport::RosterMember* sender = nullptr;
+    if (verifier.Open(e->channel, e->data, e->datalen, 0, &payload, &size, &sender, nullptr) !=
+            transport::DecodeError::kOk ||
+        sender->role != transport::Role::kPhysics) {
+      ++rejected;
+      continue;
+    }
+    if (journal) {
+      crane_msgs::lcmt_input m;
+      if (transport::SafeDecode(payload, size, &m, nullptr) != transport::DecodeError::kOk) continue;
+      if (r.boot_id == 0) r.boot_id = m.boot_id;
+      if (m.boot_id == r.boot_id) r.journal.push_back(std::move(m));
+      continue;
+    }
+    crane_msgs::lcmt_world_state w;
+    if (transport::SafeDecode(payload, size, &w, nullptr) != transport::DecodeError::kOk) continue;
+    if (r.boot_id != 0 && w.boot_id != r.boot_id) continue;
+    r.last_step = w.step;
+    r.last_epoch = w.epoch;
+    if (w.run_state == 0) r.bodies[{w.epoch, w.step}] = std::move(w.bodies);
+  }
+  if (rejected > 0) r.problems.push_back(std::to_string(rejected) + " journal or world-state packets did not verify");
+  if (r.journal.empty()) throw std::runtime_error("'" + o.log_path + "' holds no input journal (recorded before it existed?)");
+  for (size_t i = 0; i < r.journal.size(); ++i) {
+    if (r.journal[i].journal_index != static_cast<int64_t>(i)) {
+      throw std::runtime_error("journal entry " + std::to_string(i) + " is missing (sim " +
+                               std::to_string(r.journal[i].utime * 1e-6) +
+                               " s): the record is incomplete and cannot be re-run exactly");
+    }
+  }
+  return r;
+}
+
+class Rerun {
+ public:
+  Rerun(physics::Simulation* sim, const Recording& rec)
+      : sim_(sim), rec_(rec), queue_(4096), applier_(sim, &queue_, {256, 256, 0.0}) {}
+
+  // Steps to `step`, comparing each recorded world state on the way; false at a divergence.
+  bool StepTo(int64_t step) {
+    while (sim_->step_count() < step) {
+      if (!sim_->Step()) return Diverged("the numerical guard stopped the re-run: " + sim_->stop_reason(), 0.0, -1);
+      if (!Compare()) return false;
+    }
+    return true;
+  }
+  // Applies one journal entry at its step; false if it is not applied the way it was live.
+  bool Apply(const crane_msgs::lcmt_input& entry) {
+    session::Input in;
+    if (!FromJournal(entry, &in)) return Diverged("journal entry of unknown kind", 0.0, -1);
+    if (sim_->step_count() != entry.step) return Diverged("journal entry out of step order", 0.0, -1);
+    queue_.Push(in);
+    bool same = true;
+    applier_.ApplyDue([&](const session::Input& applied, const session::Outcome& o) {
+      same = same && o.applied == static_cast<bool>(entry.applied) &&
+             (applied.kind == session::InputKind::kDrive || o.value == entry.result);
+      if (applied.kind == session::InputKind::kBacktrack && o.applied) ++epoch_;
+    });
+    ++applied_;
+    if (!same) {
+      return Diverged(std::string("input ") + std::to_string(entry.journal_index) + " (" +
+                          session::InputKindName(in.kind) + ") did not have its recorded outcome",
+                      0.0, -1);
+    }
+    return true;
+  }
+  int64_t compared() const { return compared_; }
+  int64_t applied() const { return applied_; }
+  const nlohmann::json& divergence() const { return divergence_; }
+
+ private:
+  bool Compare() {
+    auto it = rec_.bodies.find({epoch_, sim_->step_count()});
+    if (it == rec_.bodies.end()) return true;
+    ++compared_;
+    FillBodies(*sim_, &bodies_);
+    const auto& recorded = it->second;
+    if (recorded.size() != bodies_.size()) return Diverged("the number of bodies differs", 0.0, -1);
+    for (size_t b = 0; b < recorded.size(); ++b) {
+      double d2 = 0.0;
+      for (int k = 0; k < 3; ++k) {
+        const double e = recorded[b].position_m[k] - bodies_[b].position_m[k];
+        d2 += e * e;
+      }
+      if (d2 > 0.0) return Diverged("a body is elsewhere", std::sqrt(d2), recorded[b].id);
+    }
+    return true;
+  }
+  bool Diverged(const std::string& what, double by_m, int body) {
+    divergence_ = {{"sim_time_s", sim_->time_s()}, {"step", sim_->step_count()}, {"epoch", epoch_},
+                   {"what", what},         {"body_id", body},        {"by_m", by_m}};
+    return false;
+  }
+
+  physics::Simulation* sim_;
+  const Recording& rec_;
+  session::InputQueue queue_;
+  session::InputApplier applier_;
+  std::vector<crane_msgs::lcmt_body_pose> bodies_;
+  int32_t epoch_ = 0;
+  int64_t compared_ = 0, applied_ = 0;
+  nlohmann::json divergence_;
+};
+
+}  // namespace
+
+nlohmann::json Resimulate(physics::Simulation* sim, const ResimulateOptions& options) {
+  const Recording rec = ReadRecording(options);
+  Rerun rerun(sim, rec);
+  bool ok = true;
+  for (size_t i = 0; ok && i < rec.journal.size(); ++i) {
+    ok = rerun.StepTo(rec.journal[i].step) && rerun.Apply(rec.journal[i]);
+    if (options.progress && i % 200 == 0) {
+      std::fprintf(stderr, "\rresimulate: sim %.1f s, %zu / %zu inputs", sim->time_s(), i, rec.journal.size());
+    }
+  }
+  if (ok) ok = rerun.StepTo(rec.last_step);
+  if (options.progress) std::fprintf(stderr, "\n");
+  nlohmann::json j;
+  j["log"] = options.log_path;
+  j["identical"] = ok;
+  j["compared_world_states"] = rerun.compared();
+  j["inputs_applied"] = rerun.applied();
+  j["journal_entries"] = rec.journal.size();
+  j["sim_time_s"] = sim->time_s();
+  j["steps"] = sim->step_count();
+  j["epoch"] = rec.last_epoch;
+  j["state_hash"] = physics::Simulation::HashHex(sim->StateHash());
+  j["first_divergence"] = ok ? nlohmann::json(nullptr) : rerun.divergence();
+  j["log_problems"] = rec.problems;
+  return j;
+}
+
+}  // namespace rig::physics_proc

@@ -1,0 +1,26 @@
+// Exact re-simulation of a recorded session: the scenario rebuilt, the input journal applied step
+// by step through the same queue and applier as the live service, headless, and every recorded
+// world state compared with the re-run's at the same epoch and step.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "physics/simulation.h"
+
+namespace rig::physics_proc {
+
+struct ResimulateOptions {
+  std::string log_path;     // an lcm-logger file of the session
+  std::string roster_path;  // the session's roster: every journal entry and world state must verify
+  bool progress = false;    // a progress line on stderr
+};
+
+// Returns {"identical": bool, "compared_world_states", "inputs_applied", "sim_time_s",
+// "state_hash", "first_divergence": {...} or null, "log_problems": [...]}. The first divergence
+// names the sim time, step, epoch and the body (or input) and by how much (m). Throws
+// std::runtime_error when the log cannot be read at all or holds no journal.
+nlohmann::json Resimulate(physics::Simulation* sim, const ResimulateOptions& options);
+
+}  // namespace rig::physics_proc
