@@ -57,6 +57,28 @@ cat "$w/resimulate.log"
 ((rc == 0)) || rig_fail "the re-simulation did not find the session identical (exit $rc)"
 live_hash=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["state_hash"])' "$w/physics_summary.json")
 grep -q "final state hash $live_hash" "$w/resimulate.log" || rig_fail "re-run hash differs from the live one ($live_hash)"
+# The check can fail: the vessel 1 % heavier diverges as it settles in its saddles (the first
+# world states), and 12 rope pieces instead of 10 change the bodies at once.
+sed -e "s|scene: scenes/|scene: $RIG_SRC/configs/scenes/|" -e "s|mass_kg: 120000.0|mass_kg: 121200.0|" \
+  "$RIG_SCENARIO" >"$w/heavier.yaml"
+sed -e "s|scene: scenes/|scene: $RIG_SRC/configs/scenes/|" -e "s|rope_pieces: 10|rope_pieces: 12|" \
+  "$RIG_SCENARIO" >"$w/more_pieces.yaml"
+for variant in heavier more_pieces; do
+  "$RIG_PHYSICS" --resimulate "$w/session.lcmlog" --scenario "$w/$variant.yaml" --roster "$RIG_ROSTER" \
+    --summary "$w/resimulate_$variant.json" >"$w/resimulate_$variant.log" 2>&1
+  rc=$?
+  cat "$w/resimulate_$variant.log"
+  ((rc == 6)) || rig_fail "the $variant scenario was not reported as a divergence (exit $rc, expected 6)"
+done
+python3 - "$w" <<'PY' || rig_fail "divergences not where they belong"
+import json, sys
+heavier = json.load(open(sys.argv[1] + "/resimulate_heavier.json"))["first_divergence"]
+pieces = json.load(open(sys.argv[1] + "/resimulate_more_pieces.json"))["first_divergence"]
+print("heavier:", heavier, "\nmore pieces:", pieces)
+ok = heavier["sim_time_s"] < 1.0 and heavier["by_m"] > 0 and heavier["epoch"] == 0
+ok = ok and pieces["what"] == "the number of bodies differs" and pieces["step"] <= 100
+sys.exit(0 if ok else 1)
+PY
 
 python3 - "$RIG_SRC/tools" "$w/session.lcmlog" "$RIG_ROSTER" >"$w/session_check.txt" 2>&1 <<'PY'
 import sys
