@@ -33,3 +33,5 @@ rig_integration_test(authority_tandem "integration;authority")
 rig_integration_test(instructor_faults "integration;instructor")
 # Snapshot, pause, backtrack over LCM: the journal, the epoch, the same states from the same inputs.
 rig_integration_test(instructor_session "integration;instructor")
+# Station faults (latency, link loss, LMI sensor, stuck control) against numbers, a scripted console.
+rig_integration_test(instructor_station_faults "integration;instructor")
