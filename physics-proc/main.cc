@@ -65,14 +65,14 @@ bool WriteSummary(const std::string& path, const std::string& text) {
 }
 
 int Resimulate(const std::string& scenario_path, const std::string& log, const std::string& roster,
-               const std::string& summary_path, bool progress) {
+               const std::string& summary_path, bool progress, const std::string& broad_phase) {
   if (scenario_path.empty() || roster.empty()) {
     std::fprintf(stderr, "physics-proc: --resimulate needs --scenario (the session's) and --roster (to verify the log)\n");
     return 2;
   }
   try {
     const rig::physics::Scenario scenario = rig::config::LoadScenario(scenario_path);
-    rig::physics::Simulation sim(scenario);
+    rig::physics::Simulation sim(scenario, rig::physics::ParseBroadPhase(broad_phase));  // as the live run's
     rig::physics_proc::ResimulateOptions options;
     options.log_path = log;
     options.roster_path = roster;
@@ -150,7 +150,7 @@ int main(int argc, char** argv) {
     Usage();
     return 2;
   }
-  if (!resimulate_path.empty()) return Resimulate(scenario_path, resimulate_path, roster_path, summary_path, progress);
+  if (!resimulate_path.empty()) return Resimulate(scenario_path, resimulate_path, roster_path, summary_path, progress, broad_phase);
   if (!headless && (roster_path.empty() || key_path.empty())) {
     std::fprintf(stderr,
                  "physics-proc: the real-time service needs --roster and --key (make a session with rig-keys "

@@ -88,6 +88,7 @@ class Service {
   session::InputApplier applier_;
   std::vector<session::Input> pushed_drive_;  // per crane: the drive last pushed
   std::vector<bool> drive_pushed_;            // per crane: whether pushed_drive_ holds one
+  std::vector<int64_t> drive_due_step_;       // per crane: the step the last pushed drive acts at
   std::vector<crane_msgs::lcmt_crane_state> frozen_reading_;  // per crane: LMI sensor fault
   std::vector<bool> reading_frozen_;
   std::map<int, LiftTracker> track_at_snapshot_;
@@ -138,10 +139,11 @@ Service::Service(physics::Simulation* sim, const RealtimeOptions& options)
         l.e_stop_holds_shared_load = sim->scenario().safety.e_stop_holds_shared_load;
         return l;
       }()),
-      queue_(4096),
+      queue_(16384),  // 5 s of latency at 1 ms: 5000 drives a crane, both cranes, and the rest
       applier_(sim, &queue_, options.snapshots),
       pushed_drive_(static_cast<size_t>(sim->crane_count())),
       drive_pushed_(static_cast<size_t>(sim->crane_count()), false),
+      drive_due_step_(static_cast<size_t>(sim->crane_count()), 0),
       frozen_reading_(static_cast<size_t>(sim->crane_count())),
       reading_frozen_(static_cast<size_t>(sim->crane_count()), false),
       scene_(MakeSceneDescription(sim->scenario())),
@@ -369,6 +371,7 @@ void Service::FollowBacktrack(const session::Input& in, const session::Outcome& 
   }
   ++identity_.epoch;
   std::fill(drive_pushed_.begin(), drive_pushed_.end(), false);
+  std::fill(drive_due_step_.begin(), drive_due_step_.end(), sim_->step_count());
   std::fill(reading_frozen_.begin(), reading_frozen_.end(), false);
   auto it = track_at_snapshot_.find(outcome.value);
   if (it != track_at_snapshot_.end()) track_ = it->second;
@@ -436,8 +439,11 @@ void Service::PushDrives() {
     in.e_stop = d.e_stop;
     if (const physics::Fault* stuck = StationFault(physics::FaultKind::kStuckControl, c);
         stuck != nullptr && d.state == ControlState::kRunning) {
+      // A stuck stick is what the zero-position interlock guards against: it acts only on an
+      // axis the interlock has freed.
+      const int axis = static_cast<int>(stuck->values[0]);
       double* axes[] = {&in.sticks.travel_forward, &in.sticks.slew_left, &in.sticks.boom_up, &in.sticks.hoist_up};
-      *axes[static_cast<int>(stuck->values[0])] = static_cast<float>(stuck->values[1]);
+      if ((d.interlock_mask & (1u << axis)) == 0) *axes[axis] = static_cast<float>(stuck->values[1]);
     }
     const physics::Fault* late = StationFault(physics::FaultKind::kCommandLatency, c);
     const int64_t delay = late == nullptr ? 0 : std::llround(late->values[0] / dt_);
@@ -447,12 +453,16 @@ void Service::PushDrives() {
                       last.sticks.travel_forward == in.sticks.travel_forward &&
                       last.sticks.slew_left == in.sticks.slew_left && last.sticks.boom_up == in.sticks.boom_up &&
                       last.sticks.hoist_up == in.sticks.hoist_up;
+    int64_t& pending = drive_due_step_[static_cast<size_t>(c)];
     if (!same) {
       if (stop) {
         queue_.Cancel(session::InputKind::kDrive, c);  // a stop never waits behind a delayed drive
       } else {
-        in.step += delay;
+        // Never before a drive still waiting (a latency that ends or shrinks must not let a newer
+        // drive overtake an older one, which would then act last).
+        in.step = std::max(in.step + delay, pending);
       }
+      pending = in.step;
       if (queue_.Push(in)) {
         pushed_drive_[static_cast<size_t>(c)] = in;
         drive_pushed_[static_cast<size_t>(c)] = true;
@@ -462,7 +472,7 @@ void Service::PushDrives() {
                                          std::pair{d.release_requested, session::InputKind::kRelease}}) {
       if (!requested) continue;
       session::Input r;
-      r.step = sim_->step_count() + delay;
+      r.step = std::max(sim_->step_count() + delay, pending);
       r.kind = kind;
       r.crane = c;
       r.set_origin(links_.owner(c));

@@ -96,6 +96,12 @@ class Rerun {
     session::Input in;
     if (!FromJournal(entry, &in)) return Diverged("journal entry of unknown kind", 0.0, -1);
     if (sim_->step_count() != entry.step) return Diverged("journal entry out of step order", 0.0, -1);
+    ++applied_;
+    // A snapshot or backtrack refused live changed nothing: the re-run's rings are larger than
+    // the live ones (it may still hold what the live run had dropped), so it is not re-tried.
+    if (!entry.applied && (in.kind == session::InputKind::kSnapshot || in.kind == session::InputKind::kBacktrack)) {
+      return true;
+    }
     queue_.Push(in);
     bool same = true;
     applier_.ApplyDue([&](const session::Input& applied, const session::Outcome& o) {
@@ -103,7 +109,6 @@ class Rerun {
              (applied.kind == session::InputKind::kDrive || o.value == entry.result);
       if (applied.kind == session::InputKind::kBacktrack && o.applied) ++epoch_;
     });
-    ++applied_;
     if (!same) {
       return Diverged(std::string("input ") + std::to_string(entry.journal_index) + " (" +
                           session::InputKindName(in.kind) + ") did not have its recorded outcome",

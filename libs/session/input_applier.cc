@@ -80,12 +80,14 @@ Outcome InputApplier::ApplyBacktrack(const Input& input) {
     return Refused(input.argument == -1 ? "no snapshot kept yet"
                                         : "snapshot " + std::to_string(input.argument) + " is not kept");
   }
+  const int number = s->number;
   sim_->Restore(s->state);
   queue_->Clear();
+  snapshots_.DropAfter(number);
   snapshots_.RestartClock(sim_->time_s());
   ++backtracks_;
   Outcome o;
-  o.value = s->number;
+  o.value = number;
   return o;
 }
 

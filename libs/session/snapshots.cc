@@ -15,14 +15,14 @@ SnapshotRing::SnapshotRing(SnapshotSettings settings)
       settings.automatic_slots > 256) {
     throw std::invalid_argument("snapshots: manual_slots must be in [1, 256] and automatic_slots in [0, 256]");
   }
-  if (!(settings.auto_every_s >= 0.0) || !std::isfinite(settings.auto_every_s)) {
-    throw std::invalid_argument("snapshots: auto_every_s must be a finite number of seconds >= 0");
+  if (!std::isfinite(settings.auto_every_s) || !(settings.auto_every_s == 0.0 || settings.auto_every_s >= 0.1)) {
+    throw std::invalid_argument("snapshots: auto_every_s must be 0 (none) or at least 0.1 s of sim time");
   }
 }
 
 int SnapshotRing::Take(const physics::Simulation& sim, bool automatic, const std::string& label, int number) {
   if (number == 0) number = last_number_ + 1;
-  if (number <= last_number_) return 0;
+  if (number <= last_number_ || number > kMaxSnapshotNumber) return 0;
   std::vector<Snapshot>& ring = automatic ? automatic_ : manual_;
   if (ring.empty()) return 0;
   size_t& next = automatic ? next_automatic_ : next_manual_;
@@ -49,6 +49,14 @@ void SnapshotRing::RestartClock(double time_s) {
 bool SnapshotRing::AutomaticDue(double time_s) const {
   return settings_.auto_every_s > 0.0 && !automatic_.empty() &&
          time_s >= next_auto_s_ - 1e-9 * std::max(1.0, next_auto_s_);
+}
+
+void SnapshotRing::DropAfter(int number) {
+  for (auto* ring : {&manual_, &automatic_}) {
+    for (Snapshot& s : *ring) {
+      if (s.number > number) s.number = 0;
+    }
+  }
 }
 
 const Snapshot* SnapshotRing::Find(int number) const {

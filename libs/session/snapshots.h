@@ -16,6 +16,8 @@
 
 namespace rig::session {
 
+inline constexpr int kMaxSnapshotNumber = 1000000000;
+
 struct SnapshotSettings {
   int manual_slots = 16;       // the instructor's marks kept
   int automatic_slots = 12;    // automatic snapshots kept (12 x 10 s: the last two minutes)
@@ -43,6 +45,9 @@ class SnapshotRing {
   bool AutomaticDue(double time_s) const;
   // After a backtrack to time_s: the next automatic snapshot is the next whole period after it.
   void RestartClock(double time_s);
+  // Forgets the snapshots numbered above `number` (after a backtrack to it: they belong to the
+  // abandoned timeline, and "the latest" must be one of the timeline now running).
+  void DropAfter(int number);
   // The snapshot with this number (-1: the latest of either ring), or nullptr if it is not kept.
   const Snapshot* Find(int number) const;
   // Every kept snapshot, oldest number first.

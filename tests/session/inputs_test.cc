@@ -75,7 +75,7 @@ physics::Scenario Shipped() { return config::LoadScenario(std::string(RIG_SOURCE
 TEST(SnapshotRingTest, BoundedNumberedNeverReusedAndAutomaticEveryPeriod) {
   const physics::Scenario scenario = Shipped();
   physics::Simulation sim(scenario);
-  SnapshotRing ring({/*manual_slots=*/2, /*automatic_slots=*/2, /*auto_every_s=*/0.05});
+  SnapshotRing ring({/*manual_slots=*/2, /*automatic_slots=*/2, /*auto_every_s=*/0.1});
   EXPECT_EQ(ring.Take(sim, false, "a"), 1);
   EXPECT_EQ(ring.Take(sim, false, "b"), 2);
   EXPECT_EQ(ring.Take(sim, false, "c"), 3);  // the oldest manual one goes
@@ -86,15 +86,23 @@ TEST(SnapshotRingTest, BoundedNumberedNeverReusedAndAutomaticEveryPeriod) {
   EXPECT_EQ(ring.Find(-1)->number, 3);
   EXPECT_FALSE(ring.AutomaticDue(sim.time_s()));
   int taken = 0;
-  while (sim.time_s() < 0.5 - 1e-9) {
+  while (sim.time_s() < 1.0 - 1e-9) {
     ASSERT_TRUE(sim.Step());
     if (ring.AutomaticDue(sim.time_s())) taken += ring.Take(sim, true, "auto") > 0;
   }
-  EXPECT_EQ(taken, 10);  // 0.05 s apart over 0.5 s
+  EXPECT_EQ(taken, 10);  // 0.1 s apart over 1 s
   EXPECT_EQ(ring.List().size(), 4u);  // 2 manual + 2 automatic kept
-  EXPECT_NEAR(ring.Find(-1)->time_s, 0.5, 1e-9);
+  EXPECT_NEAR(ring.Find(-1)->time_s, 1.0, 1e-9);
+  // After a backtrack to 3 the later ones belong to the abandoned timeline: "the latest" is 3,
+  // and the next number is still new.
+  ring.DropAfter(3);
+  EXPECT_EQ(ring.Find(-1)->number, 3);
+  EXPECT_EQ(ring.List().size(), 2u);
+  EXPECT_EQ(ring.Take(sim, false, "d"), 14);
   EXPECT_THROW(SnapshotRing({0, 2, 10}), std::invalid_argument);
   EXPECT_THROW(SnapshotRing({2, 2, -1}), std::invalid_argument);
+  EXPECT_THROW(SnapshotRing({2, 2, 0.001}), std::invalid_argument);  // a snapshot every step
+  EXPECT_EQ(ring.Take(sim, false, "e", kMaxSnapshotNumber + 1), 0);
 }
 
 // The inputs of a short scripted stretch of the shipped lift (2 s at the scenario's step):
