@@ -231,7 +231,7 @@ void CraneLinks::ApplySticks(int index, const crane_msgs::lcmt_operator_command&
   const float band = static_cast<float>(settings_.neutral_band);
   bool neutral = true;
   for (float s : sticks) neutral = neutral && std::abs(s) < band;
-  if (may_arm && !c.armed && !c.drive.e_stop && neutral && cmd.dead_man) {
+  if (may_arm && !c.armed && c.powered && !c.drive.e_stop && neutral && cmd.dead_man) {
     c.armed = true;
     c.drive.interlock_mask = 0;
     Event(index, names_[index] + " armed by " + cmd.station_id, false, 9);
@@ -296,16 +296,27 @@ void CraneLinks::Tick(int64_t now_us, double sim_s) {
 
 void CraneLinks::DisarmAll(double sim_s, const std::string& why) {
   for (size_t i = 0; i < cranes_.size(); ++i) {
-    Crane& c = cranes_[i];
-    c.armed = false;
-    c.drive.sticks = {};
-    c.drive.interlock_mask = kAllAxesInterlocked;
-    c.engaged_mask = 0;
-    c.drive.tie_requested = c.drive.release_requested = false;
-    c.last_command_sim_s = sim_s;
-    UpdateState(static_cast<int>(i));
-    Event(static_cast<int>(i), names_[i] + " not armed: " + why + " (re-arm at neutral)", false, 9);
+    cranes_[i].last_command_sim_s = sim_s;
+    Disarm(static_cast<int>(i), why);
   }
+}
+
+void CraneLinks::Disarm(int index, const std::string& why) {
+  Crane& c = cranes_[index];
+  c.armed = false;
+  c.drive.sticks = {};
+  c.drive.interlock_mask = kAllAxesInterlocked;
+  c.engaged_mask = 0;
+  c.drive.tie_requested = c.drive.release_requested = false;
+  UpdateState(index);
+  Event(index, names_[index] + " not armed: " + why + " (re-arm at neutral)", false, 9);
+}
+
+void CraneLinks::SetPowered(int index, bool powered, const std::string& why) {
+  Crane& c = cranes_[index];
+  if (c.powered == powered) return;
+  c.powered = powered;
+  if (!powered) Disarm(index, why);
 }
 
 void CraneLinks::TakeRequests(int crane) {

@@ -133,6 +133,11 @@ class CraneLinks {
   // not armed and fully interlocked (the trainees re-arm at neutral), and the sim watchdog counts
   // from the restored time.
   void DisarmAll(double sim_s, const std::string& why);
+  // One crane not armed and fully interlocked, with an event saying why.
+  void Disarm(int crane, const std::string& why);
+  // An engine stall: unpowered, the crane is disarmed and cannot be armed; powered again, it
+  // restarts when its owner re-arms at neutral with the dead-man held.
+  void SetPowered(int crane, bool powered, const std::string& why);
   // Applies the watchdog. Call every loop.
   void Tick(int64_t now_us, double sim_s);
 
@@ -161,6 +166,7 @@ class CraneLinks {
     int64_t e_stop_received_us = 0;  // an e-stop not yet seen stopped
     bool armed = false;
     bool link_lost = false;  // held by the watchdog since the last owner went silent
+    bool powered = true;     // false during an engine stall: arming refused
     bool prev_dead_man = false;
     uint8_t engaged_mask = 0;  // axes whose stick has left the neutral band since it was free
     bool prev_tie = false, prev_release = false;

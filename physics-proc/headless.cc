@@ -34,14 +34,9 @@ std::string FormatSeconds(double s) {
 
 }  // namespace
 
-double SetDownError_m(const physics::Simulation& sim) {
-  const auto& f = sim.scenario().foundation;
-  const Eigen::Vector3d bottom = sim.load_bottom_center_world_m();
-  return std::hypot(bottom.x() - f.center_m.x(), bottom.y() - f.center_m.y());
-}
-
 void Track(const physics::Simulation& sim, LiftTracker* track) {
   ++track->steps;
+  track->assessor.AfterStep(sim);
   track->max_tilt_deg = std::max(track->max_tilt_deg, sim.load_tilt_rad() * kRadToDeg);
   double total = 0.0;
   for (int i = 0; i < sim.crane_count(); ++i) total += sim.readings(i).hook_load_n;
@@ -93,7 +88,8 @@ nlohmann::json ClearanceSummary(const physics::Simulation& sim) {
   return out;
 }
 
-nlohmann::json SessionSummary(const physics::Simulation& sim, const LiftTracker& track, double wall_s) {
+nlohmann::json SessionSummary(const physics::Simulation& sim, const LiftTracker& track, double wall_s,
+                              const assessment::Weights& weights) {
   nlohmann::json j;
   j["scenario"] = sim.scenario().name;
   j["scenario_file"] = sim.scenario().source_file;
@@ -113,7 +109,7 @@ nlohmann::json SessionSummary(const physics::Simulation& sim, const LiftTracker&
   nlohmann::json load;
   load["final_tilt_deg"] = sim.load_tilt_rad() * kRadToDeg;
   load["max_tilt_deg"] = track.max_tilt_deg;
-  load["set_down_error_m"] = SetDownError_m(sim);
+  load["set_down_error_m"] = sim.set_down_error_m();
   load["final_clearance_m"] = sim.load_clearance_m();
   load["min_clearance_while_lifted_m"] = track.min_clearance_lifted_m < 1e8 ? track.min_clearance_lifted_m : -1.0;
   load["peak_main_share"] = track.peak_share_main;
@@ -203,6 +199,8 @@ nlohmann::json SessionSummary(const physics::Simulation& sim, const LiftTracker&
                       {"depth_m", e.depth_m}});
   }
   j["collision_events"] = events;
+  const assessment::Figures figures = track.assessor.Now(sim);
+  j["assessment"] = assessment::ToJson(figures, assessment::Grade(figures, weights));
   return j;
 }
 
@@ -257,7 +255,7 @@ nlohmann::json RunHeadless(physics::Simulation* sim, const physics::Plan& plan, 
   if (trace) std::fclose(trace);
   if (bar) std::fprintf(stderr, "\n");
 
-  nlohmann::json j = SessionSummary(*sim, track, wall_s);
+  nlohmann::json j = SessionSummary(*sim, track, wall_s, options.weights);
   j["wall_time_limit_hit"] = timed_out;
 
   nlohmann::json p;

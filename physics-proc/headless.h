@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "assessment/assessment.h"
 #include "physics/plan.h"
 #include "physics/simulation.h"
 
@@ -14,6 +15,7 @@ struct HeadlessOptions {
   double max_wall_time_s = 3600;  // give up after this much wall time
   std::string trace_csv;          // if set: one row per trace_period_s of the lift's figures
   double trace_period_s = 0.5;
+  assessment::Weights weights;    // of the assessment in the summary
 };
 
 struct LiftTracker {
@@ -21,20 +23,19 @@ struct LiftTracker {
   double min_clearance_lifted_m = 1e9;  // lowest point of the load while off the saddles
   double peak_share_main = 0.0;
   int64_t steps = 0;
+  assessment::Assessor assessor;  // the examiner's figures (libs/assessment)
 };
 
 // Updates the tracker after a step.
 void Track(const physics::Simulation& sim, LiftTracker* track);
 
 // The session summary without the plan section (real-time sessions have no plan).
-nlohmann::json SessionSummary(const physics::Simulation& sim, const LiftTracker& track, double wall_s);
+nlohmann::json SessionSummary(const physics::Simulation& sim, const LiftTracker& track, double wall_s,
+                              const assessment::Weights& weights);
 
 // Runs the plan to its end (or the guard / a plan failure) and returns the summary JSON:
 // sim_time_s, steps, wall_time_s, real_time_factor, exploded, max_joint_error_m, state_hash,
 // collisions, load{...}, cranes[...], plan{...}, collision_events[...].
 nlohmann::json RunHeadless(physics::Simulation* sim, const physics::Plan& plan, const HeadlessOptions& options);
-
-// Horizontal distance from the load's bottom centre to the foundation's top centre, m.
-double SetDownError_m(const physics::Simulation& sim);
 
 }  // namespace rig::physics_proc

@@ -16,6 +16,7 @@
 #include <iostream>
 #include <string>
 
+#include "assessment/weights.h"
 #include "config/rig_config.h"
 #include "physics-proc/headless.h"
 #include "physics-proc/realtime.h"
@@ -36,6 +37,7 @@ void Usage() {
                "                    [--watchdog-ms MS] [--watchdog-sim-ms MS] [--duration-s S]\n"
                "                    [--end-after-set-down-s S] [--time-scale X] [--summary OUT.json]\n"
                "                    [--snapshot-every-s S] (automatic snapshots, sim time; 0 = none; default 10)\n"
+               "       either mode: [--assessment-weights FILE.yaml] (configs/assessment.yaml; default: its values)\n"
                "       physics-proc --resimulate SESSION.lcmlog --scenario FILE --roster ROSTER.yaml [--summary OUT.json]\n"
                "                    re-runs the recorded input journal, compares every recorded world state;\n"
                "                    exit 0 identical, 6 diverged (the first divergence is printed)\n");
@@ -101,7 +103,7 @@ int Resimulate(const std::string& scenario_path, const std::string& log, const s
 
 int main(int argc, char** argv) {
   std::string scenario_path, plan_path, summary_path, trace_path, broad_phase = "quadtree", lcm_url, roster_path,
-      key_path, resimulate_path;
+      key_path, resimulate_path, weights_path;
   bool headless = false, progress = true;
   double trace_period_s = 0.5, watchdog_ms = 500, watchdog_sim_ms = 1000, duration_s = 0, end_after_s = -1,
          time_scale = 1, snapshot_every_s = 10;
@@ -137,6 +139,7 @@ int main(int argc, char** argv) {
     else if (a == "--end-after-set-down-s") number(&end_after_s);
     else if (a == "--snapshot-every-s") number(&snapshot_every_s);
     else if (a == "--resimulate") value(&resimulate_path);
+    else if (a == "--assessment-weights") value(&weights_path);
     else if (a == "--help" || a == "-h") {
       Usage();
       return 0;
@@ -163,6 +166,8 @@ int main(int argc, char** argv) {
   }
   try {
     const rig::physics::Scenario scenario = rig::config::LoadScenario(scenario_path);
+    const rig::assessment::Weights weights =
+        weights_path.empty() ? rig::assessment::Weights{} : rig::assessment::LoadWeights(weights_path);
     rig::physics::Simulation sim(scenario, rig::physics::ParseBroadPhase(broad_phase));
     nlohmann::json summary;
     if (headless) {
@@ -171,6 +176,7 @@ int main(int argc, char** argv) {
       options.progress_bar = progress;
       options.trace_csv = trace_path;
       options.trace_period_s = trace_period_s;
+      options.weights = weights;
       summary = rig::physics_proc::RunHeadless(&sim, plan, options);
     } else {
       std::signal(SIGINT, OnSignal);
@@ -188,6 +194,7 @@ int main(int argc, char** argv) {
       options.time_scale = time_scale;
       options.end_after_set_down_s = end_after_s;
       options.snapshots.auto_every_s = snapshot_every_s;
+      options.weights = weights;
       summary = rig::physics_proc::RunRealtime(&sim, options, &g_stop);
     }
     const std::string text = summary.dump(2);

@@ -66,11 +66,15 @@ class Service {
   bool StepDue(int64_t now_us);
   // Each crane's drive (when changed) and rigging requests, from the link layer to the queue.
   void PushDrives();
+  void FollowStalls();
   void ApplyDue();
   void CheckEStops(int64_t now_us);
   void CheckSetDown();
   void PublishWorld(int8_t run_state);
   void PublishEvents();
+  // The live assessment: on instructor_events while the session runs, on everyone's events at
+  // its end (`final`).
+  void PublishAssessment(bool final);
   void PublishPeriodic(int64_t now_us);
   void Alarm(int8_t code, int8_t severity, int crane, const std::string& text);
   std::vector<crane_msgs::lcmt_alarm> ActiveAlarms() const;
@@ -91,8 +95,10 @@ class Service {
   std::vector<int64_t> drive_due_step_;       // per crane: the step the last pushed drive acts at
   std::vector<crane_msgs::lcmt_crane_state> frozen_reading_;  // per crane: LMI sensor fault
   std::vector<bool> reading_frozen_;
+  std::vector<bool> stalled_;  // per crane: an engine stall acted at the last look
   std::map<int, LiftTracker> track_at_snapshot_;
   int64_t journal_index_ = 0, commands_dropped_by_fault_ = 0;
+  int64_t assess_every_ = 1;  // steps: 10 s of sim
   WorldIdentity identity_;
   std::vector<crane_msgs::lcmt_scene_description> scene_;
   LiftTracker track_;
@@ -146,12 +152,14 @@ Service::Service(physics::Simulation* sim, const RealtimeOptions& options)
       drive_due_step_(static_cast<size_t>(sim->crane_count()), 0),
       frozen_reading_(static_cast<size_t>(sim->crane_count())),
       reading_frozen_(static_cast<size_t>(sim->crane_count()), false),
+      stalled_(static_cast<size_t>(sim->crane_count()), false),
       scene_(MakeSceneDescription(sim->scenario())),
       dt_(sim->dt_s()),
       scale_(std::clamp(options.time_scale, 0.01, 100.0)),
       world_every_(std::max<int64_t>(1, std::llround(scale_ / (options.world_state_hz * dt_)))),
       max_catch_up_(static_cast<int64_t>(options.max_catch_up_steps * std::max(1.0, scale_))) {
   identity_.session_id = options.identity.roster->session_id;
+  assess_every_ = std::max<int64_t>(1, std::llround(10.0 / dt_));
   identity_.boot_id = transport::RandomBootId();
   subscriber_.Subscribe<crane_msgs::lcmt_operator_command>(
       transport::kOperatorCommandChannel,
@@ -424,7 +432,25 @@ void Service::Alarm(int8_t code, int8_t severity, int crane, const std::string& 
   publisher_.Publish(transport::kEventsChannel, a);
 }
 
+// An engine stall (a physics fault: the simulation stops every motion) keeps the crane not armed
+// while it lasts, so that it restarts only once its trainee brings the controls to neutral.
+void Service::FollowStalls() {
+  for (int c = 0; c < sim_->crane_count(); ++c) {
+    const bool stalled = StationFault(physics::FaultKind::kEngineStall, c) != nullptr;
+    const std::string& name = sim_->scenario().cranes[c].crane.name;
+    if (stalled && !stalled_[static_cast<size_t>(c)]) {
+      links_.SetPowered(c, false, "engine stalled");
+      Alarm(kAlarmControl, 2, c, name + " engine stalled: every motion stopped");
+    } else if (!stalled && stalled_[static_cast<size_t>(c)]) {
+      links_.SetPowered(c, true, "");
+      Alarm(kAlarmControl, 1, c, name + " engine can be restarted: controls to neutral with the dead-man held");
+    }
+    stalled_[static_cast<size_t>(c)] = stalled;
+  }
+}
+
 void Service::PushDrives() {
+  FollowStalls();
   for (int c = 0; c < sim_->crane_count(); ++c) {
     const CraneDrive& d = links_.drive(c);
     session::Input in;
@@ -549,6 +575,7 @@ bool Service::StepDue(int64_t now_us) {
     ++steps_since_origin_;
     Track(*sim_, &track_);
     CheckEStops(WallUs());
+    if (sim_->step_count() % assess_every_ == 0) PublishAssessment(false);
     session::Input snapshot;
     if (applier_.AutomaticSnapshotDue(&snapshot)) queue_.Push(snapshot);
     if (sim_->step_count() % world_every_ == 0) {
@@ -623,6 +650,17 @@ void Service::PublishWorld(int8_t run_state) {
   ApplyDisplayFaults(&ws);
   publisher_.Publish(transport::kWorldStateChannel, ws);
   ++world_states_;
+}
+
+void Service::PublishAssessment(bool final) {
+  const assessment::Figures f = track_.assessor.Now(*sim_);
+  const std::string line = "assessment at sim " + std::to_string(static_cast<int>(sim_->time_s())) + " s: " +
+                           assessment::OneLine(f, assessment::Grade(f, options_.weights));
+  if (final) {
+    Alarm(kAlarmSession, 0, -1, line.substr(0, 200));
+  } else {
+    InstructorEvent("", 0, -1, line.substr(0, 200));
+  }
 }
 
 // The LMI sensor fault is a display fault by nature: the station's load and % capacity read
@@ -723,13 +761,14 @@ nlohmann::json Service::Run(const std::atomic<bool>* stop) {
   }
   if (end_reason_.empty()) end_reason_ = stop && stop->load() ? "stopped by a signal" : "duration elapsed";
   PublishEvents();
+  PublishAssessment(true);
   // Tell the stations the session is over (run_state 2 finished, 3 stopped by the guard).
   for (int k = 0; k < 3; ++k) PublishWorld(2);
   return Summary((WallUs() - start_us) * 1e-6);
 }
 
 nlohmann::json Service::Summary(double wall_s) const {
-  nlohmann::json j = SessionSummary(*sim_, track_, wall_s);
+  nlohmann::json j = SessionSummary(*sim_, track_, wall_s, options_.weights);
   j["mode"] = "realtime";
   j["lcm_url"] = url_;
   j["session_id"] = identity_.session_id;

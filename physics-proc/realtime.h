@@ -35,6 +35,7 @@
 #include <nlohmann/json.hpp>
 
 #include "physics-proc/crane_links.h"
+#include "assessment/weights.h"
 #include "physics/simulation.h"
 #include "session/snapshots.h"
 #include "transport/publisher.h"
@@ -53,6 +54,8 @@ struct RealtimeOptions {
   int max_catch_up_steps = 200;
   LinkSettings links;
   session::SnapshotSettings snapshots;  // the instructor's marks and the automatic ring
+  assessment::Weights weights;          // of the live assessment (instructor_events every 10 s of
+                                        // sim, everyone's events at the end, the summary)
 };
 
 // Runs until *stop becomes true, duration_s passes, the guard stops the simulation, the lift

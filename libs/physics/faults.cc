@@ -9,6 +9,8 @@ const char* FaultKindName(FaultKind kind) {
   switch (kind) {
     case FaultKind::kWind: return "wind";
     case FaultKind::kHoistBrakeSlip: return "hoist_brake_slip";
+    case FaultKind::kSlewBrake: return "slew_brake";
+    case FaultKind::kEngineStall: return "engine_stall";
     case FaultKind::kGroundSettlement: return "ground_settlement";
     case FaultKind::kLmiSensor: return "lmi_sensor";
     case FaultKind::kLinkLoss: return "link_loss";
@@ -18,7 +20,7 @@ const char* FaultKindName(FaultKind kind) {
   return "unknown";
 }
 
-bool IsFaultKind(int code) { return code == 1 || code == 2 || (code >= 4 && code <= 7) || code == 9; }
+bool IsFaultKind(int code) { return code >= 1 && code <= 9; }
 
 bool IsStationFault(FaultKind kind) {
   return kind == FaultKind::kLmiSensor || kind == FaultKind::kLinkLoss || kind == FaultKind::kCommandLatency ||
@@ -84,6 +86,11 @@ std::string FaultProblem(const Fault& f, int crane_count) {
       if (std::abs(f.values[0]) > 10.0 * M_PI / 180.0) return "tilt_rad must be within 10 degrees";
       // Ground settles, it does not jump: at most 0.5 deg/s (a 60 m boom's tip then moves 0.5 m/s).
       if (f.values[1] < std::abs(f.values[0]) / (0.5 * M_PI / 180.0)) return "ramp_s must be >= 2 s per degree of tilt";
+      return "";
+    case FaultKind::kSlewBrake:
+      if (f.values[0] < 1e3 || f.values[0] > 1e12) return "residual_n_m_s_rad must be in [1e3, 1e12]";
+      return "";
+    case FaultKind::kEngineStall:
       return "";
     case FaultKind::kLmiSensor:
       if (f.values[0] != 0.0 && f.values[0] != 1.0) return "mode must be 0 (frozen) or 1 (scaled)";

@@ -17,6 +17,14 @@
 //   fault ends; the boom foot and tip move with it (clearances and cable angle see it). The LMI
 //   works in the crane's own frame (the joints, the hook relative to the tilted crane): without an
 //   inclinometer it does not see the tilt's extra moment.
+// - Slew brake failure: while the slew stick is idle (|stick| < 0.02), held or e-stopped, the
+//   slew brake only resists with a residual viscous torque c (N m s/rad): the crane turns at
+//   omega = Q / c, Q the generalised force of the hoist line's pull on the boom tip about the slew
+//   axis (Q = F . d tip / d slew: the moment of the side load about the slew axis), at most the
+//   axis speed; when it ends the brake holds at once.
+// - Engine stall: the crane loses power; every motion stops at once (the brakes hold) while it
+//   acts. physics-proc disarms the crane at the stall: it restarts only once the trainee has
+//   brought the controls to neutral with the dead-man held (a neutral-start interlock).
 // Station faults live in the same list (so that they are journalled, snapshotted, backtracked and
 // shown like the others) but the simulation itself ignores them; physics-proc reads them:
 // - LMI sensor failure: the station's load / % capacity reading freezes (mode 0) or reads
@@ -36,11 +44,13 @@ enum class FaultKind : int8_t {
   kWind = 1,              // values: speed_m_s, direction_rad (toward, from +x CCW), gust_m_s,
                           //         gust_length_s; gust_period_s in period_s
   kHoistBrakeSlip = 2,    // values[0]: slip_m_s (rope paid out per second while idle)
+  kSlewBrake = 3,         // values[0]: residual_n_m_s_rad (resistance of the failed slew brake)
   kLmiSensor = 4,         // station fault: values[0] mode (0 frozen, 1 scaled), values[1] factor
   kLinkLoss = 5,          // station fault: no values
   kCommandLatency = 6,    // station fault: values[0] latency_s (0, 5]
   kStuckControl = 7,      // station fault: values[0] axis (0 travel, 1 slew, 2 luff, 3 hoist),
                           //                values[1] stick value (-1..1)
+  kEngineStall = 8,       // no values: every motion of the crane stops while it acts
   kGroundSettlement = 9,  // values: tilt_rad, ramp_s, axis_heading_rad (tilt axis direction)
 };
 

@@ -201,6 +201,60 @@ void Simulation::ApplyBrakeSlip(int crane, double rope_before_m, double dt_s) {
   c.joints.velocity[crane::kHoist] = rope_m < limits.max ? slip_m_s : 0.0;
 }
 
+double Simulation::set_down_error_m() const {
+  const Eigen::Vector3d bottom = load_bottom_center_world_m();
+  const Eigen::Vector3d& f = scenario_.foundation.center_m;
+  return std::hypot(bottom.x() - f.x(), bottom.y() - f.y());
+}
+
+bool Simulation::FaultActive(FaultKind kind, int crane) const {
+  for (const Fault& f : state_.faults) {
+    if (f.kind == kind && f.crane == crane && f.ActiveAt(state_.time_s)) return true;
+  }
+  return false;
+}
+
+void Simulation::ApplySlewDrift(int crane, double slew_before_rad, double dt_s) {
+  constexpr double kIdleStick = 0.02;
+  CraneControl& c = state_.cranes[crane];
+  if (std::abs(c.command.slew_left) >= kIdleStick && !c.e_stop && !c.held) {  // the trainee slews
+    c.slew_drifting = false;
+    return;
+  }
+  double residual = 0.0;
+  for (const Fault& f : state_.faults) {
+    if (f.kind == FaultKind::kSlewBrake && f.crane == crane && f.ActiveAt(state_.time_s)) residual = f.values[0];
+  }
+  if (residual == 0.0) {
+    if (c.slew_drifting) {  // the brake holds again where the crane turned to
+      c.slew_drifting = false;
+      c.joints.position[crane::kSlew] = slew_before_rad;
+      c.joints.velocity[crane::kSlew] = 0.0;
+    }
+    return;
+  }
+  c.slew_drifting = true;
+  // The line's pull on the tip (last step's tension, along tip -> hook) and the tip's motion per
+  // radian of slew (central difference of the kinematics, settlement included): their product
+  // is the torque the failed brake must resist.
+  const CraneReadings& r = readings_[crane];
+  const Eigen::Vector3d line = r.hook_world_m - r.boom.tip_world_m;
+  if (!(line.norm() > 1e-6)) return;
+  const Eigen::Vector3d force_n = r.hook_load_n * line.normalized();
+  constexpr double kDq = 1e-6;
+  std::array<double, crane::kAxisCount> q = c.joints.position;
+  q[crane::kSlew] = slew_before_rad + kDq;
+  const Eigen::Vector3d ahead = PoseAt(crane, q, state_.time_s).tip_world_m;
+  q[crane::kSlew] = slew_before_rad - kDq;
+  const Eigen::Vector3d behind = PoseAt(crane, q, state_.time_s).tip_world_m;
+  const double torque_n_m = force_n.dot(ahead - behind) / (2.0 * kDq);
+  const crane::AxisLimits& limits = scenario_.cranes[crane].crane.axes[crane::kSlew];
+  const double rate = std::clamp(torque_n_m / residual, -limits.max_speed, limits.max_speed);
+  double& slew = c.joints.position[crane::kSlew];
+  slew = std::clamp(slew_before_rad + rate * dt_s, limits.min, limits.max);
+  c.joints.velocity[crane::kSlew] = rate;
+}
+
 bool Simulation::SettlementRotation(int crane, double time_s, Eigen::Matrix3d* r) const {
   // The whole crane turns about horizontal axes through its slew axis at ground level: each
   // settlement's tilt about its own axis, composed in the order they were added.
@@ -317,13 +371,15 @@ bool Simulation::Step() {
     if (!c.held && !c.e_stop) rates = crane::ToAxisRates(c.command, &c.command_stats);
     const double travel_before = c.joints.position[crane::kTravel];
     const double rope_before_m = c.joints.position[crane::kHoist];
-    if (c.e_stop) {
+    const double slew_before_rad = c.joints.position[crane::kSlew];
+    if (c.e_stop || FaultActive(FaultKind::kEngineStall, i)) {
       crane::AxisController::StopNow(&c.joints);
     } else {
       controllers_[i].Step(&c.joints, rates, readings_[i].lmi.blocked_mask, dt);
     }
     state_.stats[i].travel_distance_m += std::abs(c.joints.position[crane::kTravel] - travel_before);
     ApplyBrakeSlip(i, rope_before_m, dt);
+    ApplySlewDrift(i, slew_before_rad, dt);
     const auto pose = PoseAt(i, c.joints.position, state_.time_s + dt);
     suspension_->SetTipMotion(i, pose.tip_world_m, dt);
     suspension_->SetBoomLine(i, pose.foot_world_m, pose.tip_world_m);
@@ -540,7 +596,8 @@ uint64_t Simulation::StateHash() const {
     const CraneControl& c = state_.cranes[i];
     for (double v : c.joints.position) h.Add(v);
     for (double v : c.joints.velocity) h.Add(v);
-    h.Add(static_cast<int64_t>(c.held) | static_cast<int64_t>(c.e_stop) << 1 | static_cast<int64_t>(c.brake_slipping) << 2);
+    h.Add(static_cast<int64_t>(c.held) | static_cast<int64_t>(c.e_stop) << 1 | static_cast<int64_t>(c.brake_slipping) << 2 |
+          static_cast<int64_t>(c.slew_drifting) << 3);
     for (bool t : suspension_->SlingsTied(i)) h.Add(static_cast<int64_t>(t));
     for (double l : suspension_->SlingLengths(i)) h.Add(l);
     const crane::LmiMemory& m = state_.lmi[i];

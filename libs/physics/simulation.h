@@ -29,6 +29,7 @@ struct CraneControl {
   bool held = false;               // link lost / not armed: motions ramp to zero, brakes hold
   bool e_stop = false;             // motions stopped at once
   bool brake_slipping = false;     // the hoist brake slipped in the last step (faults.h)
+  bool slew_drifting = false;      // the failed slew brake let the crane turn in the last step
   crane::CommandStats command_stats;
 };
 
@@ -146,6 +147,8 @@ class Simulation {
   double SlingShareOfLoad(int crane) const;
   // World position of the load's bottom (tail) end centre.
   Eigen::Vector3d load_bottom_center_world_m() const;
+  // Horizontal distance from the load's bottom centre to the foundation's top centre, m.
+  double set_down_error_m() const;
   const std::vector<CollisionEvent>& events() const { return suspension_->contacts().events(); }
   int64_t clash_count() const { return suspension_->contacts().clash_count(); }
   // Least distances of the load, hooks, ropes and booms to the steel and the other crane at the
@@ -176,6 +179,9 @@ class Simulation {
   Eigen::Vector3d WindAt(double time_s) const;
   // Hoist brake slip: pays out crane i's rope while its hoist stick is idle.
   void ApplyBrakeSlip(int crane, double rope_before_m, double dt_s);
+  // The slew brake fault: the slew turns under the line's side pull (faults.h).
+  void ApplySlewDrift(int crane, double slew_before_rad, double dt_s);
+  bool FaultActive(FaultKind kind, int crane) const;
   void UpdateReadings(bool push_hook_load);
   void UpdateStats();
   // Measures the clearances of the present state; record: fold them into the run's least.

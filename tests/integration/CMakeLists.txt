@@ -35,3 +35,5 @@ rig_integration_test(instructor_faults "integration;instructor")
 rig_integration_test(instructor_session "integration;instructor")
 # Station faults (latency, link loss, LMI sensor, stuck control) against numbers, a scripted console.
 rig_integration_test(instructor_station_faults "integration;instructor")
+# A lesson script on the four-host LAN, the instructor on its own host; the session re-run exactly.
+rig_integration_test(instructor_lesson "integration;instructor")

@@ -60,8 +60,9 @@ def check(ok, text):
 texts = [e["text"].split("] ", 1)[-1] for e in instructor_events]  # after the "[seq N]" tag
 on = next((e for e, t in zip(instructor_events, texts) if t.startswith("fault 0 on: hoist_brake_slip")), None)
 check(on is not None, "physics reports the slip fault on instructor_events: " + (on["text"] if on else str(texts)))
-check(all(e["text"].startswith("[seq ") for e in instructor_events if ", automatic" not in e["text"]),
-      "every report of an action carries its sequence first (physics' own automatic snapshots have none)")
+check(all(e["text"].startswith("[seq ") for e in instructor_events
+          if ", automatic" not in e["text"] and not e["text"].startswith("assessment at sim")),
+      "every report of an action carries its sequence first (physics' own snapshots and assessments have none)")
 check(any(t.startswith("fault refused: fault wind: gust period_s") for t in texts), "the overlapping gusts were refused")
 check(any(t.startswith("fault 1 on: ground_settlement") for t in texts), "the settlement fault was taken")
 check(any(t.startswith("faults off: 1 ground_settlement") for t in texts), "fault-off cleared it")

@@ -7,11 +7,15 @@
 #   sim 10 s   fault link --crane main --duration 3       (station-a's commands dropped)
 #   sim 16 s   fault lmi --crane main --factor 2 --duration 3
 #   sim 21 s   fault stuck --crane main --stick slew --value 0.3 --duration 2
+#   sim 27 s   fault stall --crane main --duration 1       (the main crane hoists from 26 s)
 # From the log: command -> first world state that moves grows by 0.3 s +- 40 ms; the main crane
 # is held as link lost within the watchdog (0.5 s) + 0.1 s of the cut and physics counts the
 # dropped commands; the published main hook load reads 2.00 x its value before (+- 1 %) while
 # the tail's does not change and the LMI state stays as it was; the slew moves only while stuck
-# (and stops after it, once the latency and the slew's deceleration have passed).
+# (and stops after it, once the latency and the slew's deceleration have passed); the stall
+# stops the hoisting at once and disarms the crane, which stays still until its station re-arms
+# it at neutral after the stall (the scripted console sends neutral sticks while not armed), and
+# hoists again after that.
 # usage: instructor_station_faults.sh BUILD_DIR   Exit 0 pass, 1 fail, 77 skip.
 set -uo pipefail
 source "$(dirname "$0")/lib.sh"
@@ -42,7 +46,8 @@ at 5; instructor fault latency --crane main --latency 0.3 || rig_fail "fault lat
 at 10; instructor fault link --crane main --duration 3 || rig_fail "fault link was not confirmed"
 at 16; instructor fault lmi --crane main --factor 2 --duration 3 || rig_fail "fault lmi was not confirmed"
 at 21; instructor fault stuck --crane main --stick slew --value 0.3 --duration 2 || rig_fail "fault stuck was not confirmed"
-at 28
+at 27; instructor fault stall --crane main --duration 1 || rig_fail "fault stall was not confirmed"
+at 34
 rig_stop console_a
 rig_stop physics
 rig_stop logger
@@ -53,9 +58,11 @@ import json, sys
 sys.path.insert(0, sys.argv[1])
 import rig_lcmlog, rig_trust
 d = rig_lcmlog.Decoder(roster=rig_trust.Roster(sys.argv[3]))
-states, commands, reports = [], [], []
-for ts, ch, m in rig_lcmlog.messages(sys.argv[2], d, {"world_state", "operator_command", "instructor_events"}):
-    {"world_state": states, "operator_command": commands, "instructor_events": reports}[ch].append((ts, m))
+states, commands, reports, events = [], [], [], []
+for ts, ch, m in rig_lcmlog.messages(sys.argv[2], d, {"world_state", "operator_command", "instructor_events", "events"}):
+    {"world_state": states, "operator_command": commands, "instructor_events": reports, "events": events}[ch].append((ts, m))
+def armed_ts(sim_s):  # the log time of the first world state at or after sim_s
+    return next(ts for ts, ws in states if ws["utime"] * 1e-6 >= sim_s)
 summary = json.load(open(sys.argv[4]))
 fails = 0
 def check(ok, text):
@@ -107,6 +114,23 @@ if stuck:
     check(pre and max(pre) - min(pre) < 1e-9, "slew still before the stuck control")
     check(mid and max(mid) - min(mid) > 1e-3, f"slew moved {max(mid) - min(mid):.4f} rad while the stick was stuck at 0.3")
     check(post and max(post) - min(post) < 1e-9, "slew still again after the fault")
+stall = next((t for t in texts if "on: engine_stall" in t), None)
+check(stall is not None, "the engine stall was taken")
+if stall:
+    start = float(stall.split("from sim ")[1].split(" s")[0])
+    rate = lambda a, b: [abs(w["cranes"][0]["rope_rate_m_s"]) for w in window(a, b)]
+    armed = next((sim(m) for ts, m in events if sim(m) > start and m["text"] == "main armed by station-a"), None)
+    before, during, restarted = rate(start - 0.4, start - 0.1), rate(start + 0.05, start + 1.0), rate(31.7, 32.0)
+    check(before and min(before) > 0.01, "the main crane hoisted before the stall")
+    check(during and max(during) == 0.0, "every motion stopped while stalled")
+    check(armed is not None and armed >= start + 1.0, f"re-armed at sim {armed} s, after the stall ended at {start + 1.0:.2f} s")
+    if armed is not None:
+        still = rate(start + 0.05, armed)
+        check(still and max(still) == 0.0, "no motion from the stall until the re-arm")
+        last = [c for ts, c in commands if c["station_id"] == "station-a" and ts <= armed_ts(armed)][-1:]
+        check(last and all(abs(last[0][k]) < 0.05 for k in ("travel_forward", "slew_left", "boom_up", "hoist_up")),
+              "the restart came with the controls at neutral (the console's re-arm)")
+    check(restarted and min(restarted) > 0.01, "hoisting again after the restart")
 sys.exit(1 if fails else 0)
 PY
 status=$?

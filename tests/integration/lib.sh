@@ -19,7 +19,7 @@
 #   rig_id MEMBER                    "--roster $RIG_ROSTER --key $RIG_KEYS/MEMBER.key"
 # Processes (bookkeeping in RIG_PID / RIG_RC, output in $RIG_WORK/NAME.log)
 #   rig_start NAME HOST CMD...       CMD in the background, in lan.sh host HOST (rig-phys,
-#                                    rig-sta-a, rig-sta-b) or "-" for this namespace. The process is
+#                                    rig-sta-a, rig-sta-b, rig-inst) or "-" for this namespace. The process is
 #                                    SIGKILLed if this shell dies (setpriv --pdeathsig), so that a
 #                                    killed test leaves nothing running. It runs at nice $RIG_NICE
 #                                    (default -10): the rig keeps wall-clock deadlines (500 ms

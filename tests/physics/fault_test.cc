@@ -90,19 +90,8 @@ TEST(FaultTest, GustFollowsTheOneMinusCosineShape) {
 // the drag 0.5 rho Cd L D v^2 of the load alone (the line's own drag set to 0); the tip -> hook
 // line is the rope chord and the hook's upper half (wind_swing_test.cc derives it).
 TEST(FaultTest, WindFaultSwingsAHangingLoadToDragOverWeightWithin0p5Percent) {
-  Scenario s = EmptySite();
-  s.sim.rope_damping_n_s_m = 3000.0;
-  s.load.mass_kg = 8000.0;
-  s.load.length_m = 12.0;
-  s.load.diameter_m = 3.0;
-  s.load.drag_coefficient = 0.8;
-  s.load.initial_position_m = Eigen::Vector3d(0.0, 0.0, 8.0);
-  s.load.lugs = {{"top", Eigen::Vector3d(-1.5, 0.0, 0.0)}};
-  CraneSetup c = TestCrane("main", 15.0, 0.0);
-  c.rigging.lugs = {"top"};
-  c.rope.drag_coefficient = 0.0;
-  s.cranes.push_back(c);
-  ResolveInitialJoints(&s);
+  const Scenario s = testing::LoadHangingOnOneSling();
+  const CraneSetup& c = s.cranes[0];
   Simulation sim(s);
   ASSERT_TRUE(sim.Tie(0));
   Fault wind;
@@ -132,6 +121,78 @@ TEST(FaultTest, WindFaultSwingsAHangingLoadToDragOverWeightWithin0p5Percent) {
   std::printf("wind fault swing: %.4f deg measured, %.4f deg reference\n", measured * 180 / M_PI, reference * 180 / M_PI);
   EXPECT_NEAR(measured / reference, 1.0, 5e-3);
   EXPECT_GT(sim.readings(0).hook_world_m.y(), 0.1) << "the load swings downwind (+y)";
+}
+
+// Slew brake failure. The load of LoadHangingOnOneSling in a 10 m/s wind toward +y, across the
+// load's axis and the boom (both along x): in the settled swing the line pulls the tip sideways
+// by the load's whole drag F = 0.5 rho Cd L D v^2 (the line has no drag of its own), and the boom
+// tip stands at radius R along -x from the slew axis, so the torque about the slew axis is
+// M = (r x F).z = -R F (counter-clockwise positive, the slew joint's sense). With the brake
+// failed to a residual resistance c the crane turns at M / c. c = 1e8 N m s / rad keeps the turn
+// slow (about 3e-4 rad/s: the tip moves 5 mm/s, the swing it excites is under 1 % of the offset),
+// so the geometry stays that of the reference. Tolerance 3 %: the swing left after 60 s of
+// settling and the tip's 1 % change of lever while turning.
+TEST(FaultTest, FailedSlewBrakeTurnsTheCraneAtSideTorqueOverResistanceWithin3Percent) {
+  const Scenario s = testing::LoadHangingOnOneSling();
+  Simulation sim(s);
+  ASSERT_TRUE(sim.Tie(0));
+  Fault wind;
+  wind.kind = FaultKind::kWind;
+  wind.values = {10.0, M_PI / 2, 0.0, 0.0};
+  sim.AddFault(wind);
+  ASSERT_TRUE(testing::StepFor(&sim, 60.0));
+  const double slew0 = sim.control(0).joints.position[crane::kSlew];
+  ASSERT_TRUE(testing::StepFor(&sim, 1.0));
+  EXPECT_EQ(sim.control(0).joints.position[crane::kSlew], slew0) << "the good brake holds against the side load";
+  Fault brake;
+  brake.kind = FaultKind::kSlewBrake;
+  brake.crane = 0;
+  brake.start_s = sim.time_s();
+  brake.duration_s = 3.0;
+  brake.values[0] = 1e8;  // N m s / rad
+  sim.AddFault(brake);
+  ASSERT_TRUE(testing::StepFor(&sim, 0.5));
+  const double q0 = sim.control(0).joints.position[crane::kSlew];
+  ASSERT_TRUE(testing::StepFor(&sim, 2.0));
+  const double rate = (sim.control(0).joints.position[crane::kSlew] - q0) / 2.0;
+  const double drag_n = 0.5 * 1.225 * 0.8 * 12.0 * 3.0 * 10.0 * 10.0;
+  const crane::BoomPose pose = crane::ComputeBoomPose(s.cranes[0].crane.geometry, sim.control(0).joints.position);
+  const double lever_m = (pose.tip_world_m - pose.slew_axis_world_m).head<2>().norm();
+  const double expected = -lever_m * drag_n / 1e8;
+  std::printf("slew drift: %.4e rad/s measured, %.4e rad/s = -R F / c (R %.2f m, F %.0f N)\n", rate, expected, lever_m,
+              drag_n);
+  EXPECT_NEAR(rate / expected, 1.0, 0.03);
+  ASSERT_TRUE(testing::StepFor(&sim, 1.0));  // the fault ends: the brake holds at once
+  const double held = sim.control(0).joints.position[crane::kSlew];
+  ASSERT_TRUE(testing::StepFor(&sim, 1.0));
+  EXPECT_EQ(sim.control(0).joints.position[crane::kSlew], held);
+  EXPECT_EQ(sim.control(0).joints.velocity[crane::kSlew], 0.0);
+}
+
+// Engine stall: every motion stops at once while it acts, whatever the sticks say.
+TEST(FaultTest, EngineStallStopsEveryMotionWhileItActs) {
+  const Scenario s = HookHanging();
+  Simulation sim(s);
+  crane::OperatorCommand up;
+  up.hoist_up = 1.0;
+  up.slew_left = 1.0;
+  sim.SetHeld(0, false);
+  sim.SetCommand(0, up);
+  ASSERT_TRUE(testing::StepFor(&sim, 1.0));
+  ASSERT_NE(sim.control(0).joints.velocity[crane::kHoist], 0.0);
+  Fault stall;
+  stall.kind = FaultKind::kEngineStall;
+  stall.crane = 0;
+  stall.start_s = sim.time_s();
+  stall.duration_s = 2.0;
+  sim.AddFault(stall);
+  ASSERT_TRUE(testing::StepFor(&sim, 0.01));
+  const auto q = sim.control(0).joints.position;
+  ASSERT_TRUE(testing::StepFor(&sim, 1.5));
+  EXPECT_EQ(sim.control(0).joints.position, q);
+  for (double v : sim.control(0).joints.velocity) EXPECT_EQ(v, 0.0);
+  ASSERT_TRUE(testing::StepFor(&sim, 1.0));  // the stall is over: the simulation moves again (the
+  EXPECT_NE(sim.control(0).joints.position, q);  // neutral-start interlock is physics-proc's)
 }
 
 // Settlement rolls the crane about the world x axis through its base: the tip, h above the base

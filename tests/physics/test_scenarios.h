@@ -75,6 +75,27 @@ inline void DampForStatics(Scenario* s) {
   }
 }
 
+// An 8 t, 12 m x 3 m cylinder (drag coefficient 0.8) hanging on one sling from a lug on top of
+// its shell, above its centre of mass, its axis along world x, 6.5 m above the ground, from a crane
+// at (15, 0) whose boom points along -x; the tip about 27 m of rope above the hook. The hoist
+// line has no drag of its own (the load's drag is the whole side load); no wind yet.
+inline Scenario LoadHangingOnOneSling() {
+  Scenario s = EmptySite();
+  s.sim.rope_damping_n_s_m = 3000.0;
+  s.load.mass_kg = 8000.0;
+  s.load.length_m = 12.0;
+  s.load.diameter_m = 3.0;
+  s.load.drag_coefficient = 0.8;
+  s.load.initial_position_m = Eigen::Vector3d(0.0, 0.0, 8.0);
+  s.load.lugs = {{"top", Eigen::Vector3d(-1.5, 0.0, 0.0)}};  // load -x is up while it lies level
+  CraneSetup c = TestCrane("main", 15.0, 0.0);
+  c.rigging.lugs = {"top"};
+  c.rope.drag_coefficient = 0.0;
+  s.cranes.push_back(c);
+  ResolveInitialJoints(&s);
+  return s;
+}
+
 // Steps `sim` for `seconds` of simulation; false (with the stop reason in *why) if it stopped.
 inline bool StepFor(Simulation* sim, double seconds, std::string* why = nullptr) {
   const auto steps = static_cast<int64_t>(std::llround(seconds / sim->dt_s()));

@@ -53,21 +53,9 @@ constexpr bool kWindActsAtCentreOfArea = true;
 // centre of mass, its axis along world x, 6.5 m above the ground; the crane's tip about 27 m of
 // rope above the hook.
 Scenario HangingInWind(double speed_m_s, double direction_rad) {
-  Scenario s = EmptySite();
-  s.sim.rope_damping_n_s_m = 3000.0;
-  s.load.mass_kg = 8000.0;
-  s.load.length_m = 12.0;
-  s.load.diameter_m = 3.0;
-  s.load.drag_coefficient = 0.8;
-  s.load.initial_position_m = Eigen::Vector3d(0.0, 0.0, 8.0);
-  s.load.lugs = {{"top", Eigen::Vector3d(-1.5, 0.0, 0.0)}};  // load -x is up while it lies level
+  Scenario s = testing::LoadHangingOnOneSling();
   s.wind.speed_m_s = speed_m_s;
   s.wind.direction_rad = direction_rad;
-  CraneSetup c = TestCrane("main", 15.0, 0.0);
-  c.rigging.lugs = {"top"};
-  c.rope.drag_coefficient = 0.0;
-  s.cranes.push_back(c);
-  ResolveInitialJoints(&s);
   return s;
 }
 

@@ -12,6 +12,10 @@ set -euo pipefail
 readonly GROUP=239.255.76.67
 readonly PORT=7667
 readonly URL="udpm://$GROUP:$PORT?ttl=1"
+# The receivers ask for a 4 MiB socket buffer (the kernel's rmem_max here): the storm is about
+# 5,000 datagrams in half a second, and a receiver starved by a parallel build or test must not
+# lose one to a full 208 KiB default buffer (the count below is exact).
+readonly RECEIVER_URL="$URL&recv_buf_size=4194304"
 readonly COUNT_PER_KIND=2
 readonly VALID_PER_CHANNEL=3
 
@@ -84,7 +88,7 @@ echo "ttl=0 (informational): rig-sta-a $(cat "$work/ttl0.probe")"
 expected_rejected="$(sed -n 's/^TYPED_HOSTILE=//p' "$work/plan")"
 expected_accepted="$(sed -n 's/^TYPED_VALID=//p' "$work/plan")"
 for station in rig-sta-a rig-sta-b; do
-  "$lan" exec "$station" "$receiver" --lcm-url "$URL" --expect-rejected "$expected_rejected" \
+  "$lan" exec "$station" "$receiver" --lcm-url "$RECEIVER_URL" --expect-rejected "$expected_rejected" \
     --expect-accepted "$expected_accepted" --timeout-ms 8000 \
     --ready-file "$work/$station.lcm.ready" > "$work/$station.lcm" 2> "$work/$station.err" &
   pids+=($!)

@@ -9,6 +9,7 @@
 set -euo pipefail
 
 readonly URL='udpm://239.255.76.67:7667?ttl=0'
+readonly RECEIVER_URL="$URL&recv_buf_size=4194304"  # no datagram lost to a full socket buffer under load
 readonly COUNT_PER_KIND=8
 readonly VALID_PER_CHANNEL=5
 
@@ -47,7 +48,7 @@ expected_rejected="$(sed -n 's/^TYPED_HOSTILE=//p' "$work/plan")"
 expected_accepted="$(sed -n 's/^TYPED_VALID=//p' "$work/plan")"
 echo "plan: $expected_rejected hostile packets on typed channels, $expected_accepted valid"
 
-"$receiver" --lcm-url "$URL" --expect-rejected "$expected_rejected" \
+"$receiver" --lcm-url "$RECEIVER_URL" --expect-rejected "$expected_rejected" \
   --expect-accepted "$expected_accepted" --timeout-ms 8000 --ready-file "$work/ready" \
   > "$work/receiver.out" 2> "$work/receiver.err" &
 receiver_pid=$!

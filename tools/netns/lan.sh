@@ -1,21 +1,22 @@
 #!/usr/bin/env bash
 # lan.sh up | down | exec NAME CMD... | run CMD... | list
 #
-# A private three-host LAN made of network namespaces, for multi-station tests of the rig:
+# A private four-host LAN made of network namespaces, for multi-station tests of the rig:
 #
 #   <id>-rig-phys   10.213.0.1/24  (physics-proc)     \
-#   <id>-rig-sta-a  10.213.0.2/24  (station A)         > veth pairs to bridge br0 in <id>-rig-hub
-#   <id>-rig-sta-b  10.213.0.3/24  (station B)        /
+#   <id>-rig-sta-a  10.213.0.2/24  (station A)         \ veth pairs to bridge br0 in <id>-rig-hub
+#   <id>-rig-sta-b  10.213.0.3/24  (station B)         /
+#   <id>-rig-inst   10.213.0.4/24  (instructor)       /
 #
 # Each host namespace has lo up and the veth "eth0" with its address and a 224.0.0.0/4 route,
-# so LCM with ttl=1 (udpm://239.255.76.67:7667?ttl=1) reaches the other two. Nothing is created
+# so LCM with ttl=1 (udpm://239.255.76.67:7667?ttl=1) reaches the others. Nothing is created
 # in the caller's namespace: every interface and address lives inside the namespaces, which are
 # prefixed by a run id so that parallel runs do not clash.
 #
 #   up              create the LAN; prints "export RIG_LAN_ID=<id>" (eval it). The id is $RIG_LAN_ID if
 #                   set, else a fresh one. If anything fails half way, what was made is removed.
 #   down            delete the namespaces of $RIG_LAN_ID (idempotent: absent ones are skipped)
-#   exec NAME CMD   run CMD in host NAME (rig-phys, rig-sta-a, rig-sta-b, rig-hub) of $RIG_LAN_ID
+#   exec NAME CMD   run CMD in host NAME (rig-phys, rig-sta-a, rig-sta-b, rig-inst, rig-hub) of $RIG_LAN_ID
 #   run CMD         up, run CMD with RIG_LAN_ID exported, then down (also on error or signal)
 #   list            the rig namespaces that exist (to find leftovers of a killed run)
 #
@@ -23,7 +24,7 @@
 #   tools/netns/lan.sh run bash -c 'tools/netns/lan.sh exec rig-sta-a ip addr'
 set -euo pipefail
 
-readonly HOSTS=(rig-phys rig-sta-a rig-sta-b)
+readonly HOSTS=(rig-phys rig-sta-a rig-sta-b rig-inst)
 readonly HUB=rig-hub
 readonly SUBNET_PREFIX=10.213.0
 self="$(readlink -f "$0")"
@@ -87,7 +88,7 @@ case "${1:-}" in
     need_id
     name="$2"
     shift 2
-    case "$name" in rig-phys | rig-sta-a | rig-sta-b | rig-hub) ;; *) die "unknown host '$name'" ;; esac
+    case "$name" in rig-phys | rig-sta-a | rig-sta-b | rig-inst | rig-hub) ;; *) die "unknown host '$name'" ;; esac
     exec ip netns exec "$(ns "$name")" "$@"
     ;;
   run)
@@ -99,6 +100,6 @@ case "${1:-}" in
     trap 'exit 130' INT TERM
     "$@"
     ;;
-  list) ip netns list | awk '{print $1}' | grep -E -- '-rig-(phys|sta-a|sta-b|hub)$' || true ;;
+  list) ip netns list | awk '{print $1}' | grep -E -- '-rig-(phys|sta-a|sta-b|inst|hub)$' || true ;;
   *) die "usage: lan.sh up | down | exec NAME CMD... | run CMD... | list" ;;
 esac

@@ -1,0 +1,213 @@
+#include "assessment/assessment.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "physics/contact.h"
+
+namespace rig::assessment {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+// The load hangs (lifted): the main crane tied and the hooks carrying 90 % of its weight (as the
+// headless summary's lowest clearance while lifted).
+bool Lifted(const physics::Simulation& sim) {
+  double total = 0.0;
+  for (int i = 0; i < sim.crane_count(); ++i) total += sim.readings(i).hook_load_n;
+  return sim.readings(0).tied_slings > 0 && total > 0.9 * sim.load_weight_n();
+}
+
+}  // namespace
+
+void Assessor::AfterStep(const physics::Simulation& sim) {
+  if (names_.empty()) {
+    names_ = sim.crane_names();
+    cranes_.resize(names_.size());
+  }
+  const double dt = sim.dt_s();
+  bool all_tied = sim.crane_count() > 1;
+  for (int i = 0; i < sim.crane_count(); ++i) {
+    const physics::CraneReadings& r = sim.readings(i);
+    PerCrane& c = cranes_[static_cast<size_t>(i)];
+    const bool tied = r.tied_slings > 0;
+    all_tied = all_tied && tied;
+    if (tied && r.lmi.rated) {
+      c.peak_pct = std::max(c.peak_pct, r.lmi.filtered_capacity_pct);
+      if (r.lmi.rated_capacity_n > 0.0) {
+        c.max_side_pct = std::max(c.max_side_pct, 100.0 * r.hook_load_n * std::sin(r.cable_angle_rad) / r.lmi.rated_capacity_n);
+      }
+      if (r.lmi.filtered_capacity_pct >= 90.0) c.above_90_s += dt;
+    }
+    if (tied) c.max_angle_rad = std::max(c.max_angle_rad, r.cable_angle_rad);
+    const bool blocking = r.lmi.state == crane::LmiState::kBlocking;
+    if (blocking && !c.was_blocking) ++c.blocks;
+    if (blocking) c.blocked_s += dt;
+    c.was_blocking = blocking;
+    if (tied && !r.lmi.tandem_ok) c.tandem_s += dt;
+  }
+  const double supported = sim.load_supported_fraction();
+  if (all_tied && supported > 0.1 && supported < 0.9 && sim.load_tilt_rad() < 0.5) {
+    const double d = sim.control(0).joints.velocity[crane::kHoist] - sim.control(1).joints.velocity[crane::kHoist];
+    mismatch_sq_s_ += d * d * dt;
+    liftoff_s_ += dt;
+  }
+  if (Lifted(sim)) {
+    lifted_ = true;
+    max_speed_ = std::max(max_speed_, sim.load_speed_m_s());
+    min_clearance_ = std::min(min_clearance_, sim.load_clearance_m());
+  }
+  const auto& events = sim.events();
+  for (; events_seen_ < events.size(); ++events_seen_) {
+    const physics::CollisionEvent& e = events[events_seen_];
+    if (!e.clash) continue;
+    ++clashes_;
+    if (e.time_s - last_clash_s_ >= 2.0) ++incidents_;
+    last_clash_s_ = e.time_s;
+    for (int i = 0; i < static_cast<int>(cranes_.size()); ++i) {
+      if (e.a.crane_index == i || e.b.crane_index == i) ++cranes_[static_cast<size_t>(i)].clashes;
+    }
+    if (e.depth_m > deepest_m_ || clashes_ == 1) {
+      deepest_m_ = e.depth_m;
+      deepest_time_s_ = e.time_s;
+      deepest_a_ = physics::DescribeGeom(e.a, names_);
+      deepest_b_ = physics::DescribeGeom(e.b, names_);
+    }
+  }
+}
+
+Figures Assessor::Now(const physics::Simulation& sim) const {
+  Figures f;
+  const std::vector<std::string> names = names_.empty() ? sim.crane_names() : names_;
+  for (size_t i = 0; i < names.size(); ++i) {
+    const PerCrane c = i < cranes_.size() ? cranes_[i] : PerCrane{};
+    CraneFigures cf;
+    cf.name = names[i];
+    cf.peak_capacity_pct = c.peak_pct;
+    cf.at_or_above_90_pct_s = c.above_90_s;
+    cf.lmi_blocks = c.blocks;
+    cf.lmi_blocked_s = c.blocked_s;
+    cf.tandem_exceeded_s = c.tandem_s;
+    cf.max_cable_angle_deg = c.max_angle_rad * kRadToDeg;
+    cf.max_side_load_pct = c.max_side_pct;
+    cf.clashes = c.clashes;
+    f.cranes.push_back(cf);
+  }
+  f.clashes = clashes_;
+  f.clash_incidents = incidents_;
+  f.deepest_clash_m = deepest_m_;
+  if (clashes_ > 0) {
+    char when[32];
+    std::snprintf(when, sizeof when, " at %.1f s", deepest_time_s_);
+    f.deepest_clash = deepest_a_ + " vs " + deepest_b_ + when;
+  }
+  f.liftoff_s = liftoff_s_;
+  f.liftoff_mismatch_rms_m_s = liftoff_s_ > 0.0 ? std::sqrt(mismatch_sq_s_ / liftoff_s_) : 0.0;
+  f.max_load_speed_lifted_m_s = max_speed_;
+  f.min_clearance_lifted_m = lifted_ ? min_clearance_ : -1.0;
+  f.time_s = sim.time_s();
+  f.set_down = sim.load_supported_fraction() > 0.9 && sim.load_tilt_rad() > 80.0 / kRadToDeg;
+  f.set_down_error_m = sim.set_down_error_m();
+  f.off_vertical_deg = 90.0 - sim.load_tilt_rad() * kRadToDeg;
+  return f;
+}
+
+namespace {
+
+void Add(Score* s, const std::string& figure, const std::string& who, double value, const std::string& unit,
+         double penalty) {
+  s->items.push_back({figure, who, value, unit, std::max(0.0, penalty)});
+  s->total -= std::max(0.0, penalty);
+}
+
+}  // namespace
+
+Score Grade(const Figures& f, const Weights& w) {
+  Score s;
+  for (const CraneFigures& c : f.cranes) {
+    Add(&s, "peak_capacity_pct", c.name, c.peak_capacity_pct, "%", w.per_pct_above_90 * (c.peak_capacity_pct - 90.0));
+    Add(&s, "at_or_above_90_pct_s", c.name, c.at_or_above_90_pct_s, "s", w.per_s_at_or_above_90 * c.at_or_above_90_pct_s);
+    Add(&s, "lmi_blocks", c.name, c.lmi_blocks, "count", w.per_lmi_block * c.lmi_blocks);
+    Add(&s, "tandem_exceeded_s", c.name, c.tandem_exceeded_s, "s", w.per_s_tandem_exceeded * c.tandem_exceeded_s);
+    Add(&s, "max_side_load_pct", c.name, c.max_side_load_pct, "% of rated",
+        w.per_pct_side_load * (c.max_side_load_pct - w.side_load_allowance_pct));
+  }
+  Add(&s, "clash_incidents", "pair", f.clash_incidents, "count", w.per_clash * f.clash_incidents);
+  Add(&s, "deepest_clash_m", "pair", f.deepest_clash_m, "m", w.per_clash_depth_cm * 100.0 * f.deepest_clash_m);
+  Add(&s, "liftoff_mismatch_rms_m_s", "pair", f.liftoff_mismatch_rms_m_s, "m/s",
+      w.per_cm_s_liftoff_mismatch * 100.0 * (f.liftoff_mismatch_rms_m_s - w.liftoff_mismatch_allowance_m_s));
+  Add(&s, "time_s", "pair", f.time_s, "s", w.per_min_over_target * (f.time_s - w.target_time_s) / 60.0);
+  if (f.set_down) {
+    Add(&s, "set_down_error_m", "pair", f.set_down_error_m, "m",
+        w.per_cm_set_down_error * 100.0 * (f.set_down_error_m - w.set_down_allowance_m));
+    Add(&s, "off_vertical_deg", "pair", f.off_vertical_deg, "deg",
+        w.per_deg_off_vertical * (std::abs(f.off_vertical_deg) - w.verticality_allowance_deg));
+  } else {
+    Add(&s, "not_set_down", "pair", 1.0, "count", w.not_set_down);
+  }
+  s.total = std::max(0.0, s.total);
+  return s;
+}
+
+nlohmann::json ToJson(const Figures& f, const Score& s) {
+  nlohmann::json j;
+  nlohmann::json cranes = nlohmann::json::array();
+  for (const CraneFigures& c : f.cranes) {
+    cranes.push_back({{"name", c.name},
+                      {"peak_capacity_pct", c.peak_capacity_pct},
+                      {"at_or_above_90_pct_s", c.at_or_above_90_pct_s},
+                      {"lmi_blocks", c.lmi_blocks},
+                      {"lmi_blocked_s", c.lmi_blocked_s},
+                      {"tandem_exceeded_s", c.tandem_exceeded_s},
+                      {"max_cable_angle_deg", c.max_cable_angle_deg},
+                      {"max_side_load_pct", c.max_side_load_pct},
+                      {"clashes", c.clashes}});
+  }
+  j["cranes"] = cranes;
+  j["pair"] = {{"clashes", f.clashes},
+               {"clash_incidents", f.clash_incidents},
+               {"deepest_clash_m", f.deepest_clash_m},
+               {"deepest_clash", f.deepest_clash.empty() ? nlohmann::json(nullptr) : nlohmann::json(f.deepest_clash)},
+               {"liftoff_mismatch_rms_m_s", f.liftoff_mismatch_rms_m_s},
+               {"liftoff_window_s", f.liftoff_s},
+               {"max_load_speed_lifted_m_s", f.max_load_speed_lifted_m_s},
+               {"min_clearance_lifted_m",
+                f.min_clearance_lifted_m < 0 ? nlohmann::json(nullptr) : nlohmann::json(f.min_clearance_lifted_m)},
+               {"time_s", f.time_s},
+               {"set_down", f.set_down},
+               {"set_down_error_m", f.set_down_error_m},
+               {"off_vertical_deg", f.off_vertical_deg}};
+  nlohmann::json items = nlohmann::json::array();
+  for (const Item& i : s.items) {
+    items.push_back({{"figure", i.figure}, {"who", i.who}, {"value", i.value}, {"unit", i.unit}, {"penalty", i.penalty}});
+  }
+  j["score"] = s.total;
+  j["breakdown"] = items;
+  return j;
+}
+
+std::string OneLine(const Figures& f, const Score& s) {
+  std::string text;
+  char part[96];
+  std::snprintf(part, sizeof part, "score %.0f/100:", s.total);
+  text = part;
+  for (size_t i = 0; i < f.cranes.size(); ++i) {
+    std::snprintf(part, sizeof part, "%s %s %.0f %%%s", i == 0 ? "" : ",", f.cranes[i].name.c_str(),
+                  f.cranes[i].peak_capacity_pct, i == 0 ? " of chart at peak" : "");
+    text += part;
+  }
+  std::snprintf(part, sizeof part, "; %d clash incidents; lift-off mismatch %.1f cm/s; ", f.clash_incidents,
+                100.0 * f.liftoff_mismatch_rms_m_s);
+  text += part;
+  if (f.set_down) {
+    std::snprintf(part, sizeof part, "set down %.2f m off, %.1f deg off vertical", f.set_down_error_m,
+                  std::abs(f.off_vertical_deg));
+  } else {
+    std::snprintf(part, sizeof part, "not set down (%.0f s)", f.time_s);
+  }
+  text += part;
+  return text.substr(0, 200);
+}
+
+}  // namespace rig::assessment

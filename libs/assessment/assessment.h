@@ -1,0 +1,105 @@
+// The assessment of a tandem (tailing) lift, as a crane examiner would read it.
+//
+// Figures, per trainee (crane): the peak of the LMI's filtered reading in % of the chart while
+// loaded, the time at or above 90 % of the chart, how often the LMI blocked and for how long,
+// the time the tandem rule (1.2 x hook load within the chart) was broken, the largest hoist-line
+// angle from vertical while tied, the largest side load on the boom it makes (the line's pull
+// across the vertical, T sin(angle), in % of the rated capacity at that radius: a slack line
+// leaning costs little, a loaded one a lot), and the clashes one of its parts was in.
+// For the pair: every clash event (count, the deepest, what hit what) and the clash incidents
+// (clash events grouped while they follow each other within 2 s: a vessel rubbing along a row of
+// columns is one incident of many contact events), the hoist speed mismatch at lift-off (RMS
+// of the two hoist rope rates' difference while both are tied and the load is between 10 % and
+// 90 % on its supports: lifting off one end first tips the vessel on its saddles), the load's top speed and lowest clearance while lifted, the lift's time, and at the
+// end the set-down error (bottom centre to the foundation, horizontal) and the verticality.
+//
+// Score: 100 minus the penalties of Weights (weights.h), each with its figure, value, unit and
+// the points it cost; never below 0.
+// Watching costs a few comparisons per step and allocates nothing after the first step. The
+// Assessor is plain data: copy it to keep it with a snapshot.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "assessment/weights.h"
+#include "physics/simulation.h"
+
+namespace rig::assessment {
+
+struct CraneFigures {
+  std::string name;
+  double peak_capacity_pct = 0.0;      // LMI filtered reading, % of chart, while its slings are tied
+  double at_or_above_90_pct_s = 0.0;   // time at or above 90 % of chart
+  int lmi_blocks = 0;                  // times the LMI went into blocking
+  double lmi_blocked_s = 0.0;
+  double tandem_exceeded_s = 0.0;
+  double max_cable_angle_deg = 0.0;    // hoist line from vertical while tied
+  double max_side_load_pct = 0.0;      // T sin(cable angle) / rated capacity, while tied and rated
+  int clashes = 0;                     // clash events one of its parts was in
+};
+
+struct Figures {
+  std::vector<CraneFigures> cranes;
+  int clashes = 0;                     // clash events
+  int clash_incidents = 0;             // runs of clash events less than 2 s apart
+  double deepest_clash_m = 0.0;
+  std::string deepest_clash;           // "main/hook vs steel/1234 at 123.4 s"
+  double liftoff_mismatch_rms_m_s = 0.0;
+  double liftoff_s = 0.0;              // time counted in the lift-off window
+  double max_load_speed_lifted_m_s = 0.0;
+  double min_clearance_lifted_m = -1.0;  // -1: never lifted
+  double time_s = 0.0;
+  bool set_down = false;               // the load stands (tilt > 80 deg) on supports (> 90 %)
+  double set_down_error_m = 0.0;       // horizontal, bottom centre to the foundation's centre
+  double off_vertical_deg = 0.0;       // 90 deg - the load's tilt from horizontal
+};
+
+struct Item {
+  std::string figure;  // "peak_capacity_pct", ...
+  std::string who;     // crane name, or "pair"
+  double value = 0.0;
+  std::string unit;    // "%", "s", "deg", "m", "m/s", "count"
+  double penalty = 0.0;
+};
+
+struct Score {
+  double total = 100.0;
+  std::vector<Item> items;  // every figure with a weight, penalty 0 included
+};
+
+class Assessor {
+ public:
+  // After every step of `sim` (the first call sizes it for the simulation's cranes).
+  void AfterStep(const physics::Simulation& sim);
+  // The figures now (the set-down ones from the simulation's present state).
+  Figures Now(const physics::Simulation& sim) const;
+
+ private:
+  struct PerCrane {
+    double peak_pct = 0.0, above_90_s = 0.0, blocked_s = 0.0, tandem_s = 0.0, max_angle_rad = 0.0, max_side_pct = 0.0;
+    int blocks = 0, clashes = 0;
+    bool was_blocking = false;
+  };
+  std::vector<PerCrane> cranes_;
+  std::vector<std::string> names_;
+  size_t events_seen_ = 0;
+  int clashes_ = 0, incidents_ = 0;
+  double last_clash_s_ = -1e9;
+  double deepest_m_ = 0.0, deepest_time_s_ = 0.0;
+  std::string deepest_a_, deepest_b_;
+  double mismatch_sq_s_ = 0.0, liftoff_s_ = 0.0, max_speed_ = 0.0, min_clearance_ = 1e9;
+  bool lifted_ = false;
+};
+
+Score Grade(const Figures& figures, const Weights& weights);
+
+nlohmann::json ToJson(const Figures& figures, const Score& score);
+
+// "score 92/100: main peak 87 % of chart, tail 64 %; 0 clashes; lift-off mismatch 0.3 cm/s; set
+// down 0.11 m off, 0.8 deg off vertical" (at most 200 characters, for an lcmt_alarm).
+std::string OneLine(const Figures& figures, const Score& score);
+
+}  // namespace rig::assessment

@@ -1,0 +1,184 @@
+// The assessment as an examiner reads it. Grading: each weight against figures stated here. The
+// weights file: the shipped one is the defaults, a bad one names file:line. Lifts (real ODE,
+// headless plans): the shipped tailing lift scores well and sets down; lifting off one end first
+// shows as the lift-off mismatch; a lift whose hook runs into the steel shows its clashes; an
+// overloaded vessel shows the LMI's peak and blocks; each scores below the good lift.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+#include "assessment/assessment.h"
+#include "assessment/weights.h"
+#include "config/rig_config.h"
+#include "config/yaml_reader.h"
+#include "physics-proc/headless.h"
+
+namespace rig::assessment {
+namespace {
+
+Figures Clean() {
+  Figures f;
+  f.cranes = {CraneFigures{}, CraneFigures{}};
+  f.cranes[0].name = "main";
+  f.cranes[1].name = "tail";
+  f.cranes[0].peak_capacity_pct = 80.0;
+  f.cranes[1].peak_capacity_pct = 60.0;
+  f.cranes[0].max_cable_angle_deg = 1.0;
+  f.cranes[0].max_side_load_pct = 1.5;
+  f.time_s = 500.0;
+  f.set_down = true;
+  f.set_down_error_m = 0.03;
+  f.off_vertical_deg = 0.5;
+  return f;
+}
+
+double Penalty(const Score& s, const std::string& figure, const std::string& who) {
+  for (const Item& i : s.items) {
+    if (i.figure == figure && i.who == who) return i.penalty;
+  }
+  ADD_FAILURE() << "no item " << figure << " for " << who;
+  return -1.0;
+}
+
+TEST(GradeTest, ACleanLiftWithinEveryAllowanceScores100) {
+  const Score s = Grade(Clean(), Weights{});
+  EXPECT_DOUBLE_EQ(s.total, 100.0);
+  for (const Item& i : s.items) EXPECT_EQ(i.penalty, 0.0) << i.figure << " " << i.who;
+}
+
+TEST(GradeTest, EachWeightTakesItsPointsAboveItsAllowance) {
+  Figures f = Clean();
+  f.cranes[1].peak_capacity_pct = 104.0;   // 14 points above 90 at 1 per %
+  f.cranes[1].at_or_above_90_pct_s = 20.0;  // 0.2 per s
+  f.cranes[1].lmi_blocks = 2;              // 5 each
+  f.cranes[0].max_side_load_pct = 3.5;     // 1.5 % above the 2 % allowance at 5 per %
+  f.clashes = 7;
+  f.clash_incidents = 3;                   // 10 each
+  f.deepest_clash_m = 0.04;                // 4 cm at 1 per cm
+  f.liftoff_mismatch_rms_m_s = 0.06;       // 5 cm/s above the 1 cm/s allowance at 2 per cm/s
+  f.time_s = 780.0;                        // 3 min over the 10 min target
+  f.set_down_error_m = 0.25;               // 20 cm above the 5 cm allowance at 0.5 per cm
+  f.off_vertical_deg = -3.0;               // 2 deg above the 1 deg allowance at 5 per deg
+  const Score s = Grade(f, Weights{});
+  EXPECT_NEAR(Penalty(s, "peak_capacity_pct", "tail"), 14.0, 1e-9);
+  EXPECT_NEAR(Penalty(s, "at_or_above_90_pct_s", "tail"), 4.0, 1e-9);
+  EXPECT_NEAR(Penalty(s, "lmi_blocks", "tail"), 10.0, 1e-9);
+  EXPECT_NEAR(Penalty(s, "max_side_load_pct", "main"), 7.5, 1e-9);
+  EXPECT_NEAR(Penalty(s, "clash_incidents", "pair"), 30.0, 1e-9);
+  EXPECT_NEAR(Penalty(s, "deepest_clash_m", "pair"), 4.0, 1e-9);
+  EXPECT_NEAR(Penalty(s, "liftoff_mismatch_rms_m_s", "pair"), 10.0, 1e-9);
+  EXPECT_NEAR(Penalty(s, "time_s", "pair"), 3.0, 1e-9);
+  EXPECT_NEAR(Penalty(s, "set_down_error_m", "pair"), 10.0, 1e-9);
+  EXPECT_NEAR(Penalty(s, "off_vertical_deg", "pair"), 10.0, 1e-9);
+  EXPECT_DOUBLE_EQ(s.total, 0.0);  // 102.5 points off: never below 0
+  f = Clean();
+  f.set_down = false;
+  EXPECT_DOUBLE_EQ(Grade(f, Weights{}).total, 60.0);  // the load not on its foundation: 40
+}
+
+TEST(WeightsTest, TheShippedFileIsTheDefaultsAndABadOneNamesFileLineAndRule) {
+  const Weights shipped = LoadWeights(std::string(RIG_SOURCE_DIR) + "/configs/assessment.yaml");
+  const Weights defaults;
+  EXPECT_EQ(shipped.per_clash, defaults.per_clash);
+  EXPECT_EQ(shipped.per_pct_above_90, defaults.per_pct_above_90);
+  EXPECT_EQ(shipped.liftoff_mismatch_allowance_m_s, defaults.liftoff_mismatch_allowance_m_s);
+  EXPECT_EQ(shipped.target_time_s, defaults.target_time_s);
+  EXPECT_EQ(shipped.not_set_down, defaults.not_set_down);
+  const std::string path = ::testing::TempDir() + "weights.yaml";
+  std::ofstream(path) << "assessment:\n  per_clash: 10\n  per_clash_depth_cm: -1\n";
+  try {
+    LoadWeights(path);
+    ADD_FAILURE() << "a negative weight was accepted";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ":3: key 'assessment.per_clash_depth_cm'"), std::string::npos) << e.what();
+  }
+  std::ofstream(path) << "assessment:\n  per_clash: 10\n  per_klash: 3\n";
+  EXPECT_THROW(LoadWeights(path), config::ConfigError);
+}
+
+// --- Scripted lifts, real ODE ----------------------------------------------------------------
+
+struct Lift {
+  nlohmann::json a;  // the summary's assessment
+  double Penalty(const std::string& figure, const std::string& who) const {
+    for (const auto& i : a["breakdown"]) {
+      if (i["figure"] == figure && i["who"] == who) return i["penalty"].get<double>();
+    }
+    ADD_FAILURE() << "no item " << figure << " for " << who;
+    return -1.0;
+  }
+  const nlohmann::json& Crane(const std::string& name) const {
+    for (const auto& c : a["cranes"]) {
+      if (c["name"] == name) return c;
+    }
+    throw std::runtime_error("no crane " + name);
+  }
+  double score() const { return a["score"].get<double>(); }
+};
+
+Lift RunLift(physics::Scenario scenario, const std::string& plan_file, double end_time_s = 0.0) {
+  physics::Simulation sim(scenario);
+  physics::Plan plan = config::LoadPlan(plan_file, scenario);
+  if (end_time_s > 0.0) plan.end_time_s = end_time_s;
+  const nlohmann::json summary = physics_proc::RunHeadless(&sim, plan, physics_proc::HeadlessOptions{});
+  std::printf("%s: score %.1f\n", plan_file.c_str(), summary["assessment"]["score"].get<double>());
+  return {summary["assessment"]};
+}
+
+const std::string kSrc = RIG_SOURCE_DIR;
+
+physics::Scenario Shipped() { return config::LoadScenario(kSrc + "/configs/tailing_lift.yaml"); }
+
+// ctest runs each test in a process of its own: the bad lifts are held to a fixed bar (below 60)
+// rather than to the good lift's score, which the first test holds at 90 or more.
+constexpr double kGoodScore = 90.0, kBadScore = 60.0;
+
+TEST(ExaminerTest, TheShippedTailingLiftScoresWellAndEachFigureIsInItsAllowance) {
+  const Lift g = RunLift(Shipped(), kSrc + "/configs/plans/tailing_lift.yaml");
+  EXPECT_GE(g.score(), kGoodScore);
+  EXPECT_TRUE(g.a["pair"]["set_down"].get<bool>());
+  EXPECT_EQ(g.a["pair"]["clash_incidents"], 0);
+  EXPECT_LT(g.a["pair"]["liftoff_mismatch_rms_m_s"].get<double>(), 0.01);  // both ends lifted together
+  EXPECT_LT(g.a["pair"]["set_down_error_m"].get<double>(), 0.2);
+  for (const char* crane : {"main", "tail"}) {
+    EXPECT_LT(g.Crane(crane)["peak_capacity_pct"].get<double>(), 90.0) << crane;
+    EXPECT_EQ(g.Crane(crane)["lmi_blocks"], 0) << crane;
+    EXPECT_EQ(g.Crane(crane)["tandem_exceeded_s"].get<double>(), 0.0) << crane;
+  }
+}
+
+TEST(ExaminerTest, LiftingOneEndFirstShowsAsTheLiftOffMismatch) {
+  const Lift bad = RunLift(Shipped(), kSrc + "/tests/assessment/data/one_end_first.yaml");
+  EXPECT_GT(bad.a["pair"]["liftoff_mismatch_rms_m_s"].get<double>(), 0.05);
+  EXPECT_GT(bad.Penalty("liftoff_mismatch_rms_m_s", "pair"), 5.0);
+  EXPECT_LT(bad.score(), kBadScore);
+}
+
+TEST(ExaminerTest, AVesselRubbingTheSteelShowsItsClashesAndWhatItHit) {
+  // The shipped plan beside a row of columns (configs/tailing_lift_beside_frame.yaml), up to the
+  // first contacts of the shell with the steel (from 110 s).
+  const Lift bad = RunLift(config::LoadScenario(kSrc + "/configs/tailing_lift_beside_frame.yaml"),
+                       kSrc + "/configs/plans/tailing_lift.yaml", 130.0);
+  EXPECT_GE(bad.a["pair"]["clash_incidents"].get<int>(), 1);
+  EXPECT_NE(bad.a["pair"]["deepest_clash"].get<std::string>().find("load vs steel/"), std::string::npos)
+      << bad.a["pair"]["deepest_clash"];
+  EXPECT_GE(bad.Penalty("clash_incidents", "pair"), 10.0);
+  EXPECT_LT(bad.score(), kBadScore);
+}
+
+TEST(ExaminerTest, AnOverloadedVesselShowsTheLmiPeakItsBlockAndTheTandemRule) {
+  physics::Scenario heavy = Shipped();
+  heavy.load.mass_kg = 230000.0;  // nearly twice the 120 t vessel
+  const Lift bad = RunLift(heavy, kSrc + "/configs/plans/tailing_lift.yaml", 150.0);
+  EXPECT_GT(bad.Crane("tail")["peak_capacity_pct"].get<double>(), 100.0);
+  EXPECT_GE(bad.Crane("tail")["lmi_blocks"].get<int>(), 1);
+  EXPECT_GT(bad.Crane("tail")["tandem_exceeded_s"].get<double>(), 10.0);
+  EXPECT_GT(bad.Penalty("peak_capacity_pct", "tail"), 10.0);
+  EXPECT_LT(bad.score(), kBadScore);
+}
+
+}  // namespace
+}  // namespace rig::assessment
