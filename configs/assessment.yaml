@@ -7,10 +7,11 @@ assessment:
   per_pct_above_90: 1.0                # peak LMI reading above 90 % of chart, per crane
   per_s_at_or_above_90: 0.2            # seconds at or above 90 % of chart, per crane
   per_lmi_block: 5.0                   # each time the LMI blocked
-  per_s_tandem_exceeded: 1.0           # seconds the tandem rule (1.2 x hook load within chart) was broken
+  per_s_tandem_exceeded: 1.0           # seconds the tandem rule (1.2 x hook load within chart) was broken, both cranes holding
+  per_s_off_chart: 1.0                 # seconds loaded (over 10 % of the load) with the radius outside the chart
   side_load_allowance_pct: 2.0         # the hoist line's pull across the vertical, % of rated capacity, free up to this
   per_pct_side_load: 5.0
-  liftoff_mismatch_allowance_m_s: 0.01 # hoist speed difference at lift-off (RMS), free up to this
+  liftoff_mismatch_allowance_m_s: 0.01 # hoist speed difference at lift-off (peak), free up to this
   per_cm_s_liftoff_mismatch: 2.0
   set_down_allowance_m: 0.05           # bottom centre to the foundation's centre, horizontal
   per_cm_set_down_error: 0.5
@@ -18,4 +19,4 @@ assessment:
   per_deg_off_vertical: 5.0
   target_time_s: 600.0
   per_min_over_target: 1.0
-  not_set_down: 40.0                   # the load not standing on its foundation at the end
+  not_set_down: 100.0                  # the load not standing set down at the end: the lift is failed

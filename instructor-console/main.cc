@@ -106,6 +106,7 @@ int main(int argc, char** argv) {
     rig::instructor::Link link(id, url);
     if (!lesson_path.empty()) return rig::instructor::RunLesson(lesson, &link, confirm_s);
     const rig::instructor::Outcome o = link.Send(action, confirm_s);
+    if (o.publish_failed) return Fail(action.words + ": cannot publish on LCM at " + link.url(), 1);
     if (!o.confirmed) {
       return Fail(action.words + " sent as " + id.key.id + " but physics-proc did not show it done within " + confirm +
                       " s (is physics-proc running with this roster?)",

@@ -200,7 +200,7 @@ nlohmann::json SessionSummary(const physics::Simulation& sim, const LiftTracker&
   }
   j["collision_events"] = events;
   const assessment::Figures figures = track.assessor.Now(sim);
-  j["assessment"] = assessment::ToJson(figures, assessment::Grade(figures, weights));
+  j["assessment"] = assessment::ToJson(figures, weights);
   return j;
 }
 

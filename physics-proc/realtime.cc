@@ -378,6 +378,7 @@ void Service::FollowBacktrack(const session::Input& in, const session::Outcome& 
     return;
   }
   ++identity_.epoch;
+  steps_at_last_rate_ = sim_->step_count();  // the real-time factor counts from the restored step
   std::fill(drive_pushed_.begin(), drive_pushed_.end(), false);
   std::fill(drive_due_step_.begin(), drive_due_step_.end(), sim_->step_count());
   std::fill(reading_frozen_.begin(), reading_frozen_.end(), false);
@@ -654,8 +655,9 @@ void Service::PublishWorld(int8_t run_state) {
 
 void Service::PublishAssessment(bool final) {
   const assessment::Figures f = track_.assessor.Now(*sim_);
+  // While the lift runs: the score so far (a lift not yet set down is not failed yet).
   const std::string line = "assessment at sim " + std::to_string(static_cast<int>(sim_->time_s())) + " s: " +
-                           assessment::OneLine(f, assessment::Grade(f, options_.weights));
+                           (final ? "score " : "score so far ") + assessment::OneLine(f, assessment::Grade(f, options_.weights, final));
   if (final) {
     Alarm(kAlarmSession, 0, -1, line.substr(0, 200));
   } else {
@@ -717,7 +719,7 @@ void Service::PublishPeriodic(int64_t now_us) {
   if (now_us >= next_heartbeat_us_) {
     next_heartbeat_us_ += static_cast<int64_t>(1e6 / options_.heartbeat_hz);
     const double window_s = std::max(1e-6, (now_us - rate_window_us_) * 1e-6);
-    rtf_ = (sim_->step_count() - steps_at_last_rate_) * dt_ / window_s;
+    rtf_ = std::max<int64_t>(0, sim_->step_count() - steps_at_last_rate_) * dt_ / window_s;
     steps_at_last_rate_ = sim_->step_count();
     rate_window_us_ = now_us;
     crane_msgs::lcmt_heartbeat hb;

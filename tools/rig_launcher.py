@@ -259,7 +259,7 @@ class Launcher:
                 c.proc.wait()
 
     def stop_all(self):
-        for group in ("station", "physics", "logger"):
+        for group in ("instructor", "station", "physics", "logger"):
             if group == "logger":
                 time.sleep(0.3)  # let the last messages reach the logger
             self.stop_group(group)
@@ -353,6 +353,11 @@ class Launcher:
                      "--width", str(w), "--height", str(h)]
         return argv
 
+    def instructor_argv(self):
+        """The instructor's station running a lesson script (instructor-console lesson FILE)."""
+        return [self.binary("instructor-console/instructor-console"), "--lcm-url", self.args.lcm_url] + \
+            self.identity("instructor") + ["lesson", os.path.abspath(self.args.lesson)]
+
     def logger_argv(self):
         lcm_logger = shutil.which("lcm-logger")
         if not lcm_logger:
@@ -375,6 +380,8 @@ class Launcher:
                     cmds.append((f"render_{station}", self.render_argv(station), "station"))
         if role in ("all", "physics"):
             cmds.append(("physics-proc", self.physics_argv(), "physics"))
+            if self.args.lesson:
+                cmds.append(("instructor", self.instructor_argv(), "instructor"))
         return cmds
 
     # ------------------------------------------------------------ watching
@@ -597,6 +604,21 @@ class Launcher:
             pct = lmi_peak_pct(c)
             if pct > 100.0:
                 reasons.append(f"{c.get('name')} overloaded: LMI reading peaked at {pct:.1f} % of chart")
+        a = s.get("assessment")
+        if a:
+            worst = sorted((i for i in a.get("breakdown", []) if i.get("penalty", 0) > 0),
+                           key=lambda i: -i["penalty"])[:3]
+            costs = ", ".join(f"{i['figure']} ({i['who']}) {i['value']:.3g} {i['unit']}: -{i['penalty']:.1f}"
+                              for i in worst)
+            self.log(f"  assessment: score {a.get('score', 0):.1f}/100" + (f"; cost most: {costs}" if costs else ""))
+            result["physics"]["assessment_score"] = a.get("score")
+        lesson = self.child("instructor")
+        if lesson is not None:
+            if lesson.proc.returncode == 0:
+                self.log(f"  lesson {self.args.lesson}: every step taken")
+            else:
+                reasons.append(f"the lesson {self.args.lesson} stopped (instructor-console exit {lesson.proc.returncode}): "
+                               f"{self.last_lines('instructor', 1)}")
         for r in reasons:
             self.log(f"  NOT OK: {r}")
         result["physics"]["not_ok"] = reasons
@@ -752,6 +774,8 @@ def parse_args(argv):
     p.add_argument("--end-after-set-down-s", type=float, default=1.0,
                    help="physics-proc ends the lift this long (sim) after the vessel stands set down")
     p.add_argument("--no-render", action="store_true", help="start no render-proc")
+    p.add_argument("--lesson", help="run this lesson script from the instructor's station "
+                   "(configs/lessons/*.yaml); with --role all or physics")
     p.add_argument("--roster", help="the session roster (a real LAN; default: a fresh session)")
     p.add_argument("--key-dir", help="with --roster: the folder of this host's member keys")
     p.add_argument("--max-set-down-error-m", type=float, default=0.2,

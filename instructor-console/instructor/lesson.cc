@@ -36,7 +36,9 @@ Lesson LoadLesson(const std::string& path) {
     s.Number("when_tilt_deg", &step.when_tilt_deg, 0.0, 90.0);
     s.Number("after_s", &step.after_s, 0.0, 1e7);
     const int triggers = (step.at_s >= 0) + (step.when_tilt_deg >= 0) + (step.after_s >= 0);
-    if (triggers > 1) s.Fail("at_s", "a step has one moment: at_s, when_tilt_deg or after_s");
+    if (triggers > 1) {
+      s.Fail(step.after_s >= 0 ? "after_s" : "when_tilt_deg", "a step has one moment: at_s, when_tilt_deg or after_s");
+    }
     std::string words, label;
     s.String("do", &words, true);
     s.String("label", &label);
@@ -78,11 +80,19 @@ int RunLesson(const Lesson& lesson, Link* link, double confirm_s) {
       return 1;
     }
     const double at = SimS(*link->world());
+    const int32_t epoch = link->world()->epoch;
     const Outcome o = link->Send(step.action, confirm_s);
+    if (o.confirmed && !o.refused && step.action.code == 6) {
+      // The backtrack's report comes before the first world state of the new epoch: the next
+      // step's moment is judged on the restored timeline, not the abandoned one.
+      const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(confirm_s);
+      while (link->world()->epoch == epoch && std::chrono::steady_clock::now() < until) link->Spin(20);
+    }
     if (!o.confirmed || o.refused) {
       std::fprintf(stderr, "instructor-console: lesson '%s' step %d/%d (%s:%d) at sim %.3f s: %s %s\n",
                    lesson.name.c_str(), i + 1, n, lesson.file.c_str(), step.line, at, step.action.words.c_str(),
-                   o.refused ? ("refused: " + o.report).c_str() : "not confirmed by physics-proc");
+                   o.refused ? ("refused: " + o.report).c_str()
+                             : o.publish_failed ? "cannot publish on LCM" : "not confirmed by physics-proc");
       return 1;
     }
     last_taken_s = link->world() ? SimS(*link->world()) : at;

@@ -72,7 +72,11 @@ Outcome Link::Send(const Action& action, double confirm_s) {
     return world_count_ > worlds_before && has_world_ && Done(action, world_);
   };
   while (!done() && std::chrono::steady_clock::now() < deadline) {
-    if (!publisher_->Publish(transport::kInstructorCommandChannel, m)) return out;
+    if (!publisher_->Publish(transport::kInstructorCommandChannel, m)) {
+      out.publish_failed = true;
+      tag_.clear();
+      return out;
+    }
     const auto next = std::chrono::steady_clock::now() + std::chrono::milliseconds(200);
     while (!done() && std::chrono::steady_clock::now() < next) subscriber_->HandleFor(20);
   }

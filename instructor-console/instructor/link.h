@@ -19,6 +19,7 @@ namespace rig::instructor {
 
 struct Outcome {
   bool confirmed = false;  // physics-proc showed it done (or refused) in time
+  bool publish_failed = false;  // the action could not be sent (LCM)
   bool refused = false;    // physics-proc's report says refused
   std::string report;      // physics-proc's report (faults, snapshots, backtracks)
 };

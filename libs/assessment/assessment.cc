@@ -28,11 +28,12 @@ void Assessor::AfterStep(const physics::Simulation& sim) {
   }
   const double dt = sim.dt_s();
   bool all_tied = sim.crane_count() > 1;
+  for (int i = 0; i < sim.crane_count(); ++i) all_tied = all_tied && sim.readings(i).tied_slings > 0;
   for (int i = 0; i < sim.crane_count(); ++i) {
     const physics::CraneReadings& r = sim.readings(i);
     PerCrane& c = cranes_[static_cast<size_t>(i)];
     const bool tied = r.tied_slings > 0;
-    all_tied = all_tied && tied;
+    if (tied && !r.lmi.rated && r.hook_load_n > 0.1 * sim.load_weight_n()) c.off_chart_s += dt;
     if (tied && r.lmi.rated) {
       c.peak_pct = std::max(c.peak_pct, r.lmi.filtered_capacity_pct);
       if (r.lmi.rated_capacity_n > 0.0) {
@@ -45,13 +46,17 @@ void Assessor::AfterStep(const physics::Simulation& sim) {
     if (blocking && !c.was_blocking) ++c.blocks;
     if (blocking) c.blocked_s += dt;
     c.was_blocking = blocking;
-    if (tied && !r.lmi.tandem_ok) c.tandem_s += dt;
+    if (all_tied && !r.lmi.tandem_ok) c.tandem_s += dt;
   }
   const double supported = sim.load_supported_fraction();
   if (all_tied && supported > 0.1 && supported < 0.9 && sim.load_tilt_rad() < 0.5) {
     const double d = sim.control(0).joints.velocity[crane::kHoist] - sim.control(1).joints.velocity[crane::kHoist];
     mismatch_sq_s_ += d * d * dt;
+    mismatch_peak_ = std::max(mismatch_peak_, std::abs(d));
     liftoff_s_ += dt;
+  }
+  if (set_down_at_s_ < 0.0 && sim.load_supported_fraction() > 0.9 && sim.load_tilt_rad() > 80.0 / kRadToDeg) {
+    set_down_at_s_ = sim.time_s();
   }
   if (Lifted(sim)) {
     lifted_ = true;
@@ -91,6 +96,7 @@ Figures Assessor::Now(const physics::Simulation& sim) const {
     cf.tandem_exceeded_s = c.tandem_s;
     cf.max_cable_angle_deg = c.max_angle_rad * kRadToDeg;
     cf.max_side_load_pct = c.max_side_pct;
+    cf.off_chart_loaded_s = c.off_chart_s;
     cf.clashes = c.clashes;
     f.cranes.push_back(cf);
   }
@@ -104,9 +110,10 @@ Figures Assessor::Now(const physics::Simulation& sim) const {
   }
   f.liftoff_s = liftoff_s_;
   f.liftoff_mismatch_rms_m_s = liftoff_s_ > 0.0 ? std::sqrt(mismatch_sq_s_ / liftoff_s_) : 0.0;
+  f.liftoff_mismatch_peak_m_s = mismatch_peak_;
   f.max_load_speed_lifted_m_s = max_speed_;
   f.min_clearance_lifted_m = lifted_ ? min_clearance_ : -1.0;
-  f.time_s = sim.time_s();
+  f.time_s = set_down_at_s_ >= 0.0 ? set_down_at_s_ : sim.time_s();
   f.set_down = sim.load_supported_fraction() > 0.9 && sim.load_tilt_rad() > 80.0 / kRadToDeg;
   f.set_down_error_m = sim.set_down_error_m();
   f.off_vertical_deg = 90.0 - sim.load_tilt_rad() * kRadToDeg;
@@ -123,34 +130,36 @@ void Add(Score* s, const std::string& figure, const std::string& who, double val
 
 }  // namespace
 
-Score Grade(const Figures& f, const Weights& w) {
+Score Grade(const Figures& f, const Weights& w, bool final) {
   Score s;
   for (const CraneFigures& c : f.cranes) {
     Add(&s, "peak_capacity_pct", c.name, c.peak_capacity_pct, "%", w.per_pct_above_90 * (c.peak_capacity_pct - 90.0));
     Add(&s, "at_or_above_90_pct_s", c.name, c.at_or_above_90_pct_s, "s", w.per_s_at_or_above_90 * c.at_or_above_90_pct_s);
     Add(&s, "lmi_blocks", c.name, c.lmi_blocks, "count", w.per_lmi_block * c.lmi_blocks);
     Add(&s, "tandem_exceeded_s", c.name, c.tandem_exceeded_s, "s", w.per_s_tandem_exceeded * c.tandem_exceeded_s);
+    Add(&s, "off_chart_loaded_s", c.name, c.off_chart_loaded_s, "s", w.per_s_off_chart * c.off_chart_loaded_s);
     Add(&s, "max_side_load_pct", c.name, c.max_side_load_pct, "% of rated",
         w.per_pct_side_load * (c.max_side_load_pct - w.side_load_allowance_pct));
   }
   Add(&s, "clash_incidents", "pair", f.clash_incidents, "count", w.per_clash * f.clash_incidents);
   Add(&s, "deepest_clash_m", "pair", f.deepest_clash_m, "m", w.per_clash_depth_cm * 100.0 * f.deepest_clash_m);
-  Add(&s, "liftoff_mismatch_rms_m_s", "pair", f.liftoff_mismatch_rms_m_s, "m/s",
-      w.per_cm_s_liftoff_mismatch * 100.0 * (f.liftoff_mismatch_rms_m_s - w.liftoff_mismatch_allowance_m_s));
+  Add(&s, "liftoff_mismatch_peak_m_s", "pair", f.liftoff_mismatch_peak_m_s, "m/s",
+      w.per_cm_s_liftoff_mismatch * 100.0 * (f.liftoff_mismatch_peak_m_s - w.liftoff_mismatch_allowance_m_s));
   Add(&s, "time_s", "pair", f.time_s, "s", w.per_min_over_target * (f.time_s - w.target_time_s) / 60.0);
   if (f.set_down) {
     Add(&s, "set_down_error_m", "pair", f.set_down_error_m, "m",
         w.per_cm_set_down_error * 100.0 * (f.set_down_error_m - w.set_down_allowance_m));
     Add(&s, "off_vertical_deg", "pair", f.off_vertical_deg, "deg",
         w.per_deg_off_vertical * (std::abs(f.off_vertical_deg) - w.verticality_allowance_deg));
-  } else {
+  } else if (final) {
     Add(&s, "not_set_down", "pair", 1.0, "count", w.not_set_down);
   }
   s.total = std::max(0.0, s.total);
   return s;
 }
 
-nlohmann::json ToJson(const Figures& f, const Score& s) {
+nlohmann::json ToJson(const Figures& f, const Weights& w) {
+  const Score s = Grade(f, w, true);
   nlohmann::json j;
   nlohmann::json cranes = nlohmann::json::array();
   for (const CraneFigures& c : f.cranes) {
@@ -162,6 +171,7 @@ nlohmann::json ToJson(const Figures& f, const Score& s) {
                       {"tandem_exceeded_s", c.tandem_exceeded_s},
                       {"max_cable_angle_deg", c.max_cable_angle_deg},
                       {"max_side_load_pct", c.max_side_load_pct},
+                      {"off_chart_loaded_s", c.off_chart_loaded_s},
                       {"clashes", c.clashes}});
   }
   j["cranes"] = cranes;
@@ -170,6 +180,7 @@ nlohmann::json ToJson(const Figures& f, const Score& s) {
                {"deepest_clash_m", f.deepest_clash_m},
                {"deepest_clash", f.deepest_clash.empty() ? nlohmann::json(nullptr) : nlohmann::json(f.deepest_clash)},
                {"liftoff_mismatch_rms_m_s", f.liftoff_mismatch_rms_m_s},
+               {"liftoff_mismatch_peak_m_s", f.liftoff_mismatch_peak_m_s},
                {"liftoff_window_s", f.liftoff_s},
                {"max_load_speed_lifted_m_s", f.max_load_speed_lifted_m_s},
                {"min_clearance_lifted_m",
@@ -183,6 +194,7 @@ nlohmann::json ToJson(const Figures& f, const Score& s) {
     items.push_back({{"figure", i.figure}, {"who", i.who}, {"value", i.value}, {"unit", i.unit}, {"penalty", i.penalty}});
   }
   j["score"] = s.total;
+  j["score_before_set_down"] = Grade(f, w, false).total;
   j["breakdown"] = items;
   return j;
 }
@@ -190,7 +202,7 @@ nlohmann::json ToJson(const Figures& f, const Score& s) {
 std::string OneLine(const Figures& f, const Score& s) {
   std::string text;
   char part[96];
-  std::snprintf(part, sizeof part, "score %.0f/100:", s.total);
+  std::snprintf(part, sizeof part, "%.0f/100:", s.total);
   text = part;
   for (size_t i = 0; i < f.cranes.size(); ++i) {
     std::snprintf(part, sizeof part, "%s %s %.0f %%%s", i == 0 ? "" : ",", f.cranes[i].name.c_str(),
@@ -198,7 +210,7 @@ std::string OneLine(const Figures& f, const Score& s) {
     text += part;
   }
   std::snprintf(part, sizeof part, "; %d clash incidents; lift-off mismatch %.1f cm/s; ", f.clash_incidents,
-                100.0 * f.liftoff_mismatch_rms_m_s);
+                100.0 * f.liftoff_mismatch_peak_m_s);
   text += part;
   if (f.set_down) {
     std::snprintf(part, sizeof part, "set down %.2f m off, %.1f deg off vertical", f.set_down_error_m,
@@ -207,7 +219,7 @@ std::string OneLine(const Figures& f, const Score& s) {
     std::snprintf(part, sizeof part, "not set down (%.0f s)", f.time_s);
   }
   text += part;
-  return text.substr(0, 200);
+  return text.substr(0, 160);
 }
 
 }  // namespace rig::assessment

@@ -8,13 +8,19 @@
 // leaning costs little, a loaded one a lot), and the clashes one of its parts was in.
 // For the pair: every clash event (count, the deepest, what hit what) and the clash incidents
 // (clash events grouped while they follow each other within 2 s: a vessel rubbing along a row of
-// columns is one incident of many contact events), the hoist speed mismatch at lift-off (RMS
-// of the two hoist rope rates' difference while both are tied and the load is between 10 % and
-// 90 % on its supports: lifting off one end first tips the vessel on its saddles), the load's top speed and lowest clearance while lifted, the lift's time, and at the
-// end the set-down error (bottom centre to the foundation, horizontal) and the verticality.
+// columns is one incident of many contact events), the hoist speed mismatch at lift-off (the two
+// hoist rope rates' difference while both are tied and the load is between 10 % and 90 % on its
+// supports: lifting off one end first tips the vessel on its saddles; the peak is graded, the RMS
+// reported, so that waiting in the window does not dilute it), the load's top speed and lowest
+// clearance while lifted, the lift's time (to the first set-down, else the session's), and at
+// the end the set-down error (bottom centre to the foundation, horizontal) and the verticality.
+// A loaded crane outside its chart's radius range counts its time off the chart (its % of chart
+// means nothing there); the tandem rule counts only while both cranes hold the load.
 //
 // Score: 100 minus the penalties of Weights (weights.h), each with its figure, value, unit and
-// the points it cost; never below 0.
+// the points it cost; never below 0. The final score charges a lift that did not end set down
+// (not_set_down, 100 by default: an examiner fails it); the score so far, shown while the lift
+// runs, does not.
 // Watching costs a few comparisons per step and allocates nothing after the first step. The
 // Assessor is plain data: copy it to keep it with a snapshot.
 #pragma once
@@ -38,6 +44,7 @@ struct CraneFigures {
   double tandem_exceeded_s = 0.0;
   double max_cable_angle_deg = 0.0;    // hoist line from vertical while tied
   double max_side_load_pct = 0.0;      // T sin(cable angle) / rated capacity, while tied and rated
+  double off_chart_loaded_s = 0.0;     // tied, carrying over 10 % of the load, radius outside the chart
   int clashes = 0;                     // clash events one of its parts was in
 };
 
@@ -48,10 +55,11 @@ struct Figures {
   double deepest_clash_m = 0.0;
   std::string deepest_clash;           // "main/hook vs steel/1234 at 123.4 s"
   double liftoff_mismatch_rms_m_s = 0.0;
+  double liftoff_mismatch_peak_m_s = 0.0;
   double liftoff_s = 0.0;              // time counted in the lift-off window
   double max_load_speed_lifted_m_s = 0.0;
   double min_clearance_lifted_m = -1.0;  // -1: never lifted
-  double time_s = 0.0;
+  double time_s = 0.0;                 // to the first set-down, else the session's time
   bool set_down = false;               // the load stands (tilt > 80 deg) on supports (> 90 %)
   double set_down_error_m = 0.0;       // horizontal, bottom centre to the foundation's centre
   double off_vertical_deg = 0.0;       // 90 deg - the load's tilt from horizontal
@@ -79,7 +87,8 @@ class Assessor {
 
  private:
   struct PerCrane {
-    double peak_pct = 0.0, above_90_s = 0.0, blocked_s = 0.0, tandem_s = 0.0, max_angle_rad = 0.0, max_side_pct = 0.0;
+    double peak_pct = 0.0, above_90_s = 0.0, blocked_s = 0.0, tandem_s = 0.0, max_angle_rad = 0.0, max_side_pct = 0.0,
+           off_chart_s = 0.0;
     int blocks = 0, clashes = 0;
     bool was_blocking = false;
   };
@@ -90,16 +99,19 @@ class Assessor {
   double last_clash_s_ = -1e9;
   double deepest_m_ = 0.0, deepest_time_s_ = 0.0;
   std::string deepest_a_, deepest_b_;
-  double mismatch_sq_s_ = 0.0, liftoff_s_ = 0.0, max_speed_ = 0.0, min_clearance_ = 1e9;
+  double mismatch_sq_s_ = 0.0, mismatch_peak_ = 0.0, liftoff_s_ = 0.0, max_speed_ = 0.0, min_clearance_ = 1e9;
+  double set_down_at_s_ = -1.0;
   bool lifted_ = false;
 };
 
-Score Grade(const Figures& figures, const Weights& weights);
+// `final`: the lift is over (its not_set_down charge applies); false for the score so far.
+Score Grade(const Figures& figures, const Weights& weights, bool final = true);
 
-nlohmann::json ToJson(const Figures& figures, const Score& score);
+// The figures, the final score with its breakdown, and the score before set-down.
+nlohmann::json ToJson(const Figures& figures, const Weights& weights);
 
-// "score 92/100: main peak 87 % of chart, tail 64 %; 0 clashes; lift-off mismatch 0.3 cm/s; set
-// down 0.11 m off, 0.8 deg off vertical" (at most 200 characters, for an lcmt_alarm).
+// "92/100: main 87 % of chart at peak, tail 64 %; 0 clash incidents; lift-off mismatch 0.3 cm/s; set
+// down 0.11 m off, 0.8 deg off vertical" (at most 160 characters: it goes in an lcmt_alarm).
 std::string OneLine(const Figures& figures, const Score& score);
 
 }  // namespace rig::assessment

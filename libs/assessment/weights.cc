@@ -16,6 +16,7 @@ Weights LoadWeights(const std::string& path) {
   r.Number("per_s_at_or_above_90", &w.per_s_at_or_above_90, 0.0, kMax);
   r.Number("per_lmi_block", &w.per_lmi_block, 0.0, kMax);
   r.Number("per_s_tandem_exceeded", &w.per_s_tandem_exceeded, 0.0, kMax);
+  r.Number("per_s_off_chart", &w.per_s_off_chart, 0.0, kMax);
   r.Number("side_load_allowance_pct", &w.side_load_allowance_pct, 0.0, 100.0);
   r.Number("per_pct_side_load", &w.per_pct_side_load, 0.0, kMax);
   r.Number("liftoff_mismatch_allowance_m_s", &w.liftoff_mismatch_allowance_m_s, 0.0, 10.0);

@@ -13,7 +13,8 @@ struct Weights {
   double per_pct_above_90 = 1.0;              // peak % of chart above 90, per crane
   double per_s_at_or_above_90 = 0.2;          // time at or above 90 % of chart, per crane
   double per_lmi_block = 5.0;                 // each time the LMI blocked
-  double per_s_tandem_exceeded = 1.0;
+  double per_s_tandem_exceeded = 1.0;         // while both cranes hold the load
+  double per_s_off_chart = 1.0;               // loaded with the radius outside the chart
   double side_load_allowance_pct = 2.0;       // side load on the boom, % of rated: free up to this
   double per_pct_side_load = 5.0;             // above the allowance
   double liftoff_mismatch_allowance_m_s = 0.01;
@@ -24,7 +25,7 @@ struct Weights {
   double per_deg_off_vertical = 5.0;          // above the allowance
   double target_time_s = 600.0;
   double per_min_over_target = 1.0;
-  double not_set_down = 40.0;                 // the load not standing on its foundation at the end
+  double not_set_down = 100.0;                // the load not standing set down at the end: failed
 };
 
 // The weights of `path`; config::ConfigError with file:line, key and range on a bad file.

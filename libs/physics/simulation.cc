@@ -225,6 +225,9 @@ void Simulation::ApplySlewDrift(int crane, double slew_before_rad, double dt_s) 
   for (const Fault& f : state_.faults) {
     if (f.kind == FaultKind::kSlewBrake && f.crane == crane && f.ActiveAt(state_.time_s)) residual = f.values[0];
   }
+  // The brake only comes in once the drive has stopped the slew: a stick let go decelerates at the
+  // axis's limit as always, and the drift starts from rest.
+  if (!c.slew_drifting && c.joints.velocity[crane::kSlew] != 0.0) return;
   if (residual == 0.0) {
     if (c.slew_drifting) {  // the brake holds again where the crane turned to
       c.slew_drifting = false;
@@ -252,7 +255,7 @@ void Simulation::ApplySlewDrift(int crane, double slew_before_rad, double dt_s) 
   const double rate = std::clamp(torque_n_m / residual, -limits.max_speed, limits.max_speed);
   double& slew = c.joints.position[crane::kSlew];
   slew = std::clamp(slew_before_rad + rate * dt_s, limits.min, limits.max);
-  c.joints.velocity[crane::kSlew] = rate;
+  c.joints.velocity[crane::kSlew] = (slew == limits.min || slew == limits.max) ? 0.0 : rate;
 }
 
 bool Simulation::SettlementRotation(int crane, double time_s, Eigen::Matrix3d* r) const {

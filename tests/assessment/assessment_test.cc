@@ -58,7 +58,8 @@ TEST(GradeTest, EachWeightTakesItsPointsAboveItsAllowance) {
   f.clashes = 7;
   f.clash_incidents = 3;                   // 10 each
   f.deepest_clash_m = 0.04;                // 4 cm at 1 per cm
-  f.liftoff_mismatch_rms_m_s = 0.06;       // 5 cm/s above the 1 cm/s allowance at 2 per cm/s
+  f.liftoff_mismatch_peak_m_s = 0.06;      // 5 cm/s above the 1 cm/s allowance at 2 per cm/s
+  f.cranes[0].off_chart_loaded_s = 2.0;     // 1 per s
   f.time_s = 780.0;                        // 3 min over the 10 min target
   f.set_down_error_m = 0.25;               // 20 cm above the 5 cm allowance at 0.5 per cm
   f.off_vertical_deg = -3.0;               // 2 deg above the 1 deg allowance at 5 per deg
@@ -69,14 +70,17 @@ TEST(GradeTest, EachWeightTakesItsPointsAboveItsAllowance) {
   EXPECT_NEAR(Penalty(s, "max_side_load_pct", "main"), 7.5, 1e-9);
   EXPECT_NEAR(Penalty(s, "clash_incidents", "pair"), 30.0, 1e-9);
   EXPECT_NEAR(Penalty(s, "deepest_clash_m", "pair"), 4.0, 1e-9);
-  EXPECT_NEAR(Penalty(s, "liftoff_mismatch_rms_m_s", "pair"), 10.0, 1e-9);
+  EXPECT_NEAR(Penalty(s, "liftoff_mismatch_peak_m_s", "pair"), 10.0, 1e-9);
+  EXPECT_NEAR(Penalty(s, "off_chart_loaded_s", "main"), 2.0, 1e-9);
   EXPECT_NEAR(Penalty(s, "time_s", "pair"), 3.0, 1e-9);
   EXPECT_NEAR(Penalty(s, "set_down_error_m", "pair"), 10.0, 1e-9);
   EXPECT_NEAR(Penalty(s, "off_vertical_deg", "pair"), 10.0, 1e-9);
-  EXPECT_DOUBLE_EQ(s.total, 0.0);  // 102.5 points off: never below 0
+  EXPECT_DOUBLE_EQ(s.total, 0.0);  // 104.5 points off: never below 0
+  // A lift that never set down is failed; the score so far (while it runs) does not charge it.
   f = Clean();
   f.set_down = false;
-  EXPECT_DOUBLE_EQ(Grade(f, Weights{}).total, 60.0);  // the load not on its foundation: 40
+  EXPECT_DOUBLE_EQ(Grade(f, Weights{}).total, 0.0);
+  EXPECT_DOUBLE_EQ(Grade(f, Weights{}, /*final=*/false).total, 100.0);
 }
 
 TEST(WeightsTest, TheShippedFileIsTheDefaultsAndABadOneNamesFileLineAndRule) {
@@ -117,6 +121,7 @@ struct Lift {
     throw std::runtime_error("no crane " + name);
   }
   double score() const { return a["score"].get<double>(); }
+  double so_far() const { return a["score_before_set_down"].get<double>(); }
 };
 
 Lift RunLift(physics::Scenario scenario, const std::string& plan_file, double end_time_s = 0.0) {
@@ -132,16 +137,18 @@ const std::string kSrc = RIG_SOURCE_DIR;
 
 physics::Scenario Shipped() { return config::LoadScenario(kSrc + "/configs/tailing_lift.yaml"); }
 
-// ctest runs each test in a process of its own: the bad lifts are held to a fixed bar (below 60)
-// rather than to the good lift's score, which the first test holds at 90 or more.
-constexpr double kGoodScore = 90.0, kBadScore = 60.0;
+// ctest runs each test in a process of its own: the bad lifts are held to a fixed bar rather than
+// to the good lift's score, which the first test holds at 90 or more. The bad lifts are cut short
+// (the final score of a lift not set down is 0 whatever else happened), so they are judged on
+// the score so far, which charges only what went wrong.
+constexpr double kGoodScore = 90.0, kBadScore = 90.0;
 
 TEST(ExaminerTest, TheShippedTailingLiftScoresWellAndEachFigureIsInItsAllowance) {
   const Lift g = RunLift(Shipped(), kSrc + "/configs/plans/tailing_lift.yaml");
   EXPECT_GE(g.score(), kGoodScore);
   EXPECT_TRUE(g.a["pair"]["set_down"].get<bool>());
   EXPECT_EQ(g.a["pair"]["clash_incidents"], 0);
-  EXPECT_LT(g.a["pair"]["liftoff_mismatch_rms_m_s"].get<double>(), 0.01);  // both ends lifted together
+  EXPECT_LT(g.a["pair"]["liftoff_mismatch_peak_m_s"].get<double>(), 0.01);  // both ends lifted together
   EXPECT_LT(g.a["pair"]["set_down_error_m"].get<double>(), 0.2);
   for (const char* crane : {"main", "tail"}) {
     EXPECT_LT(g.Crane(crane)["peak_capacity_pct"].get<double>(), 90.0) << crane;
@@ -150,11 +157,19 @@ TEST(ExaminerTest, TheShippedTailingLiftScoresWellAndEachFigureIsInItsAllowance)
   }
 }
 
+TEST(ExaminerTest, ATraineeWhoNeverLiftsFails) {
+  const Lift idle = RunLift(Shipped(), kSrc + "/tests/assessment/data/stand_still.yaml");
+  EXPECT_EQ(idle.score(), 0.0);
+  EXPECT_FALSE(idle.a["pair"]["set_down"].get<bool>());
+  EXPECT_EQ(idle.Penalty("not_set_down", "pair"), 100.0);
+}
+
 TEST(ExaminerTest, LiftingOneEndFirstShowsAsTheLiftOffMismatch) {
   const Lift bad = RunLift(Shipped(), kSrc + "/tests/assessment/data/one_end_first.yaml");
-  EXPECT_GT(bad.a["pair"]["liftoff_mismatch_rms_m_s"].get<double>(), 0.05);
-  EXPECT_GT(bad.Penalty("liftoff_mismatch_rms_m_s", "pair"), 5.0);
-  EXPECT_LT(bad.score(), kBadScore);
+  EXPECT_GT(bad.a["pair"]["liftoff_mismatch_peak_m_s"].get<double>(), 0.05);
+  EXPECT_GT(bad.Penalty("liftoff_mismatch_peak_m_s", "pair"), 5.0);
+  EXPECT_EQ(bad.score(), 0.0);  // not set down: failed
+  EXPECT_LT(bad.so_far(), kBadScore);
 }
 
 TEST(ExaminerTest, AVesselRubbingTheSteelShowsItsClashesAndWhatItHit) {
@@ -166,7 +181,7 @@ TEST(ExaminerTest, AVesselRubbingTheSteelShowsItsClashesAndWhatItHit) {
   EXPECT_NE(bad.a["pair"]["deepest_clash"].get<std::string>().find("load vs steel/"), std::string::npos)
       << bad.a["pair"]["deepest_clash"];
   EXPECT_GE(bad.Penalty("clash_incidents", "pair"), 10.0);
-  EXPECT_LT(bad.score(), kBadScore);
+  EXPECT_LT(bad.so_far(), kBadScore);
 }
 
 TEST(ExaminerTest, AnOverloadedVesselShowsTheLmiPeakItsBlockAndTheTandemRule) {
@@ -177,7 +192,7 @@ TEST(ExaminerTest, AnOverloadedVesselShowsTheLmiPeakItsBlockAndTheTandemRule) {
   EXPECT_GE(bad.Crane("tail")["lmi_blocks"].get<int>(), 1);
   EXPECT_GT(bad.Crane("tail")["tandem_exceeded_s"].get<double>(), 10.0);
   EXPECT_GT(bad.Penalty("peak_capacity_pct", "tail"), 10.0);
-  EXPECT_LT(bad.score(), kBadScore);
+  EXPECT_LT(bad.so_far(), kBadScore - 30.0);
 }
 
 }  // namespace

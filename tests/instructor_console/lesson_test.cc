@@ -121,7 +121,7 @@ TEST(LessonTest, ABadStepIsNamedByFileLineKeyAndRule) {
               ":4: key 'lesson.steps[0].do': fault slip needs --crane main|tail");
   ExpectError("lesson:\n  name: x\n  steps:\n    - {at_s: 1, when_tilt_deg: 3, do: pause}\n",
               "a step has one moment");
-  ExpectError("lesson:\n  name: x\n  steps:\n    - {at: 1, do: pause}\n", "at");
+  ExpectError("lesson:\n  name: x\n  steps:\n    - {at: 1, do: pause}\n", "key 'lesson.steps[0].at'");
   ExpectError("lesson:\n  name: x\n  steps:\n    - {when_tilt_deg: 95, do: pause}\n", "[0, 90]");
   ExpectError("lesson:\n  name: x\n  steps: []\n", "steps");
 }

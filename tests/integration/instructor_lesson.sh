@@ -43,6 +43,8 @@ rig_wait instructor "$RUN_TIMEOUT_S" || { rig_fail "the lesson did not end"; rig
 cat "$w/instructor.log"
 rig_check "the lesson ran to its end (instructor-console exit 0)" "${RIG_RC[instructor]} == 0"
 steps=$(grep -c "^instructor-console: lesson step [0-9]/5 at sim" "$w/instructor.log")
+rejected=$(grep -c "rig_transport: rejected" "$w/instructor.log")
+rig_check "the instructor's station rejected nothing physics-proc sent (a backtrack once made world states invalid)" "$rejected == 0"
 rig_check "five lesson steps taken and confirmed" "$steps == 5"
 sleep 2
 for name in console_a console_b; do rig_stop "$name"; done
@@ -57,8 +59,9 @@ rig_check "the two-station session re-runs identically from its journal (exit 0)
 live_hash=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["state_hash"])' "$w/physics_summary.json")
 grep -q "final state hash $live_hash" "$w/resimulate.log" || rig_fail "re-run hash differs from the live one ($live_hash)"
 
-python3 - "$RIG_SRC/tools" "$w/session.lcmlog" "$RIG_ROSTER" "$w/physics_summary.json" >"$w/lesson_check.txt" 2>&1 <<'PY'
-import json, sys
+python3 - "$RIG_SRC/tools" "$w/session.lcmlog" "$RIG_ROSTER" "$w/physics_summary.json" "$w/instructor.log" \
+  >"$w/lesson_check.txt" 2>&1 <<'PY'
+import json, re, sys
 sys.path.insert(0, sys.argv[1])
 import rig_lcmlog, rig_trust
 d = rig_lcmlog.Decoder(roster=rig_trust.Roster(sys.argv[3]))
@@ -91,6 +94,12 @@ check(bool(e1) and snap is not None and snap["step"] <= e1[0]["step"] <= snap["s
 check(all(r["text"].startswith("[seq ") for r in reports
           if ", automatic" not in r["text"] and not r["text"].startswith("assessment at sim")), "each report names its action")
 check(any(r["text"].startswith("assessment at sim") for r in reports), "the live assessment reaches the instructor")
+taken = {int(m.group(1)): float(m.group(2)) for m in
+         re.finditer(r"lesson step (\d)/5 at sim ([0-9.]+) s", open(sys.argv[5]).read())}
+print("lesson steps taken at sim:", taken)
+check(len(taken) == 5 and taken[4] > taken[3] and snap is not None and
+      snap["utime"] * 1e-6 + 2.0 <= taken[5] <= snap["utime"] * 1e-6 + 4.0,
+      "the step 2 s after the backtrack came 2 s after the restored time (the new timeline's clock)")
 sys.exit(1 if fails else 0)
 PY
 status=$?

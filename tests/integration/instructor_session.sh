@@ -44,6 +44,9 @@ rig_lcmlog wait-sim "$w/session.lcmlog" 9 --timeout-s 30 || rig_fail "sim never 
 instructor backtrack 1 || rig_fail "backtrack was not confirmed"
 grep -q "session backtracked to snapshot 1" "$w/instructor.log" || rig_fail "the backtrack's report does not reach the instructor"
 if instructor backtrack 99; then rig_fail "a backtrack to a snapshot never taken was confirmed"; fi
+if grep -q "rig_transport: rejected" "$w/instructor.log"; then
+  rig_fail "the instructor's station rejected a message from physics-proc after the backtrack (instructor.log)"
+fi
 grep -q "backtrack refused: snapshot 99 is not kept" "$w/instructor.log" || rig_fail "the refusal's reason is not shown"
 sleep 3  # about 12 s of sim in the new epoch
 rig_stop physics
