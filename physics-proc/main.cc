@@ -38,7 +38,8 @@ void Usage() {
                "                    [--end-after-set-down-s S] [--time-scale X] [--summary OUT.json]\n"
                "                    [--snapshot-every-s S] (automatic snapshots, sim time; 0 = none; default 10)\n"
                "       either mode: [--assessment-weights FILE.yaml] (configs/assessment.yaml; default: its values)\n"
-               "       physics-proc --resimulate SESSION.lcmlog --scenario FILE --roster ROSTER.yaml [--summary OUT.json]\n"
+               "       physics-proc --resimulate SESSION_FOLDER|SESSION.lcmlog [--scenario FILE] [--roster ROSTER.yaml]\n"
+               "                    [--summary OUT.json] (scenario and roster from the folder's session.json)\n"
                "                    re-runs the recorded input journal, compares every recorded world state;\n"
                "                    exit 0 identical, 6 diverged (the first divergence is printed)\n");
 }
@@ -68,16 +69,14 @@ bool WriteSummary(const std::string& path, const std::string& text) {
 
 int Resimulate(const std::string& scenario_path, const std::string& log, const std::string& roster,
                const std::string& summary_path, bool progress, const std::string& broad_phase) {
-  if (scenario_path.empty() || roster.empty()) {
-    std::fprintf(stderr, "physics-proc: --resimulate needs --scenario (the session's) and --roster (to verify the log)\n");
-    return 2;
-  }
   try {
-    const rig::physics::Scenario scenario = rig::config::LoadScenario(scenario_path);
+    std::string log_path, scenario_file = scenario_path, roster_file = roster;
+    rig::physics_proc::ResolveSession(log, &log_path, &scenario_file, &roster_file);
+    const rig::physics::Scenario scenario = rig::config::LoadScenario(scenario_file);
     rig::physics::Simulation sim(scenario, rig::physics::ParseBroadPhase(broad_phase));  // as the live run's
     rig::physics_proc::ResimulateOptions options;
-    options.log_path = log;
-    options.roster_path = roster;
+    options.log_path = log_path;
+    options.roster_path = roster_file;
     options.progress = progress && isatty(2);
     const nlohmann::json j = rig::physics_proc::Resimulate(&sim, options);
     if (!summary_path.empty() && !WriteSummary(summary_path, j.dump(2))) return 1;
@@ -149,11 +148,11 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  if (!resimulate_path.empty()) return Resimulate(scenario_path, resimulate_path, roster_path, summary_path, progress, broad_phase);
   if (scenario_path.empty() || (headless && plan_path.empty())) {
     Usage();
     return 2;
   }
-  if (!resimulate_path.empty()) return Resimulate(scenario_path, resimulate_path, roster_path, summary_path, progress, broad_phase);
   if (!headless && (roster_path.empty() || key_path.empty())) {
     std::fprintf(stderr,
                  "physics-proc: the real-time service needs --roster and --key (make a session with rig-keys "

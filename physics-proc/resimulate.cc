@@ -2,8 +2,13 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include <sodium.h>
+#include <sys/stat.h>
+
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <stdexcept>
 #include <utility>
@@ -154,7 +159,62 @@ class Rerun {
   nlohmann::json divergence_;
 };
 
+std::string Sha256Hex(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  if (sodium_init() < 0) throw std::runtime_error("libsodium cannot be initialised");
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  unsigned char digest[crypto_hash_sha256_BYTES];
+  crypto_hash_sha256(digest, reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size());
+  static const char* const kHex = "0123456789abcdef";
+  std::string hex;
+  for (unsigned char b : digest) {
+    hex += kHex[b >> 4];
+    hex += kHex[b & 15];
+  }
+  return hex;
+}
+
+bool IsDirectory(const std::string& path) {
+  struct stat st {};
+  return stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
 }  // namespace
+
+void ResolveSession(const std::string& log_or_folder, std::string* log, std::string* scenario, std::string* roster) {
+  const bool folder = IsDirectory(log_or_folder);
+  const std::string dir = folder ? log_or_folder
+                                 : (log_or_folder.find('/') == std::string::npos
+                                        ? std::string(".")
+                                        : log_or_folder.substr(0, log_or_folder.rfind('/')));
+  *log = folder ? dir + "/session.lcmlog" : log_or_folder;
+  if (!scenario->empty() && !roster->empty()) return;
+  const std::string meta_path = dir + "/session.json";
+  std::ifstream in(meta_path);
+  if (!in) {
+    throw std::runtime_error("no " + meta_path + " beside the log: give --scenario and --roster (the session's)");
+  }
+  nlohmann::json meta;
+  try {
+    in >> meta;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(meta_path + ": not readable as JSON (" + e.what() + ")");
+  }
+  if (roster->empty()) *roster = meta.value("roster", "");
+  if (scenario->empty()) {
+    const nlohmann::json s = meta.value("scenario", nlohmann::json::object());
+    *scenario = s.value("path", "");
+    const std::string recorded = s.is_object() && s.contains("sha256") && s["sha256"].is_string() ? s["sha256"].get<std::string>() : "";
+    if (scenario->empty() || recorded.empty()) throw std::runtime_error(meta_path + ": no scenario path and sha256");
+    const std::string now = Sha256Hex(*scenario);
+    if (now != recorded) {
+      throw std::runtime_error("the scenario " + *scenario + " changed since the session (sha256 " + now.substr(0, 12) +
+                               ", recorded " + recorded.substr(0, 12) + "): pass --scenario to re-run against a file");
+    }
+  }
+  if (roster->empty()) throw std::runtime_error(meta_path + ": no roster");
+}
 
 nlohmann::json Resimulate(physics::Simulation* sim, const ResimulateOptions& options) {
   const Recording rec = ReadRecording(options);

@@ -23,4 +23,10 @@ struct ResimulateOptions {
 // std::runtime_error when the log cannot be read at all or holds no journal.
 nlohmann::json Resimulate(physics::Simulation* sim, const ResimulateOptions& options);
 
+// What a session folder's session.json (tools/rig_launcher.py) says about `log_or_folder`: the
+// log path, and the scenario and roster unless given (non-empty *scenario / *roster are kept).
+// A scenario taken from session.json must still have the recorded SHA-256. Throws
+// std::runtime_error naming the file and what is missing or changed.
+void ResolveSession(const std::string& log_or_folder, std::string* log, std::string* scenario, std::string* roster);
+
 }  // namespace rig::physics_proc

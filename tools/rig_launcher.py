@@ -55,6 +55,7 @@ session's physics-proc went away; for a human session, 0 when the people ended i
 process failed; 1 otherwise; 2 on bad arguments. Python 3 standard library only.
 """
 import argparse
+import hashlib
 import datetime
 import json
 import os
@@ -293,6 +294,38 @@ class Launcher:
             shutil.copyfile(os.path.join(self.key_dir, "roster.yaml"), self.roster_file)
         self.roster = rig_trust.Roster(self.roster_file)
         self.log(f"session {self.roster.session_id}: roster {self.roster_file}, keys in {self.key_dir}")
+
+    def write_metadata(self):
+        """OUT/session.json: what re-running the session needs besides its log (scenario and plan
+        with their SHA-256, the roster, the software, when it started). physics-proc --resimulate
+        reads it."""
+        a = self.args
+
+        def file_entry(path):
+            try:
+                with open(path, "rb") as f:
+                    digest = hashlib.sha256(f.read()).hexdigest()
+            except OSError as e:
+                return {"path": os.path.abspath(path), "sha256": None, "error": str(e)}
+            return {"path": os.path.abspath(path), "sha256": digest}
+
+        try:
+            version = subprocess.run(["git", "-C", REPO, "describe", "--always", "--dirty"], capture_output=True,
+                                     text=True, timeout=5).stdout.strip() or "unknown"
+        except (OSError, subprocess.SubprocessError):
+            version = "unknown"
+        meta = {"session_id": self.roster.session_id, "roster": os.path.abspath(self.roster_file),
+                "scenario": file_entry(a.scenario), "plan": file_entry(a.plan),
+                "lesson": file_entry(a.lesson) if a.lesson else None,
+                "software_version": version, "started_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+                "lcm_url": a.lcm_url, "time_scale": a.time_scale, "role": a.role,
+                "log": os.path.join(os.path.abspath(self.out), "session.lcmlog")}
+        path = os.path.join(self.out, "session.json")
+        try:
+            with open(path, "w") as f:
+                json.dump(meta, f, indent=1)
+        except OSError as e:
+            self.log(f"cannot write {path} ({e}): the session cannot be re-run from its folder alone")
 
     def key(self, member):
         return os.path.join(self.key_dir or "KEYS", f"{member}.key")
@@ -722,6 +755,7 @@ class Launcher:
             signal.signal(sig, self.on_signal)
         try:
             self.make_session()
+            self.write_metadata()
             for name, argv, group in self.plan_commands():
                 if self.stop_reason:
                     break

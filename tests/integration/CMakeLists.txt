@@ -26,14 +26,14 @@ rig_integration_test(authority_impostors "integration;authority")
 rig_integration_test(authority_estop "integration;authority")
 rig_integration_test(authority_restart "integration;authority")
 rig_integration_test(authority_full_disk "integration;authority")
-rig_integration_test(authority_two_rigs "integration;authority")
+rig_integration_test(authority_two_rigs "integration;authority;evidence")
 rig_integration_test(authority_tandem "integration;authority")
 
 # The instructor's faults over LCM: taken, refused, cleared, acting in the physics, unseen by trainees.
 rig_integration_test(instructor_faults "integration;instructor")
 # Snapshot, pause, backtrack over LCM: the journal, the epoch, the same states from the same inputs.
-rig_integration_test(instructor_session "integration;instructor")
+rig_integration_test(instructor_session "integration;instructor;evidence")
 # Station faults (latency, link loss, LMI sensor, stuck control) against numbers, a scripted console.
 rig_integration_test(instructor_station_faults "integration;instructor")
 # A lesson script on the four-host LAN, the instructor on its own host; the session re-run exactly.
-rig_integration_test(instructor_lesson "integration;instructor")
+rig_integration_test(instructor_lesson "integration;instructor;evidence")

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# (also: each session folder re-runs identically with physics-proc --resimulate FOLDER)
 # authority_two_rigs: a training centre runs two rigs side by side. Two launchers (two sessions,
 # each with its own roster and keys) share one private network namespace AND one multicast
 # group and port (the worst case: a room where someone forgot to give each rig its own group).
@@ -34,4 +35,18 @@ done
 id1="$(sed -n 's/^ *session_id: //p' "$w/rig1/roster.yaml")"
 id2="$(sed -n 's/^ *session_id: //p' "$w/rig2/roster.yaml")"
 [[ -n "$id1" && "$id1" != "$id2" ]] && rig_note "PASS: two sessions ($id1, $id2)" || rig_fail "the rigs did not get two sessions"
+# Each session folder is evidence on its own: physics-proc --resimulate takes the scenario and the
+# roster from its session.json and re-runs the lift from the journal in its log (which also holds
+# the other rig's traffic, refused as another session's).
+for r in 1 2; do
+  "$RIG_PHYSICS" --resimulate "$w/rig$r" --summary "$w/rig$r/resimulate.json" >"$w/rig$r/resimulate.log" 2>&1
+  rc=$?
+  cat "$w/rig$r/resimulate.log"
+  live=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["state_hash"])' "$w/rig$r/physics_summary.json")
+  if ((rc == 0)) && grep -q "final state hash $live" "$w/rig$r/resimulate.log"; then
+    rig_note "PASS: rig $r's session re-runs identically from its folder (hash $live)"
+  else
+    rig_fail "rig $r's session did not re-run identically from its folder (exit $rc, live hash $live)"
+  fi
+done
 rig_finish
