@@ -37,3 +37,5 @@ rig_integration_test(instructor_session "integration;instructor;evidence")
 rig_integration_test(instructor_station_faults "integration;instructor")
 # A lesson script on the four-host LAN, the instructor on its own host; the session re-run exactly.
 rig_integration_test(instructor_lesson "integration;instructor;evidence")
+# rig_spy.py (the channel spy) against LCM's own generated decoders, from a log and live.
+rig_integration_test(evidence_spy "integration;evidence")
