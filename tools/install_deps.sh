@@ -23,6 +23,8 @@ PKGS=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev # tests and benchmarks
   iproute2 util-linux   # private network namespaces for LCM traffic
   python3               # launcher and report scripts
+  python3-matplotlib    # the debrief's plots (tools/rig_debrief.py)
+  chromium              # headless browser: the debrief test looks at its HTML page as people will
 )
 missing=()
 for p in "${PKGS[@]}"; do

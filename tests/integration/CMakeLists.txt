@@ -39,3 +39,6 @@ rig_integration_test(instructor_station_faults "integration;instructor")
 rig_integration_test(instructor_lesson "integration;instructor;evidence")
 # rig_spy.py (the channel spy) against LCM's own generated decoders, from a log and live.
 rig_integration_test(evidence_spy "integration;evidence")
+# The debrief report of a recorded session: its numbers against the log, a headless browser's view,
+# damaged and truncated logs.
+rig_integration_test(evidence_debrief "integration;evidence")

@@ -1,0 +1,110 @@
+#!/usr/bin/env bash
+# evidence_debrief: the debrief of a recorded session (tools/rig_debrief.py). One private network
+# namespace, a signed session at time scale 8, both scripted consoles running the tailing lift for
+# about 25 s of wall time (lift-off through the tailing to near vertical), recorded by lcm-logger.
+# Then the debrief of the folder: its numbers (each crane's peak hook load and when, the largest
+# tilt, the events and their times) against the log read here with rig_lcmlog; six figures; the
+# page as a headless Chromium shows it (the screenshot stays in the test's folder: page.png) not
+# blank; a log damaged in the middle and one cut short each give exit 2, a red banner and a
+# report of the part before the damage.
+# usage: evidence_debrief.sh BUILD_DIR   Exit 0 pass, 1 fail, 77 skip.
+set -uo pipefail
+source "$(dirname "$0")/lib.sh"
+
+rig_require_root
+rig_in_private_netns "$0" "$@"
+rig_init evidence_debrief "$1"
+url="$RIG_URL_PRIVATE"
+w="$RIG_WORK"
+DEBRIEF=/usr/bin/python3  # Debian's, with python3-matplotlib
+rig_make_session "$url"
+
+rig_start logger - lcm-logger "--lcm-url=$url" -q "$w/session.lcmlog"
+for s in a b; do
+  crane=main; [[ $s == b ]] && crane=tail
+  rig_start "console_$s" - "$RIG_CONSOLE" --crane "$crane" $(rig_id "station-$s") --lcm-url "$url" --headless \
+    --script "$RIG_PLAN" --scenario "$RIG_SCENARIO" --duration-s 60 --summary "$w/console_station-$s.json"
+done
+rig_start_physics_last physics - "$RIG_PHYSICS" --scenario "$RIG_SCENARIO" --lcm-url "$url" \
+  --time-scale 8 --summary "$w/physics_summary.json" $(rig_id physics)
+rig_lcmlog wait-sim "$w/session.lcmlog" 190 --timeout-s 60 >/dev/null || rig_fail "sim never reached 190 s"
+for name in console_a console_b physics; do rig_stop "$name"; done
+rig_stop logger
+
+$DEBRIEF "$RIG_SRC/tools/rig_debrief.py" "$w" -o "$w/debrief" >"$w/debrief.log" 2>&1
+rc=$?
+cat "$w/debrief.log"
+rig_check "the debrief of the whole log ends with exit 0" "$rc == 0"
+timeout 60 chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1200,2600 \
+  --screenshot="$w/page.png" "file://$w/debrief/index.html" >"$w/chromium.log" 2>&1 ||
+  rig_fail "headless Chromium could not take the page's screenshot (chromium.log)"
+
+# Damaged copies: 64 bytes overwritten at 60 % of the log; the log cut at half its length.
+size=$(stat -c %s "$w/session.lcmlog")
+mkdir -p "$w/damaged" "$w/truncated"
+cp "$w/session.lcmlog" "$w/damaged/session.lcmlog"
+printf 'X%.0s' $(seq 64) | dd of="$w/damaged/session.lcmlog" bs=1 seek=$((size * 6 / 10)) conv=notrunc status=none
+head -c $((size / 2)) "$w/session.lcmlog" >"$w/truncated/session.lcmlog"
+for d in damaged truncated; do
+  cp "$w/roster.yaml" "$w/$d/"
+  $DEBRIEF "$RIG_SRC/tools/rig_debrief.py" "$w/$d" >"$w/$d/debrief.log" 2>&1
+  echo "$d: exit $? ($(tail -n 1 "$w/$d/debrief.log"))" >>"$w/damage.txt"
+done
+cat "$w/damage.txt"
+
+$DEBRIEF - "$RIG_SRC/tools" "$w" >"$w/debrief_check.txt" 2>&1 <<'PY'
+import json, math, os, sys
+sys.path.insert(0, sys.argv[1])
+import matplotlib.image
+import rig_lcmlog, rig_trust
+w = sys.argv[2]
+fails = 0
+def check(ok, text):
+    global fails
+    print(("PASS: " if ok else "FAIL: ") + text)
+    fails += not ok
+data = json.load(open(w + "/debrief/data.json"))
+d = rig_lcmlog.Decoder(roster=rig_trust.Roster(w + "/roster.yaml"))
+states, events = [], []
+for ts, ch, m in rig_lcmlog.messages(w + "/session.lcmlog", d, {"world_state", "events"}):
+    if m.get("_sender") != "physics":
+        continue
+    (states if ch == "world_state" else events).append(m)
+states = [s for s in states if s["run_state"] in (0, 1, 2)]
+for i, c in enumerate(data["cranes"]):
+    peak = max(states, key=lambda s: s["cranes"][i]["hook_load_n"])
+    check(abs(c["peak_hook_load_kN"] - peak["cranes"][i]["hook_load_n"] / 1000) < 1e-9 and
+          abs(c["peak_hook_load_sim_s"] - peak["utime"] * 1e-6) < 1e-9,
+          f"{c['name']}: peak hook load {c['peak_hook_load_kN']:.1f} kN at {c['peak_hook_load_sim_s']:.2f} s, as in the log")
+check(abs(data["max_tilt_deg"] - max(math.degrees(s["load_tilt_rad"]) for s in states)) < 1e-9,
+      f"largest tilt {data['max_tilt_deg']:.2f} deg, as in the log")
+check(data["max_tilt_deg"] > 60, "the session recorded the tailing (tilt above 60 deg)")
+reported = {(round(e["sim_time_s"], 6), e["text"]) for e in data["events"]}
+logged = {(round(e["utime"] * 1e-6, 6), e["text"]) for e in events}
+check(logged and logged <= reported, f"all {len(logged)} events of the log are in the report with their times")
+for name in ("loads", "tilt", "cables", "mismatch", "plan", "timeline"):
+    path = f"{w}/debrief/{name}.png"
+    check(os.path.isfile(path) and os.path.getsize(path) > 5000, f"{name}.png written ({os.path.getsize(path) if os.path.isfile(path) else 0} bytes)")
+page = matplotlib.image.imread(w + "/page.png")
+rgb = (page[:, :, :3] * 255).astype(int)
+colours = len({tuple(p) for p in rgb[::7, ::7].reshape(-1, 3)})
+check(page.shape[0] >= 2000 and colours > 200, f"Chromium's screenshot {page.shape[1]}x{page.shape[0]} shows the plots ({colours} colours)")
+html = open(w + "/debrief/index.html").read()
+check(all(f"{n}.png" in html for n in ("loads", "tilt", "cables", "mismatch", "plan", "timeline")), "the page shows every figure")
+full_s = data["sim_time_s"]
+for damage in ("damaged", "truncated"):
+    line = next(l for l in open(w + "/damage.txt") if l.startswith(damage))
+    part = json.load(open(f"{w}/{damage}/debrief/data.json"))
+    banner = "The log is damaged or incomplete" in open(f"{w}/{damage}/debrief/index.html").read()
+    # Cut short: less sim time. Damaged in the middle: the damaged message is named and left out.
+    cut = part["sim_time_s"] < full_s if damage == "truncated" else \
+        ("damaged" in (part["log_problem"] or "") and part["world_states"] <= data["world_states"])
+    check("exit 2" in line and banner and part["sim_time_s"] > 0 and cut and part["log_problem"],
+          f"{damage} log: exit 2, a banner, {part['world_states']} of {data['world_states']} world states up to sim "
+          f"{part['sim_time_s']:.1f} s of {full_s:.1f} s ({part['log_problem']})")
+sys.exit(1 if fails else 0)
+PY
+status=$?
+cat "$w/debrief_check.txt"
+((status == 0)) || rig_fail "debrief checks failed (debrief_check.txt)"
+rig_finish

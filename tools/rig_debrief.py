@@ -1,0 +1,376 @@
+#!/usr/bin/python3
+"""rig_debrief.py: the debrief of a recorded session, as an instructor hands it to the trainees.
+
+    rig_debrief.py SESSION_FOLDER [-o OUT_DIR] [--roster ROSTER] [--log LOG]
+
+(Debian's /usr/bin/python3, which has python3-matplotlib: tools/install_deps.sh.)
+
+Reads the session's lcm-logger file (SESSION_FOLDER/session.lcmlog; every message verified
+against the session's roster) and, where the folder has them, physics_summary.json (the
+assessment) and session.json (scenario, plan, when). Writes OUT_DIR (default
+SESSION_FOLDER/debrief) with index.html and, beside it, the figures as PNG (matplotlib):
+  loads.png     both cranes' hook loads (kN) and LMI % of chart over time, 90 % and 100 % lines
+  tilt.png      the load's tilt from horizontal over time, and the main crane's share of the two
+                hook loads against the tilt
+  cables.png    each hoist line's angle from vertical over time (side load on the booms)
+  mismatch.png  the difference of the two hoist rope rates over time
+  plan.png      site plan (top view): both hook paths, the load's path, the crane bases
+  timeline.png  events over time: alarms, clashes, instructor actions, faults, backtracks
+and data.json with the numbers behind them (peaks and their times, events), which the tests
+check against the log. After a backtrack each epoch is drawn on its own (later epochs dashed).
+
+A damaged or truncated log (a broken event, or this session's messages that no longer verify):
+the report of what could be read, a red banner saying where the log ends or breaks, and exit 2. Exit 1 when nothing could be read, 0 otherwise. A progress bar on
+stderr while reading (when it is a terminal).
+"""
+import argparse
+import html
+import json
+import math
+import os
+import struct
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import rig_lcmlog  # noqa: E402
+import rig_trust  # noqa: E402
+
+G = 9.80665
+EPOCH_STYLES = ["-", "--", ":", "-."]
+
+
+def read(path, decoder, progress):
+    """(states, events, problem): the verified world states and events of the log, and None or
+    the reason the log could not be read to its end."""
+    size = os.path.getsize(path)
+    states, events = [], []
+    problem = None
+    damaged = 0  # this session's messages that do not verify: damaged on the way or on the disk
+    envelope_fp = decoder.fingerprints[rig_trust.ENVELOPE_TYPE]
+    session = decoder.roster.session_id if decoder.roster is not None else None
+    bar = progress and sys.stderr.isatty()
+    with open(path, "rb") as f:
+        offset, shown = 0, -1
+        while True:
+            head = f.read(rig_lcmlog.EVENT_HEADER.size)
+            if not head:
+                break
+            if len(head) < rig_lcmlog.EVENT_HEADER.size:
+                problem = f"the log is truncated at byte {offset} of {size} (an event header cut short)"
+                break
+            sync, _n, utime, clen, dlen = rig_lcmlog.EVENT_HEADER.unpack(head)
+            if sync != rig_lcmlog.SYNC or clen > 4096 or dlen > rig_lcmlog.MAX_FIELD_BYTES:
+                problem = f"the log is damaged at byte {offset} of {size} (no event starts there)"
+                break
+            channel, data = f.read(clen), f.read(dlen)
+            if len(channel) < clen or len(data) < dlen:
+                problem = f"the log is truncated at byte {offset} of {size} (its last event is cut short)"
+                break
+            offset += rig_lcmlog.EVENT_HEADER.size + clen + dlen
+            name = channel.decode("utf-8", "replace")
+            if name in rig_lcmlog.CHANNEL_TYPES:  # every rig channel: damage anywhere is reported
+                m = decoder.decode_channel(name, data)
+                if m is None:
+                    env = rig_trust.parse_envelope(data, envelope_fp)
+                    # Another session's traffic on the same group is not damage; ours that fails is.
+                    if env is None or env[0] == session:
+                        damaged += 1
+                if m is not None and m.get("_sender") == "physics" and \
+                        name in ("world_state", "events", "instructor_events", "input_journal"):
+                    if name == "world_state":
+                        states.append(m)
+                    else:
+                        events.append((name, m))
+            if bar and offset * 50 // max(1, size) != shown:
+                shown = offset * 50 // max(1, size)
+                sys.stderr.write(f"\rrig_debrief: reading [{'#' * shown}{'.' * (50 - shown)}] {100 * offset // size:3d} %")
+    if bar:
+        sys.stderr.write("\n")
+    if damaged:
+        what = f"{damaged} of this session's messages are damaged (they do not decode or verify) and were left out"
+        problem = f"{problem}; {what}" if problem else what
+    return states, events, problem
+
+
+def epochs(states):
+    out = {}
+    for s in states:
+        out.setdefault(s["epoch"], []).append(s)
+    return out
+
+
+def series(states, f):
+    return [s["utime"] * 1e-6 for s in states], [f(s) for s in states]
+
+
+def figure_loads(plt, by_epoch, names, path):
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(10, 6.5), sharex=True)
+    colors = ["tab:blue", "tab:orange"]
+    for e, states in by_epoch.items():
+        style = EPOCH_STYLES[e % len(EPOCH_STYLES)]
+        for i, name in enumerate(names):
+            t, load = series(states, lambda s, i=i: s["cranes"][i]["hook_load_n"] / 1000.0)
+            ax1.plot(t, load, style, color=colors[i % 2], label=f"{name}" + (f" (epoch {e})" if e else ""))
+            t, pct = series(states, lambda s, i=i: min(s["cranes"][i]["capacity_pct"], 150.0) if s["cranes"][i]["lmi_rated"] else math.nan)
+            ax2.plot(t, pct, style, color=colors[i % 2], label=f"{name}" + (f" (epoch {e})" if e else ""))
+    for level, color in ((90, "goldenrod"), (100, "red")):
+        ax2.axhline(level, color=color, lw=1, ls="--")
+        ax2.text(0, level + 1, f"{level} % of chart", color=color, fontsize=8)
+    ax1.set_ylabel("hook load (kN)")
+    ax2.set_ylabel("LMI reading (% of chart)")
+    ax2.set_xlabel("sim time (s)")
+    ax1.set_title("Hook loads and % of rated capacity")
+    ax1.legend(loc="upper right", fontsize=8)
+    ax1.grid(alpha=0.3)
+    ax2.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+def figure_tilt(plt, by_epoch, path):
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4))
+    for e, states in by_epoch.items():
+        style = EPOCH_STYLES[e % len(EPOCH_STYLES)]
+        t, tilt = series(states, lambda s: math.degrees(s["load_tilt_rad"]))
+        ax1.plot(t, tilt, style, color="tab:green", label=f"epoch {e}")
+        tilt_l, share = [], []
+        for s in states:
+            a, b = s["cranes"][0]["hook_load_n"], s["cranes"][1]["hook_load_n"]
+            if s["cranes"][0]["rigging_attached"] and s["cranes"][1]["rigging_attached"] and a + b > 0:
+                tilt_l.append(math.degrees(s["load_tilt_rad"]))
+                share.append(a / (a + b))
+        ax2.plot(tilt_l, share, style, color="tab:purple", label=f"epoch {e}")
+    ax1.set_xlabel("sim time (s)")
+    ax1.set_ylabel("tilt from horizontal (deg)")
+    ax1.set_title("Load tilt")
+    ax2.set_xlabel("tilt from horizontal (deg)")
+    ax2.set_ylabel("main crane's share of the hook loads")
+    ax2.set_title("Main crane's share against tilt (both tied)")
+    for ax in (ax1, ax2):
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+def figure_lines(plt, by_epoch, names, key, scale, ylabel, title, path, difference=False):
+    fig, ax = plt.subplots(figsize=(10, 3.5))
+    colors = ["tab:blue", "tab:orange"]
+    for e, states in by_epoch.items():
+        style = EPOCH_STYLES[e % len(EPOCH_STYLES)]
+        if difference:
+            t, d = series(states, lambda s: (s["cranes"][0][key] - s["cranes"][1][key]) * scale)
+            ax.plot(t, d, style, color="tab:red", label=f"{names[0]} - {names[1]}" + (f" (epoch {e})" if e else ""))
+        else:
+            for i, name in enumerate(names):
+                t, v = series(states, lambda s, i=i: s["cranes"][i][key] * scale)
+                ax.plot(t, v, style, color=colors[i % 2], label=name + (f" (epoch {e})" if e else ""))
+    ax.set_xlabel("sim time (s)")
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.legend(loc="upper right", fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+def figure_plan(plt, states, names, target, path):
+    fig, ax = plt.subplots(figsize=(7, 7))
+    colors = ["tab:blue", "tab:orange"]
+    for i, name in enumerate(names):
+        xs = [s["cranes"][i]["hook_world_m"][0] for s in states]
+        ys = [s["cranes"][i]["hook_world_m"][1] for s in states]
+        ax.plot(xs, ys, color=colors[i % 2], lw=2, zorder=3, label=f"{name} hook")
+        base = states[0]["cranes"][i]["base_world_m"]
+        ax.plot(base[0], base[1], "s", color=colors[i % 2], ms=9)
+        ax.annotate(f"{name} crane", (base[0], base[1]), textcoords="offset points", xytext=(6, 6), fontsize=8)
+    ax.plot([s["load_cog_world_m"][0] for s in states], [s["load_cog_world_m"][1] for s in states], color="tab:green",
+            lw=1.5, ls="--", zorder=4, label="load (centre of mass)")
+    if target:
+        ax.plot(target[0], target[1], "x", color="red", ms=12, mew=2, label="load's bottom at the end")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_title("Site plan (top view)")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+def event_rows(events):
+    rows = []
+    for channel, m in events:
+        if channel == "input_journal":
+            if m["kind"] == 7 and m["applied"]:
+                rows.append((m["utime"] * 1e-6, "backtrack", f"to snapshot {m['result']}"))
+            continue
+        text = m["text"]
+        if channel == "instructor_events" and ("automatic" in text or text.startswith("assessment at sim")):
+            continue
+        kind = {4: "clash", 2: "LMI block", 1: "LMI warning", 3: "tandem", 5: "link lost", 6: "e-stop", 8: "rigging",
+                9: "control", 10: "session", 11: "clearance", 12: "instructor"}.get(m["code"], f"code {m['code']}")
+        if "fault" in text and channel == "instructor_events":
+            kind = "fault"
+        rows.append((m["utime"] * 1e-6, kind, text))
+    return sorted(rows, key=lambda r: r[0])
+
+
+def figure_timeline(plt, rows, path):
+    kinds = sorted({k for _, k, _ in rows}) or ["(none)"]
+    fig, ax = plt.subplots(figsize=(10, 0.6 + 0.45 * len(kinds)))
+    for t, k, _ in rows:
+        ax.plot(t, kinds.index(k), "o", color="red" if k in ("clash", "LMI block", "e-stop", "link lost") else "tab:blue")
+    ax.set_yticks(range(len(kinds)))
+    ax.set_yticklabels(kinds)
+    ax.set_xlabel("sim time (s)")
+    ax.set_title("Event timeline")
+    ax.grid(alpha=0.3, axis="x")
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+def numbers(states, names, rows):
+    out = {"cranes": [], "events": [{"sim_time_s": t, "kind": k, "text": x} for t, k, x in rows]}
+    for i, name in enumerate(names):
+        peak = max(states, key=lambda s: s["cranes"][i]["hook_load_n"])
+        rated = [s for s in states if s["cranes"][i]["lmi_rated"]]
+        pct = max(rated, key=lambda s: s["cranes"][i]["capacity_pct"]) if rated else None
+        out["cranes"].append({
+            "name": name,
+            "peak_hook_load_kN": peak["cranes"][i]["hook_load_n"] / 1000.0,
+            "peak_hook_load_t": peak["cranes"][i]["hook_load_n"] / G / 1000.0,
+            "peak_hook_load_sim_s": peak["utime"] * 1e-6,
+            "peak_capacity_pct": pct["cranes"][i]["capacity_pct"] if pct else None,
+            "peak_capacity_sim_s": pct["utime"] * 1e-6 if pct else None,
+            "max_cable_angle_deg": max(math.degrees(s["cranes"][i]["cable_angle_rad"]) for s in states),
+        })
+    out["max_tilt_deg"] = max(math.degrees(s["load_tilt_rad"]) for s in states)
+    out["final_tilt_deg"] = math.degrees(states[-1]["load_tilt_rad"])
+    out["sim_time_s"] = states[-1]["utime"] * 1e-6
+    out["world_states"] = len(states)
+    out["epochs"] = sorted({s["epoch"] for s in states})
+    return out
+
+
+def write_html(out_dir, folder, data, summary, meta, problem):
+    e = html.escape
+    parts = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>Debrief: tandem lift</title>",
+             "<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}"
+             "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:3px 8px;font-size:14px}"
+             "th{background:#eee}.bad{background:#fdd}.banner{background:#c00;color:#fff;padding:1em;font-weight:bold}"
+             "img{max-width:100%;border:1px solid #ddd;margin:0.5em 0}</style></head><body>"]
+    parts.append(f"<h1>Debrief of the tandem lift</h1><p>Session folder: <code>{e(folder)}</code>")
+    if meta:
+        parts.append(f"<br>Session {e(str(meta.get('session_id')))}, started {e(str(meta.get('started_utc')))} (UTC), "
+                     f"scenario <code>{e(str(meta.get('scenario', {}).get('path')))}</code>, software {e(str(meta.get('software_version')))}")
+    parts.append("</p>")
+    if problem:
+        parts.append(f"<div class='banner'>The log is damaged or incomplete: {e(problem)}. "
+                     f"This report covers what could be read (up to sim {data.get('sim_time_s', 0):.1f} s).</div>")
+    a = (summary or {}).get("assessment")
+    if a:
+        so_far = a.get("score_before_set_down")
+        note = "" if a.get("pair", {}).get("set_down") or so_far is None else \
+            f" (the load was not set down; before that: {so_far:.1f})"
+        parts.append(f"<h2>Assessment: {a['score']:.1f} / 100{e(note)}</h2><table><tr><th>figure</th><th>who</th>"
+                     "<th>value</th><th>unit</th><th>points off</th></tr>")
+        for i in a["breakdown"]:
+            cls = " class='bad'" if i["penalty"] > 0 else ""
+            parts.append(f"<tr{cls}><td>{e(i['figure'])}</td><td>{e(i['who'])}</td><td>{i['value']:.3g}</td>"
+                         f"<td>{e(i['unit'])}</td><td>{i['penalty']:.1f}</td></tr>")
+        parts.append("</table>")
+    parts.append("<h2>Key figures</h2><table><tr><th>crane</th><th>peak hook load</th><th>at sim</th>"
+                 "<th>peak LMI reading</th><th>at sim</th><th>largest line angle</th></tr>")
+    for c in data["cranes"]:
+        pct = f"{c['peak_capacity_pct']:.1f} % of chart" if c["peak_capacity_pct"] is not None else "not rated"
+        at = f"{c['peak_capacity_sim_s']:.1f} s" if c["peak_capacity_sim_s"] is not None else "-"
+        parts.append(f"<tr><td>{e(c['name'])}</td><td>{c['peak_hook_load_kN']:.0f} kN ({c['peak_hook_load_t']:.1f} t)</td>"
+                     f"<td>{c['peak_hook_load_sim_s']:.1f} s</td><td>{pct}</td><td>{at}</td>"
+                     f"<td>{c['max_cable_angle_deg']:.1f} deg</td></tr>")
+    parts.append(f"</table><p>Load tilt from horizontal: largest {data['max_tilt_deg']:.1f} deg, at the end "
+                 f"{data['final_tilt_deg']:.1f} deg; {data['world_states']} world states over {data['sim_time_s']:.1f} s "
+                 f"of sim time; epochs {data['epochs']} (each backtrack starts a new one).</p>")
+    for name, caption in (("loads", "Hook loads and LMI readings"), ("tilt", "Tilt, and the share against tilt"),
+                          ("cables", "Hoist line angles from vertical"), ("mismatch", "Hoist speed mismatch"),
+                          ("plan", "Site plan"), ("timeline", "Events")):
+        parts.append(f"<h2>{caption}</h2><img src='{name}.png' alt='{caption}'>")
+    parts.append("<h2>Events</h2><table><tr><th>sim time</th><th>kind</th><th>what</th></tr>")
+    for ev in data["events"][:300]:
+        parts.append(f"<tr><td>{ev['sim_time_s']:.2f} s</td><td>{e(ev['kind'])}</td><td>{e(ev['text'])}</td></tr>")
+    parts.append("</table></body></html>")
+    with open(os.path.join(out_dir, "index.html"), "w") as f:
+        f.write("\n".join(parts))
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("folder", help="the session folder (session.lcmlog, roster.yaml, summaries)")
+    p.add_argument("-o", "--out", help="output folder (default FOLDER/debrief)")
+    p.add_argument("--roster", help="the session roster (default FOLDER/roster.yaml)")
+    p.add_argument("--log", help="the log (default FOLDER/session.lcmlog)")
+    a = p.parse_args(argv)
+    folder = a.folder
+    log = a.log or os.path.join(folder, "session.lcmlog")
+    roster_path = a.roster or os.path.join(folder, "roster.yaml")
+    out_dir = a.out or os.path.join(folder, "debrief")
+    for path, what in ((log, "log"), (roster_path, "roster")):
+        if not os.path.isfile(path):
+            print(f"rig_debrief: no {what} at {path}", file=sys.stderr)
+            return 1
+    try:
+        import matplotlib
+    except ImportError:
+        print(f"rig_debrief: matplotlib is missing from {sys.executable} (Debian: python3-matplotlib, "
+              "tools/install_deps.sh; run this script with /usr/bin/python3)", file=sys.stderr)
+        return 1
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    decoder = rig_lcmlog.Decoder(roster=rig_trust.Roster(roster_path))
+    states, events, problem = read(log, decoder, progress=True)
+    states = [s for s in states if s["run_state"] in (0, 1, 2) and len(s["cranes"]) >= 2]
+    if not states:
+        print(f"rig_debrief: {log}: no world state from physics could be read" + (f" ({problem})" if problem else ""),
+              file=sys.stderr)
+        return 1
+    os.makedirs(out_dir, exist_ok=True)
+    names = [c["name"] for c in states[0]["cranes"]]
+    by_epoch = epochs(states)
+    summary = meta = None
+    for name in ("physics_summary.json", "session.json"):
+        try:
+            with open(os.path.join(folder, name)) as f:
+                if name == "physics_summary.json":
+                    summary = json.load(f)
+                else:
+                    meta = json.load(f)
+        except (OSError, ValueError):
+            pass
+    target = (summary or {}).get("load", {}).get("final_bottom_center_m")
+    rows = event_rows(events)
+    figure_loads(plt, by_epoch, names, os.path.join(out_dir, "loads.png"))
+    figure_tilt(plt, by_epoch, os.path.join(out_dir, "tilt.png"))
+    figure_lines(plt, by_epoch, names, "cable_angle_rad", 180 / math.pi, "line from vertical (deg)",
+                 "Hoist line angles (side load on the booms)", os.path.join(out_dir, "cables.png"))
+    figure_lines(plt, by_epoch, names, "rope_rate_m_s", 100.0, "rope rate difference (cm/s)",
+                 "Hoist speed mismatch", os.path.join(out_dir, "mismatch.png"), difference=True)
+    figure_plan(plt, states, names, target, os.path.join(out_dir, "plan.png"))
+    figure_timeline(plt, rows, os.path.join(out_dir, "timeline.png"))
+    data = numbers(states, names, rows)
+    data["log_problem"] = problem
+    with open(os.path.join(out_dir, "data.json"), "w") as f:
+        json.dump(data, f, indent=1)
+    write_html(out_dir, folder, data, summary, meta, problem)
+    print(f"rig_debrief: {os.path.join(out_dir, 'index.html')} ({len(states)} world states, {len(rows)} events)")
+    if problem:
+        print(f"rig_debrief: {problem}: the report covers what could be read", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
