@@ -452,6 +452,10 @@ class Launcher:
                 if rc is not None and c.reported is False:
                     c.reported = True
                     self.log(f"{c.name} exited with {rc}")
+                    if rc != 0 and not c.stopped_by_us:
+                        # Its own words reach the terminal, not only its log file.
+                        self.log(f"  {c.name} said: {self.last_lines(c.name, 3)}")
+                        self.log(f"  (all of it in {os.path.join(self.out, c.name + '.log')})")
             if physics is not None and physics.proc.poll() is not None:
                 if physics_ended_at is None:
                     physics_ended_at = now
@@ -696,8 +700,14 @@ class Launcher:
         if self.args.role in ("all", "physics"):
             try:
                 s = json.load(open(summary_path))
+            except FileNotFoundError:
+                physics = self.child("physics-proc")
+                why = " (it ended before it could write one: its message is above)" if physics is not None and \
+                    physics.proc.returncode not in (0, None) else ""
+                self.log(f"no physics summary{why}")
+                s = None
             except (OSError, ValueError) as e:
-                self.log(f"no physics summary ({e})")
+                self.log(f"physics summary unreadable ({e})")
                 s = None
             if s is None:
                 ok = False
@@ -847,9 +857,30 @@ def parse_args(argv):
         if not os.path.isabs(path) and not os.path.exists(path) and os.path.exists(os.path.join(REPO, path)):
             setattr(a, name, os.path.join(REPO, path))
         setattr(a, name, os.path.abspath(getattr(a, name)))
+    if a.private_netns_inner or a.dry_run:
+        a.out = os.path.abspath(a.out or os.path.join(REPO, "out", "session-dry-run"))
+        return a  # the outer launcher has claimed the folder
     if a.out is None:
+        # A folder of its own, claimed atomically: two launchers started in the same second get
+        # session-<stamp> and session-<stamp>-2.
         stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
-        a.out = os.path.join(REPO, "out", f"session-{stamp}")
+        base = os.path.join(REPO, "out", f"session-{stamp}")
+        os.makedirs(os.path.dirname(base), exist_ok=True)
+        for n in range(1, 1000):
+            candidate = base if n == 1 else f"{base}-{n}"
+            try:
+                os.mkdir(candidate)
+                a.out = candidate
+                break
+            except FileExistsError:
+                continue
+        else:
+            p.error(f"no free session folder beside {base}")
+    else:
+        a.out = os.path.abspath(a.out)
+        if os.path.isdir(a.out) and os.listdir(a.out):
+            p.error(f"--out {a.out} already holds files (another session?): give a new folder")
+        os.makedirs(a.out, exist_ok=True)
     a.out = os.path.abspath(a.out)
     return a
 

@@ -42,3 +42,5 @@ rig_integration_test(evidence_spy "integration;evidence")
 # The debrief report of a recorded session: its numbers against the log, a headless browser's view,
 # damaged and truncated logs.
 rig_integration_test(evidence_debrief "integration;evidence")
+# The launcher's verdicts: a config typo, a failing child, two sessions at once.
+rig_integration_test(stations_launcher "integration;stations")
