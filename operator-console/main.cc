@@ -6,6 +6,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <lcm/lcm-cpp.hpp>
 #include <memory>
@@ -36,6 +37,18 @@ int main(int argc, char** argv) {
   if (options.help) {
     std::fputs(UsageText(), stdout);
     return kExitOk;
+  }
+  // Without a display SDL may fall back to a dummy video driver and run a window nobody sees:
+  // say so at once instead.
+  const char* display = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  const char* driver = std::getenv("SDL_VIDEODRIVER");
+  if (!options.headless && (display == nullptr || *display == '\0') && (wayland == nullptr || *wayland == '\0') &&
+      (driver == nullptr || *driver == '\0')) {
+    std::fprintf(stderr,
+                 "operator-console: no display ($DISPLAY is not set): give --headless (with --script) to run without "
+                 "a window, or start it on an X display (e.g. xvfb-run)\n");
+    return kExitCannotStart;
   }
 
   rig::physics::Scenario scenario;
