@@ -157,7 +157,7 @@ nlohmann::json SessionSummary(const physics::Simulation& sim, const LiftTracker&
     c["max_cable_angle_deg"] = s.max_cable_angle_rad * kRadToDeg;
     c["working_radius_range_m"] = {s.min_working_radius_m, s.max_working_radius_m};
     c["travel_distance_m"] = s.travel_distance_m;
-    c["released_at_s"] = s.released_at_s;
+    c["released_at_s"] = s.released_at_s >= 0.0 ? nlohmann::json(s.released_at_s) : nlohmann::json(nullptr);  // null: never
     c["final_tied_slings"] = r.tied_slings;
     // Where the crane started and ended, operator units: what a session did with it.
     auto joints = [](const std::array<double, crane::kAxisCount>& q) {

@@ -618,7 +618,9 @@ class Launcher:
         self.log(f"  load: final tilt {load.get('final_tilt_deg', float('nan')):.2f} deg, "
                  f"set-down error {load.get('set_down_error_m', float('nan')):.3f} m")
         for c in s.get("cranes", []):
-            self.log(f"  {c.get('name'):>5}: {peaks(c)}, released at {c.get('released_at_s', 0):.1f} s")
+            released = c.get("released_at_s")
+            self.log(f"  {c.get('name'):>5}: {peaks(c)}, " +
+                     (f"rigging released at sim {released:.1f} s" if released is not None else "rigging never released"))
         self.log(f"  link losses {s.get('link_losses')}, overruns {s.get('overruns')}, "
                  f"rejected packets {s.get('rejected_packets')}, commands rejected {s.get('commands_rejected')}")
         result["physics"] = {"lift_ended": ended, "exploded": exploded,

@@ -81,7 +81,7 @@ for reason in kUnsigned kBadSignature kWrongSession kNotAllowed kReplayed; do
   rig_check "physics counted $reason packets" "s['rejected_by_reason'].get('$reason', 0) > 0" "$s"
 done
 rig_check "physics accepted no forged rigging release (the main crane's rigging was never let go)" \
-  '[c for c in s["cranes"] if c["name"] == "main"][0]["released_at_s"] < 0' "$s"
+  '[c for c in s["cranes"] if c["name"] == "main"][0]["released_at_s"] is None' "$s"
 rig_check_console station-a "${RIG_RC[console_a]}" "$w/console_a.json"
 rig_check_console station-b "${RIG_RC[console_b]}" "$w/console_b.json"
 for s2 in a b; do

@@ -296,7 +296,7 @@ PY
   rig_check "final tilt within 2 deg of 90" 'abs(s["load"]["final_tilt_deg"] - 90) < 2' "$summary"
   rig_check "set-down error < 0.2 m" 's["load"]["set_down_error_m"] < 0.2' "$summary"
   rig_check "tail crane released its rigging" \
-    '[c for c in s["cranes"] if c["name"] == "tail"][0]["released_at_s"] > 0' "$summary"
+    '([c for c in s["cranes"] if c["name"] == "tail"][0]["released_at_s"] or 0) > 0' "$summary"
 }
 
 # rig_check_console STATION RC SUMMARY [PLAN]: asserts that a scripted console ran its plan
