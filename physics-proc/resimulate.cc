@@ -201,7 +201,11 @@ void ResolveSession(const std::string& log_or_folder, std::string* log, std::str
   } catch (const std::exception& e) {
     throw std::runtime_error(meta_path + ": not readable as JSON (" + e.what() + ")");
   }
-  if (roster->empty()) *roster = meta.value("roster", "");
+  // The folder's own roster first: a session folder is evidence that may be moved or copied.
+  if (roster->empty()) {
+    std::ifstream beside(dir + "/roster.yaml");
+    *roster = beside ? dir + "/roster.yaml" : meta.value("roster", "");
+  }
   if (scenario->empty()) {
     const nlohmann::json s = meta.value("scenario", nlohmann::json::object());
     *scenario = s.value("path", "");

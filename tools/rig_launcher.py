@@ -268,6 +268,8 @@ class Launcher:
             if c.reported is False:
                 c.reported = True
                 self.log(f"{c.name} exited with {c.proc.returncode}")
+                if c.proc.returncode not in (0, None) and not c.stopped_by_us:
+                    self.log(f"  {c.name} said: {self.last_lines(c.name, 3)}")
 
     def on_signal(self, signum, _frame):
         self.signals += 1
@@ -808,7 +810,7 @@ def parse_args(argv):
                    help="bound on the whole run, wall seconds (240 headless; 1800 windowed scripted, where "
                         "the lift runs in real time, ~7 min; none for a human session: 0 = none)")
     p.add_argument("--screen", help="screen size WIDTHxHEIGHT for tiling the windows (default: xdpyinfo)")
-    p.add_argument("--out", help="session folder (default out/session-<timestamp>)")
+    p.add_argument("--out", help="session folder (default out/session-<timestamp>, or under $RIG_OUT_ROOT)")
     p.add_argument("--build-dir", default=os.environ.get("RIG_BUILD_DIR", os.path.join(REPO, "build")))
     p.add_argument("--scenario", default="configs/tailing_lift.yaml")
     p.add_argument("--plan", default="configs/plans/tailing_lift.yaml")
@@ -866,8 +868,11 @@ def parse_args(argv):
         # A folder of its own, claimed atomically: two launchers started in the same second get
         # session-<stamp> and session-<stamp>-2.
         stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
-        base = os.path.join(REPO, "out", f"session-{stamp}")
-        os.makedirs(os.path.dirname(base), exist_ok=True)
+        base = os.path.join(os.environ.get("RIG_OUT_ROOT") or os.path.join(REPO, "out"), f"session-{stamp}")
+        try:
+            os.makedirs(os.path.dirname(base), exist_ok=True)
+        except OSError as e:
+            p.error(f"cannot make the session folder's parent {os.path.dirname(base)}: {e} (give --out)")
         for n in range(1, 1000):
             candidate = base if n == 1 else f"{base}-{n}"
             try:
@@ -876,6 +881,8 @@ def parse_args(argv):
                 break
             except FileExistsError:
                 continue
+            except OSError as e:
+                p.error(f"cannot make the session folder {candidate}: {e} (give --out)")
         else:
             p.error(f"no free session folder beside {base}")
     else:

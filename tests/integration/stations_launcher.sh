@@ -30,9 +30,10 @@ launch typo --scenario "$w/typo.yaml" --out "$w/typo"
 rc=$?
 cat "$w/typo.out"
 rig_check "a scenario typo: the launcher exits non-zero" "$rc != 0"
-grep -q "physics-proc said: .*typo.yaml:$line: .*rope_piecess" "$w/typo.out" &&
-  rig_note "PASS: physics-proc's message (typo.yaml:$line, the key) reaches the terminal" ||
-  rig_fail "physics-proc's message with typo.yaml:$line and the key is not on the terminal"
+# The consoles read the scenario too and fail first; physics-proc may be stopped before it says it.
+grep -Eq "(console_station-a|console_station-b|physics-proc) said: .*typo.yaml:$line: .*rope_piecess" "$w/typo.out" &&
+  rig_note "PASS: the message (typo.yaml:$line, the key) reaches the terminal, with who said it" ||
+  rig_fail "no message with typo.yaml:$line and the key on the terminal"
 grep -q "session FAILED" "$w/typo.out" && rig_note "PASS: the verdict says FAILED" || rig_fail "no FAILED verdict"
 
 # 2. A plan naming a crane that does not exist: the consoles fail at start.
@@ -47,19 +48,18 @@ for s in station-a station-b; do
 done
 grep -q "session OK" "$w/badplan.out" && rig_fail "the verdict says OK with failed consoles"
 
-# 3. Two launchers at once, default session folders (out/session-<stamp>[-N]).
-before=$(ls -d "$RIG_SRC"/out/session-* 2>/dev/null | sort)
+# 3. Two launchers at once, default session folders (session-<stamp>[-N] under $RIG_OUT_ROOT,
+#    a folder of this test's own instead of the checkout's out/).
+export RIG_OUT_ROOT="$w/out"
 launch twin1 --scenario "$w/typo.yaml" &
 p1=$!
 launch twin2 --scenario "$w/typo.yaml" &
 p2=$!
 wait "$p1" "$p2"
-after=$(ls -d "$RIG_SRC"/out/session-* 2>/dev/null | sort)
-new=$(comm -13 <(echo "$before") <(echo "$after"))
+new=$(ls -d "$RIG_OUT_ROOT"/session-* 2>/dev/null)
 count=$(echo "$new" | grep -c .)
 rig_check "two launchers at once: two session folders ($(echo $new))" "$count == 2"
 for d in $new; do
   [[ -s "$d/launcher.log" ]] && rig_note "PASS: $d has its own launcher.log" || rig_fail "$d has no launcher.log"
-  rm -rf "$d"
 done
 rig_finish
