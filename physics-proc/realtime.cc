@@ -14,12 +14,14 @@
 #include "crane_msgs/lcmt_session_notice.hpp"
 #include "physics-proc/headless.h"
 #include "physics-proc/journal.h"
+#include "physics-proc/realtime_service.h"
 #include "session/input_applier.h"
 #include "physics-proc/world_messages.h"
 #include "transport/channels.h"
 #include "transport/subscriber.h"
 
 namespace rig::physics_proc {
+namespace realtime_internal {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -38,89 +40,6 @@ std::vector<CraneLinkStatus> LinkStatus(const CraneLinks& links) {
   return status;
 }
 
-// The service: one per run. Handlers run on the loop's thread (inside SafeSubscriber).
-class Service {
- public:
-  Service(physics::Simulation* sim, const RealtimeOptions& options);
-  nlohmann::json Run(const std::atomic<bool>* stop);
-
- private:
-  Station StationOf(const transport::RosterMember& member) const;
-  void OnCommand(const crane_msgs::lcmt_operator_command& cmd);
-  void OnInstructor(const crane_msgs::lcmt_instructor_command& cmd);
-  // The instructor's action as an input on the queue, for the next step.
-  void PushInstructorInput(const crane_msgs::lcmt_instructor_command& cmd, const std::string& by);
-  // Publishes an instructor action's outcome on instructor_events and keeps it to answer the
-  // action's repeats (the console re-sends until it hears). `by` empty: physics-proc's own.
-  void InstructorEvent(const std::string& by, int8_t severity, int crane, const std::string& text);
-  // Every input on its way in: journal entry, reports, and what the service itself must follow.
-  void OnApplied(const session::Input& input, const session::Outcome& outcome);
-  void ReportFault(const session::Input& input, const session::Outcome& outcome, const std::string& tag);
-  void ReportRigging(const session::Input& input, const session::Outcome& outcome);
-  void FollowBacktrack(const session::Input& input, const session::Outcome& outcome, const std::string& tag);
-  // The active station fault of `kind` on `crane`, or nullptr.
-  const physics::Fault* StationFault(physics::FaultKind kind, int crane) const;
-  void ApplyDisplayFaults(crane_msgs::lcmt_world_state* ws);
-  void OnNotice(const crane_msgs::lcmt_session_notice& notice);
-  // Runs the steps that are due by the wall clock; false once the session is over.
-  bool StepDue(int64_t now_us);
-  // Each crane's drive (when changed) and rigging requests, from the link layer to the queue.
-  void PushDrives();
-  void FollowStalls();
-  void ApplyDue();
-  void CheckEStops(int64_t now_us);
-  void CheckSetDown();
-  void PublishWorld(int8_t run_state);
-  void PublishEvents();
-  // The live assessment: on instructor_events while the session runs, on everyone's events at
-  // its end (`final`).
-  void PublishAssessment(bool final);
-  void PublishPeriodic(int64_t now_us);
-  void Alarm(int8_t code, int8_t severity, int crane, const std::string& text);
-  std::vector<crane_msgs::lcmt_alarm> ActiveAlarms() const;
-  void AddClearanceAlarms(double time_s, std::vector<crane_msgs::lcmt_alarm>* out) const;
-  nlohmann::json Summary(double wall_s) const;
-
-  physics::Simulation* sim_;
-  RealtimeOptions options_;
-  std::string url_;
-  lcm::LCM lcm_;
-  transport::SafeSubscriber subscriber_;
-  transport::Publisher publisher_;
-  CraneLinks links_;
-  session::InputQueue queue_;
-  session::InputApplier applier_;
-  std::vector<session::Input> pushed_drive_;  // per crane: the drive last pushed
-  std::vector<bool> drive_pushed_;            // per crane: whether pushed_drive_ holds one
-  std::vector<int64_t> drive_due_step_;       // per crane: the step the last pushed drive acts at
-  std::vector<crane_msgs::lcmt_crane_state> frozen_reading_;  // per crane: LMI sensor fault
-  std::vector<bool> reading_frozen_;
-  std::vector<bool> stalled_;  // per crane: an engine stall acted at the last look
-  std::map<int, LiftTracker> track_at_snapshot_;
-  int64_t journal_index_ = 0, commands_dropped_by_fault_ = 0;
-  int64_t assess_every_ = 1;  // steps: 10 s of sim
-  WorldIdentity identity_;
-  std::vector<crane_msgs::lcmt_scene_description> scene_;
-  LiftTracker track_;
-  double dt_, scale_;
-  int64_t world_every_, max_catch_up_;
-  int64_t clock_origin_us_ = 0, steps_since_origin_ = 0;
-  int64_t commands_ = 0, overruns_ = 0, world_states_ = 0, steps_at_last_rate_ = 0;
-  int64_t next_scene_us_ = 0, next_heartbeat_us_ = 0, rate_window_us_ = 0, paused_published_us_ = 0;
-  double rtf_ = 0.0, supported_since_s_ = -1.0;
-  size_t events_published_ = 0;
-  bool paused_ = false, finished_ = false;
-  std::string paused_by_;  // what the stations show while paused
-  std::string end_reason_;
-  std::map<std::string, crane_msgs::lcmt_alarm> last_instructor_event_;  // per instructor (roster)
-  std::map<std::string, int64_t> instructor_sequences_;  // per instructor: the last action's
-  int64_t last_notice_sequence_ = -1;
-  std::string recording_alarm_;  // active while the recording is known to have failed
-  nlohmann::json e_stops_ = nlohmann::json::array();
-  nlohmann::json notices_ = nlohmann::json::array();
-  nlohmann::json refused_releases_ = nlohmann::json::array();
-};
-
 std::string ResolveUrl(const RealtimeOptions& o) {
   if (o.identity.roster == nullptr) throw std::runtime_error("physics-proc: the real-time service needs a roster and key");
   return transport::ResolveLcmUrl(o.lcm_url.empty() ? o.identity.roster->lcm_url : o.lcm_url);
@@ -131,6 +50,8 @@ transport::SafeSubscriberOptions VerifyingOptions(const RealtimeOptions& o) {
   s.verifier = std::make_shared<transport::Verifier>(*o.identity.roster);
   return s;
 }
+
+}  // namespace
 
 Service::Service(physics::Simulation* sim, const RealtimeOptions& options)
     : sim_(sim),
@@ -237,170 +158,6 @@ void Service::OnInstructor(const crane_msgs::lcmt_instructor_command& cmd) {
   }
 }
 
-// An instructor action as an input, stamped for the next step: faults go to the simulation's
-// fault list (they act in the physics, are part of a snapshot and of the state hash) and are
-// reported on instructor_events only: the trainees see the symptoms.
-void Service::PushInstructorInput(const crane_msgs::lcmt_instructor_command& cmd, const std::string& by) {
-  session::Input in;
-  in.step = sim_->step_count();
-  in.crane = cmd.crane_index;
-  in.request = cmd.sequence;
-  in.set_origin(by);
-  switch (cmd.action) {
-    case 3: in.kind = session::InputKind::kPause; break;
-    case 4: in.kind = session::InputKind::kResume; break;
-    case 5:
-      in.kind = session::InputKind::kSnapshot;
-      in.set_label(cmd.text);
-      break;
-    case 6:
-      in.kind = session::InputKind::kBacktrack;
-      in.argument = cmd.argument;
-      break;
-    case 7:
-      in.kind = session::InputKind::kFaultOn;
-      if (!physics::IsFaultKind(cmd.argument)) {
-        InstructorEvent(by, 2, cmd.crane_index, "[seq " + std::to_string(cmd.sequence) +
-                                                    "] fault refused: unknown fault kind " + std::to_string(cmd.argument));
-        return;
-      }
-      in.fault.kind = static_cast<physics::FaultKind>(cmd.argument);
-      in.fault.crane = cmd.crane_index;
-      in.fault.start_s = sim_->time_s() + cmd.timing_s[0];
-      in.fault.duration_s = cmd.timing_s[1];
-      in.fault.period_s = cmd.timing_s[2];
-      for (int i = 0; i < 4; ++i) in.fault.values[static_cast<size_t>(i)] = cmd.values[i];
-      break;
-    default:
-      in.kind = session::InputKind::kFaultOff;
-      in.argument = cmd.argument;
-      break;
-  }
-  if (!queue_.Push(in)) InstructorEvent(by, 2, cmd.crane_index, "[seq " + std::to_string(cmd.sequence) + "] refused: input queue full");
-}
-
-void Service::OnApplied(const session::Input& in, const session::Outcome& outcome) {
-  JournalStamp stamp{journal_index_++, identity_.boot_id, identity_.epoch, static_cast<double>(in.step) * dt_};
-  publisher_.Publish(transport::kInputJournalChannel, ToJournal(in, outcome, stamp));
-  const std::string by(in.origin_id());
-  const std::string tag = in.request != 0 ? "[seq " + std::to_string(in.request) + "] " : "";
-  char text[200];
-  switch (in.kind) {
-    case session::InputKind::kDrive:
-      return;
-    case session::InputKind::kTie:
-    case session::InputKind::kRelease:
-      ReportRigging(in, outcome);
-      return;
-    case session::InputKind::kFaultOn:
-    case session::InputKind::kFaultOff:
-      ReportFault(in, outcome, tag);
-      return;
-    case session::InputKind::kSnapshot:
-      if (!outcome.applied) {
-        InstructorEvent(by, 2, -1, tag + "snapshot refused: " + outcome.reason);
-        return;
-      }
-      track_at_snapshot_[outcome.value] = track_;
-      for (auto it = track_at_snapshot_.begin(); it != track_at_snapshot_.end();) {
-        it = applier_.snapshots().Find(it->first) == nullptr ? track_at_snapshot_.erase(it) : std::next(it);
-      }
-      std::snprintf(text, sizeof text, "snapshot %d kept at sim %.3f s (step %lld)%s%s", outcome.value, sim_->time_s(),
-                    static_cast<long long>(sim_->step_count()), in.automatic ? ", automatic" : ", by ",
-                    in.automatic ? "" : (by + (in.label_text().empty() ? "" : ": " + std::string(in.label_text()))).c_str());
-      InstructorEvent(by, 1, -1, tag + text);
-      return;
-    case session::InputKind::kBacktrack:
-      FollowBacktrack(in, outcome, tag);
-      return;
-    case session::InputKind::kPause:
-    case session::InputKind::kResume:
-      paused_ = in.kind == session::InputKind::kPause;
-      paused_by_ = "paused by the instructor (" + by + ")";
-      Alarm(kAlarmSession, 1, -1, paused_ ? "session paused by the instructor" : "session resumed by the instructor");
-      return;
-  }
-}
-
-void Service::ReportRigging(const session::Input& in, const session::Outcome& outcome) {
-  const int c = in.crane;
-  if (in.kind == session::InputKind::kTie) {
-    if (!outcome.applied) Alarm(kAlarmRigging, 1, c, "tie refused: slings do not reach");
-    return;
-  }
-  if (outcome.applied) {
-    Alarm(kAlarmRigging, 0, c, sim_->scenario().cranes[c].crane.name + " rigging released");
-    return;
-  }
-  const double share = sim_->SlingShareOfLoad(c);
-  char text[160];
-  std::snprintf(text, sizeof text, "release refused: %s slings carry %.0f %% of the load (limit %.0f %%)",
-                sim_->scenario().cranes[c].crane.name.c_str(), 100.0 * share,
-                100.0 * sim_->scenario().safety.release_max_load_share);
-  Alarm(kAlarmRigging, 2, c, text);
-  refused_releases_.push_back({{"crane", c}, {"sim_time_s", sim_->time_s()}, {"share", share}});
-}
-
-void Service::ReportFault(const session::Input& in, const session::Outcome& outcome, const std::string& tag) {
-  const std::string by(in.origin_id());
-  if (in.kind == session::InputKind::kFaultOff) {
-    if (!outcome.applied) {
-      InstructorEvent(by, 2, in.crane, tag + "fault-off refused: " + outcome.reason);
-      return;
-    }
-    InstructorEvent(by, 1, in.crane,
-                    tag + "faults off: " + std::to_string(outcome.value) + " " +
-                        physics::FaultKindName(static_cast<physics::FaultKind>(in.argument)) + " by " + by);
-    return;
-  }
-  if (!outcome.applied) {
-    InstructorEvent(by, 2, in.fault.crane, tag + "fault refused: " + outcome.reason);
-    return;
-  }
-  const physics::Fault& f = in.fault;
-  char when[96];
-  if (f.duration_s > 0) {
-    std::snprintf(when, sizeof when, "from sim %.3f s for %.1f s", f.start_s, f.duration_s);
-  } else {
-    std::snprintf(when, sizeof when, "from sim %.3f s until fault-off", f.start_s);
-  }
-  InstructorEvent(by, 1, f.crane,
-                  tag + "fault " + std::to_string(outcome.value) + " on: " + physics::FaultKindName(f.kind) + ", crane " +
-                      std::to_string(f.crane) + ", " + when + ", by " + by);
-}
-
-// After a backtrack the service follows the restored state: a new epoch for every station, the
-// drives journalled afresh, the cranes not armed, the lift figures of the snapshot's time.
-void Service::FollowBacktrack(const session::Input& in, const session::Outcome& outcome, const std::string& tag) {
-  const std::string by(in.origin_id());
-  if (!outcome.applied) {
-    InstructorEvent(by, 2, -1, tag + "backtrack refused: " + outcome.reason);
-    return;
-  }
-  ++identity_.epoch;
-  steps_at_last_rate_ = sim_->step_count();  // the real-time factor counts from the restored step
-  std::fill(drive_pushed_.begin(), drive_pushed_.end(), false);
-  std::fill(drive_due_step_.begin(), drive_due_step_.end(), sim_->step_count());
-  std::fill(reading_frozen_.begin(), reading_frozen_.end(), false);
-  auto it = track_at_snapshot_.find(outcome.value);
-  if (it != track_at_snapshot_.end()) track_ = it->second;
-  events_published_ = std::min(events_published_, sim_->events().size());
-  supported_since_s_ = -1.0;
-  char text[160];
-  std::snprintf(text, sizeof text, "session backtracked to snapshot %d (sim %.3f s) by %s: epoch %d", outcome.value,
-                sim_->time_s(), by.c_str(), identity_.epoch);
-  links_.DisarmAll(sim_->time_s(), "the session was backtracked");
-  Alarm(kAlarmSession, 1, -1, text);
-  InstructorEvent(by, 1, -1, tag + text);
-}
-
-const physics::Fault* Service::StationFault(physics::FaultKind kind, int crane) const {
-  for (const physics::Fault& f : sim_->faults()) {
-    if (f.kind == kind && f.crane == crane && f.ActiveAt(sim_->time_s())) return &f;
-  }
-  return nullptr;
-}
-
 void Service::InstructorEvent(const std::string& by, int8_t severity, int crane, const std::string& text) {
   crane_msgs::lcmt_alarm a = MakeAlarm(sim_->time_s(), kAlarmInstructor, severity, static_cast<int8_t>(crane),
                                        text.substr(0, 200));
@@ -431,23 +188,6 @@ void Service::OnNotice(const crane_msgs::lcmt_session_notice& notice) {
 void Service::Alarm(int8_t code, int8_t severity, int crane, const std::string& text) {
   crane_msgs::lcmt_alarm a = MakeAlarm(sim_->time_s(), code, severity, static_cast<int8_t>(crane), text);
   publisher_.Publish(transport::kEventsChannel, a);
-}
-
-// An engine stall (a physics fault: the simulation stops every motion) keeps the crane not armed
-// while it lasts, so that it restarts only once its trainee brings the controls to neutral.
-void Service::FollowStalls() {
-  for (int c = 0; c < sim_->crane_count(); ++c) {
-    const bool stalled = StationFault(physics::FaultKind::kEngineStall, c) != nullptr;
-    const std::string& name = sim_->scenario().cranes[c].crane.name;
-    if (stalled && !stalled_[static_cast<size_t>(c)]) {
-      links_.SetPowered(c, false, "engine stalled");
-      Alarm(kAlarmControl, 2, c, name + " engine stalled: every motion stopped");
-    } else if (!stalled && stalled_[static_cast<size_t>(c)]) {
-      links_.SetPowered(c, true, "");
-      Alarm(kAlarmControl, 1, c, name + " engine can be restarted: controls to neutral with the dead-man held");
-    }
-    stalled_[static_cast<size_t>(c)] = stalled;
-  }
 }
 
 void Service::PushDrives() {
@@ -665,31 +405,6 @@ void Service::PublishAssessment(bool final) {
   }
 }
 
-// The LMI sensor fault is a display fault by nature: the station's load and % capacity read
-// frozen (at the values of the first world state under the fault) or scaled; the LMI's own
-// judgement (state, blocked motions) and the partner crane's figures stay true.
-void Service::ApplyDisplayFaults(crane_msgs::lcmt_world_state* ws) {
-  for (size_t c = 0; c < ws->cranes.size(); ++c) {
-    crane_msgs::lcmt_crane_state& cs = ws->cranes[c];
-    const physics::Fault* f = StationFault(physics::FaultKind::kLmiSensor, static_cast<int>(c));
-    if (f == nullptr) {
-      reading_frozen_[c] = false;
-      continue;
-    }
-    if (f->values[0] == 0.0) {
-      if (!reading_frozen_[c]) frozen_reading_[c] = cs;
-      reading_frozen_[c] = true;
-      cs.hook_load_n = frozen_reading_[c].hook_load_n;
-      cs.capacity_pct = frozen_reading_[c].capacity_pct;
-      cs.dynamic_capacity_pct = frozen_reading_[c].dynamic_capacity_pct;
-    } else {
-      cs.hook_load_n *= f->values[1];
-      cs.capacity_pct *= f->values[1];
-      cs.dynamic_capacity_pct *= f->values[1];
-    }
-  }
-}
-
 void Service::PublishEvents() {
   for (LinkEvent& e : links_.TakeEvents()) {
     std::fprintf(stderr, "physics-proc: %s\n", e.text.c_str());
@@ -817,10 +532,10 @@ nlohmann::json Service::Summary(double wall_s) const {
   return j;
 }
 
-}  // namespace
+}  // namespace realtime_internal
 
 nlohmann::json RunRealtime(physics::Simulation* sim, const RealtimeOptions& options, const std::atomic<bool>* stop) {
-  Service service(sim, options);
+  realtime_internal::Service service(sim, options);
   return service.Run(stop);
 }
 
