@@ -14,6 +14,8 @@
 #include "render/crane_mesh.h"
 #include "render/gl.h"
 #include "render/gl_context.h"
+#include "render/hud.h"
+#include "render/hud_overlay.h"
 #include "transport/publisher.h"
 #include "render/lcm_input.h"
 #include "render/log_player.h"
@@ -52,6 +54,7 @@ struct Session {
   LcmInput live;
   std::unique_ptr<GlContext> context;
   std::unique_ptr<Renderer> renderer;
+  std::unique_ptr<HudOverlay> hud;  // null with --no-hud
   int uploaded_generation = 0;
   RenderState sampled;
   Highlights highlights;
@@ -79,7 +82,18 @@ void SyncScene(Session* s) {
                static_cast<long long>(scene.dropped_members()));
 }
 
-void DrawFrame(Session* s, const RenderState& state) {
+// The HUD over the frame just drawn, from the newest world state (before the first one: the
+// title and a line saying so).
+void DrawHud(Session* s, double dt_s) {
+  HudLines lines = HudOf(s->feed.latest_world(), CameraCraneIndex(s->camera), s->options.station, s->camera);
+  if (!s->feed.has_world()) {
+    lines.sim_time = {"no world_state yet", HudTone::kWarning};
+  }
+  s->hud->Draw(lines, s->context->width(), s->context->height(), dt_s);
+}
+
+// dt_s: wall seconds since the previous frame (0 for a single frame), for the HUD.
+void DrawFrame(Session* s, const RenderState& state, double dt_s) {
   const SiteInfo& site = s->feed.scene().site();
   CollectHighlights(state, site, &s->highlights);
   BuildDynamicGeometry(site, s->feed.scene().members(), state, s->highlights, &s->dynamic);
@@ -92,6 +106,9 @@ void DrawFrame(Session* s, const RenderState& state) {
   const float aspect = static_cast<float>(s->context->width()) / static_cast<float>(std::max(1, s->context->height()));
   view.projection = PerspectiveMatrix(pose.fov_y_rad, aspect, pose.near_m, pose.far_m);
   s->renderer->Draw(view, s->dynamic, &s->stats);
+  if (s->hud) {
+    DrawHud(s, dt_s);
+  }
 }
 
 bool Setup(Session* s) {
@@ -139,6 +156,13 @@ bool Setup(Session* s) {
   if (!s->renderer->Initialize(&error)) {
     std::fprintf(stderr, "render-proc: %s\n", error.c_str());
     return false;
+  }
+  if (o.hud) {
+    s->hud = std::make_unique<HudOverlay>();
+    if (!s->hud->Initialize(s->context->height(), &error)) {
+      std::fprintf(stderr, "render-proc: %s\n", error.c_str());
+      return false;
+    }
   }
   s->camera = o.camera;
   s->orbit = o.orbit;
@@ -197,7 +221,7 @@ int RunScreenshot(Session* s) {
     return kExitNotReached;
   }
   SyncScene(s);
-  DrawFrame(s, snapshot);
+  DrawFrame(s, snapshot, 0.0);
   std::vector<uint8_t> rgb;
   ReadPixelsTopDown(s->context->width(), s->context->height(), &rgb);
   std::string error;
@@ -387,7 +411,7 @@ int RunLoop(Session* s) {
     if (!states.Sample(render_utime, &s->sampled)) {
       s->sampled = RenderState();
     }
-    DrawFrame(s, s->sampled);
+    DrawFrame(s, s->sampled, dt_s);
     s->context->EndFrame();
     const double frame_time = frame_clock.FrameDone();
     if (!bench) {

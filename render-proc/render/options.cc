@@ -28,6 +28,7 @@ const char* UsageText() {
          "                   [--orbit-distance M] [--orbit-yaw-deg DEG] [--orbit-pitch-deg DEG]\n"
          "                   [--ibeam-distance M] [--line-below-px PX] [--chunk-members N]\n"
          "                   [--speed X] [--title TEXT] [--window-pos X,Y]\n"
+         "                   [--station NAME] [--no-hud]\n"
          "Window keys: 1 orbit, 2 cab-main, 3 cab-tail, 4 hook-main, 5 hook-tail, 6 free\n"
          "(WASD/QE fly); left drag orbits or looks, wheel zooms, Esc quits.\n";
 }
@@ -41,6 +42,10 @@ bool ParseOptions(int argc, const char* const* argv, Options* o, std::string* er
     }
     if (flag == "--headless") {
       o->headless = true;
+      continue;
+    }
+    if (flag == "--no-hud") {
+      o->hud = false;
       continue;
     }
     if (i + 1 >= argc) {
@@ -135,6 +140,12 @@ bool ParseOptions(int argc, const char* const* argv, Options* o, std::string* er
         return false;
       }
       o->title = value;
+    } else if (flag == "--station") {
+      if (value.empty() || value.size() > 64) {
+        *error = "--station: expected 1 to 64 characters";
+        return false;
+      }
+      o->station = value;
     } else if (flag == "--window-pos") {
       int x = 0, y = 0;
       char tail = 0;

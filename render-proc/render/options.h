@@ -22,6 +22,10 @@
 //   --speed X                replay speed, sim seconds per wall second (1)
 //   --title TEXT             window title (render-proc); the launcher names station and camera
 //   --window-pos X,Y         window's top-left corner on the screen, pixels (default: SDL's)
+//   --station NAME           the station this renderer serves, shown in the HUD (none)
+//   --no-hud                 no heads-up overlay (render/hud.h: station, camera, sim time,
+//                            loads and LMI, alarms, nearest obstacle, paused banner); drawn by
+//                            default, screenshots included
 #pragma once
 
 #include <string>
@@ -52,6 +56,8 @@ struct Options {
   std::string title = "render-proc";
   int window_x = -1;  // -1: SDL chooses
   int window_y = -1;
+  std::string station;  // empty: not named
+  bool hud = true;
   bool help = false;
 };
 

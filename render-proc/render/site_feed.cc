@@ -86,6 +86,8 @@ void SiteFeed::OnPacket(const std::string& channel, const void* packet, int64_t 
       return;
     }
     latest_arrival_ = Clock::now();
+    latest_world_ = world_scratch_;  // assignment reuses the vectors' storage
+    has_world_ = true;
     if (std::isfinite(world_scratch_.real_time_factor) && world_scratch_.real_time_factor > 0.0) {
       real_time_factor_ = world_scratch_.real_time_factor;
     }

@@ -54,6 +54,10 @@ class SiteFeed {
 
   const SceneAssembler& scene() const { return scene_; }
   const StateInterpolator& states() const { return states_; }
+  // The newest world state accepted (the HUD's source: alarms, loads, clearances, run state).
+  // Default-constructed until the first one arrives (then has_world() is true).
+  const crane_msgs::lcmt_world_state& latest_world() const { return latest_world_; }
+  bool has_world() const { return has_world_; }
   StateInterpolator& mutable_states() { return states_; }
   int64_t rejected_packets() const { return rejected_; }
   int64_t out_of_order_states() const { return out_of_order_; }
@@ -70,6 +74,8 @@ class SiteFeed {
   SceneAssembler scene_;
   StateInterpolator states_;
   crane_msgs::lcmt_world_state world_scratch_;
+  crane_msgs::lcmt_world_state latest_world_;
+  bool has_world_ = false;
   crane_msgs::lcmt_scene_description scene_scratch_;
   bool accept_states_ = true;
   // The inner message's bytes: opened by the verifier, unwrapped, or the packet itself (a plain

@@ -5,7 +5,9 @@
 //   make-test-log --out FILE [--scene-file configs/scenes/frame_X.yaml]
 //                 [--bays-x 10 --bays-y 6 --storeys 2 --elements 0]
 //                 [--duration-s 5] [--rate-hz 60] [--chunk-elements 1500] [--no-alarms]
-//                 [--no-steel]
+//                 [--no-steel] [--clearances] [--run-state N]
+// --clearances adds a clearance per part (test_scene.h: AddClearances); --run-state N writes
+// N (0 running, 1 paused, 2 finished, 3 stopped) as every world state's run_state.
 // Flags after --scene-file override its values.
 #include <cmath>
 #include <cstdio>
@@ -41,7 +43,8 @@ int Usage(const std::string& why) {
   std::fprintf(stderr,
                "make-test-log: %s\nusage: make-test-log --out FILE [--scene-file YAML] "
                "[--bays-x N] [--bays-y N] [--storeys N] [--elements N] [--duration-s S] "
-               "[--rate-hz HZ] [--chunk-elements N] [--no-alarms] [--no-steel]\n",
+               "[--rate-hz HZ] [--chunk-elements N] [--no-alarms] [--no-steel] [--clearances] "
+               "[--run-state 0..3]\n",
                why.c_str());
   return 64;
 }
@@ -56,6 +59,8 @@ int main(int argc, char** argv) {
   int chunk_elements = 1500;
   bool alarms = true;
   bool no_steel = false;
+  bool clearances = false;
+  int run_state = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
     if (flag == "--no-alarms") {
@@ -64,6 +69,10 @@ int main(int argc, char** argv) {
     }
     if (flag == "--no-steel") {  // the reference scene of the benchmarks: cranes and load only
       no_steel = true;
+      continue;
+    }
+    if (flag == "--clearances") {
+      clearances = true;
       continue;
     }
     if (i + 1 >= argc) {
@@ -95,6 +104,8 @@ int main(int argc, char** argv) {
       rate_hz = number;
     } else if (flag == "--chunk-elements" && need(1, 1500)) {
       chunk_elements = static_cast<int>(number);
+    } else if (flag == "--run-state" && need(0, 3)) {
+      run_state = static_cast<int>(number);
     } else {
       return Usage("bad flag or value: " + flag + " " + value);
     }
@@ -138,7 +149,9 @@ int main(int argc, char** argv) {
       WriteMessage(&log, "scene_description", utime, chunk_bytes[j]);
       ++next_chunk;
     }
-    const auto state = MakeWorldState(t, static_cast<int64_t>(i) * 1000 / static_cast<int64_t>(rate_hz), alarms);
+    auto state = MakeWorldState(t, static_cast<int64_t>(i) * 1000 / static_cast<int64_t>(rate_hz), alarms);
+    state.run_state = static_cast<int8_t>(run_state);
+    if (clearances) AddClearances(&state);
     WriteMessage(&log, "world_state", utime, Encode(state));
   }
   std::fprintf(stderr, "make-test-log: wrote %s: %zu steel members in %zu chunks, %d world states over %.2f s\n",

@@ -85,6 +85,7 @@ crane_msgs::lcmt_crane_state CraneOver(int index, const Vector3d& hook_m, double
   s.hook_load_n = 6.0e5;
   s.rated_capacity_n = 1.0e6;
   s.capacity_pct = 60.0;
+  s.lmi_rated = true;
   s.tandem_ok = true;
   return s;
 }
@@ -113,6 +114,24 @@ crane_msgs::lcmt_alarm Alarm(double t_s, int code, int crane, const std::string&
   alarm.object_b = b;
   alarm.text = text;
   return alarm;
+}
+
+crane_msgs::lcmt_clearance Clearance(const std::string& part, int crane, const std::string& nearest, double distance_m,
+                                     int level, const Vector3d& on_part_m) {
+  crane_msgs::lcmt_clearance c{};
+  c.part = part;
+  c.crane_index = static_cast<int8_t>(crane);
+  c.nearest = nearest;
+  c.nearest_kind = nearest.empty() ? 0 : 1;
+  c.distance_m = distance_m;
+  Set3(c.point_part_m, on_part_m);
+  Set3(c.point_nearest_m, on_part_m + Vector3d(distance_m, 0, 0));
+  c.level = static_cast<int8_t>(level);
+  return c;
+}
+
+Vector3d Hook(const crane_msgs::lcmt_crane_state& c) {
+  return Vector3d(c.hook_world_m[0], c.hook_world_m[1], c.hook_world_m[2]);
 }
 
 }  // namespace
@@ -344,6 +363,23 @@ crane_msgs::lcmt_world_state MakeWorldState(double t_s, int64_t step, bool alarm
   }
   w.num_alarms = static_cast<int8_t>(w.alarms.size());
   return w;
+}
+
+void AddClearances(crane_msgs::lcmt_world_state* w) {
+  constexpr double kWatch_m = 25.0;  // nothing nearer: the watch distance, nearest empty
+  const Vector3d load(w->load_cog_world_m[0], w->load_cog_world_m[1], w->load_cog_world_m[2]);
+  w->clearances.push_back(Clearance("load", -1, "steel/12 (column)", 8.0, 0, load));
+  for (const auto& c : w->cranes) {
+    const std::string name = c.name;
+    const Vector3d hook = Hook(c);
+    const bool main = c.crane_index == 0;
+    w->clearances.push_back(
+        Clearance(name + "/hook", c.crane_index, main ? "steel/5 (column)" : "", main ? 6.5 : kWatch_m, 0, hook));
+    w->clearances.push_back(Clearance(name + "/rope", c.crane_index, "", kWatch_m, 0, hook + Vector3d(0, 0, 3)));
+    w->clearances.push_back(Clearance(name + "/boom", c.crane_index, main ? "" : "steel/40 (beam)",
+                                      main ? kWatch_m : 2.0, main ? 0 : 1, hook + Vector3d(0, 0, 10)));
+  }
+  w->num_clearances = static_cast<int8_t>(w->clearances.size());
 }
 
 }  // namespace rig::render::testlog

@@ -48,4 +48,9 @@ std::vector<crane_msgs::lcmt_scene_description> MakeSceneChunks(
 // [3, 3.6) s.
 crane_msgs::lcmt_world_state MakeWorldState(double t_s, int64_t step, bool alarms);
 
+// Adds one clearance per part (load, then each crane's hook, rope and boom) to *world, as
+// physics-proc reports them: the tail boom nearest (2.0 m from steel/40 (beam), warning level),
+// the main hook 6.5 m from steel/5 (column), the others clear. For the HUD's nearest obstacle.
+void AddClearances(crane_msgs::lcmt_world_state* world);
+
 }  // namespace rig::render::testlog

@@ -8,11 +8,21 @@ rig_add_test(render_camera_test SOURCES camera_test.cc LIBS rig_render)
 rig_add_test(render_mesh_test SOURCES mesh_test.cc LIBS rig_render)
 rig_add_test(render_scene_cache_test SOURCES scene_cache_test.cc LIBS rig_render)
 rig_add_test(render_decode_test SOURCES decode_test.cc LIBS rig_render)
+rig_add_test(render_hud_test SOURCES hud_test.cc LIBS rig_render)
 
 rig_add_test(render_screenshot_test SOURCES screenshot_test.cc LIBS rig_render)
 target_include_directories(render_screenshot_test PRIVATE ${RENDER_TEST_STB_DIR})
 add_dependencies(render_screenshot_test render-proc make-test-log)
 target_compile_definitions(render_screenshot_test PRIVATE
+  RENDER_PROC_BIN="$<TARGET_FILE:render-proc>"
+  MAKE_TEST_LOG_BIN="$<TARGET_FILE:make-test-log>"
+  RENDER_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+
+# The HUD in headless screenshots (panel, paused banner, --no-hud), at the launcher's station size.
+rig_add_test(render_hud_screenshot_test SOURCES hud_screenshot_test.cc LABELS stations)
+target_include_directories(render_hud_screenshot_test PRIVATE ${RENDER_TEST_STB_DIR})
+add_dependencies(render_hud_screenshot_test render-proc make-test-log)
+target_compile_definitions(render_hud_screenshot_test PRIVATE
   RENDER_PROC_BIN="$<TARGET_FILE:render-proc>"
   MAKE_TEST_LOG_BIN="$<TARGET_FILE:make-test-log>"
   RENDER_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
