@@ -20,11 +20,15 @@
 //     fault-off KIND [--crane main|tail|all]
 //     snapshot [--label TEXT]               keep the state now (numbered; listed on the reply)
 //     backtrack N|last                      return the whole rig to snapshot N
+//     time-scale X                          the session runs at X sim seconds per wall second
 //     lesson FILE.yaml                      a lesson script (instructor-console/instructor/lesson.h)
+//     window [--width PX] [--height PX] [--x PX] [--y PX] [--title T] [--screenshot F.png]
+//            [--duration-s S]              the instructor's window (needs a display): site
+//                                          overview, both cranes' figures, tilt, controls, timeline
 // Faults, snapshots and backtracks are confirmed by physics-proc's signed report on
 // instructor_events (taken or refused, with the reason); the others by the world state.
 // Exit: 0 done, 1 cannot send (LCM, key), not confirmed in time or refused, 2 bad arguments or
-// a bad lesson file (file:line, key and rule).
+// a bad lesson file (file:line, key and rule), 3 window without a display.
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -34,6 +38,7 @@
 #include "instructor/actions.h"
 #include "instructor/lesson.h"
 #include "instructor/link.h"
+#include "instructor/window.h"
 #include "transport/roster.h"
 
 namespace {
@@ -51,12 +56,43 @@ constexpr const char* kUsage =
     "          fault stuck --crane C --stick travel|slew|luff|hoist --value V\n"
     "            any fault: [--in S] [--duration S] (0 = until fault-off)\n"
     "          fault-off KIND [--crane main|tail|all]\n"
-    "          snapshot [--label TEXT] | backtrack N|last\n"
-    "          lesson FILE.yaml\n";
+    "          snapshot [--label TEXT] | backtrack N|last | time-scale X\n"
+    "          lesson FILE.yaml\n"
+    "          window [--width PX] [--height PX] [--x PX] [--y PX] [--title T] [--screenshot F.png] [--duration-s S]\n";
 
 int Fail(const std::string& why, int code) {
   std::fprintf(stderr, "instructor-console: %s\n%s", why.c_str(), code == 2 ? kUsage : "");
   return code;
+}
+
+// The window's options after the word "window"; "" or what is wrong.
+std::string ParseWindow(const std::vector<std::string>& words, rig::instructor::WindowOptions* o) {
+  for (size_t i = 1; i < words.size(); i += 2) {
+    const std::string& a = words[i];
+    if (i + 1 >= words.size()) return a + " needs a value";
+    const std::string& v = words[i + 1];
+    char* end = nullptr;
+    const double n = std::strtod(v.c_str(), &end);
+    const bool number = end != v.c_str() && *end == '\0';
+    if (a == "--title") o->title = v;
+    else if (a == "--screenshot") o->screenshot_file = v;
+    else if (a == "--duration-s" && number && n > 0 && n <= 86400) o->duration_s = n;
+    else if (a == "--width" && number && n >= 640 && n <= 8192) o->width = static_cast<int>(n);
+    else if (a == "--height" && number && n >= 480 && n <= 8192) o->height = static_cast<int>(n);
+    else if (a == "--x" && number && n >= 0 && n <= 16384) o->x = static_cast<int>(n);
+    else if (a == "--y" && number && n >= 0 && n <= 16384) o->y = static_cast<int>(n);
+    else return "window: '" + a + " " + v + "': expected --width 640..8192, --height 480..8192, --x/--y >= 0 pixels, "
+                "--duration-s (0, 86400], --title or --screenshot";
+  }
+  return "";
+}
+
+bool HaveDisplay() {
+  for (const char* name : {"DISPLAY", "WAYLAND_DISPLAY", "SDL_VIDEODRIVER"}) {
+    const char* v = std::getenv(name);
+    if (v != nullptr && *v != '\0') return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -85,7 +121,12 @@ int main(int argc, char** argv) {
   }
   rig::instructor::Action action;
   rig::instructor::Lesson lesson;
-  if (!lesson_path.empty()) {
+  rig::instructor::WindowOptions window;
+  const bool windowed = !words.empty() && words[0] == "window";
+  if (windowed) {
+    if (std::string why = ParseWindow(words, &window); !why.empty()) return Fail(why, 2);
+    if (!HaveDisplay()) return Fail("window: no display (DISPLAY / WAYLAND_DISPLAY unset); the command-line actions need none", 3);
+  } else if (!lesson_path.empty()) {
     if (!words.empty()) return Fail("a lesson takes no action words ('" + words[0] + "')", 2);
     try {
       lesson = rig::instructor::LoadLesson(lesson_path);
@@ -104,6 +145,10 @@ int main(int argc, char** argv) {
   try {
     const rig::transport::SessionIdentity id = rig::transport::LoadSessionIdentity(roster, key);
     rig::instructor::Link link(id, url);
+    if (windowed) {
+      window.confirm_s = confirm_s;
+      return rig::instructor::RunWindow(&link, id.key.id, window);
+    }
     if (!lesson_path.empty()) return rig::instructor::RunLesson(lesson, &link, confirm_s);
     const rig::instructor::Outcome o = link.Send(action, confirm_s);
     if (o.publish_failed) return Fail(action.words + ": cannot publish on LCM at " + link.url(), 1);

@@ -22,6 +22,7 @@ crane_msgs::lcmt_input ToJournal(const session::Input& in, const session::Outcom
   m.e_stop = in.e_stop;
   m.argument = in.kind == session::InputKind::kFaultOn ? static_cast<int32_t>(in.fault.kind) : in.argument;
   for (int k = 0; k < 4; ++k) m.fault_values[k] = in.fault.values[static_cast<size_t>(k)];
+  if (in.kind == session::InputKind::kTimeScale) m.fault_values[0] = in.value;
   m.fault_timing_s[0] = in.fault.start_s;
   m.fault_timing_s[1] = in.fault.duration_s;
   m.fault_timing_s[2] = in.fault.period_s;
@@ -55,6 +56,7 @@ bool FromJournal(const crane_msgs::lcmt_input& m, session::Input* in) {
     in->fault.duration_s = m.fault_timing_s[1];
     in->fault.period_s = m.fault_timing_s[2];
   }
+  if (in->kind == session::InputKind::kTimeScale) in->value = m.fault_values[0];
   // A snapshot is repeated under the number it was given.
   if (in->kind == session::InputKind::kSnapshot) {
     in->argument = m.result;

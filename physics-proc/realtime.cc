@@ -22,13 +22,13 @@
 
 namespace rig::physics_proc {
 namespace realtime_internal {
-namespace {
-
-using Clock = std::chrono::steady_clock;
 
 int64_t WallUs() {
-  return std::chrono::duration_cast<std::chrono::microseconds>(Clock::now().time_since_epoch()).count();
+  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
 }
+
+namespace {
 
 std::vector<CraneLinkStatus> LinkStatus(const CraneLinks& links) {
   std::vector<CraneLinkStatus> status;
@@ -75,10 +75,8 @@ Service::Service(physics::Simulation* sim, const RealtimeOptions& options)
       reading_frozen_(static_cast<size_t>(sim->crane_count()), false),
       stalled_(static_cast<size_t>(sim->crane_count()), false),
       scene_(MakeSceneDescription(sim->scenario())),
-      dt_(sim->dt_s()),
-      scale_(std::clamp(options.time_scale, 0.01, 100.0)),
-      world_every_(std::max<int64_t>(1, std::llround(scale_ / (options.world_state_hz * dt_)))),
-      max_catch_up_(static_cast<int64_t>(options.max_catch_up_steps * std::max(1.0, scale_))) {
+      dt_(sim->dt_s()) {
+  SetPace(options.time_scale);
   identity_.session_id = options.identity.roster->session_id;
   assess_every_ = std::max<int64_t>(1, std::llround(10.0 / dt_));
   identity_.boot_id = transport::RandomBootId();
@@ -126,7 +124,7 @@ void Service::OnInstructor(const crane_msgs::lcmt_instructor_command& cmd) {
   }
   int64_t& last = instructor_sequences_[by.id];  // bounded: roster members only
   if (cmd.sequence == last) {  // the repeat of an action already taken: say again how it went
-    if (cmd.action >= 5 && cmd.action <= 8 && last_instructor_event_.count(by.id) != 0) {
+    if (cmd.action >= 5 && cmd.action <= 9 && last_instructor_event_.count(by.id) != 0) {
       publisher_.Publish(transport::kInstructorEventsChannel, last_instructor_event_[by.id]);
     }
     return;
@@ -150,6 +148,7 @@ void Service::OnInstructor(const crane_msgs::lcmt_instructor_command& cmd) {
     case 6:
     case 7:
     case 8:
+    case 9:
       PushInstructorInput(cmd, by.id);
       break;
     default:
@@ -431,6 +430,7 @@ void Service::PublishPeriodic(int64_t now_us) {
     PublishWorld(1);
     PublishEvents();
   }
+  PublishFaultStatus(now_us);
   if (now_us >= next_heartbeat_us_) {
     next_heartbeat_us_ += static_cast<int64_t>(1e6 / options_.heartbeat_hz);
     const double window_s = std::max(1e-6, (now_us - rate_window_us_) * 1e-6);

@@ -1,5 +1,8 @@
 // What the real-time service does with each input on its way in (realtime_service.h).
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <iterator>
 #include <string>
 
@@ -28,6 +31,10 @@ void Service::PushInstructorInput(const crane_msgs::lcmt_instructor_command& cmd
     case 6:
       in.kind = session::InputKind::kBacktrack;
       in.argument = cmd.argument;
+      break;
+    case 9:
+      in.kind = session::InputKind::kTimeScale;
+      in.value = cmd.values[0];
       break;
     case 7:
       in.kind = session::InputKind::kFaultOn;
@@ -91,7 +98,72 @@ void Service::OnApplied(const session::Input& in, const session::Outcome& outcom
       paused_by_ = "paused by the instructor (" + by + ")";
       Alarm(kAlarmSession, 1, -1, paused_ ? "session paused by the instructor" : "session resumed by the instructor");
       return;
+    case session::InputKind::kTimeScale:
+      FollowTimeScale(in, outcome, tag);
+      return;
   }
+}
+
+void Service::SetPace(double scale) {
+  scale_ = std::clamp(scale, 0.01, 100.0);
+  world_every_ = std::max<int64_t>(1, std::llround(scale_ / (options_.world_state_hz * dt_)));
+  max_catch_up_ = static_cast<int64_t>(options_.max_catch_up_steps * std::max(1.0, scale_));
+}
+
+// The instructor's time scale: the clock restarts from now at the new pace (no step is taken or
+// skipped by the change itself).
+void Service::FollowTimeScale(const session::Input& in, const session::Outcome& outcome, const std::string& tag) {
+  const std::string by(in.origin_id());
+  if (!outcome.applied) {
+    InstructorEvent(by, 2, -1, tag + "time scale refused: " + outcome.reason);
+    return;
+  }
+  SetPace(in.value);
+  clock_origin_us_ = WallUs();
+  steps_since_origin_ = 0;
+  char text[120];
+  std::snprintf(text, sizeof text, "time scale %.2fx (sim s per wall s) set by the instructor (%s)", scale_, by.c_str());
+  Alarm(kAlarmSession, 0, -1, text);
+  InstructorEvent(by, 1, -1, tag + text);
+}
+
+void Service::PublishFaultStatus(int64_t now_us) {
+  const std::vector<physics::Fault>& faults = sim_->faults();
+  const double t = sim_->time_s();
+  uint64_t acting = 0, waiting = 0;
+  for (size_t i = 0; i < faults.size() && i < 64; ++i) {
+    if (faults[i].ActiveAt(t)) acting |= uint64_t{1} << i;
+    else if (faults[i].cleared_at_s < 0.0 && t < faults[i].start_s) waiting |= uint64_t{1} << i;
+  }
+  if (acting == fault_acting_mask_ && waiting == fault_waiting_mask_ && now_us < next_fault_status_us_) return;
+  fault_acting_mask_ = acting;
+  fault_waiting_mask_ = waiting;
+  next_fault_status_us_ = now_us + 2000000;
+  std::string text = "faults:";
+  int shown = 0, hidden = 0;
+  for (size_t i = 0; i < faults.size() && i < 64; ++i) {
+    const bool on = ((acting >> i) & 1u) != 0, wait = ((waiting >> i) & 1u) != 0;
+    if (!on && !wait) continue;
+    const physics::Fault& f = faults[i];
+    const std::string values = physics::DescribeFaultValues(f);
+    char state[64];
+    if (wait) std::snprintf(state, sizeof state, "waiting from %.1f s", f.start_s);
+    else if (f.duration_s > 0.0) std::snprintf(state, sizeof state, "ON until %.1f s", f.start_s + f.duration_s);
+    else std::snprintf(state, sizeof state, "ON");
+    char item[200];
+    std::snprintf(item, sizeof item, "%s #%zu %s %s%s%s %s", shown > 0 ? ";" : "", i, physics::FaultKindName(f.kind),
+                  f.crane < 0 ? "site" : sim_->scenario().cranes[static_cast<size_t>(f.crane)].crane.name.c_str(),
+                  values.empty() ? "" : ", ", values.c_str(), state);
+    if (text.size() + std::strlen(item) > 185) {
+      ++hidden;
+      continue;
+    }
+    text += item;
+    ++shown;
+  }
+  if (shown + hidden == 0) text += " none acting or waiting";
+  if (hidden > 0) text += " (+" + std::to_string(hidden) + " more)";
+  publisher_.Publish(transport::kInstructorEventsChannel, MakeAlarm(t, kAlarmInstructor, 0, -1, text));
 }
 
 void Service::ReportRigging(const session::Input& in, const session::Outcome& outcome) {

@@ -28,6 +28,9 @@
 
 namespace rig::physics_proc::realtime_internal {
 
+// Steady clock, microseconds: the pacing clock of the service.
+int64_t WallUs();
+
 // The service: one per run. Handlers run on the loop's thread (inside SafeSubscriber).
 class Service {
  public:
@@ -47,6 +50,13 @@ class Service {
   void OnApplied(const session::Input& input, const session::Outcome& outcome);
   void ReportFault(const session::Input& input, const session::Outcome& outcome, const std::string& tag);
   void ReportRigging(const session::Input& input, const session::Outcome& outcome);
+  // Sim seconds per wall second (clamped to [0.01, 100]): the world-state period and the catch-up
+  // bound follow, so the stations still see world_state_hz of wall time.
+  void SetPace(double scale);
+  // "faults: #0 wind site 12.0 m/s ... ON; #1 ... waiting from 40.0 s" on instructor_events,
+  // whenever the set acting or waiting changes and every 2 s of wall time (for a late joiner).
+  void PublishFaultStatus(int64_t now_us);
+  void FollowTimeScale(const session::Input& input, const session::Outcome& outcome, const std::string& tag);
   void FollowBacktrack(const session::Input& input, const session::Outcome& outcome, const std::string& tag);
   // The active station fault of `kind` on `crane`, or nullptr.
   const physics::Fault* StationFault(physics::FaultKind kind, int crane) const;
@@ -88,12 +98,14 @@ class Service {
   std::vector<bool> stalled_;  // per crane: an engine stall acted at the last look
   std::map<int, LiftTracker> track_at_snapshot_;
   int64_t journal_index_ = 0, commands_dropped_by_fault_ = 0;
+  uint64_t fault_acting_mask_ = ~0ull, fault_waiting_mask_ = ~0ull;  // per fault id (< 64)
+  int64_t next_fault_status_us_ = 0;
   int64_t assess_every_ = 1;  // steps: 10 s of sim
   WorldIdentity identity_;
   std::vector<crane_msgs::lcmt_scene_description> scene_;
   LiftTracker track_;
-  double dt_, scale_;
-  int64_t world_every_, max_catch_up_;
+  double dt_, scale_ = 1.0;
+  int64_t world_every_ = 1, max_catch_up_ = 1;
   int64_t clock_origin_us_ = 0, steps_since_origin_ = 0;
   int64_t commands_ = 0, overruns_ = 0, world_states_ = 0, steps_at_last_rate_ = 0;
   int64_t next_scene_us_ = 0, next_heartbeat_us_ = 0, rate_window_us_ = 0, paused_published_us_ = 0;

@@ -209,7 +209,7 @@ def event_rows(events):
                 rows.append((m["utime"] * 1e-6, "backtrack", f"to snapshot {m['result']}"))
             continue
         text = m["text"]
-        if channel == "instructor_events" and ("automatic" in text or text.startswith("assessment at sim")):
+        if channel == "instructor_events" and ("automatic" in text or text.startswith(("assessment at sim", "faults:"))):
             continue
         kind = {4: "clash", 2: "LMI block", 1: "LMI warning", 3: "tandem", 5: "link lost", 6: "e-stop", 8: "rigging",
                 9: "control", 10: "session", 11: "clearance", 12: "instructor"}.get(m["code"], f"code {m['code']}")

@@ -203,6 +203,8 @@ class Launcher:
         self.notice_sender = None
         self.human = not args.headless and not args.scripted
         stations = [st for st in STATIONS if args.role in ("all", st)]
+        if args.instructor_station:
+            stations.append("instructor")  # a third column: its window above, its orbit view below
         self.windows = tile(stations, screen_size(args.screen)) if not args.headless else {}
 
     # ------------------------------------------------------------ logging
@@ -384,7 +386,7 @@ class Launcher:
         else:
             crane, _ = STATIONS[station]
             x, y, w, h = self.windows[station]["render"]
-            argv += ["--title", f"{station} - {crane} crane - {camera} view", "--window-pos", f"{x},{y}",
+            argv += ["--station", station, "--title", f"{station} - {crane} crane - {camera} view", "--window-pos", f"{x},{y}",
                      "--width", str(w), "--height", str(h)]
         return argv
 
@@ -392,6 +394,20 @@ class Launcher:
         """The instructor's station running a lesson script (instructor-console lesson FILE)."""
         return [self.binary("instructor-console/instructor-console"), "--lcm-url", self.args.lcm_url] + \
             self.identity("instructor") + ["lesson", os.path.abspath(self.args.lesson)]
+
+    def instructor_station_argv(self):
+        """The instructor's window (instructor-console window) and an orbit render-proc for the
+        instructor, in the third column of the tiling."""
+        x, y, w, h = self.windows["instructor"]["console"]
+        window = [self.binary("instructor-console/instructor-console"), "--lcm-url", self.args.lcm_url] + \
+            self.identity("instructor") + ["window", "--x", str(x), "--y", str(y), "--width", str(max(640, w)),
+                                           "--height", str(max(480, h)), "--title", "instructor - site overview and controls",
+                                           "--screenshot", os.path.join(self.out, "instructor_window.png")]
+        x, y, w, h = self.windows["instructor"]["render"]
+        render = [self.binary("render-proc/render-proc"), "--lcm-url", self.args.lcm_url, "--camera", "orbit",
+                  "--station", "instructor"] + self.identity("render-instructor") + \
+            ["--title", "instructor - orbit view", "--window-pos", f"{x},{y}", "--width", str(w), "--height", str(h)]
+        return window, render
 
     def logger_argv(self):
         lcm_logger = shutil.which("lcm-logger")
@@ -417,6 +433,10 @@ class Launcher:
             cmds.append(("physics-proc", self.physics_argv(), "physics"))
             if self.args.lesson:
                 cmds.append(("instructor", self.instructor_argv(), "instructor"))
+            if self.args.instructor_station:
+                window, render = self.instructor_station_argv()
+                cmds.append(("instructor_window", window, "instructor"))
+                cmds.append(("render_instructor", render, "instructor"))
         return cmds
 
     # ------------------------------------------------------------ watching
@@ -824,6 +844,9 @@ def parse_args(argv):
     p.add_argument("--no-render", action="store_true", help="start no render-proc")
     p.add_argument("--lesson", help="run this lesson script from the instructor's station "
                    "(configs/lessons/*.yaml); with --role all or physics")
+    p.add_argument("--instructor-station", action="store_true",
+                   help="windowed sessions: also the instructor's station (its window and an orbit view), "
+                        "tiled as a third column; with --role all or physics")
     p.add_argument("--roster", help="the session roster (a real LAN; default: a fresh session)")
     p.add_argument("--key-dir", help="with --roster: the folder of this host's member keys")
     p.add_argument("--max-set-down-error-m", type=float, default=0.2,
@@ -851,6 +874,9 @@ def parse_args(argv):
         p.error("--time-scale must be in [0.01, 100]")
     if a.timeout_s < 0 or (a.timeout_s == 0 and (a.headless or a.scripted)):
         p.error("--timeout-s must be > 0 (0 = no deadline, for a human session only)")
+    if a.instructor_station and (a.headless or a.lesson or a.role not in ("all", "physics")):
+        p.error("--instructor-station needs a display, --role all or physics, and no --lesson "
+                "(one instructor key signs from one process at a time)")
     if bool(a.roster) != bool(a.key_dir):
         p.error("--roster and --key-dir go together")
     if a.lcm_url is not None and url_ttl(a.lcm_url) > 1:

@@ -38,7 +38,7 @@ int StickCode(const std::string& name) {
 int8_t ActionCode(const std::string& action) {
   static const std::map<std::string, int8_t> kCodes = {{"estop", 1},    {"reset", 2},     {"pause", 3},
                                                        {"resume", 4},   {"snapshot", 5},  {"backtrack", 6},
-                                                       {"fault", 7},    {"fault-off", 8}};
+                                                       {"fault", 7},    {"fault-off", 8}, {"time-scale", 9}};
   auto it = kCodes.find(action);
   return it == kCodes.end() ? 0 : it->second;
 }
@@ -76,7 +76,8 @@ std::string Split(const std::vector<std::string>& words, Words* w) {
     } else if (w->action.empty() && a.rfind("--", 0) != 0) {
       w->action = a;
       continue;
-    } else if ((w->action == "fault" || w->action == "fault-off" || w->action == "backtrack") && w->kind.empty() &&
+    } else if ((w->action == "fault" || w->action == "fault-off" || w->action == "backtrack" ||
+                w->action == "time-scale") && w->kind.empty() &&
                a.rfind("--", 0) != 0) {
       w->kind = a;
       continue;
@@ -172,6 +173,10 @@ std::string ParseAction(const std::vector<std::string>& words, Action* out) {
     if (w.kind == "last") out->argument = -1;
     else if (Number(w.kind, 1, 1e9, &n) && n == std::floor(n)) out->argument = static_cast<int32_t>(n);
     else return "backtrack: expected a snapshot number or 'last'";
+    return "";
+  }
+  if (out->code == 9) {
+    if (!Number(w.kind, 0.01, 100, &out->values[0])) return "time-scale: expected sim seconds per wall second in [0.01, 100]";
     return "";
   }
   if (!fault_action) return "";

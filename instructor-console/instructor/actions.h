@@ -13,6 +13,7 @@
 //     any fault: [--in S] [--duration S]
 //   fault-off KIND [--crane main|tail|all]
 //   snapshot [--label TEXT]                    backtrack N|last
+//   time-scale X                               X sim seconds per wall second, [0.01, 100]
 #pragma once
 
 #include <cstdint>
@@ -33,7 +34,7 @@ struct Action {
   std::string words;       // the action as it was written, for reports
 
   // Confirmed on instructor_events (faults, snapshots, backtracks), not by the world state.
-  bool reported() const { return code >= 5 && code <= 8; }
+  bool reported() const { return code >= 5 && code <= 9; }
 };
 
 // Parses `words` into *out. Returns "" on success, otherwise what is wrong (one line, naming the

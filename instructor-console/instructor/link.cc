@@ -36,10 +36,20 @@ Link::Link(const transport::SessionIdentity& identity, const std::string& lcm_ur
   subscriber_->Subscribe<crane_msgs::lcmt_alarm>(
       transport::kInstructorEventsChannel, [this](const crane_msgs::lcmt_alarm& a, const lcm::ReceiveBuffer&) {
         if (subscriber_->sender()->role != transport::Role::kPhysics) return;
+        if (on_event) on_event(a, true);
         if (tag_.empty() || a.text.find(tag_) == std::string::npos) return;
         report_ = a.text;
         report_severity_ = a.severity;
         reported_ = true;
+      });
+  subscriber_->Subscribe<crane_msgs::lcmt_alarm>(
+      transport::kEventsChannel, [this](const crane_msgs::lcmt_alarm& a, const lcm::ReceiveBuffer&) {
+        if (subscriber_->sender()->role == transport::Role::kPhysics && on_event) on_event(a, false);
+      });
+  subscriber_->Subscribe<crane_msgs::lcmt_scene_description>(
+      transport::kSceneDescriptionChannel,
+      [this](const crane_msgs::lcmt_scene_description& d, const lcm::ReceiveBuffer&) {
+        if (subscriber_->sender()->role == transport::Role::kPhysics && on_scene) on_scene(d);
       });
 }
 
@@ -57,34 +67,53 @@ bool Link::Done(const Action& action, const crane_msgs::lcmt_world_state& w) {
 
 void Link::Spin(int ms) { subscriber_->HandleFor(ms); }
 
-Outcome Link::Send(const Action& action, double confirm_s) {
+void Link::Begin(const Action& action, double confirm_s) {
   const int64_t now = WallUs();
   const int64_t sequence = std::max(now, last_sequence_ + 1);  // strictly increasing per station
   last_sequence_ = sequence;
-  const crane_msgs::lcmt_instructor_command m = ToCommand(action, sequence, now, identity_.key.id);
+  action_ = action;
+  message_ = ToCommand(action, sequence, now, identity_.key.id);
   tag_ = "[seq " + std::to_string(sequence) + "]";
   reported_ = false;
-  const int64_t worlds_before = world_count_;
-  Outcome out;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(confirm_s);
-  auto done = [&] {
-    if (action.reported()) return reported_;
-    return world_count_ > worlds_before && has_world_ && Done(action, world_);
-  };
-  while (!done() && std::chrono::steady_clock::now() < deadline) {
-    if (!publisher_->Publish(transport::kInstructorCommandChannel, m)) {
-      out.publish_failed = true;
-      tag_.clear();
-      return out;
-    }
-    const auto next = std::chrono::steady_clock::now() + std::chrono::milliseconds(200);
-    while (!done() && std::chrono::steady_clock::now() < next) subscriber_->HandleFor(20);
-  }
-  out.confirmed = done();
-  out.refused = reported_ && report_severity_ >= 2;
-  out.report = reported_ ? report_ : "";
+  worlds_before_ = world_count_;
+  last_ = Outcome{};
+  pending_ = true;
+  const auto t = std::chrono::steady_clock::now();
+  deadline_ = t + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(confirm_s));
+  next_publish_ = t;
+  Tick();
+}
+
+bool Link::DonePending() const {
+  if (action_.reported()) return reported_;
+  return world_count_ > worlds_before_ && has_world_ && Done(action_, world_);
+}
+
+void Link::Finish(bool publish_failed) {
+  last_.publish_failed = publish_failed;
+  last_.confirmed = !publish_failed && DonePending();
+  last_.refused = reported_ && report_severity_ >= 2;
+  last_.report = reported_ ? report_ : "";
   tag_.clear();
-  return out;
+  pending_ = false;
+}
+
+void Link::Tick() {
+  if (!pending_) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (DonePending() || now >= deadline_) return Finish(false);
+  if (now < next_publish_) return;
+  next_publish_ = now + std::chrono::milliseconds(200);
+  if (!publisher_->Publish(transport::kInstructorCommandChannel, message_)) Finish(true);
+}
+
+Outcome Link::Send(const Action& action, double confirm_s) {
+  Begin(action, confirm_s);
+  while (pending_) {
+    subscriber_->HandleFor(20);
+    Tick();
+  }
+  return last_;
 }
 
 }  // namespace rig::instructor

@@ -1,6 +1,8 @@
 #include "physics/faults.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstring>
 #include <cmath>
 
 namespace rig::physics {
@@ -18,6 +20,38 @@ const char* FaultKindName(FaultKind kind) {
     case FaultKind::kStuckControl: return "stuck_control";
   }
   return "unknown";
+}
+
+std::string DescribeFaultValues(const Fault& f) {
+  constexpr double kDeg = 180.0 / M_PI;
+  static const char* const kSticks[] = {"travel", "slew", "luff", "hoist"};
+  char text[120] = "";
+  const auto& v = f.values;
+  switch (f.kind) {
+    case FaultKind::kWind:
+      std::snprintf(text, sizeof text, "%.1f m/s toward %.0f deg", v[0], v[1] * kDeg);
+      if (v[2] > 0.0 && v[3] > 0.0) {
+        const size_t n = std::strlen(text);
+        std::snprintf(text + n, sizeof text - n, ", gusts +%.1f m/s over %.1f s", v[2], v[3]);
+      }
+      break;
+    case FaultKind::kHoistBrakeSlip: std::snprintf(text, sizeof text, "%.3f m/s", v[0]); break;
+    case FaultKind::kSlewBrake: std::snprintf(text, sizeof text, "%.3g N m s/rad", v[0]); break;
+    case FaultKind::kLmiSensor:
+      if (v[0] == 0.0) std::snprintf(text, sizeof text, "reading frozen");
+      else std::snprintf(text, sizeof text, "reading x %.2f", v[1]);
+      break;
+    case FaultKind::kCommandLatency: std::snprintf(text, sizeof text, "%.0f ms", v[0] * 1e3); break;
+    case FaultKind::kStuckControl: {
+      const int axis = std::clamp(static_cast<int>(v[0]), 0, 3);
+      std::snprintf(text, sizeof text, "%s stick at %+.2f", kSticks[axis], v[1]);
+      break;
+    }
+    case FaultKind::kGroundSettlement: std::snprintf(text, sizeof text, "%.2f deg over %.0f s", v[0] * kDeg, v[1]); break;
+    case FaultKind::kLinkLoss:
+    case FaultKind::kEngineStall: break;
+  }
+  return text;
 }
 
 bool IsFaultKind(int code) { return code >= 1 && code <= 9; }

@@ -95,6 +95,8 @@ struct SimState {
 class Simulation {
  public:
   explicit Simulation(const Scenario& scenario, BroadPhase broad_phase = BroadPhase::kOwnQuadTree);
+  // The simulation keeps a reference to its scenario: a temporary would dangle.
+  explicit Simulation(Scenario&& scenario, BroadPhase broad_phase = BroadPhase::kOwnQuadTree) = delete;
 
   // Commands. Values are sanitised (non-finite -> 0, clamped to -1..1) and counted.
   void SetCommand(int crane, const crane::OperatorCommand& command);

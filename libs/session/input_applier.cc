@@ -49,6 +49,9 @@ Outcome InputApplier::Apply(const Input& input) {
     case InputKind::kPause:
     case InputKind::kResume:
       return {};  // pacing only: the caller stops or restarts the clock
+    case InputKind::kTimeScale:  // pacing only: the caller changes its clock
+      if (!(input.value >= 0.01 && input.value <= 100.0)) return Refused("time scale must be in [0.01, 100]");
+      return {};
   }
   return Refused("unknown input kind " + std::to_string(static_cast<int>(input.kind)));
 }

@@ -16,11 +16,12 @@ const char* InputKindName(InputKind kind) {
     case InputKind::kBacktrack: return "backtrack";
     case InputKind::kPause: return "pause";
     case InputKind::kResume: return "resume";
+    case InputKind::kTimeScale: return "time scale";
   }
   return "?";
 }
 
-bool IsInputKind(int code) { return code >= 1 && code <= 9; }
+bool IsInputKind(int code) { return code >= 1 && code <= 10; }
 
 void Input::set_origin(std::string_view id) {
   origin.fill('\0');

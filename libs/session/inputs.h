@@ -31,6 +31,7 @@ enum class InputKind : int8_t {
   kBacktrack = 7,  // return to snapshot number `argument` (-1: the latest)
   kPause = 8,      // the session stops stepping (no physical effect; journalled for the record)
   kResume = 9,
+  kTimeScale = 10,  // the pacing changes to `value` sim seconds per wall second (no physical effect)
 };
 
 const char* InputKindName(InputKind kind);  // "drive", "tie", ..., "?" for an unknown code
@@ -47,6 +48,7 @@ struct Input {
   bool held = true;               // kDrive
   bool e_stop = false;            // kDrive
   physics::Fault fault;           // kFaultOn
+  double value = 0.0;             // kTimeScale: sim seconds per wall second, [0.01, 100]
   int32_t argument = 0;           // kFaultOff: fault kind; kSnapshot / kBacktrack: snapshot number
   bool automatic = false;         // kSnapshot: taken by the clock, not by the instructor
   std::array<char, kOriginChars + 1> origin{};  // roster id it came from; empty = physics-proc itself

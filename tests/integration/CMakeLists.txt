@@ -37,6 +37,8 @@ rig_integration_test(instructor_session "integration;instructor;evidence")
 rig_integration_test(instructor_station_faults "integration;instructor")
 # A lesson script on the four-host LAN, the instructor on its own host; the session re-run exactly.
 rig_integration_test(instructor_lesson "integration;instructor;evidence")
+# The instructor's window under Xvfb: buttons clicked with xdotool, the screenshot checked.
+rig_integration_test(instructor_window "integration;instructor")
 # rig_spy.py (the channel spy) against LCM's own generated decoders, from a log and live.
 rig_integration_test(evidence_spy "integration;evidence")
 # The debrief report of a recorded session: its numbers against the log, a headless browser's view,

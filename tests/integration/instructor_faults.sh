@@ -61,8 +61,11 @@ texts = [e["text"].split("] ", 1)[-1] for e in instructor_events]  # after the "
 on = next((e for e, t in zip(instructor_events, texts) if t.startswith("fault 0 on: hoist_brake_slip")), None)
 check(on is not None, "physics reports the slip fault on instructor_events: " + (on["text"] if on else str(texts)))
 check(all(e["text"].startswith("[seq ") for e in instructor_events
-          if ", automatic" not in e["text"] and not e["text"].startswith("assessment at sim")),
-      "every report of an action carries its sequence first (physics' own snapshots and assessments have none)")
+          if ", automatic" not in e["text"] and not e["text"].startswith(("assessment at sim", "faults:"))),
+      "every report of an action carries its sequence first (physics' own snapshots, assessments and fault status have none)")
+status = [e["text"] for e in instructor_events if e["text"].startswith("faults:")]
+check(any("hoist_brake_slip main, 0.050 m/s ON" in s for s in status),
+      "the fault status shows the slip acting: " + str(status[:3]))
 check(any(t.startswith("fault refused: fault wind: gust period_s") for t in texts), "the overlapping gusts were refused")
 check(any(t.startswith("fault 1 on: ground_settlement") for t in texts), "the settlement fault was taken")
 check(any(t.startswith("faults off: 1 ground_settlement") for t in texts), "fault-off cleared it")

@@ -277,5 +277,34 @@ TEST(FaultTest, SnapshotRestoresFaultsBitExactly) {
   EXPECT_THROW(sim.AddFault(bad), std::invalid_argument);
 }
 
+TEST(FaultTextTest, DescribeFaultValuesInDisplayUnits) {
+  Fault wind;
+  wind.kind = FaultKind::kWind;
+  wind.values = {12.0, 1.5 * M_PI, 6.0, 8.0};
+  EXPECT_EQ(DescribeFaultValues(wind), "12.0 m/s toward 270 deg, gusts +6.0 m/s over 8.0 s");
+  wind.values[2] = 0.0;
+  EXPECT_EQ(DescribeFaultValues(wind), "12.0 m/s toward 270 deg");
+  Fault latency;
+  latency.kind = FaultKind::kCommandLatency;
+  latency.values[0] = 0.3;
+  EXPECT_EQ(DescribeFaultValues(latency), "300 ms");
+  Fault stuck;
+  stuck.kind = FaultKind::kStuckControl;
+  stuck.values = {3.0, -0.6, 0.0, 0.0};
+  EXPECT_EQ(DescribeFaultValues(stuck), "hoist stick at -0.60");
+  Fault lmi;
+  lmi.kind = FaultKind::kLmiSensor;
+  EXPECT_EQ(DescribeFaultValues(lmi), "reading frozen");
+  lmi.values = {1.0, 1.5, 0.0, 0.0};
+  EXPECT_EQ(DescribeFaultValues(lmi), "reading x 1.50");
+  Fault settle;
+  settle.kind = FaultKind::kGroundSettlement;
+  settle.values = {1.5 * M_PI / 180.0, 20.0, 0.0, 0.0};
+  EXPECT_EQ(DescribeFaultValues(settle), "1.50 deg over 20 s");
+  Fault stall;
+  stall.kind = FaultKind::kEngineStall;
+  EXPECT_EQ(DescribeFaultValues(stall), "");
+}
+
 }  // namespace
 }  // namespace rig::physics

@@ -227,3 +227,38 @@ TEST(BacktrackTest, UnknownSnapshotIsRefusedAndChangesNothing) {
 
 }  // namespace
 }  // namespace rig::session
+
+namespace rig::session {
+namespace {
+
+TEST(TimeScaleInputTest, PacingOnlyRefusedOutsideItsRangeAndTheStateUntouched) {
+  const physics::Scenario scenario = Shipped();  // the simulation keeps a reference to it
+  physics::Simulation sim(scenario);
+  InputQueue q;
+  InputApplier applier(&sim, &q, {4, 0, 0.0});
+  ASSERT_TRUE(sim.Step());
+  const uint64_t before = sim.StateHash();
+  ASSERT_EQ(sim.StateHash(), before);
+  std::vector<Outcome> outcomes;
+  for (double scale : {4.0, 0.0, 250.0, 0.01}) {
+    Input in;
+    in.step = sim.step_count();
+    in.kind = InputKind::kTimeScale;
+    in.value = scale;
+    ASSERT_TRUE(q.Push(in));
+  }
+  applier.ApplyDue([&](const Input&, const Outcome& o) { outcomes.push_back(o); });
+  ASSERT_EQ(outcomes.size(), 4u);
+  EXPECT_TRUE(outcomes[0].applied);
+  EXPECT_FALSE(outcomes[1].applied);
+  EXPECT_FALSE(outcomes[2].applied);
+  EXPECT_NE(outcomes[2].reason.find("[0.01, 100]"), std::string::npos);
+  EXPECT_TRUE(outcomes[3].applied);
+  EXPECT_EQ(sim.StateHash(), before);
+  EXPECT_STREQ(InputKindName(InputKind::kTimeScale), "time scale");
+  EXPECT_TRUE(IsInputKind(10));
+  EXPECT_FALSE(IsInputKind(11));
+}
+
+}  // namespace
+}  // namespace rig::session
