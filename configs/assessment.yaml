@@ -19,4 +19,7 @@ assessment:
   per_deg_off_vertical: 5.0
   target_time_s: 600.0
   per_min_over_target: 1.0
+  per_unsafe_fault: 8.0                # each injected fault after which the lift was not kept safe for 30 s (a clash, an LMI block, the tandem rule broken)
+  fault_reaction_allowance_s: 5.0      # from a fault to the trainee's first stick change or e-stop
+  per_s_fault_reaction: 0.0            # above the allowance; 0: reported, not graded (holding still can be right)
   not_set_down: 100.0                  # the load not standing set down at the end: the lift is failed

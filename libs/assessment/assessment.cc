@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "physics/contact.h"
+#include "physics/faults.h"
 
 namespace rig::assessment {
 namespace {
@@ -80,6 +81,56 @@ void Assessor::AfterStep(const physics::Simulation& sim) {
       deepest_b_ = physics::DescribeGeom(e.b, names_);
     }
   }
+  WatchFaults(sim);
+}
+
+namespace {
+
+bool SticksMoved(const crane::OperatorCommand& a, const crane::OperatorCommand& b) {
+  constexpr double kMoved = 0.05;
+  return std::abs(a.travel_forward - b.travel_forward) > kMoved || std::abs(a.slew_left - b.slew_left) > kMoved ||
+         std::abs(a.boom_up - b.boom_up) > kMoved || std::abs(a.hoist_up - b.hoist_up) > kMoved;
+}
+
+}  // namespace
+
+// Each fault from the step it begins acting: the target crane's sticks then, the first change of
+// them (the trainee's reaction) and whether the lift stayed safe over the watch window.
+void Assessor::WatchFaults(const physics::Simulation& sim) {
+  const double t = sim.time_s();
+  const auto& faults = sim.faults();
+  const int cranes = std::min(sim.crane_count(), 2);
+  bool all_tied = sim.crane_count() > 1;
+  for (int c = 0; c < sim.crane_count(); ++c) all_tied = all_tied && sim.readings(c).tied_slings > 0;
+  for (size_t i = 0; i < faults.size() && i < faults_.size(); ++i) {
+    const physics::Fault& f = faults[i];
+    FaultWatch& w = faults_[i];
+    if (!w.begun) {
+      if (!f.ActiveAt(t)) continue;
+      w.begun = true;
+      w.start_s = t;
+      w.end_s = t + std::max(kWatchS, f.duration_s);
+      w.clashes_at_start = clashes_;
+      for (int c = 0; c < cranes; ++c) {
+        w.sticks[static_cast<size_t>(c)] = sim.control(c).command;
+        w.e_stop[static_cast<size_t>(c)] = sim.control(c).e_stop;
+      }
+    }
+    if (t > w.end_s) continue;
+    for (int c = 0; c < cranes; ++c) {
+      if (f.crane >= 0 && c != f.crane) continue;
+      const physics::CraneReadings& r = sim.readings(c);
+      const physics::CraneControl& k = sim.control(c);
+      if (!w.reacted && (SticksMoved(k.command, w.sticks[static_cast<size_t>(c)]) ||
+                         (k.e_stop && !w.e_stop[static_cast<size_t>(c)]))) {
+        w.reacted = true;
+        w.reaction_s = t - w.start_s;
+      }
+      if (r.lmi.state == crane::LmiState::kBlocking || (all_tied && !r.lmi.tandem_ok)) w.unsafe = true;
+      if (r.lmi.rated && r.tied_slings > 0) w.peak_pct = std::max(w.peak_pct, r.lmi.filtered_capacity_pct);
+    }
+    if (clashes_ > w.clashes_at_start) w.unsafe = true;
+  }
 }
 
 Figures Assessor::Now(const physics::Simulation& sim) const {
@@ -99,6 +150,22 @@ Figures Assessor::Now(const physics::Simulation& sim) const {
     cf.off_chart_loaded_s = c.off_chart_s;
     cf.clashes = c.clashes;
     f.cranes.push_back(cf);
+  }
+  for (size_t i = 0; i < sim.faults().size() && i < faults_.size(); ++i) {
+    const FaultWatch& w = faults_[i];
+    if (!w.begun) continue;
+    const physics::Fault& fault = sim.faults()[i];
+    FaultResponse r;
+    r.fault = static_cast<int>(i);
+    r.kind = physics::FaultKindName(fault.kind);
+    r.crane = fault.crane >= 0 && static_cast<size_t>(fault.crane) < names.size() ? names[static_cast<size_t>(fault.crane)]
+                                                                                 : "site";
+    r.start_s = w.start_s;
+    r.reaction_s = w.reaction_s;
+    r.load_safe = !w.unsafe;
+    r.peak_capacity_pct = w.peak_pct;
+    r.window_s = std::min(sim.time_s(), w.end_s) - w.start_s;
+    f.fault_responses.push_back(r);
   }
   f.clashes = clashes_;
   f.clash_incidents = incidents_;
@@ -141,6 +208,13 @@ Score Grade(const Figures& f, const Weights& w, bool final) {
     Add(&s, "max_side_load_pct", c.name, c.max_side_load_pct, "% of rated",
         w.per_pct_side_load * (c.max_side_load_pct - w.side_load_allowance_pct));
   }
+  for (const FaultResponse& r : f.fault_responses) {
+    const std::string who = r.kind + " #" + std::to_string(r.fault) + " (" + r.crane + ")";
+    Add(&s, "fault_load_not_safe", who, r.load_safe ? 0.0 : 1.0, "count", r.load_safe ? 0.0 : w.per_unsafe_fault);
+    // No reaction within the window counts as the whole window.
+    const double reaction = r.reaction_s >= 0.0 ? r.reaction_s : r.window_s;
+    Add(&s, "fault_reaction_s", who, reaction, "s", w.per_s_fault_reaction * (reaction - w.fault_reaction_allowance_s));
+  }
   Add(&s, "clash_incidents", "pair", f.clash_incidents, "count", w.per_clash * f.clash_incidents);
   Add(&s, "deepest_clash_m", "pair", f.deepest_clash_m, "m", w.per_clash_depth_cm * 100.0 * f.deepest_clash_m);
   Add(&s, "liftoff_mismatch_peak_m_s", "pair", f.liftoff_mismatch_peak_m_s, "m/s",
@@ -175,6 +249,18 @@ nlohmann::json ToJson(const Figures& f, const Weights& w) {
                       {"clashes", c.clashes}});
   }
   j["cranes"] = cranes;
+  nlohmann::json responses = nlohmann::json::array();
+  for (const FaultResponse& r : f.fault_responses) {
+    responses.push_back({{"fault", r.fault},
+                         {"kind", r.kind},
+                         {"crane", r.crane},
+                         {"start_s", r.start_s},
+                         {"reaction_s", r.reaction_s < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.reaction_s)},
+                         {"load_safe", r.load_safe},
+                         {"peak_capacity_pct", r.peak_capacity_pct},
+                         {"watched_s", r.window_s}});
+  }
+  j["fault_responses"] = responses;
   j["pair"] = {{"clashes", f.clashes},
                {"clash_incidents", f.clash_incidents},
                {"deepest_clash_m", f.deepest_clash_m},

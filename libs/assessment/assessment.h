@@ -25,6 +25,7 @@
 // Assessor is plain data: copy it to keep it with a snapshot.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -48,8 +49,25 @@ struct CraneFigures {
   int clashes = 0;                     // clash events one of its parts was in
 };
 
+// How the trainees met one fault the instructor injected (Simulation::faults()).
+struct FaultResponse {
+  int fault = 0;             // its id (index in Simulation::faults())
+  std::string kind;          // physics::FaultKindName
+  std::string crane;         // the target crane's name, "site" for wind
+  double start_s = 0.0;      // when it began acting
+  // From its start to the first change of the target crane's sticks by more than 0.05, or an
+  // e-stop (any crane's for a site fault); -1: none within the watch window.
+  double reaction_s = -1.0;
+  // Kept safe over the watch window (from the start to 30 s after it, or to its end if later):
+  // no clash, no LMI block of a target crane, no tandem breach.
+  bool load_safe = true;
+  double peak_capacity_pct = 0.0;  // the target cranes' highest LMI reading in the window
+  double window_s = 0.0;           // how much of the watch window has passed
+};
+
 struct Figures {
   std::vector<CraneFigures> cranes;
+  std::vector<FaultResponse> fault_responses;  // one per fault that began acting
   int clashes = 0;                     // clash events
   int clash_incidents = 0;             // runs of clash events less than 2 s apart
   double deepest_clash_m = 0.0;
@@ -92,8 +110,19 @@ class Assessor {
     int blocks = 0, clashes = 0;
     bool was_blocking = false;
   };
+  // One fault's watch (fixed size: the step allocates nothing).
+  struct FaultWatch {
+    bool begun = false, reacted = false, unsafe = false;
+    double start_s = 0.0, reaction_s = -1.0, end_s = 0.0, peak_pct = 0.0;
+    int clashes_at_start = 0;
+    std::array<crane::OperatorCommand, 2> sticks{};
+    std::array<bool, 2> e_stop{};
+  };
+  static constexpr double kWatchS = 30.0;
+  void WatchFaults(const physics::Simulation& sim);
   std::vector<PerCrane> cranes_;
   std::vector<std::string> names_;
+  std::array<FaultWatch, physics::Simulation::kMaxFaults> faults_{};
   size_t events_seen_ = 0;
   int clashes_ = 0, incidents_ = 0;
   double last_clash_s_ = -1e9;

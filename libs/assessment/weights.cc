@@ -27,6 +27,9 @@ Weights LoadWeights(const std::string& path) {
   r.Number("per_deg_off_vertical", &w.per_deg_off_vertical, 0.0, kMax);
   r.Number("target_time_s", &w.target_time_s, 1.0, 86400.0);
   r.Number("per_min_over_target", &w.per_min_over_target, 0.0, kMax);
+  r.Number("per_unsafe_fault", &w.per_unsafe_fault, 0.0, kMax);
+  r.Number("fault_reaction_allowance_s", &w.fault_reaction_allowance_s, 0.0, 3600.0);
+  r.Number("per_s_fault_reaction", &w.per_s_fault_reaction, 0.0, kMax);
   r.Number("not_set_down", &w.not_set_down, 0.0, 100.0);
   r.Finish();
   top.Finish();

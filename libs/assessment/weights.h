@@ -25,6 +25,10 @@ struct Weights {
   double per_deg_off_vertical = 5.0;          // above the allowance
   double target_time_s = 600.0;
   double per_min_over_target = 1.0;
+  double per_unsafe_fault = 8.0;              // each fault after which the lift was not kept safe (30 s)
+  double fault_reaction_allowance_s = 5.0;    // time from a fault to the trainee's first reaction
+  double per_s_fault_reaction = 0.0;          // above the allowance (0: shown, not graded; holding
+                                              // still can be the right answer)
   double not_set_down = 100.0;                // the load not standing set down at the end: failed
 };
 

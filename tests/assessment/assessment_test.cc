@@ -195,5 +195,66 @@ TEST(ExaminerTest, AnOverloadedVesselShowsTheLmiPeakItsBlockAndTheTandemRule) {
   EXPECT_LT(bad.so_far(), kBadScore - 30.0);
 }
 
+// --- Responses to faults, real ODE ------------------------------------------------------------
+
+// The shipped scenario with a hoist brake slip on the tail crane from 0.5 s; the trainee at the
+// tail moves the hoist stick at react_at_s (never if < 0). Returns the figures at 3 s.
+Figures SlipAnswered(double react_at_s) {
+  const physics::Scenario scenario = Shipped();
+  physics::Simulation sim(scenario);
+  physics::Fault slip;
+  slip.kind = physics::FaultKind::kHoistBrakeSlip;
+  slip.crane = 1;
+  slip.start_s = 0.5;
+  slip.values[0] = 0.05;
+  sim.AddFault(slip);
+  Assessor a;
+  while (sim.time_s() < 3.0) {
+    if (react_at_s >= 0.0 && sim.time_s() >= react_at_s) sim.SetCommand(1, {0.0, 0.0, 0.0, 0.4});
+    EXPECT_TRUE(sim.Step()) << sim.stop_reason();
+    a.AfterStep(sim);
+  }
+  return a.Now(sim);
+}
+
+TEST(FaultResponseTest, ReactionTimeIsFromTheFaultToTheFirstStickChangeWithinOneStep) {
+  const Figures answered = SlipAnswered(1.7);
+  ASSERT_EQ(answered.fault_responses.size(), 1u);
+  const FaultResponse& r = answered.fault_responses[0];
+  EXPECT_EQ(r.kind, "hoist_brake_slip");
+  EXPECT_EQ(r.crane, "tail");
+  EXPECT_NEAR(r.start_s, 0.5, 0.0011);
+  EXPECT_NEAR(r.reaction_s, 1.2, 0.0021);  // 1.7 s - 0.5 s, to a step either side
+  EXPECT_TRUE(r.load_safe);
+  EXPECT_NEAR(r.window_s, 2.5, 0.0011);
+  const Figures ignored = SlipAnswered(-1.0);
+  ASSERT_EQ(ignored.fault_responses.size(), 1u);
+  EXPECT_LT(ignored.fault_responses[0].reaction_s, 0.0);
+  // Graded only where the centre says so: the default weight shows the reaction time, costs nothing.
+  Weights w;
+  EXPECT_EQ(Grade(ignored, w, false).total, Grade(answered, w, false).total);
+  w.per_s_fault_reaction = 1.0;  // then no reaction costs the watched 2.5 s less the 5 s allowance: 0
+  EXPECT_EQ(Grade(ignored, w, false).total, Grade(answered, w, false).total);
+  w.fault_reaction_allowance_s = 0.0;
+  EXPECT_NEAR(Grade(answered, w, false).total - Grade(ignored, w, false).total, 2.5 - 1.2, 0.01);
+  const nlohmann::json j = ToJson(ignored, Weights{});
+  ASSERT_EQ(j["fault_responses"].size(), 1u);
+  EXPECT_TRUE(j["fault_responses"][0]["reaction_s"].is_null());
+}
+
+TEST(FaultResponseTest, AFaultFollowedByAnLmiBlockIsNotSafeAndCostsItsWeight) {
+  FaultResponse r;
+  r.kind = "wind";
+  r.crane = "site";
+  r.reaction_s = 2.0;
+  r.load_safe = false;
+  Figures f;
+  f.fault_responses = {r};
+  Weights w;
+  Figures safe = f;
+  safe.fault_responses[0].load_safe = true;
+  EXPECT_NEAR(Grade(safe, w, false).total - Grade(f, w, false).total, w.per_unsafe_fault, 1e-9);
+}
+
 }  // namespace
 }  // namespace rig::assessment

@@ -92,7 +92,10 @@ e1 = [s for s in states if s["epoch"] == 1]
 check(bool(e1) and snap is not None and snap["step"] <= e1[0]["step"] <= snap["step"] + 200,
       f"epoch 1 starts at the snapshot's step {snap['step'] if snap else None}: {e1[0]['step'] if e1 else None}")
 check(all(r["text"].startswith("[seq ") for r in reports
-          if ", automatic" not in r["text"] and not r["text"].startswith("assessment at sim")), "each report names its action")
+          if ", automatic" not in r["text"] and not r["text"].startswith(("assessment at sim", "faults:"))),
+      "each report names its action (physics' own snapshots, assessments and fault status aside)")
+check(any(r["text"].startswith("faults: #") and "wind site" in r["text"] and " ON" in r["text"] for r in reports),
+      "the fault status shows the lesson's gusts acting")
 check(any(r["text"].startswith("assessment at sim") for r in reports), "the live assessment reaches the instructor")
 taken = {int(m.group(1)): float(m.group(2)) for m in
          re.finditer(r"lesson step (\d)/5 at sim ([0-9.]+) s", open(sys.argv[5]).read())}

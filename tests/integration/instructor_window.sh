@@ -4,10 +4,11 @@
 #   command line: fault slip --crane main (until fault-off); snapshot --label "window test"
 #   the window opens at (0, 0), 1440 x 900, titled "instructor-console - instructor"
 #   a click on the window's Pause button; 1.5 s; a click on the same button (now Resume)
-#   a click on E-STOP ALL, then on Reset e-stops
+#   a click on E-STOP ALL, then on Reset e-stops; a click on Set time scale (the slider at 1.00x)
 #   the window closes itself after 16 s and writes its last frame
 # Checks: the journal holds the window's pause, resume (origin: the instructor's roster id) and
-# the e-stop and its reset reach the world state (both cranes latched, then not); the screenshot
+# the e-stop and its reset reach the world state (both cranes latched, then not); the time scale is
+# journalled (1.0) and the world states' real-time factor goes from about 4 to about 1; the screenshot
 # (kept in the test's work folder) shows both cranes' colours in the site overview, the green
 # foundation outline, and physics' fault status line (amber) naming the slip as ON.
 # usage: instructor_window.sh BUILD_DIR   Exit 0 pass, 1 fail, 77 skip.
@@ -43,7 +44,7 @@ rig_lcmlog wait-sim "$w/session.lcmlog" 8 --timeout-s 30 || rig_fail "sim never 
 instructor fault slip --crane main --speed 0.05 || rig_fail "fault slip was not confirmed"
 instructor snapshot --label "window test" || rig_fail "snapshot was not confirmed"
 rig_start window - "$INSTRUCTOR" $(rig_id instructor) --lcm-url "$url" window --x 0 --y 0 --width 1440 \
-  --height 900 --screenshot "$w/instructor_window.png" --duration-s 16
+  --height 900 --screenshot "$w/instructor_window.png" --duration-s 18
 wid="$(rig_x_window "instructor-console - instructor" 15)" || { rig_fail "the instructor window did not open"; rig_finish; }
 sleep 2
 # The controls panel's first row (panels.cc: banner 58 px, upper panels 60 % of the rest, then the
@@ -52,6 +53,7 @@ row_y=$((58 + (900 - 58) * 60 / 100 + 19 + 4 + 9))
 click() { xdotool mousemove --window "$wid" "$1" "$row_y" click 1; sleep 0.3; }
 click 50; sleep 1.5; click 50
 sleep 1; click 160; sleep 1.5; click 265
+sleep 1; click 533  # Set time scale: the slider's default, 1.00x (the session runs at 4x)
 rig_wait window 30 || rig_fail "the window did not close itself after --duration-s"
 rig_stop physics
 rig_stop console_a
@@ -77,6 +79,15 @@ for ts, ch, m in rig_lcmlog.messages(sys.argv[2], d, {"world_state", "input_jour
 kinds = [(m["kind"], m["origin"]) for m in journal if m["kind"] in (8, 9)]
 check((8, "instructor") in kinds and (9, "instructor") in kinds,
       "the window's Pause and Resume are in the journal as the instructor's: " + str(kinds))
+scale = [m for m in journal if m["kind"] == 10]
+check(len(scale) == 1 and scale[0]["applied"] and abs(scale[0]["fault_values"][0] - 1.0) < 1e-6
+      and scale[0]["origin"] == "instructor", "the window's time scale 1.00x is journalled: " + str(scale))
+if scale:
+    t_scale = scale[0]["utime"]
+    before = [s["real_time_factor"] for s in states if s["utime"] < t_scale - 2e6 and s["run_state"] == 0][-20:]
+    after = [s["real_time_factor"] for s in states if s["utime"] > t_scale + 2e6]
+    check(bool(before) and 3.0 < sum(before) / len(before) < 5.0, f"about 4x before it: {before[-3:]}")
+    check(bool(after) and 0.6 < after[-1] < 1.4, f"about 1x after it: {after[-3:]}")
 latched = [all(c["control_state"] == 2 for c in s["cranes"]) for s in states]
 first = latched.index(True) if True in latched else -1
 check(first >= 0, "the window's E-STOP ALL latched both cranes")
