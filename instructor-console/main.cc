@@ -77,11 +77,11 @@ std::string ParseWindow(const std::vector<std::string>& words, rig::instructor::
     if (a == "--title") o->title = v;
     else if (a == "--screenshot") o->screenshot_file = v;
     else if (a == "--duration-s" && number && n > 0 && n <= 86400) o->duration_s = n;
-    else if (a == "--width" && number && n >= 640 && n <= 8192) o->width = static_cast<int>(n);
-    else if (a == "--height" && number && n >= 480 && n <= 8192) o->height = static_cast<int>(n);
+    else if (a == "--width" && number && n >= 320 && n <= 8192) o->width = static_cast<int>(n);
+    else if (a == "--height" && number && n >= 240 && n <= 8192) o->height = static_cast<int>(n);
     else if (a == "--x" && number && n >= 0 && n <= 16384) o->x = static_cast<int>(n);
     else if (a == "--y" && number && n >= 0 && n <= 16384) o->y = static_cast<int>(n);
-    else return "window: '" + a + " " + v + "': expected --width 640..8192, --height 480..8192, --x/--y >= 0 pixels, "
+    else return "window: '" + a + " " + v + "': expected --width 320..8192, --height 240..8192, --x/--y >= 0 pixels, "
                 "--duration-s (0, 86400], --title or --screenshot";
   }
   return "";

@@ -400,8 +400,8 @@ class Launcher:
         instructor, in the third column of the tiling."""
         x, y, w, h = self.windows["instructor"]["console"]
         window = [self.binary("instructor-console/instructor-console"), "--lcm-url", self.args.lcm_url] + \
-            self.identity("instructor") + ["window", "--x", str(x), "--y", str(y), "--width", str(max(640, w)),
-                                           "--height", str(max(480, h)), "--title", "instructor - site overview and controls",
+            self.identity("instructor") + ["window", "--x", str(x), "--y", str(y), "--width", str(max(320, w)),
+                                           "--height", str(max(240, h)), "--title", "instructor - site overview and controls",
                                            "--screenshot", os.path.join(self.out, "instructor_window.png")]
         x, y, w, h = self.windows["instructor"]["render"]
         render = [self.binary("render-proc/render-proc"), "--lcm-url", self.args.lcm_url, "--camera", "orbit",
@@ -752,11 +752,18 @@ class Launcher:
                           f"rejected packets {cs.get('rejected_packets')})")
             except (OSError, ValueError):
                 pass
-            self.log(f"  {station} console exited with {c.proc.returncode}{detail}")
+            # A plan may still wait for its final settle when physics-proc ends the lift.
+            plan = cs.get("plan") or {}
+            physics = self.child("physics-proc")
+            physics_ended = self.physics_gone or (physics is not None and physics.proc.returncode == 0)
+            ended_with_physics = physics_ended and plan and not plan.get("failed", True)
+            if c.stopped_by_us and ended_with_physics:
+                self.log(f"  {station} console: stopped by the launcher once physics-proc had ended the lift (its "
+                         f"plan at step {plan.get('next_step')}/{plan.get('steps')}, not failed; rejected packets "
+                         f"{cs.get('rejected_packets')})")
+            else:
+                self.log(f"  {station} console exited with {c.proc.returncode}{detail}")
             if self.args.role == station:
-                # A plan may still wait for its final settle when physics-proc ends the lift.
-                plan = cs.get("plan") or {}
-                ended_with_physics = self.physics_gone and plan and not plan.get("failed", True)
                 ok = c.proc.returncode == 0 or bool(ended_with_physics)
                 # Any other process of this station that failed (a renderer that crashed) counts too.
                 for other in self.children:

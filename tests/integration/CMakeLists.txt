@@ -39,6 +39,8 @@ rig_integration_test(instructor_station_faults "integration;instructor")
 rig_integration_test(instructor_lesson "integration;instructor;evidence")
 # The instructor's window under Xvfb: buttons clicked with xdotool, the screenshot checked.
 rig_integration_test(instructor_window "integration;instructor")
+# The whole rig windowed under Xvfb (scripted consoles, the instructor station): it completes.
+rig_integration_test(stations_windowed_rig "integration;stations")
 # rig_spy.py (the channel spy) against LCM's own generated decoders, from a log and live.
 rig_integration_test(evidence_spy "integration;evidence")
 # The debrief report of a recorded session: its numbers against the log, a headless browser's view,
