@@ -17,6 +17,8 @@ assessment:
   per_cm_set_down_error: 0.5
   verticality_allowance_deg: 1.0
   per_deg_off_vertical: 5.0
+  tilt_deviation_allowance_deg: 5.0    # the load's tilt off the planned tailing curve (physics-proc --tailing-curve), free up to this
+  per_deg_tilt_deviation: 1.0
   target_time_s: 600.0
   per_min_over_target: 1.0
   per_unsafe_fault: 8.0                # each injected fault after which the lift was not kept safe for 30 s (a clash, an LMI block, the tandem rule broken)

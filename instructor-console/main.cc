@@ -19,7 +19,7 @@
 //       any fault: [--in S] (start after this much sim time) [--duration S] (0 = until fault-off)
 //     fault-off KIND [--crane main|tail|all]
 //     snapshot [--label TEXT]               keep the state now (numbered; listed on the reply)
-//     backtrack N|last                      return the whole rig to snapshot N
+//     backtrack N|last|start                return the whole rig to snapshot N (start: the session's start)
 //     time-scale X                          the session runs at X sim seconds per wall second
 //     lesson FILE.yaml                      a lesson script (instructor-console/instructor/lesson.h)
 //     window [--width PX] [--height PX] [--x PX] [--y PX] [--title T] [--screenshot F.png]
@@ -56,7 +56,7 @@ constexpr const char* kUsage =
     "          fault stuck --crane C --stick travel|slew|luff|hoist --value V\n"
     "            any fault: [--in S] [--duration S] (0 = until fault-off)\n"
     "          fault-off KIND [--crane main|tail|all]\n"
-    "          snapshot [--label TEXT] | backtrack N|last | time-scale X\n"
+    "          snapshot [--label TEXT] | backtrack N|last|start | time-scale X\n"
     "          lesson FILE.yaml\n"
     "          window [--width PX] [--height PX] [--x PX] [--y PX] [--title T] [--screenshot F.png] [--duration-s S]\n";
 

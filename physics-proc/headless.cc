@@ -210,6 +210,8 @@ nlohmann::json RunHeadless(physics::Simulation* sim, const physics::Plan& plan, 
   const auto start = std::chrono::steady_clock::now();
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   LiftTracker track;
+  track.assessor.set_planned_curve(options.tailing_curve);
+  assessment::TailingCurveRecorder recorder;
   FILE* trace = options.trace_csv.empty() ? nullptr : std::fopen(options.trace_csv.c_str(), "w");
   const int64_t trace_every = std::max<int64_t>(1, std::llround(options.trace_period_s / sim->dt_s()));
   if (trace) {
@@ -227,6 +229,7 @@ nlohmann::json RunHeadless(physics::Simulation* sim, const physics::Plan& plan, 
   while (runner.Update(sim)) {
     if (!sim->Step()) break;
     Track(*sim, &track);
+    if (!options.write_tailing_curve.empty()) recorder.AfterStep(*sim);
     const double tilt = sim->load_tilt_rad() * kRadToDeg;
     if (trace && track.steps % trace_every == 0) {
       const Eigen::Vector3d cog = sim->load_cog_world_m();
@@ -257,6 +260,17 @@ nlohmann::json RunHeadless(physics::Simulation* sim, const physics::Plan& plan, 
 
   nlohmann::json j = SessionSummary(*sim, track, wall_s, options.weights);
   j["wall_time_limit_hit"] = timed_out;
+  if (!options.write_tailing_curve.empty()) {
+    assessment::TailingCurve curve = recorder.curve();
+    curve.source = plan.name;
+    std::string error;
+    j["tailing_curve_points"] = curve.rise_m.size();
+    if (curve.empty()) {
+      j["tailing_curve_error"] = "the load never hung from both cranes: no curve";
+    } else if (!WriteTailingCurve(options.write_tailing_curve, curve, &error)) {
+      j["tailing_curve_error"] = error;
+    }
+  }
 
   nlohmann::json p;
   p["name"] = plan.name;

@@ -16,6 +16,10 @@ struct HeadlessOptions {
   std::string trace_csv;          // if set: one row per trace_period_s of the lift's figures
   double trace_period_s = 0.5;
   assessment::Weights weights;    // of the assessment in the summary
+  // The planned tailing curve the assessment compares the tilt with (null: none); borrowed.
+  const assessment::TailingCurve* tailing_curve = nullptr;
+  // If set: the run's own tailing curve is written there (a lift planner's reference run).
+  std::string write_tailing_curve;
 };
 
 struct LiftTracker {

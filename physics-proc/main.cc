@@ -32,12 +32,13 @@ void Usage() {
   std::fprintf(stderr,
                "usage: physics-proc --headless --scenario FILE --plan FILE [--summary OUT.json]\n"
                "                    [--broad-phase quadtree|ode-quadtree|hash|simple] [--no-progress]\n"
-               "                    [--trace OUT.csv] [--trace-period SECONDS]\n"
+               "                    [--trace OUT.csv] [--trace-period SECONDS] [--write-tailing-curve OUT.yaml]\n"
                "       physics-proc --scenario FILE --roster ROSTER.yaml --key PHYSICS.key [--lcm-url URL]\n"
                "                    [--watchdog-ms MS] [--watchdog-sim-ms MS] [--duration-s S]\n"
                "                    [--end-after-set-down-s S] [--time-scale X] [--summary OUT.json]\n"
                "                    [--snapshot-every-s S] (automatic snapshots, sim time; 0 = none; default 10)\n"
                "       either mode: [--assessment-weights FILE.yaml] (configs/assessment.yaml; default: its values)\n"
+               "                    [--tailing-curve FILE.yaml] (the planned curve the tilt is assessed against)\n"
                "       physics-proc --resimulate SESSION_FOLDER|SESSION.lcmlog [--scenario FILE] [--roster ROSTER.yaml]\n"
                "                    [--summary OUT.json] (scenario and roster from the folder's session.json)\n"
                "                    re-runs the recorded input journal, compares every recorded world state;\n"
@@ -102,7 +103,7 @@ int Resimulate(const std::string& scenario_path, const std::string& log, const s
 
 int main(int argc, char** argv) {
   std::string scenario_path, plan_path, summary_path, trace_path, broad_phase = "quadtree", lcm_url, roster_path,
-      key_path, resimulate_path, weights_path;
+      key_path, resimulate_path, weights_path, curve_path, write_curve_path;
   bool headless = false, progress = true;
   double trace_period_s = 0.5, watchdog_ms = 500, watchdog_sim_ms = 1000, duration_s = 0, end_after_s = -1,
          time_scale = 1, snapshot_every_s = 10;
@@ -139,6 +140,8 @@ int main(int argc, char** argv) {
     else if (a == "--snapshot-every-s") number(&snapshot_every_s);
     else if (a == "--resimulate") value(&resimulate_path);
     else if (a == "--assessment-weights") value(&weights_path);
+    else if (a == "--tailing-curve") value(&curve_path);
+    else if (a == "--write-tailing-curve") value(&write_curve_path);
     else if (a == "--help" || a == "-h") {
       Usage();
       return 0;
@@ -167,6 +170,8 @@ int main(int argc, char** argv) {
     const rig::physics::Scenario scenario = rig::config::LoadScenario(scenario_path);
     const rig::assessment::Weights weights =
         weights_path.empty() ? rig::assessment::Weights{} : rig::assessment::LoadWeights(weights_path);
+    const rig::assessment::TailingCurve curve =
+        curve_path.empty() ? rig::assessment::TailingCurve{} : rig::assessment::LoadTailingCurve(curve_path);
     rig::physics::Simulation sim(scenario, rig::physics::ParseBroadPhase(broad_phase));
     nlohmann::json summary;
     if (headless) {
@@ -176,7 +181,14 @@ int main(int argc, char** argv) {
       options.trace_csv = trace_path;
       options.trace_period_s = trace_period_s;
       options.weights = weights;
+      options.tailing_curve = curve.empty() ? nullptr : &curve;
+      options.write_tailing_curve = write_curve_path;
       summary = rig::physics_proc::RunHeadless(&sim, plan, options);
+      if (summary.contains("tailing_curve_error")) {
+        std::fprintf(stderr, "physics-proc: --write-tailing-curve %s: %s\n", write_curve_path.c_str(),
+                     summary["tailing_curve_error"].get<std::string>().c_str());
+        return 1;
+      }
     } else {
       std::signal(SIGINT, OnSignal);
       std::signal(SIGTERM, OnSignal);
@@ -194,6 +206,7 @@ int main(int argc, char** argv) {
       options.end_after_set_down_s = end_after_s;
       options.snapshots.auto_every_s = snapshot_every_s;
       options.weights = weights;
+      options.tailing_curve = curve.empty() ? nullptr : &curve;
       summary = rig::physics_proc::RunRealtime(&sim, options, &g_stop);
     }
     const std::string text = summary.dump(2);

@@ -77,6 +77,8 @@ Service::Service(physics::Simulation* sim, const RealtimeOptions& options)
       scene_(MakeSceneDescription(sim->scenario())),
       dt_(sim->dt_s()) {
   SetPace(options.time_scale);
+  track_.assessor.set_planned_curve(options.tailing_curve);
+  track_at_snapshot_[0] = track_;  // the session's start (backtrack 0: restart)
   identity_.session_id = options.identity.roster->session_id;
   assess_every_ = std::max<int64_t>(1, std::llround(10.0 / dt_));
   identity_.boot_id = transport::RandomBootId();
@@ -307,6 +309,10 @@ bool Service::StepDue(int64_t now_us) {
     PushDrives();
     ApplyDue();
     if (paused_) break;  // a pause applied before this step: it is not taken
+    if (pace_changed_) {  // a new time scale: the batch was sized at the old one
+      pace_changed_ = false;
+      break;
+    }
     if (!sim_->Step()) {
       std::fprintf(stderr, "physics-proc: %s\n", sim_->stop_reason().c_str());
       end_reason_ = "stopped by the numerical guard";

@@ -35,6 +35,7 @@
 #include <nlohmann/json.hpp>
 
 #include "physics-proc/crane_links.h"
+#include "assessment/tailing_curve.h"
 #include "assessment/weights.h"
 #include "physics/simulation.h"
 #include "session/snapshots.h"
@@ -54,6 +55,7 @@ struct RealtimeOptions {
   int max_catch_up_steps = 200;
   LinkSettings links;
   session::SnapshotSettings snapshots;  // the instructor's marks and the automatic ring
+  const assessment::TailingCurve* tailing_curve = nullptr;  // the planned curve (borrowed), or none
   assessment::Weights weights;          // of the live assessment (instructor_events every 10 s of
                                         // sim, everyone's events at the end, the summary)
 };

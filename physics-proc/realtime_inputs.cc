@@ -121,6 +121,7 @@ void Service::FollowTimeScale(const session::Input& in, const session::Outcome& 
   SetPace(in.value);
   clock_origin_us_ = WallUs();
   steps_since_origin_ = 0;
+  pace_changed_ = true;
   char text[120];
   std::snprintf(text, sizeof text, "time scale %.2fx (sim s per wall s) set by the instructor (%s)", scale_, by.c_str());
   Alarm(kAlarmSession, 0, -1, text);

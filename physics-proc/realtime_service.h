@@ -111,7 +111,7 @@ class Service {
   int64_t next_scene_us_ = 0, next_heartbeat_us_ = 0, rate_window_us_ = 0, paused_published_us_ = 0;
   double rtf_ = 0.0, supported_since_s_ = -1.0;
   size_t events_published_ = 0;
-  bool paused_ = false, finished_ = false;
+  bool paused_ = false, finished_ = false, pace_changed_ = false;
   std::string paused_by_;  // what the stations show while paused
   std::string end_reason_;
   std::map<std::string, crane_msgs::lcmt_alarm> last_instructor_event_;  // per instructor (roster)

@@ -321,6 +321,7 @@ class Launcher:
         meta = {"session_id": self.roster.session_id, "roster": os.path.abspath(self.roster_file),
                 "scenario": file_entry(a.scenario), "plan": file_entry(a.plan),
                 "lesson": file_entry(a.lesson) if a.lesson else None,
+                "tailing_curve": file_entry(self.tailing_curve()) if self.tailing_curve() else None,
                 "software_version": version, "started_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
                 "lcm_url": a.lcm_url, "time_scale": a.time_scale, "role": a.role,
                 "log": os.path.join(os.path.abspath(self.out), "session.lcmlog")}
@@ -354,7 +355,16 @@ class Launcher:
         return [self.binary("physics-proc/physics-proc"), "--scenario", a.scenario, "--lcm-url", a.lcm_url,
                 "--watchdog-ms", str(a.watchdog_ms), "--time-scale", str(a.time_scale),
                 "--end-after-set-down-s", str(a.end_after_set_down_s),
-                "--summary", os.path.join(self.out, "physics_summary.json")] + self.identity("physics")
+                "--summary", os.path.join(self.out, "physics_summary.json")] + self.identity("physics") + \
+            (["--tailing-curve", self.tailing_curve()] if self.tailing_curve() else [])
+
+    def tailing_curve(self):
+        """The planned tailing curve the assessment compares the tilt with: --tailing-curve, else
+        the plan's own (PLAN_curve.yaml beside it) where there is one."""
+        if self.args.tailing_curve:
+            return self.args.tailing_curve
+        sibling = os.path.splitext(self.args.plan)[0] + "_curve.yaml"
+        return sibling if os.path.exists(sibling) else None
 
     def console_argv(self, station):
         a = self.args
@@ -436,7 +446,8 @@ class Launcher:
             if self.args.instructor_station:
                 window, render = self.instructor_station_argv()
                 cmds.append(("instructor_window", window, "instructor"))
-                cmds.append(("render_instructor", render, "instructor"))
+                if not self.args.no_render:
+                    cmds.append(("render_instructor", render, "instructor"))
         return cmds
 
     # ------------------------------------------------------------ watching
@@ -721,9 +732,11 @@ class Launcher:
         result = {"stop_reason": self.stop_reason, "role": self.args.role, "out": self.out,
                   "children": {c.name: c.proc.returncode for c in self.children}}
         ok = True
+        lift_ended = False  # physics-proc ended the lift itself (the load stands set down)
         if self.args.role in ("all", "physics"):
             try:
                 s = json.load(open(summary_path))
+                lift_ended = bool(s.get("lift_ended"))
             except FileNotFoundError:
                 physics = self.child("physics-proc")
                 why = " (it ended before it could write one: its message is above)" if physics is not None and \
@@ -754,8 +767,7 @@ class Launcher:
                 pass
             # A plan may still wait for its final settle when physics-proc ends the lift.
             plan = cs.get("plan") or {}
-            physics = self.child("physics-proc")
-            physics_ended = self.physics_gone or (physics is not None and physics.proc.returncode == 0)
+            physics_ended = self.physics_gone or bool(lift_ended)
             ended_with_physics = physics_ended and plan and not plan.get("failed", True)
             if c.stopped_by_us and ended_with_physics:
                 self.log(f"  {station} console: stopped by the launcher once physics-proc had ended the lift (its "
@@ -851,6 +863,8 @@ def parse_args(argv):
     p.add_argument("--no-render", action="store_true", help="start no render-proc")
     p.add_argument("--lesson", help="run this lesson script from the instructor's station "
                    "(configs/lessons/*.yaml); with --role all or physics")
+    p.add_argument("--tailing-curve", help="the planned tailing curve for the assessment (default: the plan's "
+                   "PLAN_curve.yaml where it exists; make one with physics-proc --headless --write-tailing-curve)")
     p.add_argument("--instructor-station", action="store_true",
                    help="windowed sessions: also the instructor's station (its window and an orbit view), "
                         "tiled as a third column; with --role all or physics")
@@ -889,6 +903,8 @@ def parse_args(argv):
     if a.lcm_url is not None and url_ttl(a.lcm_url) > 1:
         p.error(f"--lcm-url {a.lcm_url}: ttl must be 0 or 1 (the rig stays on its own LAN)")
     a.build_dir = os.path.abspath(a.build_dir)
+    if a.tailing_curve:
+        a.tailing_curve = os.path.abspath(a.tailing_curve)
     for name in ("scenario", "plan"):
         path = getattr(a, name)
         if not os.path.isabs(path) and not os.path.exists(path) and os.path.exists(os.path.join(REPO, path)):

@@ -171,8 +171,9 @@ std::string ParseAction(const std::vector<std::string>& words, Action* out) {
   if (out->code == 6) {
     double n = 0;
     if (w.kind == "last") out->argument = -1;
+    else if (w.kind == "start") out->argument = 0;
     else if (Number(w.kind, 1, 1e9, &n) && n == std::floor(n)) out->argument = static_cast<int32_t>(n);
-    else return "backtrack: expected a snapshot number or 'last'";
+    else return "backtrack: expected a snapshot number, 'last' or 'start' (the session's start)";
     return "";
   }
   if (out->code == 9) {

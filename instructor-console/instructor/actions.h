@@ -12,7 +12,7 @@
 //   fault latency --crane C --latency S        fault stuck --crane C --stick AXIS --value V
 //     any fault: [--in S] [--duration S]
 //   fault-off KIND [--crane main|tail|all]
-//   snapshot [--label TEXT]                    backtrack N|last
+//   snapshot [--label TEXT]                    backtrack N|last|start
 //   time-scale X                               X sim seconds per wall second, [0.01, 100]
 #pragma once
 

@@ -310,23 +310,28 @@ std::vector<std::string> SessionControls(const SessionView& view, ControlsState*
     if (form->snapshot_label[0] != '\0') words.insert(words.end(), {"--label", form->snapshot_label});
   }
   ImGui::SameLine();
-  std::string current = "latest";
+  std::string current = form->backtrack_choice == 0 ? "session start" : "latest";
   for (const SnapshotEntry& s : view.snapshots()) {
     if (s.number == form->backtrack_choice) current = std::to_string(s.number);
   }
   ImGui::SetNextItemWidth(220);
   if (ImGui::BeginCombo("##backtrack", current.c_str())) {
     if (ImGui::Selectable("latest", form->backtrack_choice < 0)) form->backtrack_choice = -1;
+    if (ImGui::Selectable("session start (restart)", form->backtrack_choice == 0)) form->backtrack_choice = 0;
     for (const SnapshotEntry& s : view.snapshots()) {
       char item[96];
       std::snprintf(item, sizeof item, "%d at %.1f s %s", s.number, s.sim_s, s.automatic ? "(auto)" : s.label.c_str());
+      ImGui::PushID(s.number);  // a label is the instructor's text: it must not make the IDs
       if (ImGui::Selectable(item, s.number == form->backtrack_choice)) form->backtrack_choice = s.number;
+      ImGui::PopID();
     }
     ImGui::EndCombo();
   }
   ImGui::SameLine();
   if (ImGui::Button("Backtrack")) {
-    words = {"backtrack", form->backtrack_choice < 0 ? "last" : std::to_string(form->backtrack_choice)};
+    words = {"backtrack", form->backtrack_choice < 0    ? "last"
+                          : form->backtrack_choice == 0 ? "start"
+                                                         : std::to_string(form->backtrack_choice)};
   }
   return words;
 }
@@ -383,10 +388,14 @@ std::vector<std::string> FaultControls(const SessionView& view, ControlsState* f
 std::vector<std::string> ControlsPanel(const SessionView& view, const LinkView& link, ControlsState* form, float x,
                                        float y, float w, float h) {
   BeginPanel("Instructor controls", x, y, w, h);
+  // One action at a time: the next waits for physics' confirmation of this one (a second would
+  // replace it before it is confirmed, and a reset could be "confirmed" by a state before the e-stop).
+  ImGui::BeginDisabled(link.sending);
   std::vector<std::string> words = SessionControls(view, form);
   ImGui::Separator();
   std::vector<std::string> fault = FaultControls(view, form);
   if (!fault.empty()) words = fault;
+  ImGui::EndDisabled();
   ImGui::Separator();
   ImGui::TextColored(link.sending ? kAmber : kGrey, "%s", link.sending ? "sending... waiting for physics-proc"
                                                                       : (link.last.empty() ? "no action yet" : link.last.c_str()));
@@ -434,10 +443,12 @@ std::vector<std::string> DrawInstructorPanels(const SessionView& view, const Lin
                                               float width, float height) {
   const float top = 58, left_w = std::floor(width * 0.42f), right_w = width - left_w;
   const float upper_h = std::floor((height - top) * 0.60f), lower_h = height - top - upper_h;
+  // The tilt plot where there is room for it beside the figures (a small tile drops it).
+  const float tilt_h = upper_h >= 360.0f ? 120.0f : 0.0f;
   Banner(view, link, width);
   SitePanel(view, 0, top, left_w, upper_h);
-  CranesPanel(view, left_w, top, right_w, upper_h - 120);
-  TiltPanel(view, left_w, top + upper_h - 120, right_w, 120);
+  CranesPanel(view, left_w, top, right_w, upper_h - tilt_h);
+  if (tilt_h > 0.0f) TiltPanel(view, left_w, top + upper_h - tilt_h, right_w, tilt_h);
   std::vector<std::string> words = ControlsPanel(view, link, form, 0, top + upper_h, left_w + 120, lower_h);
   TimelinePanel(view, form, left_w + 120, top + upper_h, right_w - 120, lower_h);
   return words;

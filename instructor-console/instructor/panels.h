@@ -25,7 +25,7 @@ struct ControlsState {
   float in_s = 0.0f, duration_s = 30.0f;
   float time_scale = 1.0f;
   char snapshot_label[49] = "";
-  int backtrack_choice = -1;   // snapshot number, -1 = latest
+  int backtrack_choice = -1;   // snapshot number, -1 = latest, 0 = the session's start
   bool timeline_instructor = true;  // show instructor reports in the timeline
 };
 

@@ -16,6 +16,13 @@ std::string Untagged(const std::string& text) {
   return end == std::string::npos ? text : text.substr(end + 2);
 }
 
+// physics' report of a snapshot the clock took ends ", automatic" (an instructor's label could
+// contain the words, but comes after ", by ID: ").
+bool Automatic(const std::string& text) {
+  const std::string tail = ", automatic";
+  return text.size() >= tail.size() && text.compare(text.size() - tail.size(), tail.size(), tail) == 0;
+}
+
 void Grow(std::array<double, 4>* b, double x, double y, double margin) {
   (*b)[0] = std::min((*b)[0], x - margin);
   (*b)[1] = std::min((*b)[1], y - margin);
@@ -92,7 +99,7 @@ void SessionView::OnEvent(const crane_msgs::lcmt_alarm& a, bool instructor) {
     return;
   }
   if (instructor) AddSnapshot(text);
-  if (instructor && text.find(", automatic") != std::string::npos) return;  // the clock's snapshots
+  if (instructor && Automatic(text)) return;  // the clock's snapshots
   AddTimeline(a, instructor);
 }
 
@@ -109,7 +116,7 @@ void SessionView::AddSnapshot(const std::string& text) {
   int number = 0, epoch = 0;
   double at_s = 0.0;
   if (std::sscanf(text.c_str(), "snapshot %d kept at sim %lf", &number, &at_s) == 2) {
-    SnapshotEntry s{number, at_s, text.find(", automatic") != std::string::npos, ""};
+    SnapshotEntry s{number, at_s, Automatic(text), ""};
     const size_t colon = text.find(": ", text.find(", by "));
     if (!s.automatic && colon != std::string::npos) s.label = text.substr(colon + 2);
     snapshots_.erase(std::remove_if(snapshots_.begin(), snapshots_.end(),

@@ -82,14 +82,31 @@ void Assessor::AfterStep(const physics::Simulation& sim) {
     }
   }
   WatchFaults(sim);
+  // Within the curve's range of rise only: near vertical the tail comes in with the main hook
+  // still, so the tilt is no longer a function of the rise (the curve ends where the rise did).
+  if (curve_ != nullptr && !curve_->empty() && phase_.Update(sim) && phase_.rise_m() <= curve_->rise_m.back()) {
+    const double d = sim.load_tilt_rad() * kRadToDeg - curve_->TiltAt(phase_.rise_m());
+    if (std::abs(d) > dev_max_) {
+      dev_max_ = std::abs(d);
+      dev_signed_ = d;
+      dev_rise_ = phase_.rise_m();
+    }
+    dev_sq_s_ += d * d * dt;
+    dev_s_ += dt;
+  }
 }
 
 namespace {
 
-bool SticksMoved(const crane::OperatorCommand& a, const crane::OperatorCommand& b) {
+// Whether a stick moved by more than 0.05; `skip_axis` (0..3, -1 none) is left out.
+bool SticksMoved(const crane::OperatorCommand& a, const crane::OperatorCommand& b, int skip_axis) {
   constexpr double kMoved = 0.05;
-  return std::abs(a.travel_forward - b.travel_forward) > kMoved || std::abs(a.slew_left - b.slew_left) > kMoved ||
-         std::abs(a.boom_up - b.boom_up) > kMoved || std::abs(a.hoist_up - b.hoist_up) > kMoved;
+  const double da[4] = {a.travel_forward - b.travel_forward, a.slew_left - b.slew_left, a.boom_up - b.boom_up,
+                        a.hoist_up - b.hoist_up};
+  for (int k = 0; k < 4; ++k) {
+    if (k != skip_axis && std::abs(da[k]) > kMoved) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -121,8 +138,11 @@ void Assessor::WatchFaults(const physics::Simulation& sim) {
       if (f.crane >= 0 && c != f.crane) continue;
       const physics::CraneReadings& r = sim.readings(c);
       const physics::CraneControl& k = sim.control(c);
-      if (!w.reacted && (SticksMoved(k.command, w.sticks[static_cast<size_t>(c)]) ||
-                         (k.e_stop && !w.e_stop[static_cast<size_t>(c)]))) {
+      // The trainee's sticks, not what physics did to them: a held crane (link lost, stalled,
+      // dead-man) has its sticks zeroed by the link layer, a stuck axis is the fault's own value.
+      const int stuck = f.kind == physics::FaultKind::kStuckControl ? static_cast<int>(f.values[0]) : -1;
+      const bool moved = !k.held && SticksMoved(k.command, w.sticks[static_cast<size_t>(c)], stuck);
+      if (!w.reacted && (moved || (k.e_stop && !w.e_stop[static_cast<size_t>(c)]))) {
         w.reacted = true;
         w.reaction_s = t - w.start_s;
       }
@@ -184,6 +204,11 @@ Figures Assessor::Now(const physics::Simulation& sim) const {
   f.set_down = sim.load_supported_fraction() > 0.9 && sim.load_tilt_rad() > 80.0 / kRadToDeg;
   f.set_down_error_m = sim.set_down_error_m();
   f.off_vertical_deg = 90.0 - sim.load_tilt_rad() * kRadToDeg;
+  f.planned_curve = curve_ != nullptr && !curve_->empty();
+  f.tilt_deviation_max_deg = dev_max_;
+  f.tilt_deviation_signed_deg = dev_signed_;
+  f.tilt_deviation_at_rise_m = dev_rise_;
+  f.tilt_deviation_rms_deg = dev_s_ > 0.0 ? std::sqrt(dev_sq_s_ / dev_s_) : 0.0;
   return f;
 }
 
@@ -220,6 +245,10 @@ Score Grade(const Figures& f, const Weights& w, bool final) {
   Add(&s, "liftoff_mismatch_peak_m_s", "pair", f.liftoff_mismatch_peak_m_s, "m/s",
       w.per_cm_s_liftoff_mismatch * 100.0 * (f.liftoff_mismatch_peak_m_s - w.liftoff_mismatch_allowance_m_s));
   Add(&s, "time_s", "pair", f.time_s, "s", w.per_min_over_target * (f.time_s - w.target_time_s) / 60.0);
+  if (f.planned_curve) {
+    Add(&s, "tilt_vs_planned_curve_deg", "pair", f.tilt_deviation_max_deg, "deg",
+        w.per_deg_tilt_deviation * (f.tilt_deviation_max_deg - w.tilt_deviation_allowance_deg));
+  }
   if (f.set_down) {
     Add(&s, "set_down_error_m", "pair", f.set_down_error_m, "m",
         w.per_cm_set_down_error * 100.0 * (f.set_down_error_m - w.set_down_allowance_m));
@@ -274,7 +303,14 @@ nlohmann::json ToJson(const Figures& f, const Weights& w) {
                {"time_s", f.time_s},
                {"set_down", f.set_down},
                {"set_down_error_m", f.set_down_error_m},
-               {"off_vertical_deg", f.off_vertical_deg}};
+               {"off_vertical_deg", f.off_vertical_deg},
+               {"planned_curve", f.planned_curve}};
+  if (f.planned_curve) {
+    j["pair"]["tilt_deviation_max_deg"] = f.tilt_deviation_max_deg;
+    j["pair"]["tilt_deviation_signed_deg"] = f.tilt_deviation_signed_deg;
+    j["pair"]["tilt_deviation_at_rise_m"] = f.tilt_deviation_at_rise_m;
+    j["pair"]["tilt_deviation_rms_deg"] = f.tilt_deviation_rms_deg;
+  }
   nlohmann::json items = nlohmann::json::array();
   for (const Item& i : s.items) {
     items.push_back({{"figure", i.figure}, {"who", i.who}, {"value", i.value}, {"unit", i.unit}, {"penalty", i.penalty}});

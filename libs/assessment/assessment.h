@@ -31,6 +31,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "assessment/tailing_curve.h"
 #include "assessment/weights.h"
 #include "physics/simulation.h"
 
@@ -81,6 +82,13 @@ struct Figures {
   bool set_down = false;               // the load stands (tilt > 80 deg) on supports (> 90 %)
   double set_down_error_m = 0.0;       // horizontal, bottom centre to the foundation's centre
   double off_vertical_deg = 0.0;       // 90 deg - the load's tilt from horizontal
+  // Against the planned tailing curve (tailing_curve.h), while both cranes hold the load in the
+  // air; only with a curve (planned_curve).
+  bool planned_curve = false;
+  double tilt_deviation_max_deg = 0.0;  // largest |tilt - planned tilt at the same main hook rise|
+  double tilt_deviation_signed_deg = 0.0;  // that deviation with its sign (+: ahead of the plan)
+  double tilt_deviation_at_rise_m = 0.0;   // the main hook's rise where it was largest
+  double tilt_deviation_rms_deg = 0.0;
 };
 
 struct Item {
@@ -102,6 +110,9 @@ class Assessor {
   void AfterStep(const physics::Simulation& sim);
   // The figures now (the set-down ones from the simulation's present state).
   Figures Now(const physics::Simulation& sim) const;
+  // Compare the tilt with this planned curve (borrowed: it must outlive the assessor and its
+  // copies); nullptr: no comparison.
+  void set_planned_curve(const TailingCurve* curve) { curve_ = curve; }
 
  private:
   struct PerCrane {
@@ -130,6 +141,9 @@ class Assessor {
   std::string deepest_a_, deepest_b_;
   double mismatch_sq_s_ = 0.0, mismatch_peak_ = 0.0, liftoff_s_ = 0.0, max_speed_ = 0.0, min_clearance_ = 1e9;
   double set_down_at_s_ = -1.0;
+  const TailingCurve* curve_ = nullptr;
+  TailingPhase phase_;
+  double dev_max_ = 0.0, dev_signed_ = 0.0, dev_rise_ = 0.0, dev_sq_s_ = 0.0, dev_s_ = 0.0;
   bool lifted_ = false;
 };
 

@@ -25,6 +25,8 @@ Weights LoadWeights(const std::string& path) {
   r.Number("per_cm_set_down_error", &w.per_cm_set_down_error, 0.0, kMax);
   r.Number("verticality_allowance_deg", &w.verticality_allowance_deg, 0.0, 90.0);
   r.Number("per_deg_off_vertical", &w.per_deg_off_vertical, 0.0, kMax);
+  r.Number("tilt_deviation_allowance_deg", &w.tilt_deviation_allowance_deg, 0.0, 90.0);
+  r.Number("per_deg_tilt_deviation", &w.per_deg_tilt_deviation, 0.0, kMax);
   r.Number("target_time_s", &w.target_time_s, 1.0, 86400.0);
   r.Number("per_min_over_target", &w.per_min_over_target, 0.0, kMax);
   r.Number("per_unsafe_fault", &w.per_unsafe_fault, 0.0, kMax);

@@ -23,6 +23,8 @@ struct Weights {
   double per_cm_set_down_error = 0.5;         // above the allowance
   double verticality_allowance_deg = 1.0;
   double per_deg_off_vertical = 5.0;          // above the allowance
+  double tilt_deviation_allowance_deg = 5.0;  // from the planned tailing curve (when there is one)
+  double per_deg_tilt_deviation = 1.0;        // above the allowance
   double target_time_s = 600.0;
   double per_min_over_target = 1.0;
   double per_unsafe_fault = 8.0;              // each fault after which the lift was not kept safe (30 s)

@@ -81,7 +81,7 @@ double WindFaultSpeed_m_s(const Fault& fault, double t_s);
 double SettlementTilt_rad(const Fault& fault, double t_s);
 
 // The fault's magnitudes in display units, one short phrase: "12.0 m/s toward 270 deg, gusts
-// +18.0 m/s over 8.0 s", "0.050 m/s", "reading frozen", "x 1.50", "300 ms", "hoist stick at -0.60",
+// +18.0 m/s over 8.0 s", "0.050 m/s", "reading frozen", "reading x 1.50", "300 ms", "hoist stick at -0.60",
 // "1.50 deg over 20 s"; "" where there is nothing to say (link loss, engine stall).
 std::string DescribeFaultValues(const Fault& fault);
 

@@ -15,7 +15,9 @@ Outcome Refused(std::string why) {
 }  // namespace
 
 InputApplier::InputApplier(physics::Simulation* sim, InputQueue* queue, SnapshotSettings snapshots)
-    : sim_(sim), queue_(queue), snapshots_(snapshots) {}
+    : sim_(sim), queue_(queue), snapshots_(snapshots) {
+  snapshots_.KeepStart(*sim_);  // "restart": backtrack 0
+}
 
 Outcome InputApplier::Apply(const Input& input) {
   const bool crane_ok = input.crane >= 0 && input.crane < sim_->crane_count();

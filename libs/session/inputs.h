@@ -28,7 +28,7 @@ enum class InputKind : int8_t {
   kFaultOn = 4,    // add `fault` (absolute start time) to the simulation's fault list
   kFaultOff = 5,   // clear every running fault of kind `argument` on `crane` (-1: every crane)
   kSnapshot = 6,   // keep the state as snapshot number `argument` (0: the next number)
-  kBacktrack = 7,  // return to snapshot number `argument` (-1: the latest)
+  kBacktrack = 7,  // return to snapshot number `argument` (-1: the latest, 0: the session's start)
   kPause = 8,      // the session stops stepping (no physical effect; journalled for the record)
   kResume = 9,
   kTimeScale = 10,  // the pacing changes to `value` sim seconds per wall second (no physical effect)

@@ -39,6 +39,16 @@ int SnapshotRing::Take(const physics::Simulation& sim, bool automatic, const std
   return number;
 }
 
+void SnapshotRing::KeepStart(const physics::Simulation& sim) {
+  start_.number = 0;
+  start_.automatic = false;
+  start_.step = sim.step_count();
+  start_.time_s = sim.time_s();
+  start_.label = "session start";
+  start_.state = sim.Save();
+  has_start_ = true;
+}
+
 void SnapshotRing::RestartClock(double time_s) {
   // On the grid of whole periods (10 s, 20 s, ...), whatever came before: a backtrack does not
   // shift it, and a re-run takes its snapshots at the same steps.
@@ -60,6 +70,7 @@ void SnapshotRing::DropAfter(int number) {
 }
 
 const Snapshot* SnapshotRing::Find(int number) const {
+  if (number == 0) return has_start_ ? &start_ : nullptr;
   const Snapshot* best = nullptr;
   for (const auto* ring : {&manual_, &automatic_}) {
     for (const Snapshot& s : *ring) {

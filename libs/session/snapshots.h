@@ -4,6 +4,8 @@
 // Two bounded rings: the instructor's marks (manual) and the automatic ones taken every
 // auto_every_s of simulated time; when a ring is full its oldest snapshot goes. Numbers count up
 // from 1 over the session and are never reused, so "backtrack 3" means one state or none.
+// Besides the rings, the state at the session's start is kept as number 0 (the instructor's
+// "restart": backtrack 0); it is never dropped.
 // Slots are allocated at construction and states copied into them (SimState's vectors keep their
 // capacity), so taking a snapshot allocates only the first time a slot is filled. Not thread-safe.
 #pragma once
@@ -45,10 +47,14 @@ class SnapshotRing {
   bool AutomaticDue(double time_s) const;
   // After a backtrack to time_s: the next automatic snapshot is the next whole period after it.
   void RestartClock(double time_s);
+  // Keeps the simulation's state now as snapshot 0, the session's start (InputApplier does it
+  // at construction).
+  void KeepStart(const physics::Simulation& sim);
   // Forgets the snapshots numbered above `number` (after a backtrack to it: they belong to the
   // abandoned timeline, and "the latest" must be one of the timeline now running).
   void DropAfter(int number);
-  // The snapshot with this number (-1: the latest of either ring), or nullptr if it is not kept.
+  // The snapshot with this number (-1: the latest of either ring; 0: the session's start), or
+  // nullptr if it is not kept.
   const Snapshot* Find(int number) const;
   // Every kept snapshot, oldest number first.
   std::vector<const Snapshot*> List() const;
@@ -58,6 +64,8 @@ class SnapshotRing {
  private:
   SnapshotSettings settings_;
   std::vector<Snapshot> manual_, automatic_;
+  Snapshot start_;
+  bool has_start_ = false;
   size_t next_manual_ = 0, next_automatic_ = 0;
   int last_number_ = 0;
   double next_auto_s_ = 0.0;

@@ -124,11 +124,14 @@ struct Lift {
   double so_far() const { return a["score_before_set_down"].get<double>(); }
 };
 
-Lift RunLift(physics::Scenario scenario, const std::string& plan_file, double end_time_s = 0.0) {
+Lift RunLift(physics::Scenario scenario, const std::string& plan_file, double end_time_s = 0.0,
+             const TailingCurve* curve = nullptr) {
   physics::Simulation sim(scenario);
   physics::Plan plan = config::LoadPlan(plan_file, scenario);
   if (end_time_s > 0.0) plan.end_time_s = end_time_s;
-  const nlohmann::json summary = physics_proc::RunHeadless(&sim, plan, physics_proc::HeadlessOptions{});
+  physics_proc::HeadlessOptions options;
+  options.tailing_curve = curve;
+  const nlohmann::json summary = physics_proc::RunHeadless(&sim, plan, options);
   std::printf("%s: score %.1f\n", plan_file.c_str(), summary["assessment"]["score"].get<double>());
   return {summary["assessment"]};
 }
@@ -143,8 +146,19 @@ physics::Scenario Shipped() { return config::LoadScenario(kSrc + "/configs/taili
 // the score so far, which charges only what went wrong.
 constexpr double kGoodScore = 90.0, kBadScore = 90.0;
 
+const std::string kShippedCurve = kSrc + "/configs/plans/tailing_lift_curve.yaml";
+
 TEST(ExaminerTest, TheShippedTailingLiftScoresWellAndEachFigureIsInItsAllowance) {
-  const Lift g = RunLift(Shipped(), kSrc + "/configs/plans/tailing_lift.yaml");
+  // With the plan's own tailing curve (recorded from this plan with --write-tailing-curve): the
+  // lift follows it to within the curve's point spacing; a changed plan or rigging that moves the
+  // curve shows here first (re-record the file then).
+  const TailingCurve curve = LoadTailingCurve(kShippedCurve);
+  const Lift g = RunLift(Shipped(), kSrc + "/configs/plans/tailing_lift.yaml", 0.0, &curve);
+  EXPECT_TRUE(g.a["pair"]["planned_curve"].get<bool>());
+  std::printf("shipped lift: %.3f deg off its planned curve at most (at %.2f m of rise)\n",
+              g.a["pair"]["tilt_deviation_max_deg"].get<double>(), g.a["pair"]["tilt_deviation_at_rise_m"].get<double>());
+  EXPECT_LT(g.a["pair"]["tilt_deviation_max_deg"].get<double>(), 1.0);
+  EXPECT_EQ(g.Penalty("tilt_vs_planned_curve_deg", "pair"), 0.0);
   EXPECT_GE(g.score(), kGoodScore);
   EXPECT_TRUE(g.a["pair"]["set_down"].get<bool>());
   EXPECT_EQ(g.a["pair"]["clash_incidents"], 0);
@@ -165,7 +179,10 @@ TEST(ExaminerTest, ATraineeWhoNeverLiftsFails) {
 }
 
 TEST(ExaminerTest, LiftingOneEndFirstShowsAsTheLiftOffMismatch) {
-  const Lift bad = RunLift(Shipped(), kSrc + "/tests/assessment/data/one_end_first.yaml");
+  const TailingCurve curve = LoadTailingCurve(kShippedCurve);
+  const Lift bad = RunLift(Shipped(), kSrc + "/tests/assessment/data/one_end_first.yaml", 0.0, &curve);
+  std::printf("one end first: tilt off the planned curve by %.2f deg at %.2f m of rise\n",
+              bad.a["pair"]["tilt_deviation_max_deg"].get<double>(), bad.a["pair"]["tilt_deviation_at_rise_m"].get<double>());
   EXPECT_GT(bad.a["pair"]["liftoff_mismatch_peak_m_s"].get<double>(), 0.05);
   EXPECT_GT(bad.Penalty("liftoff_mismatch_peak_m_s", "pair"), 5.0);
   EXPECT_EQ(bad.score(), 0.0);  // not set down: failed
@@ -254,6 +271,43 @@ TEST(FaultResponseTest, AFaultFollowedByAnLmiBlockIsNotSafeAndCostsItsWeight) {
   Figures safe = f;
   safe.fault_responses[0].load_safe = true;
   EXPECT_NEAR(Grade(safe, w, false).total - Grade(f, w, false).total, w.per_unsafe_fault, 1e-9);
+}
+
+// --- The planned tailing curve --------------------------------------------------------------
+
+TEST(TailingCurveTest, InterpolatesClampsAndABadFileNamesFileLineAndRule) {
+  const std::string path = ::testing::TempDir() + "/curve.yaml";
+  std::ofstream(path) << "tailing_curve:\n  source: test\n  points:\n    - [0.0, 1.0]\n    - [2.0, 11.0]\n"
+                         "    - [4.0, 21.0]\n";
+  const TailingCurve c = LoadTailingCurve(path);
+  EXPECT_DOUBLE_EQ(c.TiltAt(1.0), 6.0);
+  EXPECT_DOUBLE_EQ(c.TiltAt(3.5), 18.5);
+  EXPECT_DOUBLE_EQ(c.TiltAt(-1.0), 1.0);  // clamped at both ends
+  EXPECT_DOUBLE_EQ(c.TiltAt(9.0), 21.0);
+  std::ofstream(path) << "tailing_curve:\n  points:\n    - [0.0, 1.0]\n    - [2.0, 11.0]\n    - [1.5, 12.0]\n";
+  try {
+    LoadTailingCurve(path);
+    ADD_FAILURE() << "a decreasing rise was accepted";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ":5: key 'tailing_curve.points': rise must increase"),
+              std::string::npos)
+        << e.what();
+  }
+  std::ofstream(path) << "tailing_curve:\n  points:\n    - [0.0, 1.0]\n";
+  EXPECT_THROW(LoadTailingCurve(path), config::ConfigError);
+  std::ofstream(path) << "tailing_curve:\n  pointz: []\n";
+  EXPECT_THROW(LoadTailingCurve(path), config::ConfigError);
+}
+
+TEST(TailingCurveTest, ACurveOffsetByTenDegreesIsMissedByTenAndCostsItsWeight) {
+  // The shipped lift against its own curve moved 10 deg ahead: the deviation is the offset (a
+  // comparison that could not tell would give 0), and it is charged above the allowance.
+  TailingCurve curve = LoadTailingCurve(kShippedCurve);
+  for (double& t : curve.tilt_deg) t += 10.0;
+  const Lift g = RunLift(Shipped(), kSrc + "/configs/plans/tailing_lift.yaml", 200.0, &curve);
+  EXPECT_NEAR(g.a["pair"]["tilt_deviation_max_deg"].get<double>(), 10.0, 1.0);
+  EXPECT_LT(g.a["pair"]["tilt_deviation_signed_deg"].get<double>(), 0.0);  // the lift is behind it
+  EXPECT_NEAR(g.Penalty("tilt_vs_planned_curve_deg", "pair"), Weights{}.per_deg_tilt_deviation * 5.0, 1.0);
 }
 
 }  // namespace

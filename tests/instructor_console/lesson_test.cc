@@ -64,8 +64,8 @@ TEST(ActionTest, BadWordsNameTheOptionAndTheRule) {
             "--resistance '10': expected a number in [1000, 1e+12]");
   EXPECT_EQ(Parsed({"fault", "stall", "--crane", "tail"}).argument, 8);
   EXPECT_DOUBLE_EQ(Parsed({"fault", "slew-brake", "--crane", "tail"}).values[0], 1e8);
-  EXPECT_EQ(Why({"backtrack", "0"}), "backtrack: expected a snapshot number or 'last'");
-  EXPECT_EQ(Why({"backtrack", "2.5"}), "backtrack: expected a snapshot number or 'last'");
+  EXPECT_EQ(Why({"backtrack", "0"}), "backtrack: expected a snapshot number, 'last' or 'start' (the session's start)");
+  EXPECT_EQ(Why({"backtrack", "2.5"}), "backtrack: expected a snapshot number, 'last' or 'start' (the session's start)");
   EXPECT_EQ(Why({"pause", "--speed", "3"}), "--speed applies to faults only");
   EXPECT_EQ(Why({"fault", "slip", "--crane", "main", "--tilt", "2"}), "--tilt does not apply to fault slip");
   EXPECT_EQ(Why({"estop", "--crane", "boom"}), "--crane 'boom': expected main, tail or all");

@@ -142,6 +142,16 @@ TEST(FaultFormTest, EveryKindTheWindowOffersParsesAsTheCommandLineWould) {
   EXPECT_DOUBLE_EQ(stuck.values[1], -0.5);
 }
 
+TEST(ActionTest, BacktrackStartIsSnapshotZero) {
+  Action a;
+  ASSERT_EQ(ParseAction({"backtrack", "start"}, &a), "");
+  EXPECT_EQ(a.code, 6);
+  EXPECT_EQ(a.argument, 0);
+  ASSERT_EQ(ParseAction({"backtrack", "last"}, &a), "");
+  EXPECT_EQ(a.argument, -1);
+  EXPECT_NE(ParseAction({"backtrack", "0"}, &a), "");  // numbers count from 1; the start has its word
+}
+
 TEST(ActionTest, TimeScaleIsReportedAndBounded) {
   Action a;
   ASSERT_EQ(ParseAction({"time-scale", "2.5"}, &a), "");

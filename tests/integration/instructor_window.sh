@@ -50,10 +50,20 @@ sleep 2
 # The controls panel's first row (panels.cc: banner 58 px, upper panels 60 % of the rest, then the
 # panel's title bar): Pause/Resume at x 8..98, E-STOP ALL after it, Reset e-stops after that.
 row_y=$((58 + (900 - 58) * 60 / 100 + 19 + 4 + 9))
-click() { xdotool mousemove --window "$wid" "$1" "$row_y" click 1; sleep 0.3; }
-click 50; sleep 1.5; click 50
-sleep 1; click 160; sleep 1.5; click 265
-sleep 1; click 533  # Set time scale: the slider's default, 1.00x (the session runs at 4x)
+# Each click waits for the window to say physics confirmed it (the buttons are disabled meanwhile).
+click() {  # click X WORDS: clicks at (X, row_y), waits up to 6 s for "instructor-console: WORDS: done"
+  local before
+  before=$(grep -c ": $2: done" "$w/window.log")
+  xdotool mousemove --window "$wid" "$1" "$row_y" click 1
+  for _ in $(seq 60); do
+    (($(grep -c ": $2: done" "$w/window.log") > before)) && return 0
+    sleep 0.1
+  done
+  rig_fail "the window's $2 (click at x $1) was not confirmed: $(tail -2 "$w/window.log" | tr '\n' ' ')"
+}
+click 50 pause; sleep 1.5; click 50 resume
+click 160 estop; sleep 1.5; click 265 reset
+sleep 2; click 533 "time-scale 1"  # Set time scale: the slider's default, 1.00x (the session runs at 4x)
 rig_wait window 30 || rig_fail "the window did not close itself after --duration-s"
 rig_stop physics
 rig_stop console_a
@@ -108,7 +118,7 @@ found = count(*site, lambda r, g, b: r < 90 and g > 200 and b < 120)            
 check(main > 200, f"the main crane is drawn in the site overview ({main} px)")
 check(tail > 200, f"the tail crane is drawn in the site overview ({tail} px)")
 check(found > 50, f"the foundation outline is drawn ({found} px)")
-amber = count(0, 560, 720, 900, lambda r, g, b: r > 220 and 140 < g < 190 and b < 40)
+amber = count(0, 575, 720, 900, lambda r, g, b: r > 220 and 140 < g < 190 and b < 40)
 check(amber > 100, f"the controls show an amber fault status (the slip is ON) ({amber} px)")
 sys.exit(1 if failures else 0)
 PY

@@ -2,7 +2,7 @@
 # stations_windowed_rig: the whole rig windowed on a virtual display (Xvfb 1280x720), as the
 # README's main command runs it with a display: tools/rig_launcher.py --scripted (the consoles
 # follow the plan in their windows) --instructor-station, time scale 6, one private network
-# namespace. Seven windows: two operator consoles, two cab views, the instructor window and its
+# namespace. Six windows: two operator consoles, two cab views, the instructor window and its
 # orbit view. Checks: every window is there with its own title, on the screen and overlapping no
 # other; a screenshot of each at sim 150 s (mid-tail) shows content (kept in the work folder: look
 # at them); the launcher ends with the lift completed and "session OK", and the physics summary has
@@ -76,6 +76,10 @@ for title in expected:
         for x in range(0, width, 4):
             colours.add(bytes(row[x * channels:x * channels + 3]))
     check(len(colours) > 40, f"'{title}': {width}x{height}, {len(colours)} colours (not blank)")
+    if title.startswith("instructor - site"):  # the site overview draws the main crane yellow
+        yellow = sum(1 for y in range(height) for x in range(width)
+                     if (lambda p: p[0] > 200 and 150 < p[1] < 215 and p[2] < 60)(rows[y][x * channels:x * channels + 3]))
+        check(yellow > 20, f"the instructor's site overview shows the main crane ({yellow} yellow px)")
 s = json.load(open(os.path.join(w, "session", "physics_summary.json")))
 err = (s.get("load") or {}).get("set_down_error_m")
 check(err is not None and err < 0.5, f"the vessel is set down within 0.5 m of its foundation ({err} m)")

@@ -225,6 +225,31 @@ TEST(BacktrackTest, UnknownSnapshotIsRefusedAndChangesNothing) {
   EXPECT_EQ(sim.StateHash(), before);
 }
 
+TEST(BacktrackTest, RestartReturnsToTheFirstStepAndReplaysToTheSameHash) {
+  const physics::Scenario scenario = Shipped();
+  physics::Simulation sim(scenario);
+  InputQueue q;
+  InputApplier applier(&sim, &q, {4, 0, 0.0});
+  const uint64_t at_start = sim.StateHash();
+  const std::vector<Input> script = Script(400);
+  ScriptRun first;
+  StepWith(&sim, &q, &applier, script, 400, &first);
+  ASSERT_NE(sim.StateHash(), at_start);
+  Input restart;
+  restart.step = sim.step_count();
+  restart.kind = InputKind::kBacktrack;
+  restart.argument = 0;
+  const Outcome o = applier.Apply(restart);
+  ASSERT_TRUE(o.applied) << o.reason;
+  EXPECT_EQ(o.value, 0);
+  EXPECT_EQ(sim.step_count(), 0);
+  EXPECT_EQ(sim.StateHash(), at_start);
+  ScriptRun again;
+  StepWith(&sim, &q, &applier, script, 400, &again);  // the same inputs from the start
+  EXPECT_EQ(again.hash, first.hash);
+  EXPECT_NE(applier.snapshots().Find(0), nullptr);  // the start is never dropped
+}
+
 }  // namespace
 }  // namespace rig::session
 
