@@ -30,7 +30,10 @@ bool ConsoleModel::OnWorldState(const crane_msgs::lcmt_world_state& world, int64
       epoch_change_ = "physics restarted";
       restarted_ = true;
       ++physics_restarts_;
-    } else if (world.epoch != world_.epoch || world.utime < world_.utime) {
+    } else if (world.epoch < world_.epoch || (world.epoch == world_.epoch && world.utime < world_.utime)) {
+      ++refused_out_of_order_;  // sent before the backtrack, or overtaken on the way: not the world now
+      return false;
+    } else if (world.epoch != world_.epoch) {
       epoch_change_ = "backtrack";
     } else if (world.utime - world_.utime > max_time_jump_us_) {
       const bool agrees = far_run_ > 0 && world.utime > far_last_utime_ &&

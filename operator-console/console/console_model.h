@@ -6,8 +6,9 @@
 // kLost once none came for link_timeout_s (1 s). Each kUp -> kLost transition is one loss.
 //
 // Epochs: a world state from a new physics boot (boot_id changed: physics-proc restarted, the
-// world was reset), or with a new epoch or sim time going backwards (a backtrack) starts a new
-// epoch: TakeEpochChange() reports it once, with the reason, and the consoles act on it (hold,
+// world was reset), or with a newer epoch (a backtrack) starts a new epoch (a state of an older
+// epoch, or older than the last one in the same epoch, arrived out of order and is refused and
+// counted): TakeEpochChange() reports it once, with the reason, and the consoles act on it (hold,
 // drop the claim, interrupt a plan). A state more than max_time_jump_s of sim time ahead of the
 // last one (same boot and epoch) is refused and counted, not adopted: one stray far-future state
 // must not freeze a console or end a plan. The console re-anchors on a jump that is real: the
@@ -84,6 +85,7 @@ class ConsoleModel {
   std::string TakeEpochChange();
   int64_t physics_restarts() const { return physics_restarts_; }
   int64_t refused_time_jumps() const { return refused_time_jumps_; }
+  int64_t refused_out_of_order() const { return refused_out_of_order_; }
   int64_t time_jump_reanchors() const { return reanchors_; }
   void OnEvent(const crane_msgs::lcmt_alarm& alarm, int64_t now_us);
   // signer: the roster id that signed it ("" for tests of plain messages).
@@ -128,7 +130,7 @@ class ConsoleModel {
   std::string epoch_change_;
   bool restarted_ = false;  // a restart was seen: the banner says so until the crane is claimed again
   int64_t physics_restarts_ = 0;
-  int64_t refused_time_jumps_ = 0;
+  int64_t refused_time_jumps_ = 0, refused_out_of_order_ = 0;
   int64_t reanchors_ = 0;
   int far_run_ = 0;             // consecutive far-future states that agree with each other
   int64_t far_last_utime_ = 0;  // the newest of them

@@ -37,6 +37,11 @@ bool SiteFeed::Open(const std::string& channel, const void* data, int64_t size, 
 }
 
 bool SiteFeed::AcceptEpoch(const crane_msgs::lcmt_world_state& w) {
+  if (w.boot_id == boot_id_ && w.epoch < epoch_) {  // sent before the backtrack, arrived after it
+    Reject(kWorldStateChannel, "a state of epoch " + std::to_string(w.epoch) + " after epoch " + std::to_string(epoch_) +
+                                   " (from before the backtrack): not drawn");
+    return false;
+  }
   if (w.boot_id != boot_id_ || w.epoch != epoch_) {
     if (epoch_ >= 0) {
       states_.Reset();  // restart or backtrack: draw the new epoch at once

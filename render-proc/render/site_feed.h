@@ -7,8 +7,9 @@
 // signed by physics for this session is rejected. A log read without a roster is unwrapped
 // without verification (the file was chosen by the user; logs recorded before signing, with
 // plain messages, still play); with a roster it is verified like live input.
-// Epochs: a world state of another physics boot or epoch (restart, backtrack) drops what was
-// interpolated and is drawn at once; one more than kMaxTimeJumpS ahead of the newest state in the
+// Epochs: a world state of another physics boot or a newer epoch (restart, backtrack) drops what
+// was interpolated and is drawn at once; one of an older epoch of the same boot (sent before the
+// backtrack, delivered after it) is refused; one more than kMaxTimeJumpS ahead of the newest state in the
 // same epoch is refused (a stray far-future state must not freeze the view), unless it comes
 // after a second without states (physics ran on while this station saw nothing) or
 // kReanchorAfter consecutive far states agree with each other: then the view jumps there.

@@ -81,6 +81,25 @@ TEST(ConsoleModelTest, AStrayFarFutureStateIsRefusedARealJumpIsAdopted) {
   EXPECT_EQ(m.time_jump_reanchors(), 2);
 }
 
+TEST(ConsoleModelTest, ABacktrackIsANewEpochAndAStateFromBeforeItIsRefused) {
+  ConsoleModel m(0, "station-a");
+  ASSERT_TRUE(m.OnWorldState(WorldState(20.0), 0));
+  EXPECT_TRUE(m.TakeEpochChange().empty());
+  crane_msgs::lcmt_world_state back = WorldState(10.0);
+  back.epoch = 1;
+  ASSERT_TRUE(m.OnWorldState(back, 20000));
+  EXPECT_EQ(m.TakeEpochChange(), "backtrack");
+  EXPECT_NEAR(m.world()->utime * 1e-6, 10.0, 1e-9);
+  // Overtaken on the way: an epoch-0 state sent before the backtrack, and an older one of epoch 1.
+  EXPECT_FALSE(m.OnWorldState(WorldState(20.016), 30000));
+  crane_msgs::lcmt_world_state older = WorldState(9.98);
+  older.epoch = 1;
+  EXPECT_FALSE(m.OnWorldState(older, 40000));
+  EXPECT_EQ(m.refused_out_of_order(), 2);
+  EXPECT_TRUE(m.TakeEpochChange().empty()) << "a reordered packet made the console re-arm";
+  EXPECT_NEAR(m.world()->utime * 1e-6, 10.0, 1e-9);
+}
+
 TEST(ConsoleModelTest, HeartbeatsAreKeptPerSignerAndBounded) {
   ConsoleModel m(0, "station-a");
   crane_msgs::lcmt_heartbeat h{};

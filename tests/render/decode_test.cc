@@ -124,5 +124,30 @@ TEST(SiteFeedTest, CountsRejectedPacketsAndKeepsGoodOnes) {
   EXPECT_EQ(feed.scene().members().size(), 2u);
 }
 
+TEST(SiteFeedTest, ABacktrackIsDrawnAtTheFirstStateOfItsEpoch) {
+  // Epoch 0 at sim 20 s, then the instructor's backtrack: epoch 1 at sim 10 s. The very next
+  // frame samples the restored state (no interpolation toward the abandoned timeline, no wait for
+  // a second state), and an old-epoch straggler after it is not drawn.
+  SiteFeed feed;
+  for (int64_t t : {19'950'000, 20'000'000}) {
+    const auto bytes = Encode(World(t));
+    feed.OnPacket(kWorldStateChannel, bytes.data(), static_cast<int64_t>(bytes.size()));
+  }
+  crane_msgs::lcmt_world_state back = World(10'000'000);
+  back.epoch = 1;
+  back.load_tilt_rad = 0.25;
+  const auto restored = Encode(back);
+  feed.OnPacket(kWorldStateChannel, restored.data(), static_cast<int64_t>(restored.size()));
+  RenderState frame;
+  ASSERT_TRUE(feed.states().Sample(feed.states().latest_utime(), &frame));
+  EXPECT_EQ(frame.utime, 10'000'000);
+  EXPECT_DOUBLE_EQ(frame.load_tilt_rad, 0.25);
+  EXPECT_EQ(feed.epochs_seen(), 2);
+  EXPECT_EQ(feed.latest_world().epoch, 1);
+  const auto straggler = Encode(World(20'016'000));  // epoch 0, sent before the backtrack
+  feed.OnPacket(kWorldStateChannel, straggler.data(), static_cast<int64_t>(straggler.size()));
+  EXPECT_EQ(feed.latest_world().epoch, 1) << "an old epoch's state was taken after the backtrack";
+}
+
 }  // namespace
 }  // namespace rig::render
