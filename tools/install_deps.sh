@@ -30,6 +30,11 @@ missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+if ((${#missing[@]})) && [[ -n $SUDO ]] && ! command -v sudo >/dev/null; then
+  echo "install_deps: these Debian packages are missing: ${missing[*]}" >&2
+  echo "install_deps: installing them needs root; run 'bash tools/install_deps.sh' as root once" >&2
+  exit 1
+fi
 if ((${#missing[@]})); then
   echo "install_deps: installing ${missing[*]}"
   $SUDO apt-get update -qq

@@ -117,6 +117,7 @@ RENDER_NICE = 10              # renderers' niceness: frames may drop, commands a
 POLL_S = 0.1
 STALL_S = 15.0                # log not growing this long while physics runs: stalled
 RECORD_STALL_S = 5.0          # the log not growing this long while physics runs: recording failed
+PROGRESS_S = 10.0             # a progress line (sim time, phase, tilt, loads) this often, wall time
 RENDER_KEYS = {"station-a": "render-station-a", "station-b": "render-station-b"}
 # After physics-proc ended, consoles get this long to end their plans: without world states a
 # plan cannot progress, and physics may end the lift just before a plan's final settle wait.
@@ -195,6 +196,7 @@ class Launcher:
         # A human session has no deadline unless one is given (--timeout-s 0 = none).
         self.deadline = self.start + args.timeout_s if args.timeout_s > 0 else float("inf")
         self.log_file = None
+        self.report_lines = None  # while the report is written: its lines, for summary.txt
         self.physics_gone = False   # station roles: the session's physics-proc stopped
         self.roster = None
         self.roster_file = self.key_dir = None
@@ -212,6 +214,8 @@ class Launcher:
     def log(self, text):
         line = f"[{time.monotonic() - self.start:7.2f} s] {text}"
         print(line, flush=True)
+        if self.report_lines is not None:
+            self.report_lines.append(text)
         if self.log_file:
             try:
                 self.log_file.write(line + "\n")
@@ -468,7 +472,13 @@ class Launcher:
                 watch = HeartbeatWatch(self.args.lcm_url, rig_lcmlog.Decoder(roster=self.roster))
             except (OSError, ValueError) as e:
                 self.log(f"cannot watch heartbeats ({e}): the session ends with the console or --timeout-s")
+        follower = rig_lcmlog.LogFollower(log_path, rig_lcmlog.Decoder(roster=self.roster)) \
+            if logger is not None and physics is not None else None
+        next_progress = time.monotonic() + PROGRESS_S
         while self.stop_reason is None:
+            if follower is not None and time.monotonic() >= next_progress:
+                next_progress += PROGRESS_S
+                self.progress(follower)
             if watch is not None:
                 watch.poll()
                 silent = watch.physics_silent_s()
@@ -531,6 +541,16 @@ class Launcher:
                     break
             time.sleep(POLL_S)
         self.log(f"session ends: {self.stop_reason}")
+
+    def progress(self, follower):
+        """One line of how the lift goes, from the newest world state in the log."""
+        try:
+            w = follower.poll()
+        except (OSError, ValueError) as e:
+            self.log(f"progress: cannot read the log ({e})")
+            return
+        if w is not None:
+            self.log("progress: " + rig_lcmlog.progress_line(w))
 
     # ------------------------------------------------------------ recording
 
@@ -666,11 +686,15 @@ class Launcher:
         if exploded:
             reasons.append(f"the simulation was stopped: {s.get('stop_reason')}")
         err = load.get("set_down_error_m")
-        if err is None or err > self.args.max_set_down_error_m:
-            reasons.append(f"set-down error {err} m above {self.args.max_set_down_error_m} m")
+        if err is None:
+            reasons.append("no set-down error in the summary")
+        elif err > self.args.max_set_down_error_m:
+            reasons.append(f"set-down error {err:.3f} m above {self.args.max_set_down_error_m} m")
         tilt = load.get("final_tilt_deg")
-        if tilt is None or abs(tilt - 90.0) > self.args.max_tilt_error_deg:
-            reasons.append(f"final tilt {tilt} deg more than {self.args.max_tilt_error_deg} deg off vertical")
+        if tilt is None:
+            reasons.append("no final tilt in the summary")
+        elif abs(tilt - 90.0) > self.args.max_tilt_error_deg:
+            reasons.append(f"final tilt {tilt:.2f} deg more than {self.args.max_tilt_error_deg} deg off vertical")
         for c in s.get("cranes", []):
             # The LMI judges the filtered reading (a snatch it rightly ignored is no overload).
             pct = lmi_peak_pct(c)
@@ -727,7 +751,8 @@ class Launcher:
         return by_people and not exploded and not failed
 
     def report(self):
-        """Prints the human summary; returns the exit status."""
+        """Prints the human summary (and writes it to summary.txt); returns the exit status."""
+        self.report_lines = []
         summary_path = os.path.join(self.out, "physics_summary.json")
         result = {"stop_reason": self.stop_reason, "role": self.args.role, "out": self.out,
                   "children": {c.name: c.proc.returncode for c in self.children}}
@@ -796,6 +821,13 @@ class Launcher:
         except OSError as e:
             self.log(f"cannot write launcher_summary.json ({e}); the summary above is the record")
         self.log(f"session {'OK' if ok else 'FAILED'}; everything is in {self.out}/")
+        lines, self.report_lines = self.report_lines, None
+        try:
+            with open(os.path.join(self.out, "summary.txt"), "w") as f:
+                f.write(f"Session {self.roster.session_id if self.roster else '?'} ({self.out})\n")
+                f.write("\n".join(lines) + "\n")
+        except OSError as e:
+            self.log(f"cannot write summary.txt ({e}); the summary above is the record")
         return 0 if ok else 1
 
     def run(self):
@@ -949,6 +981,13 @@ def main(argv):
         # Re-exec inside a private network namespace; the launcher keeps its pid (unshare
         # without --fork), so Ctrl-C and SIGTERM still reach it.
         runner = os.path.join(HERE, "netns", "run_private.sh")
+        probe = subprocess.run([runner, "true"], capture_output=True, text=True)
+        if probe.returncode != 0:
+            who = "root" if os.geteuid() == 0 else f"user {os.getuid()}"
+            raise SystemExit(
+                f"rig_launcher: cannot make a private network namespace as {who} "
+                f"({probe.stderr.strip() or 'unshare failed'}): run as root, or allow unprivileged user "
+                "namespaces (sysctl kernel.unprivileged_userns_clone=1), or give --lcm-url for a real LAN")
         inner = [sys.executable, os.path.abspath(__file__)] + argv + [
             "--lcm-url", PRIVATE_URL, "--private-netns-inner", "--out", args.out]
         if args.headless and "--headless" not in argv:

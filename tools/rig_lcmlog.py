@@ -311,6 +311,63 @@ def wait_for_sim_time(path, decoder, target_s, timeout_s, poll_s=0.1):
         time.sleep(poll_s)
 
 
+class LogFollower:
+    """Follows a log that lcm-logger is still writing: poll() reads what was added since the
+    last call (the event headers only) and decodes the newest world_state of it, or returns None
+    if no new one came."""
+
+    def __init__(self, path, decoder):
+        self.path, self.decoder, self.offset = path, decoder, 0
+
+    def poll(self):
+        if not os.path.exists(self.path):
+            return None
+        newest = None
+        with open(self.path, "rb") as f:
+            f.seek(self.offset)
+            while True:
+                head = f.read(EVENT_HEADER.size)
+                if len(head) < EVENT_HEADER.size:
+                    break
+                sync, _n, _utime, clen, dlen = EVENT_HEADER.unpack(head)
+                if sync != SYNC or clen > 4096 or dlen > MAX_FIELD_BYTES:
+                    raise ValueError(f"{self.path}: bad event at byte {self.offset}")
+                body = f.read(clen + dlen)
+                if len(body) < clen + dlen:
+                    break  # the logger is mid-write: read this event again next time
+                self.offset += EVENT_HEADER.size + clen + dlen
+                if body[:clen] == b"world_state":
+                    newest = body[clen:]
+        return None if newest is None else self.decoder.decode_channel("world_state", newest)
+
+
+def lift_phase(w):
+    """The phase of the tailing lift a world state shows, in words."""
+    cranes = w.get("cranes", [])
+    tied = [c.get("rigging_attached", 0) > 0 for c in cranes]
+    supported = w.get("load_supported_fraction", 1.0)
+    tilt = w.get("load_tilt_rad", 0.0) * 57.29577951308232
+    if w.get("run_state") == 1:
+        return "paused"
+    if len(tied) >= 2 and all(tied):
+        if supported > 0.9:
+            return "rigged, on the saddles"
+        return "lift-off" if tilt < 5.0 else "tailing"
+    if tied and tied[0] and tilt > 60.0:
+        return "set down" if supported > 0.9 else "tail released, main holds"
+    return "rigging"
+
+
+def progress_line(w):
+    """sim time, phase, tilt and both cranes' loads of a world state, one line with units."""
+    parts = [f"sim {w['utime'] * 1e-6:6.1f} s (x{w.get('real_time_factor', 0):.1f})", lift_phase(w),
+             f"tilt from horizontal {w.get('load_tilt_rad', 0.0) * 57.29577951308232:5.1f} deg"]
+    for c in w.get("cranes", []):
+        parts.append(f"{c['name']} {c['hook_load_n'] / 9806.65:5.1f} t {c['capacity_pct']:3.0f} % of chart")
+    parts.append(f"load {w.get('load_clearance_m', 0.0):.2f} m above ground")
+    return " | ".join(parts)
+
+
 def printable(text):
     """text with every byte outside printable ASCII shown as \\xNN: nothing from a packet or a
     child's output reaches a terminal or a log raw."""

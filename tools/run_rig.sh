@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The main job: installs the Debian packages, builds everything and runs one training session of
+# The main job: installs the Debian packages, builds what a session runs and runs one training session of
 # the dual-crane tailing lift with tools/rig_launcher.py: physics-proc, both operator consoles
 # (main at station-a, tail at station-b), a renderer per station and lcm-logger, all inside a
 # private network namespace of the launcher's own (no packet reaches a real interface).
@@ -24,6 +24,20 @@ while (($#)); do
 done
 [[ -z ${DISPLAY:-} ]] && launcher_args+=(--headless)
 bash tools/install_deps.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build build -j"$(nproc)"
-exec python3 tools/rig_launcher.py --build-dir build "${launcher_args[@]}"
+# RIG_BUILD_DIR: another build folder (a user who cannot write the checkout's build/).
+build=${RIG_BUILD_DIR:-build}
+mkdir -p "$build" 2>/dev/null || true
+if [[ ! -w $build ]]; then
+  echo "run_rig: cannot write the build folder $build (it belongs to $(stat -c %U "$build" 2>/dev/null || echo another user));" \
+    "use RIG_BUILD_DIR=/some/writable/folder bash tools/run_rig.sh" >&2
+  exit 1
+fi
+# Only what a session runs (not the tests and benchmarks), under a lock: two run_rig.sh at once
+# build one after the other instead of into each other.
+targets=(physics-proc operator-console render-proc instructor-console rig-keys)
+(
+  flock 9
+  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+  cmake --build "$build" -j"$(nproc)" --target "${targets[@]}"
+) 9>"$build/.rig-build.lock"
+exec python3 tools/rig_launcher.py --build-dir "$build" "${launcher_args[@]}"

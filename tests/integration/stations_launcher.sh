@@ -5,7 +5,10 @@
 #     naming the process that said it, and the verdict is not OK (exit != 0);
 #   - a failed child: a plan with a bad crane name makes both consoles fail at start: each is
 #     named with its own words, the verdict is not OK;
-#   - two launchers at once with the default folder: two session folders, each with its own log.
+#   - two launchers at once with the default folder: two session folders, each with its own log;
+#   - a lift that ends off its target (the shipped lift, set down about 0.1 m off, judged against
+#     --max-set-down-error-m 0.01): the verdict is FAILED with the reason and the error in m,
+#     exit != 0, and the progress lines (sim time, phase, tilt, loads) came during the session.
 # usage: stations_launcher.sh BUILD_DIR   Exit 0 pass, 1 fail, 77 skip.
 set -uo pipefail
 source "$(dirname "$0")/lib.sh"
@@ -62,4 +65,20 @@ rig_check "two launchers at once: two session folders ($(echo $new))" "$count ==
 for d in $new; do
   [[ -s "$d/launcher.log" ]] && rig_note "PASS: $d has its own launcher.log" || rig_fail "$d has no launcher.log"
 done
+unset RIG_OUT_ROOT
+
+# 4. The whole lift, judged against a tighter target than it meets.
+launch offtarget --time-scale 12 --timeout-s 100 --max-set-down-error-m 0.01 --out "$w/offtarget"
+rc=$?
+grep -v "^\[ *[0-9]*%\]" "$w/offtarget.out" | tail -12
+rig_check "a lift set down off its target: the launcher exits non-zero" "$rc != 0"
+grep -q "lift COMPLETED" "$w/offtarget.out" || rig_fail "the lift itself did not complete (the check needs it to)"
+grep -Eq "NOT OK: set-down error 0\.[0-9]{3} m above 0\.01 m" "$w/offtarget.out" &&
+  rig_note "PASS: the reason names the set-down error in m against the target" || rig_fail "no set-down reason"
+grep -q "session FAILED" "$w/offtarget.out" && rig_note "PASS: the verdict says FAILED" || rig_fail "no FAILED verdict"
+grep -q "session OK" "$w/offtarget.out" && rig_fail "the verdict says OK for a lift off its target"
+grep -q "NOT OK: set-down error" "$w/offtarget/summary.txt" && grep -q "session FAILED" "$w/offtarget/summary.txt" &&
+  rig_note "PASS: summary.txt holds the verdict and its reasons" || rig_fail "summary.txt lacks the verdict"
+grep -Eq "progress: sim +[0-9.]+ s .*\| tailing \| tilt from horizontal" "$w/offtarget.out" &&
+  rig_note "PASS: progress lines during the session" || rig_fail "no progress line with the tailing phase"
 rig_finish
