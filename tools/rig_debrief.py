@@ -16,8 +16,11 @@ SESSION_FOLDER/debrief) with index.html and, beside it, the figures as PNG (matp
   mismatch.png  the difference of the two hoist rope rates over time
   plan.png      site plan (top view): both hook paths, the load's path, the crane bases
   timeline.png  events over time: alarms, clashes, instructor actions, faults, backtracks
-and data.json with the numbers behind them (peaks and their times, events), which the tests
-check against the log. After a backtrack each epoch is drawn on its own (later epochs dashed).
+  strip_*.png   the key moments rendered by render-proc from the log (offscreen, orbit camera):
+                lift-off, 30 deg, 60 deg, tail release, set-down (those the session reached)
+and data.json with the numbers behind them (peaks and their times, events, the key moments), which
+the tests check against the log. --build-dir (default build/, or $RIG_BUILD_DIR) finds render-proc;
+without it the report says the strip is missing. After a backtrack each epoch is drawn on its own (later epochs dashed).
 
 A damaged or truncated log (a broken event, or this session's messages that no longer verify):
 the report of what could be read, a red banner saying where the log ends or breaks, and exit 2. Exit 1 when nothing could be read, 0 otherwise. A progress bar on
@@ -25,6 +28,7 @@ stderr while reading (when it is a terminal).
 """
 import argparse
 import html
+import subprocess
 import json
 import math
 import os
@@ -257,6 +261,56 @@ def numbers(states, names, rows):
     return out
 
 
+def key_moments(states):
+    """[(label, sim time s)] of the moments the paper's Fig. 12 shows, first occurrence each:
+    lift-off (both slings tied, under 10 % of the load on its supports), the tilt passing 30 and
+    60 deg, the tail crane's rigging released, the load set down (over 90 % on supports, above 80 deg)."""
+    found, lifted, tail_tied = {}, False, False
+    for s in states:
+        t, tilt = s["utime"] * 1e-6, math.degrees(s["load_tilt_rad"])
+        tied = [c["rigging_attached"] > 0 for c in s["cranes"]]
+        supported = s["load_supported_fraction"]
+        if all(tied) and supported < 0.1 and "lift-off" not in found:
+            found["lift-off"], lifted = t, True
+        for deg in (30, 60):
+            if tilt >= deg and f"{deg} deg" not in found:
+                found[f"{deg} deg"] = t
+        if len(tied) > 1:
+            if tied[1]:
+                tail_tied = True
+            elif tail_tied and lifted and "tail release" not in found:
+                found["tail release"] = t
+        if lifted and supported > 0.9 and tilt > 80 and "set-down" not in found:
+            found["set-down"] = t
+    order = ["lift-off", "30 deg", "60 deg", "tail release", "set-down"]
+    return [(k, found[k]) for k in order if k in found]
+
+
+def render_strip(moments, log, roster, build_dir, out_dir):
+    """Renders each key moment with render-proc from the log; [{label, sim_time_s, file, error}]."""
+    render = os.path.join(build_dir, "render-proc", "render-proc")
+    out = []
+    for label, t in moments:
+        name = "strip_" + label.replace(" ", "_") + ".png"
+        entry = {"label": label, "sim_time_s": t, "file": None, "error": None}
+        if not os.access(render, os.X_OK):
+            entry["error"] = f"{render} is not built"
+        else:
+            argv = [render, "--log", log, "--roster", roster, "--headless", "--camera", "orbit", "--no-hud",
+                    "--screenshot", os.path.join(out_dir, name), "--at", f"{t:.3f}", "--width", "480",
+                    "--height", "300", "--timeout-s", "60"]
+            try:
+                r = subprocess.run(argv, stdin=subprocess.DEVNULL, capture_output=True, text=True, timeout=90)
+                if r.returncode == 0 and os.path.exists(os.path.join(out_dir, name)):
+                    entry["file"] = name
+                else:
+                    entry["error"] = (r.stderr.strip().splitlines() or [f"exit {r.returncode}"])[-1]
+            except (OSError, subprocess.TimeoutExpired) as e:
+                entry["error"] = str(e)
+        out.append(entry)
+    return out
+
+
 def write_html(out_dir, folder, data, summary, meta, problem):
     e = html.escape
     parts = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>Debrief: tandem lift</title>",
@@ -295,6 +349,16 @@ def write_html(out_dir, folder, data, summary, meta, problem):
     parts.append(f"</table><p>Load tilt from horizontal: largest {data['max_tilt_deg']:.1f} deg, at the end "
                  f"{data['final_tilt_deg']:.1f} deg; {data['world_states']} world states over {data['sim_time_s']:.1f} s "
                  f"of sim time; epochs {data['epochs']} (each backtrack starts a new one).</p>")
+    strip = data.get("snapshots", [])
+    parts.append("<h2>Key moments (rendered from the log, orbit view)</h2>")
+    if not strip:
+        parts.append("<p>The session reached none of them (lift-off, 30 deg, 60 deg, tail release, set-down).</p>")
+    parts.append("<table><tr>")
+    for m in strip:
+        cell = f"<img src='{e(m['file'])}' alt='{e(m['label'])}' width='240'>" if m["file"] else \
+            f"<i>not rendered: {e(str(m['error']))}</i>"
+        parts.append(f"<td style='text-align:center'>{cell}<br>{e(m['label'])} at sim {m['sim_time_s']:.1f} s</td>")
+    parts.append("</tr></table>")
     for name, caption in (("loads", "Hook loads and LMI readings"), ("tilt", "Tilt, and the share against tilt"),
                           ("cables", "Hoist line angles from vertical"), ("mismatch", "Hoist speed mismatch"),
                           ("plan", "Site plan"), ("timeline", "Events")):
@@ -313,6 +377,8 @@ def main(argv=None):
     p.add_argument("-o", "--out", help="output folder (default FOLDER/debrief)")
     p.add_argument("--roster", help="the session roster (default FOLDER/roster.yaml)")
     p.add_argument("--log", help="the log (default FOLDER/session.lcmlog)")
+    p.add_argument("--build-dir", default=os.environ.get("RIG_BUILD_DIR", os.path.join(os.path.dirname(
+        os.path.dirname(os.path.abspath(__file__))), "build")), help="where render-proc is built (the key moments)")
     a = p.parse_args(argv)
     folder = a.folder
     log = a.log or os.path.join(folder, "session.lcmlog")
@@ -362,6 +428,7 @@ def main(argv=None):
     figure_timeline(plt, rows, os.path.join(out_dir, "timeline.png"))
     data = numbers(states, names, rows)
     data["log_problem"] = problem
+    data["snapshots"] = render_strip(key_moments(states), log, roster_path, a.build_dir, out_dir)
     with open(os.path.join(out_dir, "data.json"), "w") as f:
         json.dump(data, f, indent=1)
     write_html(out_dir, folder, data, summary, meta, problem)

@@ -4,6 +4,8 @@
 # about 25 s of wall time (lift-off through the tailing to near vertical), recorded by lcm-logger.
 # Then the debrief of the folder: its numbers (each crane's peak hook load and when, the largest
 # tilt, the events and their times) against the log read here with rig_lcmlog; six figures; the
+# strip of key moments rendered by render-proc from the log (lift-off, 30 and 60 deg: each at the
+# first world state of the log where it is true, each picture showing the orange vessel); the
 # page as a headless Chromium shows it (the screenshot stays in the test's folder: page.png) not
 # blank; a log damaged in the middle and one cut short each give exit 2, a red banner and a
 # report of the part before the damage.
@@ -31,7 +33,7 @@ rig_lcmlog wait-sim "$w/session.lcmlog" 190 --timeout-s 60 >/dev/null || rig_fai
 for name in console_a console_b physics; do rig_stop "$name"; done
 rig_stop logger
 
-$DEBRIEF "$RIG_SRC/tools/rig_debrief.py" "$w" -o "$w/debrief" >"$w/debrief.log" 2>&1
+$DEBRIEF "$RIG_SRC/tools/rig_debrief.py" "$w" -o "$w/debrief" --build-dir "$RIG_BIN" >"$w/debrief.log" 2>&1
 rc=$?
 cat "$w/debrief.log"
 rig_check "the debrief of the whole log ends with exit 0" "$rc == 0"
@@ -91,6 +93,22 @@ colours = len({tuple(p) for p in rgb[::7, ::7].reshape(-1, 3)})
 check(page.shape[0] >= 2000 and colours > 200, f"Chromium's screenshot {page.shape[1]}x{page.shape[0]} shows the plots ({colours} colours)")
 html = open(w + "/debrief/index.html").read()
 check(all(f"{n}.png" in html for n in ("loads", "tilt", "cables", "mismatch", "plan", "timeline")), "the page shows every figure")
+strip = {m["label"]: m for m in data["snapshots"]}
+tied = lambda s: all(c["rigging_attached"] > 0 for c in s["cranes"])
+first = {"lift-off": next((s for s in states if tied(s) and s["load_supported_fraction"] < 0.1), None),
+         "30 deg": next((s for s in states if math.degrees(s["load_tilt_rad"]) >= 30), None),
+         "60 deg": next((s for s in states if math.degrees(s["load_tilt_rad"]) >= 60), None)}
+for label, s in first.items():
+    m = strip.get(label)
+    check(m is not None and s is not None and abs(m["sim_time_s"] - s["utime"] * 1e-6) < 1e-9,
+          f"key moment {label} at sim {m['sim_time_s'] if m else None} s, the log's first such state "
+          f"{s['utime'] * 1e-6 if s else None} s")
+    img = matplotlib.image.imread(f"{w}/debrief/{m['file']}") if m and m["file"] else None
+    orange = 0 if img is None else int(((img[:, :, 0] > 0.5) & (img[:, :, 1] > 0.25 * img[:, :, 0]) &
+                                        (img[:, :, 1] < 0.65 * img[:, :, 0]) & (img[:, :, 2] < 0.25 * img[:, :, 0])).sum())
+    check(orange > 200, f"its picture ({m['file'] if m else None}) shows the vessel ({orange} orange px)")
+check("tail release" not in strip and "set-down" not in strip, "moments the session never reached are not drawn")
+check(all(m["file"] and m["file"] in html for m in data["snapshots"]), "the page shows the strip")
 full_s = data["sim_time_s"]
 for damage in ("damaged", "truncated"):
     line = next(l for l in open(w + "/damage.txt") if l.startswith(damage))
