@@ -41,6 +41,8 @@ void Usage() {
                "                    [--tailing-curve FILE.yaml] (the planned curve the tilt is assessed against)\n"
                "       physics-proc --resimulate SESSION_FOLDER|SESSION.lcmlog [--scenario FILE] [--roster ROSTER.yaml]\n"
                "                    [--summary OUT.json] (scenario and roster from the folder's session.json)\n"
+               "                    [--from S --plan FILE] (a what-if: re-run to sim S, then FILE's plan, headless;\n"
+               "                    its steps' at_s are session times; the usual summary, exit as --headless)\n"
                "                    re-runs the recorded input journal, compares every recorded world state;\n"
                "                    exit 0 identical, 6 diverged (the first divergence is printed)\n");
 }
@@ -68,19 +70,45 @@ bool WriteSummary(const std::string& path, const std::string& text) {
   return true;
 }
 
-int Resimulate(const std::string& scenario_path, const std::string& log, const std::string& roster,
-               const std::string& summary_path, bool progress, const std::string& broad_phase) {
+struct ResimulateArgs {
+  std::string scenario, log, roster, summary, broad_phase, plan;
+  bool progress = false;
+  double from_s = -1.0;  // with plan: continue from here with it (a what-if)
+  rig::physics_proc::HeadlessOptions what_if;  // weights and curve of the continuation's assessment
+};
+
+// After a re-run identical up to from_s: the plan from there, headless; the usual summary with
+// the re-run's report in it.
+int ContinueWithPlan(const ResimulateArgs& a, const rig::physics::Scenario& scenario, rig::physics::Simulation* sim,
+                     const nlohmann::json& rerun) {
+  const rig::physics::Plan plan = rig::config::LoadPlan(a.plan, scenario);
+  std::printf("physics-proc: the session re-ran identically to sim %.3f s; from there: plan %s (%s)\n", sim->time_s(),
+              plan.name.c_str(), a.plan.c_str());
+  nlohmann::json j = rig::physics_proc::RunHeadless(sim, plan, a.what_if);
+  j["what_if"] = {{"continued_from_s", rerun["stopped_at_s"]}, {"plan_file", a.plan}, {"resimulation", rerun}};
+  if (!a.summary.empty() && !WriteSummary(a.summary, j.dump(2))) return 1;
+  std::printf("physics-proc: what-if ended at sim %.3f s: %s; set-down error %.3f m; assessment of the continuation "
+              "%.1f/100; state hash %s\n",
+              j["sim_time_s"].get<double>(), j["plan"]["completed"].get<bool>() ? "plan completed" : "plan did not complete",
+              j["load"]["set_down_error_m"].get<double>(), j["assessment"]["score"].get<double>(),
+              j["state_hash"].get<std::string>().c_str());
+  return j["plan"]["completed"].get<bool>() ? 0 : 4;
+}
+
+int Resimulate(const ResimulateArgs& a) {
   try {
-    std::string log_path, scenario_file = scenario_path, roster_file = roster;
-    rig::physics_proc::ResolveSession(log, &log_path, &scenario_file, &roster_file);
+    std::string log_path, scenario_file = a.scenario, roster_file = a.roster;
+    rig::physics_proc::ResolveSession(a.log, &log_path, &scenario_file, &roster_file);
     const rig::physics::Scenario scenario = rig::config::LoadScenario(scenario_file);
-    rig::physics::Simulation sim(scenario, rig::physics::ParseBroadPhase(broad_phase));  // as the live run's
+    rig::physics::Simulation sim(scenario, rig::physics::ParseBroadPhase(a.broad_phase));  // as the live run's
     rig::physics_proc::ResimulateOptions options;
     options.log_path = log_path;
     options.roster_path = roster_file;
-    options.progress = progress && isatty(2);
+    options.progress = a.progress && isatty(2);
+    options.from_s = a.from_s;
     const nlohmann::json j = rig::physics_proc::Resimulate(&sim, options);
-    if (!summary_path.empty() && !WriteSummary(summary_path, j.dump(2))) return 1;
+    if (j["identical"].get<bool>() && !a.plan.empty()) return ContinueWithPlan(a, scenario, &sim, j);
+    if (!a.summary.empty() && !WriteSummary(a.summary, j.dump(2))) return 1;
     if (j["identical"].get<bool>()) {
       std::printf("physics-proc: identical: %lld world states compared, %lld inputs applied, sim %.3f s, final state "
                   "hash %s\n",
@@ -106,7 +134,7 @@ int main(int argc, char** argv) {
       key_path, resimulate_path, weights_path, curve_path, write_curve_path;
   bool headless = false, progress = true;
   double trace_period_s = 0.5, watchdog_ms = 500, watchdog_sim_ms = 1000, duration_s = 0, end_after_s = -1,
-         time_scale = 1, snapshot_every_s = 10;
+         time_scale = 1, snapshot_every_s = 10, from_s = -1;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](std::string* out) {
@@ -139,6 +167,7 @@ int main(int argc, char** argv) {
     else if (a == "--end-after-set-down-s") number(&end_after_s);
     else if (a == "--snapshot-every-s") number(&snapshot_every_s);
     else if (a == "--resimulate") value(&resimulate_path);
+    else if (a == "--from") number(&from_s);
     else if (a == "--assessment-weights") value(&weights_path);
     else if (a == "--tailing-curve") value(&curve_path);
     else if (a == "--write-tailing-curve") value(&write_curve_path);
@@ -151,7 +180,22 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (!resimulate_path.empty()) return Resimulate(scenario_path, resimulate_path, roster_path, summary_path, progress, broad_phase);
+  if (!resimulate_path.empty()) {
+    if ((from_s >= 0.0) != !plan_path.empty()) {
+      std::fprintf(stderr, "physics-proc: --from S and --plan FILE go together (a what-if from sim time S)\n");
+      return 2;
+    }
+    ResimulateArgs r{scenario_path, resimulate_path, roster_path, summary_path, broad_phase, plan_path, progress, from_s,
+                     {}};
+    try {
+      if (!weights_path.empty()) r.what_if.weights = rig::assessment::LoadWeights(weights_path);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "physics-proc: %s\n", e.what());
+      return 2;
+    }
+    r.what_if.progress_bar = progress;
+    return Resimulate(r);
+  }
   if (scenario_path.empty() || (headless && plan_path.empty())) {
     Usage();
     return 2;

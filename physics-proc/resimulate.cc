@@ -223,18 +223,25 @@ void ResolveSession(const std::string& log_or_folder, std::string* log, std::str
 nlohmann::json Resimulate(physics::Simulation* sim, const ResimulateOptions& options) {
   const Recording rec = ReadRecording(options);
   Rerun rerun(sim, rec);
-  bool ok = true;
+  bool ok = true, stopped = false;
+  const int64_t stop_step = options.from_s >= 0.0 ? std::llround(options.from_s / sim->dt_s()) : -1;
   for (size_t i = 0; ok && i < rec.journal.size(); ++i) {
+    if (stop_step >= 0 && rec.journal[i].step > stop_step && sim->step_count() <= stop_step) {
+      ok = rerun.StepTo(stop_step);  // the session reaches T before this input: stop there
+      stopped = true;
+      break;
+    }
     ok = rerun.StepTo(rec.journal[i].step) && rerun.Apply(rec.journal[i]);
     if (options.progress && i % 200 == 0) {
       std::fprintf(stderr, "\rresimulate: sim %.1f s, %zu / %zu inputs", sim->time_s(), i, rec.journal.size());
     }
   }
-  if (ok) ok = rerun.StepTo(rec.last_step);
+  if (ok && !stopped) ok = rerun.StepTo(stop_step >= 0 ? std::min(stop_step, rec.last_step) : rec.last_step);
   if (options.progress) std::fprintf(stderr, "\n");
   nlohmann::json j;
   j["log"] = options.log_path;
   j["identical"] = ok;
+  j["stopped_at_s"] = options.from_s >= 0.0 ? nlohmann::json(sim->time_s()) : nlohmann::json(nullptr);
   j["compared_world_states"] = rerun.compared();
   j["inputs_applied"] = rerun.applied();
   j["journal_entries"] = rec.journal.size();

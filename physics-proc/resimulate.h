@@ -15,6 +15,10 @@ struct ResimulateOptions {
   std::string log_path;     // an lcm-logger file of the session
   std::string roster_path;  // the session's roster: every journal entry and world state must verify
   bool progress = false;    // a progress line on stderr
+  // >= 0: stop at this sim time, the first time the session reached it (the journal's inputs
+  // before it applied, every recorded world state up to it compared): the start of a what-if
+  // continuation with another plan (physics-proc --resimulate ... --from T --plan P).
+  double from_s = -1.0;
 };
 
 // Returns {"identical": bool, "compared_world_states", "inputs_applied", "sim_time_s",

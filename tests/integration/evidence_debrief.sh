@@ -41,6 +41,33 @@ timeout 60 chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --wi
   --screenshot="$w/page.png" "file://$w/debrief/index.html" >"$w/chromium.log" 2>&1 ||
   rig_fail "headless Chromium could not take the page's screenshot (chromium.log)"
 
+# A what-if: the recorded session re-run to sim 40 s (identical), then the main crane's big hoist
+# at half the stick (tests/integration/plans/what_if_slow_main.yaml) to the end, headless. The
+# shipped lift sets down by about 445 s of sim; hoisting at half the rate must end later.
+"$RIG_PHYSICS" --resimulate "$w/session.lcmlog" --scenario "$RIG_SCENARIO" --roster "$RIG_ROSTER" --from 40 \
+  --plan "$RIG_SRC/tests/integration/plans/what_if_slow_main.yaml" --summary "$w/what_if.json" --no-progress \
+  >"$w/what_if.log" 2>&1
+rc=$?
+cat "$w/what_if.log"
+rig_check "the what-if from sim 40 s completes its plan (exit 0)" "$rc == 0"
+grep -q "re-ran identically to sim 40.000 s" "$w/what_if.log" || rig_fail "the what-if did not start from an identical re-run"
+python3 - "$w/what_if.json" <<'PY' || rig_fail "what-if summary checks"
+import json, sys
+s = json.load(open(sys.argv[1]))
+ok = s["what_if"]["continued_from_s"] == 40.0 and s["plan"]["completed"]
+end = s["sim_time_s"]
+print(f"what-if: from {s['what_if']['continued_from_s']} s, ended at sim {end:.1f} s, set-down error {s['load']['set_down_error_m']:.3f} m")
+sys.exit(0 if ok and end > 500.0 and s["load"]["set_down_error_m"] < 0.5 else 1)
+PY
+# The same with a heavier vessel: the re-run diverges before 40 s and no what-if runs (exit 6).
+sed -e "s|scene: scenes/|scene: $RIG_SRC/configs/scenes/|" -e "s|mass_kg: 120000.0|mass_kg: 121200.0|" \
+  "$RIG_SCENARIO" >"$w/heavier.yaml"
+"$RIG_PHYSICS" --resimulate "$w/session.lcmlog" --scenario "$w/heavier.yaml" --roster "$RIG_ROSTER" --from 40 \
+  --plan "$RIG_SRC/tests/integration/plans/what_if_slow_main.yaml" --no-progress >"$w/what_if_heavier.log" 2>&1
+rc=$?
+cat "$w/what_if_heavier.log"
+rig_check "a what-if on a session that does not re-run identically stops at the divergence (exit 6)" "$rc == 6"
+
 # Damaged copies: 64 bytes overwritten at 60 % of the log; the log cut at half its length.
 size=$(stat -c %s "$w/session.lcmlog")
 mkdir -p "$w/damaged" "$w/truncated"
