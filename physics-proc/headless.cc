@@ -101,7 +101,7 @@ nlohmann::json SessionSummary(const physics::Simulation& sim, const LiftTracker&
   j["wall_time_s"] = wall_s;
   j["real_time_factor"] = wall_s > 0 ? sim.time_s() / wall_s : 0.0;
   j["exploded"] = sim.stopped();
-  j["stop_reason"] = sim.stop_reason();
+  j["stop_reason"] = sim.stop_reason().empty() ? nlohmann::json(nullptr) : nlohmann::json(sim.stop_reason());
   j["max_joint_error_m"] = sim.max_joint_error_m();
   j["state_hash"] = physics::Simulation::HashHex(sim.StateHash());
   j["collisions"] = sim.clash_count();
@@ -135,6 +135,7 @@ nlohmann::json SessionSummary(const physics::Simulation& sim, const LiftTracker&
     const crane::CraneParams& params = sim.scenario().cranes[i].crane;
     const double to_t = 1.0 / (sim.scenario().sim.gravity_m_s2 * 1000.0);
     c["max_hook_load_kN"] = s.max_hook_load_n / 1000.0;
+    c["max_hook_load_t"] = s.max_hook_load_n * to_t;
     c["max_hook_load_time_s"] = s.max_hook_load_time_s;
     c["max_capacity_pct"] = s.max_capacity_pct;
     c["lmi_reading"] = params.lmi_filter_window_s > 0.0 ? "filtered: mean rope tension at the tip over the last " +
@@ -150,7 +151,7 @@ nlohmann::json SessionSummary(const physics::Simulation& sim, const LiftTracker&
                               {"capacity_pct", s.max_filtered_capacity_pct}};
     c["lmi_blocked_s"] = s.lmi_blocked_s;
     c["lmi_block_switches"] = s.lmi_block_switches;
-    c["lmi_first_block_s"] = s.lmi_first_block_s;
+    c["lmi_first_block_s"] = s.lmi_first_block_s < 0.0 ? nlohmann::json(nullptr) : nlohmann::json(s.lmi_first_block_s);
     c["lmi_not_rated_s"] = s.lmi_not_rated_s;
     c["lmi_warning_s"] = s.lmi_warning_s;
     c["tandem_exceeded_s"] = s.tandem_exceeded_s;
@@ -181,7 +182,9 @@ nlohmann::json SessionSummary(const physics::Simulation& sim, const LiftTracker&
     c["axes"] = axes;
     c["final_joints"] = joints(sim.control(i).joints.position);
     c["final_hook_load_kN"] = r.hook_load_n / 1000.0;
+    c["final_hook_load_t"] = r.hook_load_n * to_t;
     c["final_filtered_hook_load_kN"] = r.lmi.filtered_hook_load_n / 1000.0;
+    c["final_filtered_hook_load_t"] = r.lmi.filtered_hook_load_n * to_t;
     c["rejected_commands"] = sim.control(i).command_stats.non_finite + sim.control(i).command_stats.clamped;
     cranes.push_back(c);
   }
