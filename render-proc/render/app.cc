@@ -62,6 +62,7 @@ struct Session {
   CameraMode camera = CameraMode::kOrbit;
   OrbitSettings orbit;
   FreeCamera free_camera;
+  CabLook cab_look;  // the operator's head in the cab (look-around keys, mouse)
   RenderStats stats;
 };
 
@@ -97,7 +98,7 @@ void DrawFrame(Session* s, const RenderState& state, double dt_s) {
   const SiteInfo& site = s->feed.scene().site();
   CollectHighlights(state, site, &s->highlights);
   BuildDynamicGeometry(site, s->feed.scene().members(), state, s->highlights, &s->dynamic);
-  const CameraPose pose = ComputeCameraPose(s->camera, s->orbit, s->free_camera, site, state);
+  const CameraPose pose = ComputeCameraPose(s->camera, s->orbit, s->free_camera, site, state, s->cab_look);
   s->context->BeginFrame();
   FrameView view;
   view.eye_m = pose.eye_m;
@@ -236,17 +237,29 @@ int RunScreenshot(Session* s) {
 }
 
 void ApplyInput(Session* s, const InputEvents& in, double dt_s) {
-  if (in.select_camera >= 0 && in.select_camera <= static_cast<int>(CameraMode::kFree)) {
+  if (in.select_camera >= 0 && in.select_camera <= static_cast<int>(CameraMode::kSetDown)) {
     const CameraMode next = static_cast<CameraMode>(in.select_camera);
     if (next == CameraMode::kFree && s->camera != CameraMode::kFree) {
       // Start flying from wherever the current camera is.
       const CameraPose pose =
-          ComputeCameraPose(s->camera, s->orbit, s->free_camera, s->feed.scene().site(), s->sampled);
+          ComputeCameraPose(s->camera, s->orbit, s->free_camera, s->feed.scene().site(), s->sampled, s->cab_look);
       s->free_camera.position_m = pose.eye_m;
       s->free_camera.yaw_rad = std::atan2(pose.forward.y(), pose.forward.x());
       s->free_camera.pitch_rad = std::asin(std::clamp(pose.forward.z(), -1.0f, 1.0f));
     }
     s->camera = next;
+  }
+  const bool cab = s->camera == CameraMode::kCabMain || s->camera == CameraMode::kCabTail;
+  if (in.look_centre) s->cab_look = CabLook();
+  if (cab) {
+    // Looking around from the cab: J/L and I/K held (1 rad/s), or dragging with the mouse.
+    constexpr float kLookRate_rad_s = 1.0f;
+    CabLook& l = s->cab_look;
+    l.yaw_rad = std::clamp(l.yaw_rad + in.look_left * kLookRate_rad_s * static_cast<float>(dt_s) -
+                               in.drag_dx_px * kOrbitDragRad_px, -3.0f, 3.0f);
+    l.pitch_rad = std::clamp(l.pitch_rad + in.look_up * kLookRate_rad_s * static_cast<float>(dt_s) -
+                                 in.drag_dy_px * kOrbitDragRad_px, -1.0f, 1.0f);
+    return;
   }
   if (s->camera == CameraMode::kFree) {
     FreeCamera& f = s->free_camera;

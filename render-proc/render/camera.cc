@@ -16,6 +16,37 @@ constexpr float kHookCamBack_m = 3.0f;  // toward the crane, so the rope is not 
 
 Eigen::Vector3f ToFloat(const Eigen::Vector3d& v) { return v.cast<float>(); }
 
+// The foundation seen from the side away from the main crane: where the vessel lands.
+CameraPose SetDownPose(const SiteInfo& site, const RenderState& state) {
+  constexpr float kBack_m = 20.0f, kUp_m = 9.0f;
+  CameraPose pose;
+  pose.fov_y_rad = kOrbitFov_rad;
+  pose.near_m = 0.3f;
+  const Eigen::Vector3f top = site.foundation.centre_m + Eigen::Vector3f(0, 0, 0.5f * site.foundation.size_m.z());
+  Eigen::Vector3f away = Eigen::Vector3f::UnitX();
+  if (const CraneView* main = state.FindCrane(0)) {
+    const Eigen::Vector3f d = top - ToFloat(main->base_world_m);
+    if (std::hypot(d.x(), d.y()) > 1.0f) away = Eigen::Vector3f(d.x(), d.y(), 0.0f).normalized();
+  }
+  pose.eye_m = top + kBack_m * away + Eigen::Vector3f(0, 0, kUp_m);
+  pose.forward = (top + Eigen::Vector3f(0, 0, 2.0f) - pose.eye_m).normalized();
+  pose.up = Eigen::Vector3f::UnitZ();
+  return pose;
+}
+
+// The lower end of the load's axis (the load frame's z is the vessel axis), if the load is drawn.
+bool LoadLowerEnd(const SiteInfo& site, const RenderState& state, Eigen::Vector3f* out) {
+  for (const BodyView& b : state.bodies) {
+    if (b.kind != BodyKind::kLoad) continue;
+    const Eigen::Vector3f axis = b.orientation.cast<float>().toRotationMatrix().col(2);
+    const Eigen::Vector3f c = ToFloat(b.position_m), half = 0.5f * site.load_length_m * axis;
+    const Eigen::Vector3f a = c + half, d = c - half;
+    *out = a.z() < d.z() ? a : d;
+    return true;
+  }
+  return false;
+}
+
 CameraPose OrbitPose(const OrbitSettings& orbit, const SiteInfo& site) {
   CameraPose pose;
   pose.fov_y_rad = kOrbitFov_rad;
@@ -39,7 +70,8 @@ bool ParseCameraMode(const std::string& text, CameraMode* mode) {
     CameraMode mode;
   } kModes[] = {{"orbit", CameraMode::kOrbit},        {"cab-main", CameraMode::kCabMain},
                 {"cab-tail", CameraMode::kCabTail},   {"hook-main", CameraMode::kHookMain},
-                {"hook-tail", CameraMode::kHookTail}, {"free", CameraMode::kFree}};
+                {"hook-tail", CameraMode::kHookTail}, {"free", CameraMode::kFree},
+                {"setdown", CameraMode::kSetDown}};
   for (const auto& m : kModes) {
     if (text == m.name) {
       *mode = m.mode;
@@ -63,6 +95,8 @@ const char* CameraModeName(CameraMode mode) {
       return "hook-tail";
     case CameraMode::kFree:
       return "free";
+    case CameraMode::kSetDown:
+      return "setdown";
   }
   return "?";
 }
@@ -73,7 +107,8 @@ float FitOrbitDistance(const SiteInfo& site, float fov_y_rad) {
 }
 
 CameraPose ComputeCameraPose(CameraMode mode, const OrbitSettings& orbit, const FreeCamera& free, const SiteInfo& site,
-                             const RenderState& state) {
+                             const RenderState& state, const CabLook& look) {
+  if (mode == CameraMode::kSetDown) return SetDownPose(site, state);
   if (mode == CameraMode::kFree) {
     CameraPose pose;
     pose.fov_y_rad = kOrbitFov_rad;
@@ -105,12 +140,17 @@ CameraPose ComputeCameraPose(CameraMode mode, const OrbitSettings& orbit, const 
     pose.fov_y_rad = kCabFov_rad;
     pose.near_m = 0.3f;
     pose.eye_m = CabEye(*crane, *params);
-    // Along the boom, pitched to the hook: what the operator watches. The pitch is clamped so
-    // that a hook right below the cab does not turn the view into the floor.
-    Eigen::Vector3f to_hook = hook - pose.eye_m;
-    const float horizontal = std::max(1.0f, std::hypot(to_hook.x(), to_hook.y()));
-    const float pitch = std::clamp(std::atan2(to_hook.z(), horizontal), -0.8f, 1.2f);
-    pose.forward = std::cos(pitch) * boom_dir + std::sin(pitch) * Eigen::Vector3f::UnitZ();
+    // Along the boom, pitched to what the operator watches: the hook, or while tied the load's
+    // lower end (a hook high above the cab would otherwise show the sky at set-down). The pitch
+    // is clamped so that a hook right below the cab does not turn the view into the floor.
+    Eigen::Vector3f target = hook;
+    if (crane->rigging_attached > 0) LoadLowerEnd(site, state, &target);
+    const Eigen::Vector3f to_target = target - pose.eye_m;
+    const float horizontal = std::max(1.0f, std::hypot(to_target.x(), to_target.y()));
+    const float pitch = std::clamp(std::atan2(to_target.z(), horizontal) + look.pitch_rad, -1.2f, 1.3f);
+    const float c = std::cos(look.yaw_rad), s = std::sin(look.yaw_rad);
+    const Eigen::Vector3f dir(c * boom_dir.x() - s * boom_dir.y(), s * boom_dir.x() + c * boom_dir.y(), 0.0f);
+    pose.forward = std::cos(pitch) * dir + std::sin(pitch) * Eigen::Vector3f::UnitZ();
     pose.up = Eigen::Vector3f::UnitZ();
   } else {
     pose.fov_y_rad = kHookFov_rad;

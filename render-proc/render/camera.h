@@ -11,9 +11,9 @@
 
 namespace rig::render {
 
-enum class CameraMode { kOrbit = 0, kCabMain, kCabTail, kHookMain, kHookTail, kFree };
+enum class CameraMode { kOrbit = 0, kCabMain, kCabTail, kHookMain, kHookTail, kFree, kSetDown };
 
-// "orbit", "cab-main", "cab-tail", "hook-main", "hook-tail", "free".
+// "orbit", "cab-main", "cab-tail", "hook-main", "hook-tail", "free", "setdown".
 bool ParseCameraMode(const std::string& text, CameraMode* mode);
 const char* CameraModeName(CameraMode mode);
 
@@ -29,6 +29,13 @@ struct FreeCamera {
   float pitch_rad = -0.25f;  // above the horizontal
 };
 
+// The operator's head in the cab: turned from where the cab camera aims (along the boom, pitched
+// to what the crane carries), by the look-around keys or the mouse.
+struct CabLook {
+  float yaw_rad = 0.0f;    // + = to the left
+  float pitch_rad = 0.0f;  // + = up
+};
+
 struct CameraPose {
   Eigen::Vector3f eye_m = Eigen::Vector3f::Zero();
   Eigen::Vector3f forward = Eigen::Vector3f::UnitX();  // unit
@@ -39,9 +46,12 @@ struct CameraPose {
 };
 
 // Places the camera for `mode`. Crane cameras fall back to the orbit camera while that crane
-// is not in the state.
+// is not in the state. A cab aims along the boom, pitched to its hook, or, while its slings are
+// tied to the load, to the load's lower end (what lands: at set-down, the vessel's foot over the
+// pad), then turned by `look`. The set-down camera frames the foundation from the side away from
+// the main crane, 20 m off and 9 m up.
 CameraPose ComputeCameraPose(CameraMode mode, const OrbitSettings& orbit, const FreeCamera& free, const SiteInfo& site,
-                             const RenderState& state);
+                             const RenderState& state, const CabLook& look = CabLook());
 
 // Orbit distance that frames the whole site for a vertical field of view.
 float FitOrbitDistance(const SiteInfo& site, float fov_y_rad);

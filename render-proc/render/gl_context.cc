@@ -179,7 +179,8 @@ class WindowContext final : public GlContext {
           if (key == SDLK_ESCAPE) {
             events->quit = true;
           }
-          if (key >= SDLK_1 && key <= SDLK_6) {
+          if (key == SDLK_o) events->look_centre = true;
+          if (key >= SDLK_1 && key <= SDLK_7) {
             events->select_camera = static_cast<int>(key - SDLK_1);
           }
           break;
@@ -201,6 +202,8 @@ class WindowContext final : public GlContext {
     events->move_forward = static_cast<float>(keys[SDL_SCANCODE_W] - keys[SDL_SCANCODE_S]);
     events->move_right = static_cast<float>(keys[SDL_SCANCODE_D] - keys[SDL_SCANCODE_A]);
     events->move_up = static_cast<float>(keys[SDL_SCANCODE_E] - keys[SDL_SCANCODE_Q]);
+    events->look_left = static_cast<float>(keys[SDL_SCANCODE_J] - keys[SDL_SCANCODE_L]);
+    events->look_up = static_cast<float>(keys[SDL_SCANCODE_I] - keys[SDL_SCANCODE_K]);
   }
 
  private:

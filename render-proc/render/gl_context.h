@@ -11,7 +11,7 @@ namespace rig::render {
 // Input gathered since the last poll (windowed mode only).
 struct InputEvents {
   bool quit = false;
-  int select_camera = -1;   // a CameraMode from the number keys 1..5 (6 = free), -1 none
+  int select_camera = -1;   // a CameraMode from the number keys 1..7 (6 free, 7 set-down), -1 none
   float drag_dx_px = 0.0f;  // mouse movement with the left button held
   float drag_dy_px = 0.0f;
   float wheel = 0.0f;  // + = away from the user (zoom in)
@@ -19,6 +19,10 @@ struct InputEvents {
   float move_forward = 0.0f;
   float move_right = 0.0f;
   float move_up = 0.0f;
+  // Cab look-around: J/L (left +), I/K (up +) held, -1..1; O centres the view again.
+  float look_left = 0.0f;
+  float look_up = 0.0f;
+  bool look_centre = false;
 };
 
 class GlContext {

@@ -66,6 +66,8 @@ const char* CameraWords(CameraMode camera) {
       return "hook view";
     case CameraMode::kFree:
       return "free camera";
+    case CameraMode::kSetDown:
+      return "set-down view";
   }
   return "?";
 }
@@ -149,6 +151,7 @@ int CameraCraneIndex(CameraMode camera) {
       return 1;
     case CameraMode::kOrbit:
     case CameraMode::kFree:
+    case CameraMode::kSetDown:
       return -1;
   }
   return -1;

@@ -24,13 +24,14 @@ const char* UsageText() {
   return "usage: render-proc [--headless] [--roster FILE --key FILE] [--log FILE] [--lcm-url URL]\n"
          "                   [--screenshot FILE.png --at SIM_SECONDS] [--timeout-s S]\n"
          "                   [--bench SECONDS [--bench-times FILE]] [--width 1280] [--height 720]\n"
-         "                   [--camera orbit|cab-main|cab-tail|hook-main|hook-tail|free]\n"
+         "                   [--camera orbit|cab-main|cab-tail|hook-main|hook-tail|free|setdown]\n"
          "                   [--orbit-distance M] [--orbit-yaw-deg DEG] [--orbit-pitch-deg DEG]\n"
          "                   [--ibeam-distance M] [--line-below-px PX] [--chunk-members N]\n"
          "                   [--speed X] [--title TEXT] [--window-pos X,Y]\n"
          "                   [--station NAME] [--no-hud]\n"
-         "Window keys: 1 orbit, 2 cab-main, 3 cab-tail, 4 hook-main, 5 hook-tail, 6 free\n"
-         "(WASD/QE fly); left drag orbits or looks, wheel zooms, Esc quits.\n";
+         "Window keys: 1 orbit, 2 cab-main, 3 cab-tail, 4 hook-main, 5 hook-tail, 6 free (WASD/QE fly),\n"
+         "7 set-down (frames the foundation); in a cab J/L and I/K (or a left drag) look around, O looks\n"
+         "ahead again; elsewhere a left drag orbits, the wheel zooms; Esc quits.\n";
 }
 
 bool ParseOptions(int argc, const char* const* argv, Options* o, std::string* error) {
@@ -101,7 +102,7 @@ bool ParseOptions(int argc, const char* const* argv, Options* o, std::string* er
       o->height = static_cast<int>(number);
     } else if (flag == "--camera") {
       if (!ParseCameraMode(value, &o->camera)) {
-        *error = "--camera " + value + ": must be one of orbit, cab-main, cab-tail, hook-main, hook-tail, free";
+        *error = "--camera " + value + ": must be one of orbit, cab-main, cab-tail, hook-main, hook-tail, free, setdown";
         return false;
       }
     } else if (flag == "--orbit-distance") {

@@ -58,7 +58,7 @@ TEST(CameraTest, LookAtPutsTheEyeAtTheOriginLookingDownMinusZ) {
 
 TEST(CameraTest, ParsesEveryModeName) {
   for (CameraMode mode : {CameraMode::kOrbit, CameraMode::kCabMain, CameraMode::kCabTail, CameraMode::kHookMain,
-                          CameraMode::kHookTail, CameraMode::kFree}) {
+                          CameraMode::kHookTail, CameraMode::kFree, CameraMode::kSetDown}) {
     CameraMode parsed = CameraMode::kOrbit;
     ASSERT_TRUE(ParseCameraMode(CameraModeName(mode), &parsed));
     EXPECT_EQ(parsed, mode);
@@ -104,6 +104,57 @@ TEST(CameraTest, OrbitCameraLooksAtTheSiteCentre) {
   const CameraPose pose = ComputeCameraPose(CameraMode::kOrbit, orbit, {}, site, RenderState());
   EXPECT_NEAR((pose.eye_m - Eigen::Vector3f(150, 40, 5)).norm(), 0.0f, 1e-3f);
   EXPECT_NEAR(pose.forward.x(), -1.0f, 1e-6f);
+}
+
+// The main crane at (29, 0), boom toward -x, the hook high up at the tip (the vessel nearly
+// upright under it), the vessel's foot at (9, 0, 2): at set-down the cab must see the foot, not
+// the sky around the hook.
+RenderState UprightVesselUnderTheMainHook(int tied) {
+  RenderState state;
+  CraneView crane;
+  crane.crane_index = 0;
+  crane.base_world_m = Eigen::Vector3d(29, 0, 0);
+  crane.boom_tip_world_m = Eigen::Vector3d(9, 0, 62);
+  crane.hook_world_m = Eigen::Vector3d(9, 0, 50);
+  crane.rigging_attached = tied;
+  state.cranes.push_back(crane);
+  BodyView load;
+  load.kind = BodyKind::kLoad;
+  load.position_m = Eigen::Vector3d(9, 0, 17);  // 30 m vessel, axis (body z) vertical: ends at 2 and 32 m
+  state.bodies.push_back(load);
+  return state;
+}
+
+TEST(CameraTest, ATiedCabLooksAtTheLoadsFootNotTheSkyAroundTheHook) {
+  SiteInfo site;
+  site.cranes.resize(1);
+  site.cranes[0].d1_m = 3.0f;
+  site.load_length_m = 30.0f;
+  const CameraPose tied = ComputeCameraPose(CameraMode::kCabMain, {}, {}, site, UprightVesselUnderTheMainHook(2));
+  // Along the boom (the cab sits beside the boom foot), pitched down to the foot.
+  const Eigen::Vector3f to_foot = Eigen::Vector3f(9, 0, 2) - tied.eye_m;
+  EXPECT_LT(tied.forward.z(), 0.0f);
+  EXPECT_NEAR(std::asin(tied.forward.z()), std::atan2(to_foot.z(), std::hypot(to_foot.x(), to_foot.y())), 0.01f)
+      << "the cab is not pitched to the vessel's foot";
+  const CameraPose untied = ComputeCameraPose(CameraMode::kCabMain, {}, {}, site, UprightVesselUnderTheMainHook(0));
+  EXPECT_GT(untied.forward.z(), 0.7f);  // an empty hook high above: the cab looks up at it
+  // Looking around: 90 deg to the left of the boom (which points -x): the view turns to -y.
+  CabLook left;
+  left.yaw_rad = static_cast<float>(M_PI / 2);
+  const CameraPose turned = ComputeCameraPose(CameraMode::kCabMain, {}, {}, site, UprightVesselUnderTheMainHook(2), left);
+  EXPECT_LT(turned.forward.y(), -0.9f * std::hypot(turned.forward.x(), turned.forward.y()));
+  EXPECT_NEAR(turned.forward.z(), tied.forward.z(), 1e-5f);  // the same pitch
+}
+
+TEST(CameraTest, TheSetDownCameraFramesTheFoundationFromTheFarSide) {
+  SiteInfo site;
+  site.foundation.centre_m = Eigen::Vector3f(40, 10, 0.5f);
+  site.foundation.size_m = Eigen::Vector3f(6, 6, 1);
+  const CameraPose pose = ComputeCameraPose(CameraMode::kSetDown, {}, {}, site, UprightVesselUnderTheMainHook(2));
+  const Eigen::Vector3f pad = Eigen::Vector3f(40, 10, 1) - pose.eye_m;
+  EXPECT_GT(pose.forward.dot(pad.normalized()), 0.99f);  // the pad near the middle of the picture
+  EXPECT_GT(pose.eye_m.x(), 40.0f);                     // beyond it, seen from the main crane at x 29
+  EXPECT_NEAR(pad.norm(), std::hypot(20.0f, 9.0f), 0.5f);
 }
 
 }  // namespace
