@@ -3,6 +3,7 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -286,6 +287,32 @@ void ApplyInput(Session* s, const InputEvents& in, double dt_s) {
   }
 }
 
+// Frame times of a session, in 1 ms bins up to 1 s (fixed size: a long session allocates
+// nothing), for the line render-proc prints at exit: frames, average rate, p50 / p99.
+class FrameStats {
+ public:
+  void Add(double frame_s) {
+    if (frame_s <= 0.0) return;
+    ++bins_[std::min<size_t>(kBins - 1, static_cast<size_t>(frame_s * 1e3))];
+    ++frames_;
+  }
+  // The frame time (ms) below which fraction q of the frames were.
+  double QuantileMs(double q) const {
+    int64_t seen = 0;
+    for (size_t b = 0; b < kBins; ++b) {
+      seen += bins_[b];
+      if (seen >= q * static_cast<double>(frames_)) return static_cast<double>(b) + 0.5;
+    }
+    return static_cast<double>(kBins);
+  }
+  int64_t frames() const { return frames_; }
+
+ private:
+  static constexpr size_t kBins = 1000;
+  std::array<int64_t, kBins> bins_{};
+  int64_t frames_ = 0;
+};
+
 // Frame completion times, measured like a swap chain two frames deep: after submitting frame
 // n we wait for frame n-1 to finish. (Rejected: glFinish per frame, which idles the
 // rasteriser threads while the main thread builds the next frame, so it under-reports what a
@@ -378,7 +405,9 @@ int RunLoop(Session* s) {
   Clock::time_point bench_start{};
   double bench_cpu_start_s = 0.0;
   Clock::time_point last_frame = Clock::now();
+  const Clock::time_point loop_start = last_frame;
   double rate_hz = 0.0;
+  FrameStats stats;
   for (;; ++frame) {
     const Clock::time_point now = Clock::now();
     const double dt_s = Seconds(now - last_frame);
@@ -427,9 +456,13 @@ int RunLoop(Session* s) {
     DrawFrame(s, s->sampled, dt_s);
     s->context->EndFrame();
     const double frame_time = frame_clock.FrameDone();
+    if (frame > 0) stats.Add(frame_time);
     if (!bench) {
       if (s->context->headless()) {
         std::this_thread::sleep_for(std::chrono::milliseconds(15));
+      } else if (o.max_fps > 0.0) {  // the frame cap: the rest of the period asleep
+        std::this_thread::sleep_until(now + std::chrono::duration_cast<Clock::duration>(
+                                                std::chrono::duration<double>(1.0 / o.max_fps)));
       }
       continue;
     }
@@ -458,6 +491,15 @@ int RunLoop(Session* s) {
         break;
       }
     }
+  }
+  if (!bench && stats.frames() > 0) {
+    const double wall_s = Seconds(Clock::now() - loop_start);
+    std::fprintf(stderr,
+                 "render-proc: %lld frames in %.1f s (%dx%d, camera %s): %.1f fps on average, frame time p50 %.0f ms, "
+                 "p99 %.0f ms\n",
+                 static_cast<long long>(stats.frames()), wall_s, s->context->width(), s->context->height(),
+                 CameraModeName(s->camera), static_cast<double>(stats.frames()) / std::max(1e-6, wall_s),
+                 stats.QuantileMs(0.5), stats.QuantileMs(0.99));
   }
   return 0;
 }

@@ -28,7 +28,7 @@ const char* UsageText() {
          "                   [--orbit-distance M] [--orbit-yaw-deg DEG] [--orbit-pitch-deg DEG]\n"
          "                   [--ibeam-distance M] [--line-below-px PX] [--chunk-members N]\n"
          "                   [--speed X] [--title TEXT] [--window-pos X,Y]\n"
-         "                   [--station NAME] [--no-hud]\n"
+         "                   [--station NAME] [--no-hud] [--max-fps N (60; 0 = no cap)]\n"
          "Window keys: 1 orbit, 2 cab-main, 3 cab-tail, 4 hook-main, 5 hook-tail, 6 free (WASD/QE fly),\n"
          "7 set-down (frames the foundation); in a cab J/L and I/K (or a left drag) look around, O looks\n"
          "ahead again; elsewhere a left drag orbits, the wheel zooms; Esc quits.\n";
@@ -156,6 +156,11 @@ bool ParseOptions(int argc, const char* const* argv, Options* o, std::string* er
       }
       o->window_x = x;
       o->window_y = y;
+    } else if (flag == "--max-fps") {
+      if (!numeric(0.0, 1000.0)) {
+        return false;
+      }
+      o->max_fps = number;
     } else if (flag == "--speed") {
       if (!numeric(0.01, 1000.0)) {
         return false;

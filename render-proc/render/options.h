@@ -20,6 +20,8 @@
 //                            one line per member; 0 = never (1.5)
 //   --chunk-members N        steel members per culling chunk (200)
 //   --speed X                replay speed, sim seconds per wall second (1)
+//   --max-fps N              windowed: at most N frames per second (60; 0 = as fast as it can),
+//                            so that three renderers leave the physics and consoles their CPU
 //   --title TEXT             window title (render-proc); the launcher names station and camera
 //   --window-pos X,Y         window's top-left corner on the screen, pixels (default: SDL's)
 //   --station NAME           the station this renderer serves, shown in the HUD (none)
@@ -53,6 +55,7 @@ struct Options {
   float line_below_px = 1.5f;
   int chunk_members = 200;
   double speed = 1.0;
+  double max_fps = 60.0;  // windowed frame cap; 0 = none
   std::string title = "render-proc";
   int window_x = -1;  // -1: SDL chooses
   int window_y = -1;
