@@ -13,6 +13,8 @@ assessment:
   per_pct_side_load: 5.0
   liftoff_mismatch_allowance_m_s: 0.01 # hoist speed difference at lift-off (peak), free up to this
   per_cm_s_liftoff_mismatch: 2.0
+  slew_mismatch_allowance_deg_s: 0.1   # slew lead / lag: the two slew rates' difference while both hold the load in the air
+  per_deg_s_slew_mismatch: 10.0
   set_down_allowance_m: 0.05           # bottom centre to the foundation's centre, horizontal
   per_cm_set_down_error: 0.5
   verticality_allowance_deg: 1.0

@@ -56,6 +56,10 @@ void Assessor::AfterStep(const physics::Simulation& sim) {
     mismatch_peak_ = std::max(mismatch_peak_, std::abs(d));
     liftoff_s_ += dt;
   }
+  if (all_tied && supported < 0.9) {
+    const double d = sim.control(0).joints.velocity[crane::kSlew] - sim.control(1).joints.velocity[crane::kSlew];
+    slew_mismatch_peak_ = std::max(slew_mismatch_peak_, std::abs(d) * kRadToDeg);
+  }
   if (set_down_at_s_ < 0.0 && sim.load_supported_fraction() > 0.9 && sim.load_tilt_rad() > 80.0 / kRadToDeg) {
     set_down_at_s_ = sim.time_s();
   }
@@ -198,6 +202,7 @@ Figures Assessor::Now(const physics::Simulation& sim) const {
   f.liftoff_s = liftoff_s_;
   f.liftoff_mismatch_rms_m_s = liftoff_s_ > 0.0 ? std::sqrt(mismatch_sq_s_ / liftoff_s_) : 0.0;
   f.liftoff_mismatch_peak_m_s = mismatch_peak_;
+  f.slew_mismatch_tandem_peak_deg_s = slew_mismatch_peak_;
   f.max_load_speed_lifted_m_s = max_speed_;
   f.min_clearance_lifted_m = lifted_ ? min_clearance_ : -1.0;
   f.time_s = set_down_at_s_ >= 0.0 ? set_down_at_s_ : sim.time_s();
@@ -244,6 +249,8 @@ Score Grade(const Figures& f, const Weights& w, bool final) {
   Add(&s, "deepest_clash_m", "pair", f.deepest_clash_m, "m", w.per_clash_depth_cm * 100.0 * f.deepest_clash_m);
   Add(&s, "liftoff_mismatch_peak_m_s", "pair", f.liftoff_mismatch_peak_m_s, "m/s",
       w.per_cm_s_liftoff_mismatch * 100.0 * (f.liftoff_mismatch_peak_m_s - w.liftoff_mismatch_allowance_m_s));
+  Add(&s, "slew_mismatch_tandem_peak_deg_s", "pair", f.slew_mismatch_tandem_peak_deg_s, "deg/s",
+      w.per_deg_s_slew_mismatch * (f.slew_mismatch_tandem_peak_deg_s - w.slew_mismatch_allowance_deg_s));
   Add(&s, "time_s", "pair", f.time_s, "s", w.per_min_over_target * (f.time_s - w.target_time_s) / 60.0);
   if (f.planned_curve) {
     Add(&s, "tilt_vs_planned_curve_deg", "pair", f.tilt_deviation_max_deg, "deg",
@@ -297,6 +304,7 @@ nlohmann::json ToJson(const Figures& f, const Weights& w) {
                {"liftoff_mismatch_rms_m_s", f.liftoff_mismatch_rms_m_s},
                {"liftoff_mismatch_peak_m_s", f.liftoff_mismatch_peak_m_s},
                {"liftoff_window_s", f.liftoff_s},
+               {"slew_mismatch_tandem_peak_deg_s", f.slew_mismatch_tandem_peak_deg_s},
                {"max_load_speed_lifted_m_s", f.max_load_speed_lifted_m_s},
                {"min_clearance_lifted_m",
                 f.min_clearance_lifted_m < 0 ? nlohmann::json(nullptr) : nlohmann::json(f.min_clearance_lifted_m)},

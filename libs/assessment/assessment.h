@@ -76,6 +76,9 @@ struct Figures {
   double liftoff_mismatch_rms_m_s = 0.0;
   double liftoff_mismatch_peak_m_s = 0.0;
   double liftoff_s = 0.0;              // time counted in the lift-off window
+  // Slew lead / lag while both cranes hold the load off its supports: the largest difference of
+  // the two slew rates (a crane slewing alone drags the load sideways between the hooks).
+  double slew_mismatch_tandem_peak_deg_s = 0.0;
   double max_load_speed_lifted_m_s = 0.0;
   double min_clearance_lifted_m = -1.0;  // -1: never lifted
   double time_s = 0.0;                 // to the first set-down, else the session's time
@@ -139,6 +142,7 @@ class Assessor {
   double last_clash_s_ = -1e9;
   double deepest_m_ = 0.0, deepest_time_s_ = 0.0;
   std::string deepest_a_, deepest_b_;
+  double slew_mismatch_peak_ = 0.0;
   double mismatch_sq_s_ = 0.0, mismatch_peak_ = 0.0, liftoff_s_ = 0.0, max_speed_ = 0.0, min_clearance_ = 1e9;
   double set_down_at_s_ = -1.0;
   const TailingCurve* curve_ = nullptr;

@@ -21,6 +21,8 @@ Weights LoadWeights(const std::string& path) {
   r.Number("per_pct_side_load", &w.per_pct_side_load, 0.0, kMax);
   r.Number("liftoff_mismatch_allowance_m_s", &w.liftoff_mismatch_allowance_m_s, 0.0, 10.0);
   r.Number("per_cm_s_liftoff_mismatch", &w.per_cm_s_liftoff_mismatch, 0.0, kMax);
+  r.Number("slew_mismatch_allowance_deg_s", &w.slew_mismatch_allowance_deg_s, 0.0, 100.0);
+  r.Number("per_deg_s_slew_mismatch", &w.per_deg_s_slew_mismatch, 0.0, kMax);
   r.Number("set_down_allowance_m", &w.set_down_allowance_m, 0.0, 10.0);
   r.Number("per_cm_set_down_error", &w.per_cm_set_down_error, 0.0, kMax);
   r.Number("verticality_allowance_deg", &w.verticality_allowance_deg, 0.0, 90.0);

@@ -19,6 +19,8 @@ struct Weights {
   double per_pct_side_load = 5.0;             // above the allowance
   double liftoff_mismatch_allowance_m_s = 0.01;
   double per_cm_s_liftoff_mismatch = 2.0;     // RMS above the allowance, in cm/s
+  double slew_mismatch_allowance_deg_s = 0.1;  // slew rate difference while both hold the load
+  double per_deg_s_slew_mismatch = 10.0;       // above the allowance (the slew speed is ~1 deg/s)
   double set_down_allowance_m = 0.05;
   double per_cm_set_down_error = 0.5;         // above the allowance
   double verticality_allowance_deg = 1.0;

@@ -163,6 +163,7 @@ TEST(ExaminerTest, TheShippedTailingLiftScoresWellAndEachFigureIsInItsAllowance)
   EXPECT_TRUE(g.a["pair"]["set_down"].get<bool>());
   EXPECT_EQ(g.a["pair"]["clash_incidents"], 0);
   EXPECT_LT(g.a["pair"]["liftoff_mismatch_peak_m_s"].get<double>(), 0.01);  // both ends lifted together
+  EXPECT_LT(g.a["pair"]["slew_mismatch_tandem_peak_deg_s"].get<double>(), 0.1);  // nobody slews in tandem
   EXPECT_LT(g.a["pair"]["set_down_error_m"].get<double>(), 0.2);
   for (const char* crane : {"main", "tail"}) {
     EXPECT_LT(g.Crane(crane)["peak_capacity_pct"].get<double>(), 90.0) << crane;
@@ -187,6 +188,14 @@ TEST(ExaminerTest, LiftingOneEndFirstShowsAsTheLiftOffMismatch) {
   EXPECT_GT(bad.Penalty("liftoff_mismatch_peak_m_s", "pair"), 5.0);
   EXPECT_EQ(bad.score(), 0.0);  // not set down: failed
   EXPECT_LT(bad.so_far(), kBadScore);
+}
+
+TEST(ExaminerTest, SlewingOneCraneWhileBothHoldTheLoadShowsAsSlewLead) {
+  const Lift bad = RunLift(Shipped(), kSrc + "/tests/assessment/data/slew_in_tandem.yaml");
+  // The main crane's slew at 80 % of 1 deg/s against a tail that holds still.
+  EXPECT_NEAR(bad.a["pair"]["slew_mismatch_tandem_peak_deg_s"].get<double>(), 0.8, 0.1);
+  EXPECT_NEAR(bad.Penalty("slew_mismatch_tandem_peak_deg_s", "pair"), 10.0 * (0.8 - 0.1), 1.0);
+  EXPECT_LE(bad.so_far(), 100.0 - 5.0);  // the slew alone costs it
 }
 
 TEST(ExaminerTest, AVesselRubbingTheSteelShowsItsClashesAndWhatItHit) {
