@@ -94,6 +94,7 @@ crane_msgs::lcmt_world_state MakeWorldState(const physics::Simulation& sim, doub
   m.load_speed_m_s = sim.load_speed_m_s();
   m.load_clearance_m = sim.load_clearance_m();
   m.load_supported_fraction = sim.load_supported_fraction();
+  Copy3(sim.wind_m_s(), m.wind_world_m_s);
   const size_t n = std::min<size_t>(alarms.size(), 16);
   m.alarms.assign(alarms.begin(), alarms.begin() + static_cast<std::ptrdiff_t>(n));
   m.num_alarms = static_cast<int8_t>(n);

@@ -177,6 +177,9 @@ bool Check(const crane_msgs::lcmt_world_state& m, FieldCheck* c) {
          c->AtLeast("load_speed_m_s", m.load_speed_m_s, 0.0) &&
          c->Finite("load_clearance_m", m.load_clearance_m) &&
          c->Within("load_supported_fraction", m.load_supported_fraction, 0.0, 1.0) &&
+         c->Within("wind_world_m_s[0]", m.wind_world_m_s[0], -150.0, 150.0) &&
+         c->Within("wind_world_m_s[1]", m.wind_world_m_s[1], -150.0, 150.0) &&
+         c->Within("wind_world_m_s[2]", m.wind_world_m_s[2], -150.0, 150.0) &&
          c->CountMatches("num_alarms", m.num_alarms, "alarms", m.alarms.size(), kMaxAlarms) &&
          CheckElements(c, "alarms", m.alarms) &&
          c->CountMatches("num_clearances", m.num_clearances, "clearances", m.clearances.size(), kMaxClearances) &&

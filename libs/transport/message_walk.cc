@@ -144,7 +144,7 @@ bool Walk(const crane_msgs::lcmt_world_state*, WireWalk* w) {
          WalkElements<lcmt_body_pose>(w, "bodies", num_bodies) &&
          w->Fixed("load_tilt_rad", 8) && w->Fixed("load_cog_world_m", 3 * 8) &&
          w->Fixed("load_speed_m_s", 8) && w->Fixed("load_clearance_m", 8) &&
-         w->Fixed("load_supported_fraction", 8) &&
+         w->Fixed("load_supported_fraction", 8) && w->Fixed("wind_world_m_s", 3 * 8) &&
          w->Count("num_alarms", 1, kMaxAlarms, MinWireSize<lcmt_alarm>(), &num_alarms) &&
          WalkElements<lcmt_alarm>(w, "alarms", num_alarms) &&
          w->Count("num_clearances", 1, kMaxClearances, MinWireSize<lcmt_clearance>(), &num_clearances) &&

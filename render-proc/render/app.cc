@@ -86,8 +86,9 @@ void SyncScene(Session* s) {
 
 // The HUD over the frame just drawn, from the newest world state (before the first one: the
 // title and a line saying so).
-void DrawHud(Session* s, double dt_s) {
+void DrawHud(Session* s, const CameraPose& pose, double dt_s) {
   HudLines lines = HudOf(s->feed.latest_world(), CameraCraneIndex(s->camera), s->options.station, s->camera);
+  lines.wind_on_screen_rad = lines.wind_toward_rad - std::atan2(pose.forward.y(), pose.forward.x());
   if (!s->feed.has_world()) {
     lines.sim_time = {"no world_state yet", HudTone::kWarning};
   }
@@ -109,7 +110,7 @@ void DrawFrame(Session* s, const RenderState& state, double dt_s) {
   view.projection = PerspectiveMatrix(pose.fov_y_rad, aspect, pose.near_m, pose.far_m);
   s->renderer->Draw(view, s->dynamic, &s->stats);
   if (s->hud) {
-    DrawHud(s, dt_s);
+    DrawHud(s, pose, dt_s);
   }
 }
 

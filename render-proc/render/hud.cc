@@ -187,6 +187,15 @@ HudLines HudOf(const crane_msgs::lcmt_world_state& world, int crane_index, const
   }
   hud.alarms = AlarmLines(world);
   Nearest(world, crane_index, &hud);
+  hud.wind_speed_m_s = std::hypot(world.wind_world_m_s[0], world.wind_world_m_s[1]);
+  hud.wind_toward_rad = std::atan2(world.wind_world_m_s[1], world.wind_world_m_s[0]);
+  if (!(hud.wind_speed_m_s >= 0.05)) {
+    hud.wind = {"wind calm", HudTone::kInfo};
+  } else {
+    const double deg = std::fmod(hud.wind_toward_rad * 180.0 / M_PI + 360.0, 360.0);
+    hud.wind = {"wind " + Number(hud.wind_speed_m_s, 1) + " m/s toward " + Number(deg, 0) + " deg",
+                hud.wind_speed_m_s >= 10.0 ? HudTone::kWarning : HudTone::kNormal};
+  }
   hud.banner = HudBanner(world.run_state);
   return hud;
 }

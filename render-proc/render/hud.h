@@ -6,6 +6,7 @@
 // non-finite number reads "--", long texts are cut.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,12 @@ struct HudLines {
   HudLine nearest;               // "nearest: steel/12 (column) 3.2 m from main/hook"
   double nearest_m = -1.0;       // its distance, m; < 0 when no part reports anything near
   std::string banner;            // "PAUSED by the instructor", "FINISHED", "STOPPED"; empty: running
+  HudLine wind;                  // "wind 8.5 m/s toward 270 deg" or "wind calm"
+  double wind_speed_m_s = 0.0;   // horizontal
+  double wind_toward_rad = 0.0;  // where it blows to, world heading from +x, CCW
+  // Where the wind blows to on the screen, set by the renderer from its camera: 0 = away from the
+  // viewer (up the screen), + = to the left. NaN: not drawn (no camera).
+  double wind_on_screen_rad = std::nan("");
 };
 
 // The crane a camera belongs to: 0 for cab-main / hook-main, 1 for cab-tail / hook-tail, -1

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "backends/imgui_impl_opengl3.h"
 
@@ -79,6 +80,23 @@ void HudOverlay::BuildPanel(const HudLines& hud) const {
     Line(hud.sim_time);
     for (const HudCrane& crane : hud.cranes) Line(crane.line);
     Line(hud.nearest);
+    Line(hud.wind);
+    if (hud.wind_speed_m_s >= 0.05 && std::isfinite(hud.wind_on_screen_rad)) {
+      // An arrow the way the wind blows as this camera sees it (up the screen: away from you).
+      ImGui::SameLine();
+      const ImVec2 at = ImGui::GetCursorScreenPos();
+      const float r = 0.5f * ImGui::GetTextLineHeight();
+      const ImVec2 c(at.x + r + 4.0f, at.y + r);
+      const float dx = -std::sin(static_cast<float>(hud.wind_on_screen_rad)),
+                  dy = -std::cos(static_cast<float>(hud.wind_on_screen_rad));
+      const ImVec2 tip(c.x + r * dx, c.y + r * dy), tail(c.x - r * dx, c.y - r * dy);
+      ImDrawList* draw = ImGui::GetWindowDrawList();
+      const ImU32 colour = IM_COL32(255, 255, 255, 255);
+      draw->AddLine(tail, tip, colour, 2.0f);
+      draw->AddTriangleFilled(tip, ImVec2(tip.x - 0.5f * r * (dx + dy), tip.y - 0.5f * r * (dy - dx)),
+                              ImVec2(tip.x - 0.5f * r * (dx - dy), tip.y - 0.5f * r * (dy + dx)), colour);
+      ImGui::Dummy(ImVec2(2.0f * r + 8.0f, 2.0f * r));
+    }
     ImGui::Separator();
     if (hud.alarms.empty()) Line({"no active alarms", HudTone::kInfo});
     for (const HudLine& alarm : hud.alarms) Line(alarm);

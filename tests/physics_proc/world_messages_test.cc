@@ -53,6 +53,7 @@ TEST(WorldMessagesTest, WorldStateCarriesTheReadingsAndPassesSafeDecode) {
   EXPECT_EQ(ws.cranes[1].e_stop_station, "station-b");
   EXPECT_EQ(ws.num_bodies, static_cast<int>(sim.suspension().bodies().size()));
   EXPECT_DOUBLE_EQ(ws.load_tilt_rad, sim.load_tilt_rad());
+  for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(ws.wind_world_m_s[k], sim.wind_m_s()[k]);
   const auto buf = Encode(ws);
   EXPECT_LT(buf.size(), 16000u) << "a world state must stay well inside one datagram";
   crane_msgs::lcmt_world_state back;
@@ -61,6 +62,19 @@ TEST(WorldMessagesTest, WorldStateCarriesTheReadingsAndPassesSafeDecode) {
             transport::DecodeError::kOk)
       << detail;
   EXPECT_EQ(back.cranes[1].name, "tail");
+}
+
+TEST(WorldMessagesTest, AWindFaultReachesTheWorldState) {
+  const physics::Scenario s = config::LoadScenario(kScenario);
+  physics::Simulation sim(s);
+  physics::Fault wind;
+  wind.kind = physics::FaultKind::kWind;
+  wind.values = {12.0, 1.5 * M_PI, 0.0, 0.0};  // 12 m/s toward -y
+  sim.AddFault(wind);
+  for (int i = 0; i < 10; ++i) ASSERT_TRUE(sim.Step());
+  const auto ws = MakeWorldState(sim, 1.0, 0, {{4, 0, "", ""}, {4, 0, "", ""}}, {});
+  EXPECT_NEAR(std::hypot(ws.wind_world_m_s[0], ws.wind_world_m_s[1]), 12.0, 1e-9);
+  EXPECT_NEAR(ws.wind_world_m_s[1], -12.0, 1e-9);
 }
 
 TEST(WorldMessagesTest, SceneDescriptionChunksCoverEverySteelMember) {

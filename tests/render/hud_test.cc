@@ -80,6 +80,17 @@ TEST(HudTest, CabCameraShowsItsOwnCraneWithLoadInTonnesAtStandardGravity) {
   EXPECT_EQ(hud.cranes[0].line.tone, HudTone::kNormal);
 }
 
+TEST(HudTest, WindInMetresPerSecondAndWhereItBlowsTo) {
+  crane_msgs::lcmt_world_state w = PausedWorld();
+  EXPECT_EQ(HudOf(w, 0, "", CameraMode::kCabMain).wind.text, "wind calm");
+  w.wind_world_m_s[0] = 0.0;
+  w.wind_world_m_s[1] = -12.0;  // toward -y: heading 270 deg
+  const HudLines hud = HudOf(w, 0, "", CameraMode::kCabMain);
+  EXPECT_EQ(hud.wind.text, "wind 12.0 m/s toward 270 deg");
+  EXPECT_EQ(hud.wind.tone, HudTone::kWarning);  // 10 m/s and more
+  EXPECT_NEAR(hud.wind_toward_rad, -M_PI / 2, 1e-12);
+}
+
 TEST(HudTest, PausedRunStateGivesTheInstructorBanner) {
   EXPECT_EQ(HudOf(PausedWorld(), 0, "station-a", CameraMode::kCabMain).banner, "PAUSED by the instructor");
   crane_msgs::lcmt_world_state w = PausedWorld();

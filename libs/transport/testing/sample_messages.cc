@@ -175,6 +175,7 @@ lcmt_world_state World(Values* v, int bodies, int alarms, int clearances, int na
   m.load_speed_m_s = v->Real(0.0, 0.5);
   m.load_clearance_m = v->Real(-0.1, 15.0);
   m.load_supported_fraction = v->Real(0.0, 1.0);
+  v->Fill(m.wind_world_m_s, 3, -20.0, 20.0);
   m.num_alarms = static_cast<int8_t>(alarms);
   m.alarms.resize(static_cast<size_t>(alarms));
   for (auto& alarm : m.alarms) Fill(&alarm, v, text_chars, name_chars);
