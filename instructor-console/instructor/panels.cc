@@ -83,8 +83,10 @@ void Banner(const SessionView& view, const LinkView& link, float width) {
     ImGui::SameLine();
     ImGui::TextColored(run == 0 ? kGreen : run == 1 ? kAmber : kRed, "%s", kRun[run]);
     ImGui::SameLine();
-    ImGui::Text("   epoch %d   pace %.2f sim s / wall s   instructor %s", w->epoch, w->real_time_factor,
-                link.station.c_str());
+    const double wind = std::hypot(w->wind_world_m_s[0], w->wind_world_m_s[1]);
+    const double toward = std::fmod(std::atan2(w->wind_world_m_s[1], w->wind_world_m_s[0]) * 180.0 / M_PI + 360.0, 360.0);
+    ImGui::Text("   epoch %d   pace %.2f sim s / wall s   wind %.1f m/s toward %.0f deg   instructor %s", w->epoch,
+                w->real_time_factor, wind, toward, link.station.c_str());
   }
   ImGui::TextColored(kGrey, "%s", view.assessment().empty() ? "assessment: none yet (every 10 s of sim time)"
                                                             : view.assessment().c_str());
