@@ -69,6 +69,7 @@ ConsoleApp::ConsoleApp(const ConsoleOptions& options, lcm::LCM* lcm, FrontEnd* f
       lcm_(lcm),
       front_end_(front_end),
       scenario_(scenario),
+      site_(SiteOf(scenario)),
       plan_(plan),
       settings_(settings),
       model_(options.crane_index, options.station_id, settings.link_timeout_s),
@@ -373,7 +374,8 @@ RunResult ConsoleApp::Run(const std::atomic<bool>* stop) {
                            subscriber_->rejected_total(),
                            claimed,
                            controls_.reset_progress(now),
-                           scenario_};
+                           scenario_,
+                           site_};
       front_end_->Draw(view);
       next_frame = std::max(next_frame + frame_us, now);
     }
@@ -423,15 +425,19 @@ nlohmann::json ConsoleApp::Summary(const RunResult& result, double wall_s) const
   j["physics_restarts"] = model_.physics_restarts();
   j["refused_time_jumps"] = model_.refused_time_jumps();
   j["signed"] = publisher_->signing();
-  j["physics_link_at_exit"] = LinkStateName(model_.link());
+  // A link that fell silent after physics said it had finished was not lost: physics ended.
+  const bool physics_finished = model_.world() != nullptr && model_.world()->run_state == 2;
+  j["physics_link_at_exit"] = physics_finished ? "physics ended the session" : LinkStateName(model_.link());
   const crane_msgs::lcmt_crane_state* own = model_.own_crane();
   j["final_crane_state"] = own != nullptr ? CraneJson(*own) : nlohmann::json();
   j["last_sim_time_s"] = model_.world() != nullptr ? static_cast<double>(model_.world()->utime) * 1e-6 : 0.0;
   if (runner_ != nullptr) {
     const PlanStatus s = CurrentPlanStatus();
     j["plan"] = {{"file", plan_->source_file}, {"name", s.name},     {"steps", s.steps},     {"next_step", s.next_step},
-                 {"finished", s.finished},     {"failed", s.failed}, {"failure", s.failure}, {"log", *s.log},
-                 {"interrupted", interrupted_}};
+                 {"finished", s.finished},     {"failed", s.failed},
+                 {"failure", s.failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.failure)},
+                 {"log", *s.log},
+                 {"interrupted", interrupted_.empty() ? nlohmann::json(nullptr) : nlohmann::json(interrupted_)}};
   }
   return j;
 }

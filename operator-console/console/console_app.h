@@ -93,6 +93,7 @@ struct FrameView {
   bool claimed;               // this console asks for its crane
   double reset_progress;      // 0..1 while the e-stop reset key is held
   const physics::Scenario* scenario;  // axis limits for rates and stopping distances; may be null
+  const ConsoleSite& site;            // the foundation, the load's size, the steel (from the scenario)
 };
 
 // The windowed UI (or a test double). Called on the loop's thread.
@@ -162,6 +163,7 @@ class ConsoleApp {
   lcm::LCM* lcm_;
   FrontEnd* front_end_;
   const physics::Scenario* scenario_;
+  ConsoleSite site_;  // from scenario_, made once
   const physics::Plan* plan_;
   ConsoleAppSettings settings_;
   ConsoleModel model_;

@@ -18,6 +18,22 @@ const char* LinkStateName(LinkState state) {
   return "?";
 }
 
+std::string PhysicsStatusText(LinkState link, double world_states_per_s, double real_time_factor, double age_s) {
+  char text[160];
+  switch (link) {
+    case LinkState::kWaiting:
+      return "physics: waiting for the first world state";
+    case LinkState::kLost:
+      std::snprintf(text, sizeof text, "physics: LOST - no world state for %.1f s", age_s);
+      return text;
+    case LinkState::kUp:
+      break;
+  }
+  std::snprintf(text, sizeof text, "physics: up, %.0f world states/s,\nreal-time factor %.2f (sim s per wall s)",
+                world_states_per_s, real_time_factor);
+  return text;
+}
+
 ConsoleModel::ConsoleModel(int own_crane, std::string station_id, double link_timeout_s, double max_time_jump_s)
     : own_crane_(own_crane),
       station_id_(std::move(station_id)),
@@ -49,6 +65,9 @@ bool ConsoleModel::OnWorldState(const crane_msgs::lcmt_world_state& world, int64
     }
   }
   far_run_ = 0;
+  if (!has_world_ || world.boot_id != world_.boot_id || world.epoch != world_.epoch) {
+    active_alarms_.clear();  // sim time starts again: an alarm of the new timeline is new
+  }
   world_ = world;  // reuses the vectors' storage once they have grown
   has_world_ = true;
   last_world_us_ = now_us;
@@ -56,7 +75,38 @@ bool ConsoleModel::OnWorldState(const crane_msgs::lcmt_world_state& world, int64
   link_ = LinkState::kUp;
   const crane_msgs::lcmt_crane_state* own = own_crane();
   if (own != nullptr && own->owner_station == station_id_) restarted_ = false;
+  ++rate_window_states_;
+  LogRaisedAlarms(world, now_us);
   return true;
+}
+
+void ConsoleModel::LogRaisedAlarms(const crane_msgs::lcmt_world_state& world, int64_t now_us) {
+  const int64_t repeat_us = static_cast<int64_t>(kAlarmRepeatS * 1e6);
+  for (const crane_msgs::lcmt_alarm& a : world.alarms) {
+    if (!RaisedOnlyInWorldState(a.code)) continue;
+    const std::string key = std::to_string(a.code) + "/" + std::to_string(a.crane_index) + "/" + a.object_a + "/" +
+                            std::to_string(a.severity);
+    auto it = active_alarms_.find(key);
+    const bool fresh = it == active_alarms_.end() || world.utime - it->second > repeat_us;
+    if (it == active_alarms_.end()) {
+      if (active_alarms_.size() >= kMaxActiveAlarmKeys) {
+        // Forget the longest gone (a hostile or very busy site must not grow the table).
+        auto oldest = active_alarms_.begin();
+        for (auto j = active_alarms_.begin(); j != active_alarms_.end(); ++j) {
+          if (j->second < oldest->second) oldest = j;
+        }
+        active_alarms_.erase(oldest);
+      }
+      it = active_alarms_.emplace(key, world.utime).first;
+    }
+    it->second = world.utime;
+    if (!fresh) continue;
+    ++alarms_raised_;
+    if (events_.size() >= kMaxEvents) events_.pop_back();
+    EventEntry entry{now_us, a, true};
+    entry.alarm.utime = world.utime;
+    events_.push_front(entry);
+  }
 }
 
 std::string ConsoleModel::TakeEpochChange() {
@@ -67,8 +117,9 @@ std::string ConsoleModel::TakeEpochChange() {
 
 void ConsoleModel::OnEvent(const crane_msgs::lcmt_alarm& alarm, int64_t now_us) {
   ++events_received_;
+  if (!ShownInEventList(alarm.code)) return;  // counted, not listed
   if (events_.size() >= kMaxEvents) events_.pop_back();
-  events_.push_front({now_us, alarm});
+  events_.push_front({now_us, alarm, false});
 }
 
 void ConsoleModel::OnHeartbeat(const crane_msgs::lcmt_heartbeat& heartbeat, const std::string& signer,
@@ -88,6 +139,13 @@ void ConsoleModel::OnHeartbeat(const crane_msgs::lcmt_heartbeat& heartbeat, cons
 }
 
 void ConsoleModel::Tick(int64_t now_us) {
+  if (rate_window_start_us_ < 0) rate_window_start_us_ = now_us;
+  if (now_us - rate_window_start_us_ >= 1000000) {
+    world_state_rate_hz_ =
+        static_cast<double>(rate_window_states_) * 1e6 / static_cast<double>(now_us - rate_window_start_us_);
+    rate_window_start_us_ = now_us;
+    rate_window_states_ = 0;
+  }
   if (link_ == LinkState::kUp && now_us - last_world_us_ > link_timeout_us_) {
     link_ = LinkState::kLost;
     ++link_losses_;

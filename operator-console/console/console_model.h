@@ -15,6 +15,13 @@
 // first state after the link was lost (physics ran on at a high time scale while the console
 // saw nothing), or kReanchorAfter consecutive far states that agree with each other.
 //
+// Events: every lcmt_alarm from "events" (OnEvent), and each alarm that physics raises only
+// inside the world state (RaisedOnlyInWorldState: LMI, tandem, guard, clearance) when it appears
+// there: once per code, crane, part and severity, and again only after it has been gone for
+// kAlarmRepeatS of sim time (a clearance hovering at its threshold is not logged at 60 Hz).
+//
+// Rate: world states adopted per second, over the last whole second of the caller's clock.
+//
 // Heartbeats are kept per signer and process (the signer from the verified envelope, so that a
 // member cannot fill the table in others' names), at most kMaxHeartbeatSources of them.
 #pragma once
@@ -34,6 +41,12 @@ namespace rig::console {
 
 enum class LinkState { kWaiting, kUp, kLost };
 const char* LinkStateName(LinkState state);  // "waiting", "up", "lost"
+
+// The physics link in words a person reads: "physics: up, 60 world states/s,\nreal-time factor
+// 1.00 (sim s per wall s)" (two lines: a narrow panel would break the number); "physics: LOST - no world state for 2.5
+// s"; "physics: waiting for the first world state". real_time_factor: lcmt_world_state.real_time_factor; age_s: since
+// the last world state.
+std::string PhysicsStatusText(LinkState link, double world_states_per_s, double real_time_factor, double age_s);
 
 struct Banner {
   Level level = Level::kInfo;
@@ -64,6 +77,7 @@ struct KeyNames {
 struct EventEntry {
   int64_t received_us = 0;  // the caller's clock
   crane_msgs::lcmt_alarm alarm;
+  bool from_world_state = false;  // an active alarm as it appeared in the world state
 };
 
 struct HeartbeatEntry {
@@ -76,6 +90,8 @@ class ConsoleModel {
   static constexpr size_t kMaxEvents = 32;  // events kept, newest first
   static constexpr size_t kMaxHeartbeatSources = 32;
   static constexpr int kReanchorAfter = 10;
+  static constexpr double kAlarmRepeatS = 2.0;  // sim s an active alarm must be gone to be logged again
+  static constexpr size_t kMaxActiveAlarmKeys = 64;
 
   ConsoleModel(int own_crane, std::string station_id, double link_timeout_s = 1.0, double max_time_jump_s = 30.0);
 
@@ -87,6 +103,7 @@ class ConsoleModel {
   int64_t refused_time_jumps() const { return refused_time_jumps_; }
   int64_t refused_out_of_order() const { return refused_out_of_order_; }
   int64_t time_jump_reanchors() const { return reanchors_; }
+  // Lists the event if ShownInEventList(code); counts it in any case.
   void OnEvent(const crane_msgs::lcmt_alarm& alarm, int64_t now_us);
   // signer: the roster id that signed it ("" for tests of plain messages).
   void OnHeartbeat(const crane_msgs::lcmt_heartbeat& heartbeat, const std::string& signer, int64_t now_us);
@@ -119,9 +136,14 @@ class ConsoleModel {
   int64_t events_received() const { return events_received_; }
   int64_t heartbeats_received() const { return heartbeats_received_; }
   int64_t link_losses() const { return link_losses_; }
+  // World states adopted per second over the last whole second (0 until one has passed).
+  double world_state_rate_hz() const { return world_state_rate_hz_; }
+  // Active alarms logged as events when they appeared in the world state.
+  int64_t alarms_raised() const { return alarms_raised_; }
 
  private:
   const crane_msgs::lcmt_crane_state* CraneWithIndex(int index) const;
+  void LogRaisedAlarms(const crane_msgs::lcmt_world_state& world, int64_t now_us);
 
   int own_crane_;
   std::string station_id_;
@@ -144,6 +166,11 @@ class ConsoleModel {
   int64_t events_received_ = 0;
   int64_t heartbeats_received_ = 0;
   int64_t link_losses_ = 0;
+  int64_t rate_window_start_us_ = -1;
+  int64_t rate_window_states_ = 0;
+  double world_state_rate_hz_ = 0.0;
+  std::map<std::string, int64_t> active_alarms_;  // code/crane/part/severity -> sim utime last seen
+  int64_t alarms_raised_ = 0;
 };
 
 }  // namespace rig::console

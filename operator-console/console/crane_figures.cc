@@ -1,8 +1,10 @@
 #include "console/crane_figures.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "crane/crane_params.h"
+#include "physics/scenario.h"
 
 namespace rig::console {
 namespace {
@@ -89,9 +91,17 @@ const char* AlarmCodeName(int code) {
       return "control";
     case 10:
       return "session";
+    case 11:
+      return "clearance";
+    case 12:
+      return "instructor";
   }
   return "?";
 }
+
+bool ShownInEventList(int code) { return code >= 1 && code <= 11; }
+
+bool RaisedOnlyInWorldState(int code) { return code == 1 || code == 2 || code == 3 || code == 7 || code == 11; }
 
 CraneFigures FiguresOf(const crane_msgs::lcmt_crane_state& c) {
   CraneFigures f;
@@ -121,7 +131,30 @@ CraneFigures FiguresOf(const crane_msgs::lcmt_crane_state& c) {
   f.slew_rate_deg_s = c.slew_rate_rad_s * kDegPerRad;
   f.boom_rate_deg_s = -c.luff_rate_rad_s * kDegPerRad;  // luff + = boom down
   f.hoist_rate_m_s = -c.rope_rate_m_s;                  // rope + = paying out
+  f.hook_height_m = c.hook_world_m[2];
   return f;
+}
+
+TandemFigures TandemOf(const CraneFigures& crane, double tandem_factor) {
+  TandemFigures t;
+  t.tandem_factor = tandem_factor > 0.0 ? tandem_factor : 1.2;
+  t.rated = crane.lmi_rated && crane.rated_capacity_t > 0.0;
+  if (!t.rated) return t;
+  t.derated_capacity_t = crane.rated_capacity_t / t.tandem_factor;
+  t.margin_t = t.derated_capacity_t - crane.hook_load_t;
+  t.margin_pct = 100.0 * t.margin_t / t.derated_capacity_t;
+  return t;
+}
+
+LoadShare LoadShareOf(const CraneFigures& own, const CraneFigures& partner) {
+  LoadShare s;
+  // A rope pushes nothing: a negative reading (noise on an empty hook) counts as 0.
+  const double a = std::max(0.0, own.hook_load_t), b = std::max(0.0, partner.hook_load_t);
+  if (a + b < 0.1) return s;
+  s.known = true;
+  s.own_pct = 100.0 * a / (a + b);
+  s.partner_pct = 100.0 - s.own_pct;
+  return s;
 }
 
 std::array<AxisMotion, crane::kAxisCount> MotionOf(const crane_msgs::lcmt_crane_state& own,
@@ -167,7 +200,123 @@ LoadFigures LoadFiguresOf(const crane_msgs::lcmt_world_state& w) {
   f.clearance_m = w.load_clearance_m;
   f.speed_m_s = w.load_speed_m_s;
   f.supported_pct = 100.0 * w.load_supported_fraction;
+  f.wind_m_s = std::hypot(w.wind_world_m_s[0], w.wind_world_m_s[1]);
+  f.wind_toward_deg = std::fmod(std::atan2(w.wind_world_m_s[1], w.wind_world_m_s[0]) * kDegPerRad + 360.0, 360.0);
   return f;
+}
+
+ConsoleSite SiteOf(const physics::Scenario* scenario) {
+  ConsoleSite site;
+  if (scenario == nullptr) return site;
+  site.known = true;
+  const physics::BoxSite& f = scenario->foundation;
+  for (int i = 0; i < 3; ++i) {
+    site.foundation_top_m[i] = f.center_m[i] + (i == 2 ? 0.5 * f.size_m[2] : 0.0);
+    site.foundation_size_m[i] = f.size_m[i];
+    site.load_cog_m[i] = scenario->load.cog_load_m[i];
+  }
+  site.load_length_m = scenario->load.length_m;
+  site.load_diameter_m = scenario->load.diameter_m;
+  for (size_t c = 0; c < scenario->cranes.size() && c < 2; ++c) {
+    site.tandem_factor[c] = scenario->cranes[c].crane.tandem_factor;
+    site.max_radius_m[c] = scenario->cranes[c].crane.geometry.a2_m + scenario->cranes[c].crane.geometry.d4_m;
+  }
+  site.steel.reserve(scenario->steel.size());
+  for (const physics::SteelElement& e : scenario->steel) {
+    PlanLine line;
+    line.from_m[0] = e.start_m.x();
+    line.from_m[1] = e.start_m.y();
+    line.to_m[0] = e.end_m.x();
+    line.to_m[1] = e.end_m.y();
+    line.kind = static_cast<int>(e.kind);
+    site.steel.push_back(line);
+  }
+  return site;
+}
+
+LoadAxis LoadAxisOf(const crane_msgs::lcmt_world_state& w, const ConsoleSite& site) {
+  LoadAxis axis;
+  for (int i = 0; i < 3; ++i) axis.bottom_m[i] = axis.top_m[i] = axis.cog_m[i] = w.load_cog_world_m[i];
+  for (const crane_msgs::lcmt_body_pose& b : w.bodies) {
+    if (b.kind != 3) continue;
+    const double qw = b.quaternion_wxyz[0], qx = b.quaternion_wxyz[1], qy = b.quaternion_wxyz[2],
+                 qz = b.quaternion_wxyz[3];
+    // Body-to-world rotation of a unit quaternion.
+    const double r[3][3] = {{1 - 2 * (qy * qy + qz * qz), 2 * (qx * qy - qw * qz), 2 * (qx * qz + qw * qy)},
+                            {2 * (qx * qy + qw * qz), 1 - 2 * (qx * qx + qz * qz), 2 * (qy * qz - qw * qx)},
+                            {2 * (qx * qz - qw * qy), 2 * (qy * qz + qw * qx), 1 - 2 * (qx * qx + qy * qy)}};
+    const double half = 0.5 * site.load_length_m;
+    for (int i = 0; i < 3; ++i) {
+      // Cylinder centre = centre of mass - R * cog (load frame); the end faces at -/+ half along body z.
+      double centre = b.position_m[i];
+      for (int j = 0; j < 3; ++j) centre -= r[i][j] * site.load_cog_m[j];
+      axis.cog_m[i] = b.position_m[i];
+      axis.bottom_m[i] = centre - r[i][2] * half;
+      axis.top_m[i] = centre + r[i][2] * half;
+    }
+    axis.known = true;
+    break;
+  }
+  return axis;
+}
+
+TargetFigures TargetOf(const crane_msgs::lcmt_world_state& w, const ConsoleSite& site) {
+  TargetFigures t;
+  if (!site.known) return t;
+  t.known = true;
+  t.above_target_m = w.load_clearance_m - site.foundation_top_m[2];
+  const LoadAxis axis = LoadAxisOf(w, site);
+  t.from_bottom = axis.known;
+  t.to_target_m = std::hypot(axis.bottom_m[0] - site.foundation_top_m[0], axis.bottom_m[1] - site.foundation_top_m[1]);
+  return t;
+}
+
+PlanBounds PlanBoundsOf(const crane_msgs::lcmt_world_state& w, const ConsoleSite& site, double margin_m) {
+  PlanBounds b;
+  bool any = false;
+  auto add = [&](double x, double y, double r) {
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(r)) return;
+    if (!any) {
+      b.min_m[0] = b.max_m[0] = x;
+      b.min_m[1] = b.max_m[1] = y;
+      any = true;
+    }
+    b.min_m[0] = std::min(b.min_m[0], x - r);
+    b.max_m[0] = std::max(b.max_m[0], x + r);
+    b.min_m[1] = std::min(b.min_m[1], y - r);
+    b.max_m[1] = std::max(b.max_m[1], y + r);
+  };
+  for (const crane_msgs::lcmt_crane_state& c : w.cranes) {
+    add(c.base_world_m[0], c.base_world_m[1], std::max(0.0, c.working_radius_m));
+    add(c.hook_world_m[0], c.hook_world_m[1], 0.0);
+  }
+  const LoadAxis axis = LoadAxisOf(w, site);
+  add(axis.bottom_m[0], axis.bottom_m[1], 0.5 * site.load_diameter_m);
+  add(axis.top_m[0], axis.top_m[1], 0.5 * site.load_diameter_m);
+  if (site.known) {
+    add(site.foundation_top_m[0], site.foundation_top_m[1],
+        0.5 * std::max(site.foundation_size_m[0], site.foundation_size_m[1]));
+  }
+  // The steel a boom or rope could meet soon: member ends within a crane's working radius plus
+  // kSteelWatch_m. Not all of it: a 100 m frame would shrink the lift to a few pixels.
+  for (const crane_msgs::lcmt_crane_state& c : w.cranes) {
+    const double reach = c.working_radius_m + kSteelWatch_m;
+    for (const PlanLine& m : site.steel) {
+      for (const double* end : {m.from_m, m.to_m}) {
+        if (std::hypot(end[0] - c.base_world_m[0], end[1] - c.base_world_m[1]) <= reach) add(end[0], end[1], 0.0);
+      }
+    }
+  }
+  for (int i = 0; i < 2; ++i) {
+    b.min_m[i] -= margin_m;
+    b.max_m[i] += margin_m;
+    const double short_by = 20.0 - (b.max_m[i] - b.min_m[i]);
+    if (short_by > 0.0) {
+      b.min_m[i] -= 0.5 * short_by;
+      b.max_m[i] += 0.5 * short_by;
+    }
+  }
+  return b;
 }
 
 NearestObstacle NearestOf(const crane_msgs::lcmt_world_state& w, int crane) {

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace rig::console {
 namespace {
@@ -40,46 +42,6 @@ bool BeginPanel(const char* title, float x, float y, float w, float h) {
   return ImGui::Begin(title, nullptr, kPanelFlags);
 }
 
-// One "label   value" row of a two-column table.
-void Row(const char* label, const char* format, double value, const ImVec4* colour = nullptr) {
-  ImGui::TableNextRow();
-  ImGui::TableSetColumnIndex(0);
-  ImGui::TextUnformatted(label);
-  ImGui::TableSetColumnIndex(1);
-  char text[64];
-  std::snprintf(text, sizeof text, format, value);
-  if (colour != nullptr) {
-    ImGui::TextColored(*colour, "%s", text);
-  } else {
-    ImGui::TextUnformatted(text);
-  }
-}
-
-void TextRow(const char* label, const std::string& value, const ImVec4& colour) {
-  ImGui::TableNextRow();
-  ImGui::TableSetColumnIndex(0);
-  ImGui::TextUnformatted(label);
-  ImGui::TableSetColumnIndex(1);
-  ImGui::TextColored(colour, "%s", value.c_str());
-}
-
-// "rope 2.41 m from steel/123 (beam)", amber inside the warning distance, red inside the alarm's.
-void NearestRow(const char* label, const NearestObstacle& n) {
-  char text[160];
-  const ImVec4* colour = &kWhite;
-  if (!n.known) {
-    std::snprintf(text, sizeof text, "no clearance data");
-    colour = &kGrey;
-  } else if (!n.within_watch) {
-    std::snprintf(text, sizeof text, "nothing within %.0f m", n.distance_m);
-    colour = &kGreen;
-  } else {
-    std::snprintf(text, sizeof text, "%s %.2f m from %s", n.part.c_str(), n.distance_m, n.obstacle.c_str());
-    colour = n.level >= 2 ? &kRed : n.level == 1 ? &kAmber : &kWhite;
-  }
-  TextRow(label, text, *colour);
-}
-
 // Horizontal bar 0..120 % coloured by the LMI level, with marks at 90 and 100 %.
 void LmiBar(const CraneFigures& f, float height) {
   const float fraction = static_cast<float>(std::clamp(f.capacity_pct / 120.0, 0.0, 1.0));
@@ -102,54 +64,164 @@ void LmiBar(const CraneFigures& f, float height) {
   }
 }
 
-void CraneTable(const char* id, const CraneFigures& f, bool full) {
-  if (!ImGui::BeginTable(id, 2, ImGuiTableFlags_SizingStretchProp)) return;
-  const ImVec4 lmi = ColourOf(f.lmi_level);
-  Row("Hook load", "%.2f t", f.hook_load_t);
-  if (f.lmi_rated) {
-    Row("Capacity (LMI)", "%.1f %%", f.capacity_pct, &lmi);
-    Row("Capacity now", "%.1f %%", f.dynamic_capacity_pct);
-  } else {
-    TextRow("Capacity", "not rated: radius outside the chart", ColourOf(Level::kDanger));
+// "-0.00" -> "0.00": a reading that rounds to zero has no sign.
+void DropNegativeZero(char* text) {
+  if (text[0] != '-') return;
+  for (const char* c = text + 1; *c != '\0' && *c != ' '; ++c) {
+    if (*c >= '1' && *c <= '9') return;
   }
-  Row("Boom angle", "%.2f deg", f.boom_angle_deg);
-  Row("Working radius", "%.2f m", f.working_radius_m);
+  for (char* c = text; *c != '\0'; ++c) c[0] = c[1];
+}
+
+// One "label  value" cell of a table; `brief` is the label where the panel is narrow (a 640 px
+// window), null: the same.
+struct Cell {
+  std::string label;
+  std::string text;
+  ImVec4 colour;
+  const char* brief = nullptr;
+};
+
+Cell Value(std::string label, const char* format, double value, const ImVec4& colour = kWhite,
+           const char* brief = nullptr) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, value);
+  DropNegativeZero(text);
+  return {std::move(label), text, colour, brief};
+}
+
+// A panel narrower than this shows the brief labels.
+constexpr float kNarrowPanelPx = 300.0f;
+
+// Cells as label-value pairs, `pairs` side by side per row. The label columns are as wide as
+// their longest label (labels are never cut); values wrap in what is left. Where the labels
+// would take more than half the width (a narrow panel), one cell a line instead: the label, and
+// its value beside it if it fits, else on the next line.
+void CellTable(const char* id, const std::vector<Cell>& cells, int pairs) {
+  pairs = std::max(1, pairs);
+  const float per_pair = ImGui::GetContentRegionAvail().x / static_cast<float>(pairs);
+  const bool narrow = per_pair < kNarrowPanelPx;
+  auto label = [narrow](const Cell& c) { return narrow && c.brief != nullptr ? c.brief : c.label.c_str(); };
+  float widest[2] = {0.0f, 0.0f};
+  for (size_t i = 0; i < cells.size(); ++i) {
+    float& w = widest[std::min<size_t>(i % static_cast<size_t>(pairs), 1)];
+    w = std::max(w, ImGui::CalcTextSize(label(cells[i])).x);
+  }
+  if (pairs == 1 && widest[0] > 0.5f * per_pair) {
+    const float gap = ImGui::CalcTextSize("  ").x;
+    for (const Cell& c : cells) {
+      const float need = ImGui::CalcTextSize(label(c)).x + gap + ImGui::CalcTextSize(c.text.c_str()).x;
+      ImGui::TextUnformatted(label(c));
+      if (need <= per_pair) {
+        ImGui::SameLine(0.0f, gap);
+      } else {
+        ImGui::Indent();
+      }
+      ImGui::PushStyleColor(ImGuiCol_Text, c.colour);
+      ImGui::TextWrapped("%s", c.text.c_str());
+      ImGui::PopStyleColor();
+      if (need > per_pair) ImGui::Unindent();
+    }
+    return;
+  }
+  if (!ImGui::BeginTable(id, 2 * pairs, ImGuiTableFlags_SizingStretchProp)) return;
+  for (int pair = 0; pair < pairs; ++pair) {
+    ImGui::TableSetupColumn("label", ImGuiTableColumnFlags_WidthFixed, widest[std::min(pair, 1)]);
+    ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch, 1.0f);
+  }
+  for (size_t i = 0; i < cells.size(); ++i) {
+    const int pair = static_cast<int>(i % static_cast<size_t>(pairs));
+    if (pair == 0) ImGui::TableNextRow();
+    ImGui::TableSetColumnIndex(2 * pair);
+    ImGui::TextUnformatted(label(cells[i]));
+    ImGui::TableSetColumnIndex(2 * pair + 1);
+    ImGui::PushStyleColor(ImGuiCol_Text, cells[i].colour);
+    ImGui::TextWrapped("%s", cells[i].text.c_str());
+    ImGui::PopStyleColor();
+  }
+  ImGui::EndTable();
+}
+
+// What a crane's table shows besides its own message: its share of the load and the tandem rule.
+struct CraneExtras {
+  LoadShare share;  // own_pct is this crane's
+  TandemFigures tandem;
+};
+
+CraneExtras ExtrasOf(const CraneFigures& f, const CraneFigures* other, const ConsoleSite& site) {
+  CraneExtras e;
+  if (other != nullptr) e.share = LoadShareOf(f, *other);
+  const int index = std::clamp(f.crane_index, 0, 1);
+  e.tandem = TandemOf(f, site.tandem_factor[index]);
+  return e;
+}
+
+// A crane's figures, label-value pairs, `pairs` of them side by side per row (2 on a wide panel).
+// full: the own crane's panel (rigging, no hoist speed: the motion panel has the rates);
+// otherwise the partner's.
+void CraneTable(const char* id, const CraneFigures& f, const CraneExtras& e, bool full, int pairs) {
+  std::vector<Cell> cells;
+  cells.push_back(Value("Hook load", "%.2f t", f.hook_load_t));
+  cells.push_back(e.share.known ? Value("Load share", "%.0f %%", e.share.own_pct)
+                                : Cell{"Load share", "- (no load)", kGrey});
+  if (f.lmi_rated) {
+    cells.push_back(Value("Capacity (LMI)", "%.1f %%", f.capacity_pct, ColourOf(f.lmi_level), "LMI"));
+    if (full) cells.push_back(Value("Capacity now", "%.1f %%", f.dynamic_capacity_pct, kWhite, "LMI now"));
+  } else {
+    cells.push_back({"Capacity", "not rated: radius outside the chart", ColourOf(Level::kDanger)});
+  }
+  if (e.tandem.rated) {
+    // The label names the rule, with the scenario's factor.
+    char label[48];
+    std::snprintf(label, sizeof label, "Tandem cap. (chart / %.1f)", e.tandem.tandem_factor);
+    cells.push_back(Value(label, "%.1f t", e.tandem.derated_capacity_t, kWhite, "Tandem cap."));
+    char margin[48];
+    std::snprintf(margin, sizeof margin, "%.1f t, %.0f %%", e.tandem.margin_t, e.tandem.margin_pct);
+    cells.push_back({"Tandem margin", margin,
+                     e.tandem.margin_t < 0.0      ? kRed
+                     : e.tandem.margin_pct < 10.0 ? kAmber
+                                                  : kGreen,
+                     "Margin"});
+  }
+  cells.push_back(Value("Boom angle", "%.2f deg", f.boom_angle_deg, kWhite, "Boom"));
+  cells.push_back(Value("Working radius", "%.2f m", f.working_radius_m, kWhite, "Radius"));
+  cells.push_back(Value("Slew", "%.2f deg", f.slew_deg));
+  cells.push_back(Value("Hook above ground", "%.2f m", f.hook_height_m, kWhite, "Hook height"));
+  cells.push_back(Value("Hoist rope", "%.2f m", f.rope_length_m, kWhite, "Rope"));
+  if (!full) {
+    const double speed = std::abs(f.hoist_rate_m_s) < 5e-4 ? 0.0 : f.hoist_rate_m_s;
+    cells.push_back(Value("Hoist speed (+ up)", "%+.3f m/s", speed, kWhite, "Hoist (+up)"));
+  }
+  cells.push_back(Value("Cable angle from vertical", "%.2f deg", f.cable_angle_deg,
+                        f.cable_angle_deg > 2.0 ? kAmber : kWhite, "Cable angle"));
+  cells.push_back(Value("Travel", "%.2f m", f.travel_m));
   if (full) {
-    Row("Hoist rope", "%.2f m", f.rope_length_m);
-    const ImVec4 cable = f.cable_angle_deg > 2.0 ? kAmber : kWhite;
-    Row("Cable angle", "%.2f deg", f.cable_angle_deg, &cable);
-    Row("Travel", "%.2f m", f.travel_m);
-    Row("Slew", "%.2f deg", f.slew_deg);
-    Row("Slings tied", "%.0f", f.rigging_attached);
+    cells.push_back(Value("Slings tied", "%.0f", f.rigging_attached, kWhite, "Slings"));
     if (f.rigging_attached > 0) {
       // A sling below 0.05 t carries nothing: slack (the elastic sling hangs, it cannot push).
-      char text[64];
-      auto sling = [](double t, char* out, size_t n) {
+      auto sling = [](double t) {
+        char out[24];
         if (t < 0.05) {
-          std::snprintf(out, n, "slack");
+          std::snprintf(out, sizeof out, "slack");
         } else {
-          std::snprintf(out, n, "%.1f t", t);
+          std::snprintf(out, sizeof out, "%.1f t", t);
         }
+        return std::string(out);
       };
-      char a[24], b[24];
-      sling(f.sling_tension_t[0], a, sizeof a);
-      sling(f.sling_tension_t[1], b, sizeof b);
-      if (f.rigging_attached > 1) {
-        std::snprintf(text, sizeof text, "%s / %s", a, b);
-      } else {
-        std::snprintf(text, sizeof text, "%s", a);
-      }
+      const std::string text = f.rigging_attached > 1
+                                   ? sling(f.sling_tension_t[0]) + " / " + sling(f.sling_tension_t[1])
+                                   : sling(f.sling_tension_t[0]);
       const bool any_slack = f.sling_tension_t[0] < 0.05 || (f.rigging_attached > 1 && f.sling_tension_t[1] < 0.05);
-      TextRow("Sling pull", text, any_slack ? kAmber : kWhite);
+      cells.push_back({"Sling pull", text, any_slack ? kAmber : kWhite});
     }
   }
-  TextRow("Tandem check", f.tandem_ok ? "ok" : "EXCEEDED", f.tandem_ok ? kGreen : kRed);
-  TextRow("Blocked", f.blocked.empty() ? "none" : f.blocked, f.blocked.empty() ? kGreen : kRed);
+  cells.push_back({"Tandem check", f.tandem_ok ? "ok" : "EXCEEDED", f.tandem_ok ? kGreen : kRed, "Tandem"});
+  cells.push_back({"Blocked", f.blocked.empty() ? "none" : f.blocked, f.blocked.empty() ? kGreen : kRed});
   const ImVec4 control = f.control_state == 0 ? kGreen : (f.control_state == 2 || f.control_state == 3 ? kRed : kAmber);
-  TextRow("Control", ControlStateName(f.control_state), control);
-  TextRow("Owner", f.owner_station.empty() ? "(free)" : f.owner_station, kWhite);
-  if (!f.e_stop_station.empty()) TextRow("E-stop by", f.e_stop_station, kRed);
-  ImGui::EndTable();
+  cells.push_back({"Control", ControlStateName(f.control_state), control});
+  cells.push_back({"Owner", f.owner_station.empty() ? "(free)" : f.owner_station, kWhite});
+  if (!f.e_stop_station.empty()) cells.push_back({"E-stop by", f.e_stop_station, kRed});
+  CellTable(id, cells, pairs);
 }
 
 void Banners(const FrameView& v, float width) {
@@ -199,7 +271,9 @@ void OwnCranePanel(const FrameView& v, float x, float y, float w, float h) {
       }
       ImGui::TextUnformatted("Load moment indicator");
       LmiBar(f, ImGui::GetTextLineHeight() * 2.0f);
-      CraneTable("own_table", f, true);
+      const crane_msgs::lcmt_crane_state* partner = v.model.partner_crane();
+      const CraneFigures other = partner != nullptr ? FiguresOf(*partner) : CraneFigures();
+      CraneTable("own_table", f, ExtrasOf(f, partner != nullptr ? &other : nullptr, v.site), true, 1);
     }
   }
   ImGui::End();
@@ -294,9 +368,13 @@ void PartnerPanel(const FrameView& v, float x, float y, float w, float h) {
       ImGui::TextColored(kGrey, "no partner crane in the world state");
     } else {
       const CraneFigures f = FiguresOf(*partner);
+      const crane_msgs::lcmt_crane_state* own = v.model.own_crane();
+      const CraneFigures other = own != nullptr ? FiguresOf(*own) : CraneFigures();
       ImGui::Text("%s", f.name.c_str());
       LmiBar(f, ImGui::GetTextLineHeight() * 1.3f);
-      CraneTable("partner_table", f, false);
+      // Two pairs a row where there is room (the 1280 px window), one in a tiled 640 px one.
+      CraneTable("partner_table", f, ExtrasOf(f, own != nullptr ? &other : nullptr, v.site), false,
+                 w >= 440.0f ? 2 : 1);
     }
   }
   ImGui::End();
@@ -307,34 +385,163 @@ void LoadAndLinkPanel(const FrameView& v, float x, float y, float w, float h) {
     const crane_msgs::lcmt_world_state* world = v.model.world();
     if (world == nullptr) {
       ImGui::TextColored(kGrey, "no world state yet");
-    } else if (ImGui::BeginTable("load_table", 2, ImGuiTableFlags_SizingStretchProp)) {
+    } else {
       const LoadFigures f = LoadFiguresOf(*world);
-      Row("Tilt from horizontal", "%.2f deg", f.tilt_deg);
-      const ImVec4 clearance = f.clearance_m < 0.3 ? kAmber : kWhite;
-      Row("Load above ground", "%.2f m", f.clearance_m, &clearance);
-      NearestRow("Nearest to own crane", NearestOf(*world, v.model.own_crane_index()));
-      NearestRow("Nearest to load", NearestOf(*world, -1));
-      Row("Load speed", "%.3f m/s", f.speed_m_s);
-      Row("On supports", "%.0f %%", f.supported_pct);
-      Row("Sim time", "%.1f s", static_cast<double>(world->utime) * 1e-6);
-      TextRow("Session", RunStateName(world->run_state), world->run_state == 0 ? kGreen : kAmber);
-      ImGui::EndTable();
+      const TargetFigures t = TargetOf(*world, v.site);
+      std::vector<Cell> cells;
+      cells.push_back(Value("Tilt from horizontal", "%.2f deg", f.tilt_deg));
+      cells.push_back(
+          Value("Load above ground", "%.2f m", f.clearance_m, f.clearance_m < 0.3 ? kAmber : kWhite, "Above ground"));
+      if (t.known) {
+        cells.push_back(Value("Above target (foundation)", "%.2f m", t.above_target_m, kWhite, "Above target"));
+        cells.push_back(Value(t.from_bottom ? "To target (bottom centre)" : "To target (centre of mass)", "%.2f m",
+                              t.to_target_m, kWhite, t.from_bottom ? "To target" : "To target (CoM)"));
+      } else {
+        cells.push_back({"Target", "foundation unknown (no --scenario)", kGrey});
+      }
+      auto nearest = [&cells](const char* label, const char* brief, const NearestObstacle& n) {
+        char text[160];
+        if (!n.known) {
+          cells.push_back({label, "no clearance data", kGrey, brief});
+        } else if (!n.within_watch) {
+          std::snprintf(text, sizeof text, "nothing within %.0f m", n.distance_m);
+          cells.push_back({label, text, kGreen, brief});
+        } else {
+          std::snprintf(text, sizeof text, "%s %.2f m from %s", n.part.c_str(), n.distance_m, n.obstacle.c_str());
+          cells.push_back({label, text, n.level >= 2 ? kRed : n.level == 1 ? kAmber : kWhite, brief});
+        }
+      };
+      nearest("Nearest to own crane", "Near crane", NearestOf(*world, v.model.own_crane_index()));
+      nearest("Nearest to load", "Near load", NearestOf(*world, -1));
+      cells.push_back(Value("Load speed", "%.3f m/s", f.speed_m_s));
+      char wind[64];
+      if (f.wind_m_s < 0.05) std::snprintf(wind, sizeof wind, "calm");
+      else std::snprintf(wind, sizeof wind, "%.1f m/s toward %.0f deg", f.wind_m_s, f.wind_toward_deg);
+      cells.push_back({"Wind", wind, f.wind_m_s >= 10.0 ? kAmber : kWhite});
+      cells.push_back(Value("On supports", "%.0f %%", f.supported_pct));
+      char session[64];
+      std::snprintf(session, sizeof session, "%s, sim %.1f s", RunStateName(world->run_state),
+                    static_cast<double>(world->utime) * 1e-6);
+      cells.push_back({"Session", session, world->run_state == 0 ? kGreen : kAmber});
+      CellTable("load_table", cells, 1);
     }
     ImGui::Separator();
     const LinkState link = v.model.link();
-    const double age = v.model.world_state_age_s(v.now_us);
-    ImGui::TextColored(link == LinkState::kUp ? kGreen : kRed, "Physics link: %s", LinkStateName(link));
-    if (age >= 0.0) {
-      ImGui::SameLine();
-      ImGui::Text("(%.2f s ago)", age);
-    }
-    ImGui::Text("Commands %.0f Hz, rejected packets %lld", v.command_rate_hz,
+    const std::string physics =
+        PhysicsStatusText(link, v.model.world_state_rate_hz(), world != nullptr ? world->real_time_factor : 0.0,
+                          v.model.world_state_age_s(v.now_us));
+    ImGui::PushStyleColor(ImGuiCol_Text, link == LinkState::kUp ? kGreen : kRed);
+    ImGui::TextWrapped("%s", physics.c_str());
+    ImGui::PopStyleColor();
+    ImGui::Text("Commands sent %.0f /s, packets refused %lld", v.command_rate_hz,
                 static_cast<long long>(v.rejected_packets));
     if (v.plan != nullptr) {
       ImGui::Text("Script '%s': step %zu of %zu%s", v.plan->name.c_str(), v.plan->next_step, v.plan->steps,
                   v.plan->finished ? " (finished)" : "");
       if (v.plan->failed) ImGui::TextColored(kRed, "FAILED: %s", v.plan->failure.c_str());
       if (v.plan->log != nullptr && !v.plan->log->empty()) ImGui::TextWrapped("%s", v.plan->log->back().c_str());
+    }
+  }
+  ImGui::End();
+}
+
+// World (x, y) -> screen: x right, y up, one scale for both axes.
+struct PlanView {
+  ImVec2 origin;  // screen position of (min x, max y)
+  float px_per_m = 1.0f;
+  double x0 = 0.0, y1 = 0.0;
+  ImVec2 operator()(double x, double y) const {
+    return ImVec2(origin.x + static_cast<float>((x - x0) * px_per_m),
+                  origin.y + static_cast<float>((y1 - y) * px_per_m));
+  }
+};
+
+const ImVec4 kCraneColour[2] = {ImVec4(0.95f, 0.75f, 0.10f, 1.0f), ImVec4(0.30f, 0.70f, 1.00f, 1.0f)};
+
+// The site from above (mirrors the instructor's site overview, instructor-console/instructor/
+// panels.cc): steel, the foundation, both cranes (base, working-radius circle, boom, hook) and
+// the load's plan projection, its bottom (tail) end marked.
+void TopViewPanel(const FrameView& v, float x, float y, float w, float h) {
+  if (BeginPanel("Top view###plan", x, y, w, h)) {
+    const crane_msgs::lcmt_world_state* world = v.model.world();
+    const ImVec2 p = ImGui::GetCursorScreenPos(), avail = ImGui::GetContentRegionAvail();
+    if (world == nullptr) {
+      ImGui::TextColored(kGrey, "no world state yet");
+    } else if (avail.x > 20.0f && avail.y > 20.0f) {
+      const PlanBounds b = PlanBoundsOf(*world, v.site);
+      PlanView at;
+      at.px_per_m =
+          static_cast<float>(std::min(avail.x / (b.max_m[0] - b.min_m[0]), avail.y / (b.max_m[1] - b.min_m[1])));
+      // Centred in the panel.
+      at.x0 = 0.5 * (b.min_m[0] + b.max_m[0]) - 0.5 * avail.x / at.px_per_m;
+      at.y1 = 0.5 * (b.min_m[1] + b.max_m[1]) + 0.5 * avail.y / at.px_per_m;
+      at.origin = p;
+      ImDrawList* draw = ImGui::GetWindowDrawList();
+      const ImVec2 corner(p.x + avail.x, p.y + avail.y);
+      draw->PushClipRect(p, corner, true);
+      draw->AddRectFilled(p, corner, IM_COL32(28, 34, 30, 255));
+      for (const PlanLine& m : v.site.steel) {
+        const ImVec2 a = at(m.from_m[0], m.from_m[1]), c = at(m.to_m[0], m.to_m[1]);
+        if (m.kind == 0) {
+          draw->AddRectFilled(ImVec2(a.x - 1.5f, a.y - 1.5f), ImVec2(a.x + 1.5f, a.y + 1.5f),
+                              IM_COL32(150, 160, 175, 255));
+        } else {
+          draw->AddLine(a, c, IM_COL32(110, 120, 135, 255), 1.0f);
+        }
+      }
+      if (v.site.known) {  // the target: where the vessel is set down
+        const double* f = v.site.foundation_top_m;
+        const double* size = v.site.foundation_size_m;
+        draw->AddRect(at(f[0] - 0.5 * size[0], f[1] + 0.5 * size[1]), at(f[0] + 0.5 * size[0], f[1] - 0.5 * size[1]),
+                      IM_COL32(60, 220, 90, 255), 0.0f, 0, 2.0f);
+        const ImVec2 c = at(f[0], f[1]);
+        draw->AddLine(ImVec2(c.x - 4, c.y), ImVec2(c.x + 4, c.y), IM_COL32(60, 220, 90, 255));
+        draw->AddLine(ImVec2(c.x, c.y - 4), ImVec2(c.x, c.y + 4), IM_COL32(60, 220, 90, 255));
+      }
+      for (const crane_msgs::lcmt_crane_state& c : world->cranes) {
+        const int i = std::clamp<int>(c.crane_index, 0, 1);
+        const ImU32 colour = ImGui::GetColorU32(kCraneColour[i]);
+        const ImVec2 base = at(c.base_world_m[0], c.base_world_m[1]);
+        if (v.site.max_radius_m[i] > 0.0) {  // the largest radius the boom can reach
+          draw->AddCircle(base, static_cast<float>(v.site.max_radius_m[i] * at.px_per_m),
+                          (colour & 0x00ffffff) | 0x40000000, 64, 1.0f);
+        }
+        draw->AddCircle(base, static_cast<float>(c.working_radius_m * at.px_per_m), colour, 64, 1.5f);
+        draw->AddLine(base, at(c.boom_tip_world_m[0], c.boom_tip_world_m[1]), colour, 3.0f);
+        draw->AddCircleFilled(base, 4.0f, colour);
+        draw->AddCircle(at(c.hook_world_m[0], c.hook_world_m[1]), 4.0f, IM_COL32(255, 255, 255, 255), 12, 2.0f);
+        const bool own = c.crane_index == v.model.own_crane_index();
+        draw->AddText(ImVec2(base.x + 6, base.y + 4), colour, own ? (c.name + " (own)").c_str() : c.name.c_str());
+      }
+      const LoadAxis load = LoadAxisOf(*world, v.site);
+      if (load.known) {
+        const float thick = std::max(3.0f, static_cast<float>(v.site.load_diameter_m * at.px_per_m));
+        const ImVec2 bottom = at(load.bottom_m[0], load.bottom_m[1]), top = at(load.top_m[0], load.top_m[1]);
+        draw->AddLine(bottom, top, IM_COL32(220, 220, 225, 220), thick);
+        // The bottom's footprint: what is set down on the foundation once the vessel stands.
+        draw->AddCircle(bottom, std::max(3.0f, 0.5f * thick), IM_COL32(220, 220, 225, 255), 24, 1.5f);
+        draw->AddCircleFilled(bottom, 3.0f, IM_COL32(230, 60, 50, 255));  // the tail end
+      }
+      draw->AddCircleFilled(at(load.cog_m[0], load.cog_m[1]), 2.5f, IM_COL32(40, 40, 40, 255));
+      // Scale: 5, 10, 20 or 50 m, whichever is at least 40 px.
+      double metres = 50.0;
+      for (double m : {5.0, 10.0, 20.0}) {
+        if (m * at.px_per_m >= 40.0) {
+          metres = m;
+          break;
+        }
+      }
+      const ImVec2 s0(p.x + 6, corner.y - 6);
+      draw->AddLine(s0, ImVec2(s0.x + static_cast<float>(metres * at.px_per_m), s0.y), IM_COL32(255, 255, 255, 255),
+                    2.0f);
+      char text[96];
+      std::snprintf(text, sizeof text, "%.0f m", metres);
+      draw->AddText(ImVec2(s0.x, s0.y - ImGui::GetTextLineHeight() - 2), IM_COL32(255, 255, 255, 255), text);
+      const char* legend =
+          v.site.known ? "green: target, red dot: load bottom" : "no scenario: load 30 m assumed, no target";
+      draw->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(p.x + 4, p.y + 2), IM_COL32(200, 200, 200, 255),
+                    legend, nullptr, avail.x - 8.0f);
+      draw->PopClipRect();
     }
   }
   ImGui::End();
@@ -464,13 +671,18 @@ void DrawPanels(const FrameView& v, const WindowState& window, float width, floa
   const float top = v.banners.empty() ? 0.0f : row * static_cast<float>(v.banners.size()) + 10.0f;
   const float footer = ImGui::GetTextLineHeightWithSpacing() * 2.0f + 12.0f;
   const float body = std::max(100.0f, height - top - footer);
-  // Columns 30 / 40 / 30 %: the motion table needs the room.
+  // Columns 30 / 40 / 30 %: the motion table needs the room. The right column: load and
+  // session, the top view, the events.
   const float left = 0.3f * width, middle = 0.4f * width, right = width - left - middle;
   OwnCranePanel(v, 0, top, left, body);
-  MotionPanel(v, left, top, middle, body * 0.62f);
-  PartnerPanel(v, left, top + body * 0.62f, middle, body * 0.38f);
-  LoadAndLinkPanel(v, left + middle, top, right, body * 0.5f);
-  EventsPanel(v, left + middle, top + body * 0.5f, right, body * 0.5f);
+  // The motion table is 13 lines high; the partner takes the rest.
+  const float motion_h = std::min(body * 0.55f, ImGui::GetTextLineHeightWithSpacing() * 14.5f);
+  MotionPanel(v, left, top, middle, motion_h);
+  PartnerPanel(v, left, top + motion_h, middle, body - motion_h);
+  const float load_h = body * 0.45f, plan_h = std::min(body * 0.30f, right);
+  LoadAndLinkPanel(v, left + middle, top, right, load_h);
+  TopViewPanel(v, left + middle, top + load_h, right, plan_h);
+  EventsPanel(v, left + middle, top + load_h + plan_h, right, body - load_h - plan_h);
   Banners(v, width);
   Footer(window, width, height, footer);
   if (window.help) HelpOverlay(window, width, height);

@@ -1,8 +1,11 @@
 // The console's Dear ImGui panels, drawn from a FrameView and the window's own state alone (no
-// SDL, no GL): banners across the top; own crane (full figures and the LMI bar), motion (each
-// axis: stick, what physics applies, measured rate, where it will stop), partner crane
-// (compact), load and session, link, recent events; a footer with the keyboard focus and the
-// main keys; the help overlay and the close confirmation on top.
+// SDL, no GL): banners across the top; own crane (full figures, the LMI bar, load share, the
+// tandem-derated capacity and its margin), motion (each axis: stick, what physics applies,
+// measured rate, where it will stop), partner crane (the same figures plus its hoist speed, two
+// pairs a row where the panel is wide), load and session (tilt, heights above ground and target,
+// distance to the target, the physics link in words), a top view of the site, recent events; a
+// footer with the keyboard focus and the main keys; the help overlay and the close confirmation
+// on top.
 // Call between ImGui::NewFrame and ImGui::Render.
 #pragma once
 

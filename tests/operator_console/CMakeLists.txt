@@ -14,6 +14,8 @@ rig_add_test(operator_console_controls_test
   SOURCES operator_controls_test.cc LIBS rig_console)
 rig_add_test(operator_console_nearest_obstacle_test
   SOURCES nearest_obstacle_test.cc LIBS rig_console)
+rig_add_test(operator_console_erection_figures_test
+  SOURCES erection_figures_test.cc LIBS rig_console)
 # A console started without a display and without --headless says so and exits (3) at once.
 add_test(NAME operator_console_without_display_exits
   COMMAND env -u DISPLAY -u WAYLAND_DISPLAY -u SDL_VIDEODRIVER timeout 10 bash -c
