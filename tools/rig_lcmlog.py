@@ -275,6 +275,24 @@ class Decoder:
         raise DecodeError(f"unknown type {t}")
 
 
+def _new_events(f, offset, path):
+    """(offset after it, channel, data) of each complete event from `offset` of a log that
+    lcm-logger may still be writing (an event cut mid-write is left for the next call)."""
+    f.seek(offset)
+    while True:
+        head = f.read(EVENT_HEADER.size)
+        if len(head) < EVENT_HEADER.size:
+            return
+        sync, _n, _utime, clen, dlen = EVENT_HEADER.unpack(head)
+        if sync != SYNC or clen > 4096 or dlen > MAX_FIELD_BYTES:
+            raise ValueError(f"{path}: bad event at byte {offset}")
+        body = f.read(clen + dlen)
+        if len(body) < clen + dlen:
+            return
+        offset += EVENT_HEADER.size + clen + dlen
+        yield offset, body[:clen], body[clen:]
+
+
 def wait_for_sim_time(path, decoder, target_s, timeout_s, poll_s=0.1):
     """Follows a log that lcm-logger is still writing until a world_state with sim time >=
     target_s is in it. Returns (sim time of that world state or the latest one seen, reached)."""
@@ -284,22 +302,10 @@ def wait_for_sim_time(path, decoder, target_s, timeout_s, poll_s=0.1):
     while True:
         if os.path.exists(path):
             with open(path, "rb") as f:
-                f.seek(offset)
-                while True:
-                    head = f.read(EVENT_HEADER.size)
-                    if len(head) < EVENT_HEADER.size:
-                        break
-                    sync, _n, _utime, clen, dlen = EVENT_HEADER.unpack(head)
-                    if sync != SYNC or clen > 4096 or dlen > MAX_FIELD_BYTES:
-                        raise ValueError(f"{path}: bad event at byte {offset}")
-                    body = f.read(clen + dlen)
-                    if len(body) < clen + dlen:
-                        break  # the logger is mid-write: read this event again next time
-                    offset += EVENT_HEADER.size + clen + dlen
-                    channel = body[:clen].decode("utf-8", "replace")
-                    if channel != "world_state":
+                for offset, channel, data in _new_events(f, offset, path):
+                    if channel != b"world_state":
                         continue
-                    msg = decoder.decode_channel(channel, body[clen:])
+                    msg = decoder.decode_channel("world_state", data)
                     if msg is None:
                         continue
                     t = msg["utime"] * 1e-6
@@ -324,20 +330,9 @@ class LogFollower:
             return None
         newest = None
         with open(self.path, "rb") as f:
-            f.seek(self.offset)
-            while True:
-                head = f.read(EVENT_HEADER.size)
-                if len(head) < EVENT_HEADER.size:
-                    break
-                sync, _n, _utime, clen, dlen = EVENT_HEADER.unpack(head)
-                if sync != SYNC or clen > 4096 or dlen > MAX_FIELD_BYTES:
-                    raise ValueError(f"{self.path}: bad event at byte {self.offset}")
-                body = f.read(clen + dlen)
-                if len(body) < clen + dlen:
-                    break  # the logger is mid-write: read this event again next time
-                self.offset += EVENT_HEADER.size + clen + dlen
-                if body[:clen] == b"world_state":
-                    newest = body[clen:]
+            for self.offset, channel, data in _new_events(f, self.offset, self.path):
+                if channel == b"world_state":
+                    newest = data
         return None if newest is None else self.decoder.decode_channel("world_state", newest)
 
 

@@ -12,6 +12,7 @@
 
 #include "backends/imgui_impl_opengl3.h"
 #include "backends/imgui_impl_sdl.h"
+#include "console/sdl_gl.h"
 #include "instructor/actions.h"
 #include "instructor/panels.h"
 #include "instructor/session_view.h"
@@ -19,29 +20,12 @@
 namespace rig::instructor {
 namespace {
 
-// The few GL entry points used outside ImGui's back end, fetched from the context.
-struct Gl {
-  void(APIENTRY* Viewport)(GLint, GLint, GLsizei, GLsizei) = nullptr;
-  void(APIENTRY* ClearColor)(GLfloat, GLfloat, GLfloat, GLfloat) = nullptr;
-  void(APIENTRY* Clear)(GLbitfield) = nullptr;
-  void(APIENTRY* PixelStorei)(GLenum, GLint) = nullptr;
-  void(APIENTRY* ReadPixels)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*) = nullptr;
-  bool Load() {
-    Viewport = reinterpret_cast<decltype(Viewport)>(SDL_GL_GetProcAddress("glViewport"));
-    ClearColor = reinterpret_cast<decltype(ClearColor)>(SDL_GL_GetProcAddress("glClearColor"));
-    Clear = reinterpret_cast<decltype(Clear)>(SDL_GL_GetProcAddress("glClear"));
-    PixelStorei = reinterpret_cast<decltype(PixelStorei)>(SDL_GL_GetProcAddress("glPixelStorei"));
-    ReadPixels = reinterpret_cast<decltype(ReadPixels)>(SDL_GL_GetProcAddress("glReadPixels"));
-    return Viewport && ClearColor && Clear && PixelStorei && ReadPixels;
-  }
-};
-
 // SDL, the window, the GL context and ImGui, torn down in reverse order.
 struct Session {
   SDL_Window* window = nullptr;
   SDL_GLContext context = nullptr;
   bool imgui_sdl = false, imgui_gl = false;
-  Gl gl;
+  console::SdlGl gl;
   ~Session() {
     if (imgui_gl) ImGui_ImplOpenGL3_Shutdown();
     if (imgui_sdl) ImGui_ImplSDL2_Shutdown();
@@ -72,15 +56,6 @@ struct Session {
     imgui_gl = imgui_sdl && ImGui_ImplOpenGL3_Init("#version 330");
     if (!imgui_gl) return *error = "Dear ImGui back ends failed to start", false;
     return true;
-  }
-  // The frame just drawn, RGB, top row first.
-  std::vector<uint8_t> Read(int width, int height) const {
-    std::vector<uint8_t> bottom_up(static_cast<size_t>(width) * height * 3), out(bottom_up.size());
-    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-    gl.ReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.data());
-    const size_t row = static_cast<size_t>(width) * 3;
-    for (int r = 0; r < height; ++r) std::copy_n(bottom_up.data() + row * (height - 1 - r), row, out.data() + row * r);
-    return out;
   }
 };
 
@@ -167,7 +142,8 @@ int RunWindow(Link* link, const std::string& station, const WindowOptions& optio
     const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (options.duration_s > 0.0 && elapsed_s >= options.duration_s) quit = true;
     if (quit && !options.screenshot_file.empty()) {
-      const std::vector<uint8_t> rgb = s.Read(width, height);
+      std::vector<uint8_t> rgb;
+      s.gl.ReadRgb(width, height, &rgb);
       if (stbi_write_png(options.screenshot_file.c_str(), width, height, 3, rgb.data(), width * 3) == 0) {
         std::fprintf(stderr, "instructor-console: cannot write the screenshot %s\n", options.screenshot_file.c_str());
         return 1;

@@ -12,6 +12,7 @@
 #include "backends/imgui_impl_opengl3.h"
 #include "backends/imgui_impl_sdl.h"
 #include "console/panels.h"
+#include "console/sdl_gl.h"
 #include "console/virtual_gamepad.h"
 
 namespace rig::console {
@@ -21,23 +22,7 @@ constexpr float kFineScale = 0.3f;          // Shift held: sticks at 30 %
 constexpr int16_t kTriggerPressed = 16384;  // a trigger used as a button: half travel
 constexpr double kCapturePeriodS = 0.5;     // screenshot read-back period
 
-// The few GL entry points used outside ImGui's backend, fetched from the context (the backend
-// has its own loader), so that the console does not link libGL itself.
-struct Gl {
-  void(APIENTRY* Viewport)(GLint, GLint, GLsizei, GLsizei) = nullptr;
-  void(APIENTRY* ClearColor)(GLfloat, GLfloat, GLfloat, GLfloat) = nullptr;
-  void(APIENTRY* Clear)(GLbitfield) = nullptr;
-  void(APIENTRY* PixelStorei)(GLenum, GLint) = nullptr;
-  void(APIENTRY* ReadPixels)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*) = nullptr;
-  bool Load() {
-    Viewport = reinterpret_cast<decltype(Viewport)>(SDL_GL_GetProcAddress("glViewport"));
-    ClearColor = reinterpret_cast<decltype(ClearColor)>(SDL_GL_GetProcAddress("glClearColor"));
-    Clear = reinterpret_cast<decltype(Clear)>(SDL_GL_GetProcAddress("glClear"));
-    PixelStorei = reinterpret_cast<decltype(PixelStorei)>(SDL_GL_GetProcAddress("glPixelStorei"));
-    ReadPixels = reinterpret_cast<decltype(ReadPixels)>(SDL_GL_GetProcAddress("glReadPixels"));
-    return Viewport && ClearColor && Clear && PixelStorei && ReadPixels;
-  }
-};
+using Gl = SdlGl;  // console/sdl_gl.h
 
 double SteadyNowS() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -153,14 +138,7 @@ struct WindowFrontEnd::Impl {
     const double now = SteadyNowS();
     if (screenshot_file.empty() || now - last_capture_s < kCapturePeriodS) return;
     last_capture_s = now;
-    std::vector<uint8_t> bottom_up(static_cast<size_t>(width) * height * 3);
-    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-    gl.ReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.data());
-    capture.resize(bottom_up.size());
-    const size_t row = static_cast<size_t>(width) * 3;
-    for (int y = 0; y < height; ++y) {
-      std::copy_n(bottom_up.data() + row * (height - 1 - y), row, capture.data() + row * y);
-    }
+    gl.ReadRgb(width, height, &capture);
     capture_width = width;
     capture_height = height;
   }
