@@ -85,7 +85,7 @@ void Assessor::AfterStep(const physics::Simulation& sim) {
       deepest_b_ = physics::DescribeGeom(e.b, names_);
     }
   }
-  WatchFaults(sim);
+  WatchFaults(sim, all_tied);
   // Within the curve's range of rise only: near vertical the tail comes in with the main hook
   // still, so the tilt is no longer a function of the rise (the curve ends where the rise did).
   if (curve_ != nullptr && !curve_->empty() && phase_.Update(sim) && phase_.rise_m() <= curve_->rise_m.back()) {
@@ -117,12 +117,10 @@ bool SticksMoved(const crane::OperatorCommand& a, const crane::OperatorCommand& 
 
 // Each fault from the step it begins acting: the target crane's sticks then, the first change of
 // them (the trainee's reaction) and whether the lift stayed safe over the watch window.
-void Assessor::WatchFaults(const physics::Simulation& sim) {
+void Assessor::WatchFaults(const physics::Simulation& sim, bool all_tied) {
   const double t = sim.time_s();
   const auto& faults = sim.faults();
   const int cranes = std::min(sim.crane_count(), 2);
-  bool all_tied = sim.crane_count() > 1;
-  for (int c = 0; c < sim.crane_count(); ++c) all_tied = all_tied && sim.readings(c).tied_slings > 0;
   for (size_t i = 0; i < faults.size() && i < faults_.size(); ++i) {
     const physics::Fault& f = faults[i];
     FaultWatch& w = faults_[i];
@@ -138,13 +136,13 @@ void Assessor::WatchFaults(const physics::Simulation& sim) {
       }
     }
     if (t > w.end_s) continue;
+    // The trainee's sticks, not what physics did to them: a held crane (link lost, stalled,
+    // dead-man) has its sticks zeroed by the link layer, a stuck axis is the fault's own value.
+    const int stuck = f.kind == physics::FaultKind::kStuckControl ? static_cast<int>(f.values[0]) : -1;
     for (int c = 0; c < cranes; ++c) {
       if (f.crane >= 0 && c != f.crane) continue;
       const physics::CraneReadings& r = sim.readings(c);
       const physics::CraneControl& k = sim.control(c);
-      // The trainee's sticks, not what physics did to them: a held crane (link lost, stalled,
-      // dead-man) has its sticks zeroed by the link layer, a stuck axis is the fault's own value.
-      const int stuck = f.kind == physics::FaultKind::kStuckControl ? static_cast<int>(f.values[0]) : -1;
       const bool moved = !k.held && SticksMoved(k.command, w.sticks[static_cast<size_t>(c)], stuck);
       if (!w.reacted && (moved || (k.e_stop && !w.e_stop[static_cast<size_t>(c)]))) {
         w.reacted = true;

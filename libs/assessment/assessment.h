@@ -133,7 +133,8 @@ class Assessor {
     std::array<bool, 2> e_stop{};
   };
   static constexpr double kWatchS = 30.0;
-  void WatchFaults(const physics::Simulation& sim);
+  // all_tied: every crane's slings tied this step (AfterStep's).
+  void WatchFaults(const physics::Simulation& sim, bool all_tied);
   std::vector<PerCrane> cranes_;
   std::vector<std::string> names_;
   std::array<FaultWatch, physics::Simulation::kMaxFaults> faults_{};
