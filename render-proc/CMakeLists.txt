@@ -14,6 +14,7 @@ add_library(rig_render STATIC
   render/camera.cc
   render/crane_mesh.cc
   render/decode_or_reject.cc
+  render/frame_log.cc
   render/gl_context.cc
   render/hud.cc
   render/hud_overlay.cc

@@ -23,5 +23,6 @@ add_subdirectory(session)
 if(RIG_BUILD_GUI)
   add_subdirectory(render)
   add_subdirectory(operator_console)
+  add_subdirectory(replay)
   add_subdirectory(integration)  # needs operator-console and render-proc
 endif()

@@ -55,6 +55,11 @@ inline constexpr const char* kDefaultLcmUrl = "udpm://239.255.76.67:7667?ttl=0";
 // The same group for a private LAN segment (tools/netns/lan.sh, the training room switch).
 inline constexpr const char* kLanLcmUrl = "udpm://239.255.76.67:7667?ttl=1";
 
+// rig-replay's default: another group and port than any live session's, so that a replayed
+// session never lands among a running one's stations (whose verifiers would refuse its old
+// signatures anyway).
+inline constexpr const char* kReplayLcmUrl = "udpm://239.255.76.68:7668?ttl=0";
+
 std::string DefaultLcmUrl();
 
 // The multicast ttl a URL asks for: the `ttl=` option of a udpm:// or mpudpm:// URL, 0 when it

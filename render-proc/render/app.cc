@@ -13,6 +13,7 @@
 
 #include "render/camera.h"
 #include "render/crane_mesh.h"
+#include "render/frame_log.h"
 #include "render/gl.h"
 #include "render/gl_context.h"
 #include "render/hud.h"
@@ -139,6 +140,14 @@ bool Setup(Session* s) {
     } else {
       std::fprintf(stderr, "render-proc: replaying %s without its roster: signatures are not checked\n",
                    s->options.log_file.c_str());
+    }
+  } else if (s->options.replay) {
+    if (!s->live.StartReplay(s->options.lcm_url, identity.roster.get(), &s->feed, &error)) {
+      std::fprintf(stderr, "render-proc: %s\n", error.c_str());
+      return false;
+    }
+    if (identity.roster == nullptr) {
+      std::fprintf(stderr, "render-proc: --replay without --roster: signatures are not checked\n");
     }
   } else if (!s->live.Start(s->options.lcm_url, identity, &s->feed, &error)) {
     std::fprintf(stderr, "render-proc: %s\n", error.c_str());
@@ -399,6 +408,14 @@ int RunLoop(Session* s) {
   int64_t replay_start_utime = 0;
   bool replay_clock_set = false;
   FrameClock frame_clock;
+  FrameLogWriter frame_log;  // --frame-log: which world state each presented frame showed
+  if (!o.frame_log_file.empty()) {
+    std::string error;
+    if (!frame_log.Open(o.frame_log_file, &error)) {
+      std::fprintf(stderr, "render-proc: %s\n", error.c_str());
+      return kExitSetup;
+    }
+  }
   std::vector<double> frame_s;
   frame_s.reserve(bench ? static_cast<size_t>(o.bench_s * 2000) : 0);
   double triangles_sum = 0, chunks_sum = 0, ibeam_sum = 0, line_sum = 0;
@@ -456,6 +473,23 @@ int RunLoop(Session* s) {
     }
     DrawFrame(s, s->sampled, dt_s);
     s->context->EndFrame();
+    if (frame_log.is_open()) {
+      // The swap returned (llvmpipe's waits for the rasteriser before handing the image to X);
+      // glFinish covers drivers that queue the swap, so present_us is when the pixels were out.
+      glFinish();
+      FrameRecord record;
+      record.present_us = SteadyNowUs();
+      if (states.has_state() && s->sampled.valid) {
+        record.state_utime = states.latest_utime();
+        record.render_utime = s->sampled.utime;
+        const crane_msgs::lcmt_world_state& world = s->feed.latest_world();
+        if (s->feed.has_world() && world.utime == states.latest_utime()) {
+          record.epoch = world.epoch;
+          record.step = world.step;
+        }
+      }
+      frame_log.Write(record);
+    }
     const double frame_time = frame_clock.FrameDone();
     if (frame > 0) stats.Add(frame_time);
     if (!bench) {
@@ -492,6 +526,10 @@ int RunLoop(Session* s) {
         break;
       }
     }
+  }
+  if (frame_log.is_open()) {
+    std::fprintf(stderr, "render-proc: frame log %s: %lld frames, %lld write errors\n", o.frame_log_file.c_str(),
+                 static_cast<long long>(frame_log.records()), static_cast<long long>(frame_log.write_errors()));
   }
   if (!bench && stats.frames() > 0) {
     const double wall_s = Seconds(Clock::now() - loop_start);

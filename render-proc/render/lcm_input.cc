@@ -37,6 +37,23 @@ bool LcmInput::Start(const std::string& flag_url, const transport::SessionIdenti
   return true;
 }
 
+bool LcmInput::StartReplay(const std::string& flag_url, const transport::Roster* roster, SiteFeed* feed,
+                           std::string* error) {
+  const std::string url = flag_url.empty() ? transport::kReplayLcmUrl : flag_url;
+  if (!transport::CheckLcmUrl(url, error)) return false;
+  lcm_ = std::make_unique<lcm::LCM>(url);
+  if (!lcm_->good()) {
+    *error = "cannot start LCM with URL '" + url + "'";
+    lcm_.reset();
+    return false;
+  }
+  if (roster != nullptr) feed->set_verifier(std::make_shared<transport::Verifier>(*roster, transport::RecordedLogSettings()));
+  feed->set_replay(true);
+  lcm_->subscribeFunction(kWorldStateChannel, &LcmInput::Handle, feed);
+  lcm_->subscribeFunction(kSceneChannel, &LcmInput::Handle, feed);
+  return true;
+}
+
 void LcmInput::Handle(const lcm::ReceiveBuffer* buffer, const std::string& channel, SiteFeed* feed) {
   feed->OnPacket(channel, buffer->data, buffer->data_size);
 }
@@ -53,7 +70,7 @@ void LcmInput::Poll(int max_wait_ms) {
 }
 
 void LcmInput::MaybePublishHeartbeat(double rate_hz, int64_t rejected_packets) {
-  if (!lcm_) {
+  if (!lcm_ || !publisher_) {  // a replay's listener publishes nothing
     return;
   }
   const auto now = std::chrono::steady_clock::now();

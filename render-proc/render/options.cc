@@ -21,7 +21,7 @@ bool ParseDouble(const std::string& text, double* value) {
 }  // namespace
 
 const char* UsageText() {
-  return "usage: render-proc [--headless] [--roster FILE --key FILE] [--log FILE] [--lcm-url URL]\n"
+  return "usage: render-proc [--headless] [--roster FILE --key FILE] [--log FILE | --replay] [--lcm-url URL]\n"
          "                   [--screenshot FILE.png --at SIM_SECONDS] [--timeout-s S]\n"
          "                   [--bench SECONDS [--bench-times FILE]] [--width 1280] [--height 720]\n"
          "                   [--camera orbit|cab-main|cab-tail|hook-main|hook-tail|free|setdown]\n"
@@ -29,6 +29,7 @@ const char* UsageText() {
          "                   [--ibeam-distance M] [--line-below-px PX] [--chunk-members N]\n"
          "                   [--speed X] [--title TEXT] [--window-pos X,Y]\n"
          "                   [--station NAME] [--no-hud] [--max-fps N (60; 0 = no cap)]\n"
+         "                   [--frame-log FILE (per frame: present us, drawn state utime, ...)]\n"
          "Window keys: 1 orbit, 2 cab-main, 3 cab-tail, 4 hook-main, 5 hook-tail, 6 free (WASD/QE fly),\n"
          "7 set-down (frames the foundation); in a cab J/L and I/K (or a left drag) look around, O looks\n"
          "ahead again; elsewhere a left drag orbits, the wheel zooms; Esc quits.\n";
@@ -47,6 +48,10 @@ bool ParseOptions(int argc, const char* const* argv, Options* o, std::string* er
     }
     if (flag == "--no-hud") {
       o->hud = false;
+      continue;
+    }
+    if (flag == "--replay") {
+      o->replay = true;
       continue;
     }
     if (i + 1 >= argc) {
@@ -90,6 +95,8 @@ bool ParseOptions(int argc, const char* const* argv, Options* o, std::string* er
       o->bench_s = number;
     } else if (flag == "--bench-times") {
       o->bench_times_file = value;
+    } else if (flag == "--frame-log") {
+      o->frame_log_file = value;
     } else if (flag == "--width") {
       if (!numeric(16, 8192)) {
         return false;
@@ -183,7 +190,16 @@ bool ParseOptions(int argc, const char* const* argv, Options* o, std::string* er
     *error = "--screenshot and --bench cannot be combined";
     return false;
   }
-  if (o->log_file.empty() && o->bench_s <= 0.0 && !o->help && (o->roster_file.empty() || o->key_file.empty())) {
+  if (!o->screenshot_file.empty() && !o->frame_log_file.empty()) {
+    *error = "--frame-log logs the frame loop; a --screenshot draws one frame and has none";
+    return false;
+  }
+  if (o->replay && (!o->log_file.empty() || !o->key_file.empty())) {
+    *error = "--replay listens to rig-replay and only reads: no --log, no --key (--roster checks the signatures)";
+    return false;
+  }
+  if (o->log_file.empty() && !o->replay && o->bench_s <= 0.0 && !o->help &&
+      (o->roster_file.empty() || o->key_file.empty())) {
     *error = "live input needs --roster and --key (every message is signed; make a session with rig-keys)";
     return false;
   }

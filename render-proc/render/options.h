@@ -4,11 +4,21 @@
 //                            roster alone verifies the recorded envelopes.
 //   --lcm-url URL            LCM provider URL; default the roster's (ttl above 1 is refused)
 //   --log FILE               replay an lcm-logger file by sim time instead of listening
+//   --replay                 listen to a rig-replay (default URL udpm://239.255.76.68:7668?ttl=0):
+//                            read only (no --key, no heartbeat); with --roster the recorded
+//                            signatures are checked (not their age); a state earlier than the
+//                            newest is a seek or a loop (the view jumps there)
 //   --screenshot FILE.png    render the state at --at, write a PNG, exit 0
 //   --at SIM_SECONDS         sim time of the screenshot (required with --screenshot)
 //   --timeout-s S            give up on a screenshot or bench start after S s wall time (30)
 //   --bench SECONDS          render as fast as possible for that long, print one JSON line
 //   --bench-times FILE       with --bench: also write every frame time (s), one per line
+//   --frame-log FILE         one line per presented frame (render/frame_log.h): steady-clock
+//                            (CLOCK_MONOTONIC) us right after the swap returned (plus glFinish),
+//                            then the sim utime of the newest world state the frame drew, the
+//                            sim utime it was sampled at, and that state's epoch and step
+//                            (-1 before the first state); for input-to-pixel latency
+//                            (bench/pixel_latency_bench.sh). Not with --screenshot.
 //   --width 1280 --height 720  framebuffer / window size in pixels
 //   --headless               EGL surfaceless context + FBO; otherwise an SDL2 window
 //   --camera MODE            orbit | cab-main | cab-tail | hook-main | hook-tail | free (orbit)
@@ -41,11 +51,13 @@ struct Options {
   std::string roster_file;
   std::string key_file;
   std::string log_file;
+  bool replay = false;  // --replay: fed by rig-replay
   std::string screenshot_file;
   double at_s = -1.0;  // < 0: not given
   double timeout_s = 30.0;
   double bench_s = 0.0;  // 0: no benchmark
   std::string bench_times_file;
+  std::string frame_log_file;  // empty: no frame log
   int width = 1280;
   int height = 720;
   bool headless = false;

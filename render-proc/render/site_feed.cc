@@ -1,5 +1,6 @@
 #include "render/site_feed.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -14,10 +15,13 @@ bool SiteFeed::Open(const std::string& channel, const void* data, int64_t size, 
     const uint8_t* payload = nullptr;
     const transport::RosterMember* sender = nullptr;
     std::string why;
-    const transport::DecodeError e = verifier_->Open(
-        channel, data, size,
-        std::chrono::duration_cast<std::chrono::microseconds>(Clock::now().time_since_epoch()).count(), &payload,
-        inner_size, &sender, &why);
+    const int64_t now_us =
+        std::chrono::duration_cast<std::chrono::microseconds>(Clock::now().time_since_epoch()).count();
+    transport::DecodeError e = verifier_->Open(channel, data, size, now_us, &payload, inner_size, &sender, &why);
+    if (e == transport::DecodeError::kReplayed && replay_) {  // the player went back: a seek or a loop
+      verifier_->ForgetCounters();
+      e = verifier_->Open(channel, data, size, now_us, &payload, inner_size, &sender, &why);
+    }
     if (e != transport::DecodeError::kOk) {
       Reject(channel, std::string(transport::DecodeErrorName(e)) + ": " + why);
       return false;
@@ -36,7 +40,36 @@ bool SiteFeed::Open(const std::string& channel, const void* data, int64_t size, 
   return true;
 }
 
+bool SiteFeed::ReplaySeek(const crane_msgs::lcmt_world_state& w) {
+  const bool first = epoch_ < 0;
+  const bool jump = !first && (w.boot_id != boot_id_ || w.epoch != epoch_ ||
+                               (states_.has_state() && (w.utime <= states_.latest_utime() ||
+                                                        w.utime - states_.latest_utime() > kMaxTimeJumpS * 1e6)));
+  if (!first && !jump) return false;
+  states_.Reset();
+  if (!first) {
+    std::fprintf(stderr, "render-proc: replay moved: drawing from sim t = %.2f s\n", static_cast<double>(w.utime) * 1e-6);
+  }
+  boot_id_ = w.boot_id;
+  epoch_ = w.epoch;
+  ++epochs_;
+  replay_prev_utime_ = 0;
+  return true;
+}
+
+void SiteFeed::ObserveReplayRate(int64_t utime) {
+  const Clock::time_point now = Clock::now();
+  const double wall_s = std::chrono::duration<double>(now - replay_prev_arrival_).count();
+  if (replay_prev_utime_ > 0 && utime > replay_prev_utime_ && wall_s > 1e-4 && wall_s < 1.0) {
+    const double rate = 1e-6 * static_cast<double>(utime - replay_prev_utime_) / wall_s;
+    real_time_factor_ = 0.9 * real_time_factor_ + 0.1 * std::clamp(rate, 0.01, 1000.0);
+  }
+  replay_prev_utime_ = utime;
+  replay_prev_arrival_ = now;
+}
+
 bool SiteFeed::AcceptEpoch(const crane_msgs::lcmt_world_state& w) {
+  if (replay_ && ReplaySeek(w)) return true;
   if (w.boot_id == boot_id_ && w.epoch < epoch_) {  // sent before the backtrack, arrived after it
     Reject(kWorldStateChannel, "a state of epoch " + std::to_string(w.epoch) + " after epoch " + std::to_string(epoch_) +
                                    " (from before the backtrack): not drawn");
@@ -93,7 +126,9 @@ void SiteFeed::OnPacket(const std::string& channel, const void* packet, int64_t 
     latest_arrival_ = Clock::now();
     latest_world_ = world_scratch_;  // assignment reuses the vectors' storage
     has_world_ = true;
-    if (std::isfinite(world_scratch_.real_time_factor) && world_scratch_.real_time_factor > 0.0) {
+    if (replay_) {
+      ObserveReplayRate(world_scratch_.utime);
+    } else if (std::isfinite(world_scratch_.real_time_factor) && world_scratch_.real_time_factor > 0.0) {
       real_time_factor_ = world_scratch_.real_time_factor;
     }
   } else if (channel == kSceneChannel) {

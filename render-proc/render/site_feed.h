@@ -13,6 +13,10 @@
 // same epoch is refused (a stray far-future state must not freeze the view), unless it comes
 // after a second without states (physics ran on while this station saw nothing) or
 // kReanchorAfter consecutive far states agree with each other: then the view jumps there.
+// Replay mode (fed by rig-replay): a state of an older epoch, another boot, an earlier or the
+// same sim time, or far ahead is a seek or a loop of the player: the view jumps there at once; a
+// signature counter that goes back is a seek too (the counters are forgotten and the packet
+// opened again); the real-time factor is the one observed (the player's speed), not the recorded.
 #pragma once
 
 #include <chrono>
@@ -43,6 +47,8 @@ class SiteFeed {
 
   // Every packet must be an envelope this verifier opens (live input, or a log with a roster).
   void set_verifier(std::shared_ptr<transport::Verifier> verifier) { verifier_ = std::move(verifier); }
+  void set_replay(bool replay) { replay_ = replay; }
+  bool replay() const { return replay_; }
   transport::Verifier* verifier() const { return verifier_.get(); }
 
   // One packet as received. Other channels are ignored. Never throws.
@@ -84,8 +90,14 @@ class SiteFeed {
   bool Open(const std::string& channel, const void* data, int64_t size, const void** inner, int64_t* inner_size);
   // A world state of a new boot or epoch resets the interpolation; a far-future one is refused.
   bool AcceptEpoch(const crane_msgs::lcmt_world_state& world);
+  // Replay mode: true (and the view reset) if `world` is a seek of the player.
+  bool ReplaySeek(const crane_msgs::lcmt_world_state& world);
+  void ObserveReplayRate(int64_t utime);
 
   std::shared_ptr<transport::Verifier> verifier_;
+  bool replay_ = false;
+  int64_t replay_prev_utime_ = 0;
+  Clock::time_point replay_prev_arrival_{};
   crane_msgs::lcmt_envelope envelope_scratch_;
   int64_t boot_id_ = 0;
   int32_t epoch_ = -1;

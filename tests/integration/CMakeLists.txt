@@ -46,5 +46,7 @@ rig_integration_test(evidence_spy "integration;evidence")
 # The debrief report of a recorded session: its numbers against the log, a headless browser's view,
 # damaged and truncated logs.
 rig_integration_test(evidence_debrief "integration;evidence")
+# rig-replay: its controls against the log's own timestamps, a replayed render-proc against a live one.
+rig_integration_test(evidence_replay "integration;evidence")
 # The launcher's verdicts: a config typo, a failing child, two sessions at once.
 rig_integration_test(stations_launcher "integration;stations")

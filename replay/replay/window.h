@@ -1,0 +1,16 @@
+// rig-replay's window (SDL2 + Dear ImGui): play/pause, step, speed, the timeline to scrub with the
+// session's markers on it (alarms, collisions, LMI blocks, faults, backtracks; hover for the
+// text, red for the critical ones) and the loop range shaded, seek by sim time, loop from / to
+// the playhead, the channel filter, and the marker list (a click goes there). Every control sends
+// the same command words as the terminal (commands.h), through the ReplayLoop.
+#pragma once
+
+#include "replay/options.h"
+#include "replay/replay_loop.h"
+
+namespace rig::replay {
+
+// Runs until the window is closed or the loop ends; the exit code.
+int RunWindow(ReplayLoop* loop, const Options& options);
+
+}  // namespace rig::replay

@@ -1,0 +1,126 @@
+#!/usr/bin/env bash
+# evidence_replay: rig-replay against the recorded session's own timestamps, and a render-proc fed
+# by it against a live one. One private network namespace; a signed session at time scale 8, both
+# scripted consoles running the tailing lift for about 9 s of wall time (to sim 70 s), recorded by
+# lcm-logger, while a live render-proc takes its screenshot at sim 60 s.
+#  1. Replay = live: a render-proc with --replay, fed by rig-replay from sim 58 s, takes the same
+#     screenshot at sim 60 s; at most 0.05 % of the pixels may differ at all (none did when this
+#     was written: the same packets, interpolated alike). The same comparison against the log's
+#     picture at sim 61 s must fail (1 s of crane motion and the HUD's figures: 0.6 % differ).
+#  2. Each player control, re-recorded by a second lcm-logger on the replay URL and compared with
+#     the original log by tests/integration/replay_check.py: 2x and 0.5x (slope of replay time
+#     against recorded time within 5 %), pause (a 1 s gap, nothing lost), seek + step (the exact
+#     states), loop (whole passes, each as long as the original), channel filter.
+#  3. The window: Xvfb, clicks on Play and on the timeline (the terminal reports each command),
+#     a screenshot kept as window.png.
+#  4. A log cut short: rig-replay says so and plays the readable part.
+# usage: evidence_replay.sh BUILD_DIR   Exit 0 pass, 1 fail, 77 skip.
+set -uo pipefail
+source "$(dirname "$0")/lib.sh"
+source "$(dirname "$0")/x_display.sh"
+
+rig_require_root
+rig_in_private_netns "$0" "$@"
+rig_init evidence_replay "$1"
+url="$RIG_URL_PRIVATE"
+replay_url="udpm://239.255.76.68:7668?ttl=0"
+w="$RIG_WORK"
+REPLAY="$RIG_BIN/replay/rig-replay"
+CHECK="$RIG_SRC/tests/integration/replay_check.py"
+[[ -x "$REPLAY" ]] || { rig_fail "$REPLAY is not built"; rig_finish; }
+rig_make_session "$url"
+shot=(--headless --width 640 --height 360 --camera orbit)
+
+rig_start logger - lcm-logger "--lcm-url=$url" -q "$w/session.lcmlog"
+for s in a b; do
+  crane=main; [[ $s == b ]] && crane=tail
+  rig_start "console_$s" - "$RIG_CONSOLE" --crane "$crane" $(rig_id "station-$s") --lcm-url "$url" --headless \
+    --script "$RIG_PLAN" --scenario "$RIG_SCENARIO" --duration-s 40 --summary "$w/console_station-$s.json"
+done
+rig_start live_render - "$RIG_RENDER" $(rig_id render-station-a) --lcm-url "$url" "${shot[@]}" \
+  --screenshot "$w/live_60.png" --at 60 --timeout-s 60
+rig_start_physics_last physics - "$RIG_PHYSICS" --scenario "$RIG_SCENARIO" --lcm-url "$url" \
+  --time-scale 8 --summary "$w/physics_summary.json" $(rig_id physics)
+rig_lcmlog wait-sim "$w/session.lcmlog" 72 --timeout-s 60 >/dev/null || rig_fail "sim never reached 72 s"
+rig_wait live_render 10 && [[ "${RIG_RC[live_render]}" == 0 ]] || rig_fail "the live screenshot at sim 60 s failed"
+for name in console_a console_b physics; do rig_stop "$name"; done
+rig_stop logger
+log="$w/session.lcmlog"
+
+# 1. Replay against live.
+rig_start replay_render - "$RIG_RENDER" --replay --roster "$RIG_ROSTER" --lcm-url "$replay_url" "${shot[@]}" \
+  --screenshot "$w/replay_60.png" --at 60 --timeout-s 30
+sleep 1
+"$REPLAY" "$log" --lcm-url "$replay_url" --start 58 --until 62 --no-stdin >"$w/replay_shot.log" 2>&1 ||
+  rig_fail "rig-replay for the screenshot failed (replay_shot.log)"
+rig_wait replay_render 10 && [[ "${RIG_RC[replay_render]}" == 0 ]] || rig_fail "the replayed screenshot at sim 60 s failed"
+"$RIG_RENDER" --log "$log" --roster "$RIG_ROSTER" "${shot[@]}" --screenshot "$w/log_61.png" --at 61 \
+  >"$w/log_61.log" 2>&1 || rig_fail "the log's screenshot at sim 61 s failed"
+/usr/bin/python3 - "$w" <<'PY' || rig_fail "replayed and live screenshots"
+import sys
+import numpy as np
+from PIL import Image
+w = sys.argv[1]
+img = lambda n: np.asarray(Image.open(f"{w}/{n}").convert("RGB")).astype(int)
+def differing(a, b):
+    return float((np.abs(img(a) - img(b)).max(axis=2) > 0).mean())
+same, moved = differing("live_60.png", "replay_60.png"), differing("live_60.png", "log_61.png")
+print(f"live 60 s vs replayed 60 s: {100 * same:.3f} % of pixels differ; live 60 s vs log 61 s: {100 * moved:.3f} %")
+ok = same <= 0.0005 and moved > 0.002
+print(("PASS" if ok else "FAIL") + ": the replayed picture equals the live one (at most 0.05 % differ), and 1 s later"
+      " is told apart (over 0.2 %)")
+sys.exit(0 if ok else 1)
+PY
+
+# 2. The controls, re-recorded. replay_run NAME CHECK_ARGS -- RIG_REPLAY_ARGS (stdin: the commands)
+replay_run() {
+  local name="$1"
+  shift
+  local -a check=()
+  while [[ "$1" != "--" ]]; do check+=("$1"); shift; done
+  shift
+  rig_start "rec_$name" - lcm-logger "--lcm-url=$replay_url" -q "$w/replay_$name.lcmlog"
+  sleep 0.4
+  timeout 30 "$REPLAY" "$log" --lcm-url "$replay_url" "$@" >"$w/replay_$name.log" 2>&1 ||
+    rig_fail "rig-replay $name: exit $? (replay_$name.log)"
+  sleep 0.4
+  rig_stop "rec_$name"
+  python3 "$CHECK" "$log" "$w/replay_$name.lcmlog" "${check[@]}" 2>&1 | sed "s/^/[$name] /"
+  ((PIPESTATUS[0] == 0)) || rig_fail "replay check $name"
+}
+replay_run fast speed 2 20 30 -- --start 20 --until 30 --speed 2 --no-stdin
+replay_run slow speed 0.5 20 24 -- --start 20 --until 24 --speed 0.5 --no-stdin
+{ sleep 0.5; echo pause; sleep 1; echo play; } | replay_run pause pause 1.0 -- --start 20 --until 32
+{ sleep 0.3; echo next; echo next; echo next; sleep 0.3; echo "seek 50"; sleep 0.3; echo quit; } |
+  replay_run seek seek_step 40 3 50 -- --start 40 --paused
+replay_run loop loop 60 63 3 2 -- --loop 60,63 --speed 2 --duration-s 3 --no-stdin
+replay_run only only world_state -- --channels world_state --start 20 --until 22 --no-stdin
+# The python check sees these mistakes: the 2x run judged as 1x, the 0.5x one against 20..24 at 2x.
+python3 "$CHECK" "$log" "$w/replay_fast.lcmlog" speed 1 20 30 >/dev/null 2>&1 &&
+  rig_fail "replay_check.py took the 2x replay for 1x"
+
+# 3. The window.
+rig_x_up 1280x720
+rig_start window - "$REPLAY" "$log" --lcm-url "$replay_url" --window --paused --start 30 --width 1000 --height 300 \
+  --window-pos 0,0 --title "rig-replay test" --duration-s 8 --screenshot "$w/window.png" --no-stdin
+wid="$(rig_x_window "rig-replay test" 15)" || rig_fail "the replay window did not open"
+if [[ -n "${wid:-}" ]]; then
+  sleep 1.5
+  xdotool mousemove --window "$wid" 45 72 click 1   # Play
+  sleep 1
+  xdotool mousemove --window "$wid" 500 36 click 1  # the timeline's middle
+  sleep 1
+  rig_x_shot "$wid" "$w/window_x.png" || true
+fi
+rig_wait window 15 || rig_fail "the replay window did not end after --duration-s"
+grep -q "rig-replay: playing" "$w/window.log" || rig_fail "a click on Play did not start the replay (window.log)"
+grep -q "rig-replay: at session" "$w/window.log" || rig_fail "a click on the timeline did not move the replay (window.log)"
+[[ -s "$w/window.png" ]] || rig_fail "no window screenshot"
+
+# 4. A log cut short.
+head -c $(( $(stat -c %s "$log") / 2 + 77 )) "$log" >"$w/cut.lcmlog"
+timeout 20 "$REPLAY" "$w/cut.lcmlog" --lcm-url "$replay_url" --start 10 --until 12 --no-stdin >"$w/cut.log" 2>&1 ||
+  rig_fail "rig-replay on a log cut short: exit $?"
+grep -q "WARNING: only .* bytes are readable" "$w/cut.log" || rig_fail "rig-replay did not say the log is cut short (cut.log)"
+cat "$w/cut.log" | head -3
+rig_finish
