@@ -20,6 +20,7 @@ add_subdirectory(instructor_console)
 add_subdirectory(assessment)
 add_subdirectory(transport)
 add_subdirectory(session)
+add_subdirectory(tools)  # the Python tools' unit tests
 if(RIG_BUILD_GUI)
   add_subdirectory(render)
   add_subdirectory(operator_console)

@@ -24,6 +24,7 @@ PKGS=(
   iproute2 util-linux   # private network namespaces for LCM traffic
   python3               # launcher and report scripts
   python3-matplotlib    # the debrief's plots (tools/rig_debrief.py)
+  python3-yaml          # the debrief's statics curve reads the scenario (tools/rig_statics.py)
   chromium              # headless browser: the debrief test looks at its HTML page as people will
 )
 missing=()

@@ -1,9 +1,10 @@
 #!/usr/bin/python3
 """rig_debrief.py: the debrief of a recorded session, as an instructor hands it to the trainees.
 
-    rig_debrief.py SESSION_FOLDER [-o OUT_DIR] [--roster ROSTER] [--log LOG]
+    rig_debrief.py SESSION_FOLDER [-o OUT_DIR] [--roster ROSTER] [--log LOG] [--scenario SCENARIO]
 
-(Debian's /usr/bin/python3, which has python3-matplotlib: tools/install_deps.sh.)
+(Debian's /usr/bin/python3, which has python3-matplotlib: tools/install_deps.sh; python3-yaml
+for the statics curve.)
 
 Reads the session's lcm-logger file (SESSION_FOLDER/session.lcmlog; every message verified
 against the session's roster) and, where the folder has them, physics_summary.json (the
@@ -11,15 +12,21 @@ assessment) and session.json (scenario, plan, when). Writes OUT_DIR (default
 SESSION_FOLDER/debrief) with index.html and, beside it, the figures as PNG (matplotlib):
   loads.png     both cranes' hook loads (kN) and LMI % of chart over time, 90 % and 100 % lines
   tilt.png      the load's tilt from horizontal over time, and the main crane's share of the two
-                hook loads against the tilt
+                hook loads against the tilt over the rigid-body statics of the vessel's drawing
+                (tools/rig_statics.py): with plumb hoist lines, and with each line's lean (boom
+                tip -> hook) measured from the log; below it the recorded share's deviation from
+                both at the quasi-static states (rig_statics.QUASI_STATIC_RULE), whose largest
+                values the page gives under the figure. The drawing is the scenario's that
+                --scenario or the folder's session.json names (the latter only while its SHA-256
+                is the recorded one); without one the report says why there is no curve.
   cables.png    each hoist line's angle from vertical over time (side load on the booms)
   mismatch.png  the difference of the two hoist rope rates over time
   plan.png      site plan (top view): both hook paths, the load's path, the crane bases
   timeline.png  events over time: alarms, clashes, instructor actions, faults, backtracks
   strip_*.png   the key moments rendered by render-proc from the log (offscreen, orbit camera):
                 lift-off, 30 deg, 60 deg, tail release, set-down (those the session reached)
-and data.json with the numbers behind them (peaks and their times, events, the key moments), which
-the tests check against the log. --build-dir (default build/, or $RIG_BUILD_DIR) finds render-proc;
+and data.json with the numbers behind them (peaks and their times, events, the key moments, the
+statics: its curves' points and largest deviations), which the tests check against the log. --build-dir (default build/, or $RIG_BUILD_DIR) finds render-proc;
 without it the report says the strip is missing. After a backtrack each epoch is drawn on its own (later epochs dashed).
 
 A damaged or truncated log (a broken event, or this session's messages that no longer verify):
@@ -27,6 +34,7 @@ the report of what could be read, a red banner saying where the log ends or brea
 stderr while reading (when it is a terminal).
 """
 import argparse
+import hashlib
 import html
 import subprocess
 import json
@@ -37,6 +45,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import rig_lcmlog  # noqa: E402
+import rig_statics  # noqa: E402
 import rig_trust  # noqa: E402
 
 G = 9.80665
@@ -132,10 +141,33 @@ def figure_loads(plt, by_epoch, names, path):
     plt.close(fig)
 
 
-def figure_tilt(plt, by_epoch, path):
-    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4))
+def _broken(points, key, scale=1.0, gap_s=1.0):
+    """(tilts, values) of statics points with None where the record of quasi-static states has a
+    gap over gap_s, so that a line is not drawn across it."""
+    xs, ys, last = [], [], None
+    for p in points:
+        if last is not None and p["sim_time_s"] - last > gap_s:
+            xs.append(None)
+            ys.append(None)
+        xs.append(p["tilt_deg"])
+        ys.append(key(p) * scale)
+        last = p["sim_time_s"]
+    return [math.nan if x is None else x for x in xs], [math.nan if y is None else y for y in ys]
+
+
+def figure_tilt(plt, by_epoch, path, statics=None):
+    """Left: tilt over time. Right: the main crane's share against tilt with, where `statics`
+    (rig_statics.compare) has points, the statics curves of the drawing over it and below it the
+    recorded share's deviation from each at the quasi-static states."""
+    fig = plt.figure(figsize=(10, 5.6))
+    grid = fig.add_gridspec(2, 2, width_ratios=[1, 1.3], height_ratios=[2.1, 1])
+    ax1 = fig.add_subplot(grid[:, 0])
+    ax2 = fig.add_subplot(grid[0, 1])
+    ax3 = fig.add_subplot(grid[1, 1], sharex=ax2)
+    points = (statics or {}).get("points") or []
     for e, states in by_epoch.items():
         style = EPOCH_STYLES[e % len(EPOCH_STYLES)]
+        tag = f" (epoch {e})" if len(by_epoch) > 1 else ""
         t, tilt = series(states, lambda s: math.degrees(s["load_tilt_rad"]))
         ax1.plot(t, tilt, style, color="tab:green", label=f"epoch {e}")
         tilt_l, share = [], []
@@ -144,14 +176,36 @@ def figure_tilt(plt, by_epoch, path):
             if s["cranes"][0]["rigging_attached"] and s["cranes"][1]["rigging_attached"] and a + b > 0:
                 tilt_l.append(math.degrees(s["load_tilt_rad"]))
                 share.append(a / (a + b))
-        ax2.plot(tilt_l, share, style, color="tab:purple", label=f"epoch {e}")
+        ax2.plot(tilt_l, share, style, color="tab:purple", lw=2.5, alpha=0.6, label="recorded (hook loads)" + tag)
+        mine = [p for p in points if p["epoch"] == e]
+        if mine:
+            ax2.plot(*_broken(mine, lambda p: p["leaning"]), color="black", lw=1, ls=style,
+                     label="statics, measured rope lean" + tag)
+            ax3.plot(*_broken(mine, lambda p: p["recorded"] - p["plumb"], 100), color="tab:gray", lw=1.5, ls=style,
+                     label="from plumb-rope statics" + tag)
+            ax3.plot(*_broken(mine, lambda p: p["recorded"] - p["leaning"], 100), color="black", lw=1, ls=style,
+                     label="from statics with lean" + tag)
+    if statics and statics.get("plumb_curve"):
+        x, y = zip(*statics["plumb_curve"])
+        ax2.plot(x, y, "--", color="tab:gray", lw=1.5, label="statics, plumb ropes")
     ax1.set_xlabel("sim time (s)")
     ax1.set_ylabel("tilt from horizontal (deg)")
     ax1.set_title("Load tilt")
-    ax2.set_xlabel("tilt from horizontal (deg)")
     ax2.set_ylabel("main crane's share of the hook loads")
     ax2.set_title("Main crane's share against tilt (both tied)")
-    for ax in (ax1, ax2):
+    ax2.tick_params(labelbottom=False)
+    ax2.legend(loc="upper left", fontsize=8)
+    ax3.set_xlabel("tilt from horizontal (deg)")
+    ax3.set_ylabel("recorded - statics\n(% points)")
+    if points:
+        ax3.axhline(0, color="black", lw=0.5)
+        ax3.legend(loc="upper left", fontsize=7)
+        ax3.set_title("at the quasi-static states", fontsize=9)
+    else:
+        ax3.text(0.5, 0.5, "No statics curve: " + ((statics or {}).get("error") or "no quasi-static state"),
+                 ha="center", va="center", transform=ax3.transAxes, fontsize=8, wrap=True)
+        ax3.set_yticks([])
+    for ax in (ax1, ax2, ax3):
         ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(path, dpi=90)
@@ -203,6 +257,75 @@ def figure_plan(plt, states, names, target, path):
     fig.tight_layout()
     fig.savefig(path, dpi=90)
     plt.close(fig)
+
+
+def session_scenario(meta, override=None):
+    """(path, None) of the scenario the session ran: `override` (--scenario) when given, else the
+    one session.json names (tools/rig_launcher.py), which must still have the recorded SHA-256 (as
+    physics-proc --resimulate checks); (None, why) when there is none to trust."""
+    if override:
+        return override, None
+    entry = (meta or {}).get("scenario") or {}
+    path, recorded = entry.get("path"), entry.get("sha256")
+    if not path:
+        return None, "the session folder has no session.json naming its scenario (give --scenario)"
+    if not recorded:
+        return None, f"session.json records no SHA-256 of the scenario {path} (give --scenario)"
+    try:
+        with open(path, "rb") as f:
+            now = hashlib.sha256(f.read()).hexdigest()
+    except OSError as e:
+        return None, f"the session's scenario {path} cannot be read ({e.strerror}; give --scenario)"
+    if now != recorded:
+        return None, (f"the scenario {path} changed since the session (sha256 {now[:12]}, recorded {recorded[:12]}): "
+                      "give --scenario")
+    return path, None
+
+
+def statics_numbers(states, scenario, problem):
+    """data.json's "statics": the recorded share against rig_statics' curves for the scenario's
+    drawing (see rig_statics.compare), or {"error": why} without one. "points" (every
+    quasi-static state) is for the figure; data.json keeps "leaning_curve", at most 300 of them."""
+    out = {"scenario": scenario, "error": problem}
+    if problem:
+        return out
+    try:
+        drawing = rig_statics.drawing_from_scenario(scenario)
+    except ImportError:
+        out["error"] = f"PyYAML is missing from {sys.executable} (Debian: python3-yaml): the scenario cannot be read"
+        return out
+    except (OSError, ValueError) as e:
+        out["error"] = str(e)
+        return out
+    out["drawing"] = drawing.as_json()
+    try:
+        out.update(rig_statics.compare(states, drawing))
+    except ValueError as e:  # a drawing without lever arms
+        out["error"] = f"{scenario}: {e}"
+        return out
+    points = out["points"]
+    if not points:
+        out["error"] = "no world state of the session was quasi-static (" + rig_statics.QUASI_STATIC_RULE + ")"
+        return out
+    out["tilt_range_deg"] = [min(p["tilt_deg"] for p in points), max(p["tilt_deg"] for p in points)]
+    every = -(-len(points) // 300)
+    out["leaning_curve"] = [[p["tilt_deg"], p["leaning"], p["sim_time_s"]] for p in points[::every]]
+    return out
+
+
+def statics_line(st):
+    """The line of text under tilt.png: how far the recorded share came from the statics."""
+    if st.get("error"):
+        return f"No statics curve: {st['error']}."
+    d = st["largest_deviation"]
+
+    def at(w):
+        return f"{100 * w['share']:+.2f} % points (at tilt {w['tilt_deg']:.1f} deg, sim {w['sim_time_s']:.1f} s)"
+    lo, hi = st["tilt_range_deg"]
+    return (f"Statics of the vessel's drawing ({st['scenario']}): at the {st['quasi_static_states']} quasi-static "
+            f"states (tilt {lo:.1f} to {hi:.1f} deg) the main crane's recorded share of the hook loads differs from the "
+            f"plumb-rope curve by at most {at(d['plumb'])} and from the curve with the hoist lines' measured lean by at "
+            f"most {at(d['leaning'])}. Quasi-static: {st['rule']}.")
 
 
 def event_rows(events):
@@ -363,6 +486,8 @@ def write_html(out_dir, folder, data, summary, meta, problem):
                           ("cables", "Hoist line angles from vertical"), ("mismatch", "Hoist speed mismatch"),
                           ("plan", "Site plan"), ("timeline", "Events")):
         parts.append(f"<h2>{caption}</h2><img src='{name}.png' alt='{caption}'>")
+        if name == "tilt" and "statics" in data:
+            parts.append(f"<p class='statics'>{e(statics_line(data['statics']))}</p>")
     parts.append("<h2>Events</h2><table><tr><th>sim time</th><th>kind</th><th>what</th></tr>")
     for ev in data["events"][:300]:
         parts.append(f"<tr><td>{ev['sim_time_s']:.2f} s</td><td>{e(ev['kind'])}</td><td>{e(ev['text'])}</td></tr>")
@@ -379,6 +504,8 @@ def main(argv=None):
     p.add_argument("--log", help="the log (default FOLDER/session.lcmlog)")
     p.add_argument("--build-dir", default=os.environ.get("RIG_BUILD_DIR", os.path.join(os.path.dirname(
         os.path.dirname(os.path.abspath(__file__))), "build")), help="where render-proc is built (the key moments)")
+    p.add_argument("--scenario", help="the scenario the session ran, for the statics curve (default: the one the "
+                   "folder's session.json names, if unchanged)")
     a = p.parse_args(argv)
     folder = a.folder
     log = a.log or os.path.join(folder, "session.lcmlog")
@@ -419,7 +546,8 @@ def main(argv=None):
     target = (summary or {}).get("load", {}).get("final_bottom_center_m")
     rows = event_rows(events)
     figure_loads(plt, by_epoch, names, os.path.join(out_dir, "loads.png"))
-    figure_tilt(plt, by_epoch, os.path.join(out_dir, "tilt.png"))
+    statics = statics_numbers(states, *session_scenario(meta, a.scenario))
+    figure_tilt(plt, by_epoch, os.path.join(out_dir, "tilt.png"), statics)
     figure_lines(plt, by_epoch, names, "cable_angle_rad", 180 / math.pi, "line from vertical (deg)",
                  "Hoist line angles (side load on the booms)", os.path.join(out_dir, "cables.png"))
     figure_lines(plt, by_epoch, names, "rope_rate_m_s", 100.0, "rope rate difference (cm/s)",
@@ -428,6 +556,7 @@ def main(argv=None):
     figure_timeline(plt, rows, os.path.join(out_dir, "timeline.png"))
     data = numbers(states, names, rows)
     data["log_problem"] = problem
+    data["statics"] = {k: v for k, v in statics.items() if k != "points"}
     data["snapshots"] = render_strip(key_moments(states), log, roster_path, a.build_dir, out_dir)
     with open(os.path.join(out_dir, "data.json"), "w") as f:
         json.dump(data, f, indent=1)

@@ -9,6 +9,13 @@
 # page as a headless Chromium shows it (the screenshot stays in the test's folder: page.png) not
 # blank; a log damaged in the middle and one cut short each give exit 2, a red banner and a
 # report of the part before the damage.
+# The statics curve (tools/rig_statics.py, the scenario's drawing): at the quasi-static states
+# the recorded main crane's share of the hook loads lies within 0.3 % points of the statics with
+# the hoist lines' lean measured from the log (measured over five sessions: 0.06 to 0.08 at worst,
+# near the end of the record at 66 deg), within 2.5 % points of the plumb-rope statics (measured:
+# 1.76 to 1.91, the leans' effect grows with tilt) and further than 0.3 from it somewhere; the
+# statics of a drawing with the CoG 1 m toward the top misses the measured-lean tolerance at every
+# quasi-static state (by 2.4 % points or more).
 # usage: evidence_debrief.sh BUILD_DIR   Exit 0 pass, 1 fail, 77 skip.
 set -uo pipefail
 source "$(dirname "$0")/lib.sh"
@@ -33,7 +40,8 @@ rig_lcmlog wait-sim "$w/session.lcmlog" 190 --timeout-s 60 >/dev/null || rig_fai
 for name in console_a console_b physics; do rig_stop "$name"; done
 rig_stop logger
 
-$DEBRIEF "$RIG_SRC/tools/rig_debrief.py" "$w" -o "$w/debrief" --build-dir "$RIG_BIN" >"$w/debrief.log" 2>&1
+$DEBRIEF "$RIG_SRC/tools/rig_debrief.py" "$w" -o "$w/debrief" --build-dir "$RIG_BIN" --scenario "$RIG_SCENARIO" \
+  >"$w/debrief.log" 2>&1
 rc=$?
 cat "$w/debrief.log"
 rig_check "the debrief of the whole log ends with exit 0" "$rc == 0"
@@ -81,11 +89,11 @@ for d in damaged truncated; do
 done
 cat "$w/damage.txt"
 
-$DEBRIEF - "$RIG_SRC/tools" "$w" >"$w/debrief_check.txt" 2>&1 <<'PY'
+$DEBRIEF - "$RIG_SRC/tools" "$w" "$RIG_SCENARIO" >"$w/debrief_check.txt" 2>&1 <<'PY'
 import json, math, os, sys
 sys.path.insert(0, sys.argv[1])
 import matplotlib.image
-import rig_lcmlog, rig_trust
+import rig_lcmlog, rig_statics, rig_trust
 w = sys.argv[2]
 fails = 0
 def check(ok, text):
@@ -136,6 +144,33 @@ for label, s in first.items():
     check(orange > 200, f"its picture ({m['file'] if m else None}) shows the vessel ({orange} orange px)")
 check("tail release" not in strip and "set-down" not in strip, "moments the session never reached are not drawn")
 check(all(m["file"] and m["file"] in html for m in data["snapshots"]), "the page shows the strip")
+# The statics curve against the recorded share (see the header for the tolerances).
+TOL_LEANING, TOL_PLUMB = 0.003, 0.025  # of the share (0.3 and 2.5 % points)
+st = data["statics"]
+check(st["error"] is None, f"the debrief drew the statics curve of {st['scenario']} ({st['error']})")
+if st["error"] is None:
+    drawing = rig_statics.drawing_from_scenario(sys.argv[3])
+    two = [s for s in states if len(s["cranes"]) >= 2]  # as the debrief reads them
+    again = rig_statics.compare(two, drawing)
+    check(st["quasi_static_states"] == again["quasi_static_states"] > 300 and st["tilt_range_deg"][0] < 10 and
+          st["tilt_range_deg"][1] > 60, f"statics: {st['quasi_static_states']} quasi-static states from tilt "
+          f"{st['tilt_range_deg'][0]:.1f} to {st['tilt_range_deg'][1]:.1f} deg, as recomputed from the log")
+    worst = {k: max(abs(p["recorded"] - p[k]) for p in again["points"]) for k in ("plumb", "leaning")}
+    check(all(abs(abs(st["largest_deviation"][k]["share"]) - worst[k]) < 1e-12 for k in worst),
+          f"data.json's largest deviations {[st['largest_deviation'][k]['share'] for k in worst]} are the log's")
+    lean = st["largest_deviation"]["leaning"]
+    check(worst["leaning"] <= TOL_LEANING, f"recorded share within {100 * TOL_LEANING:g} % points of the statics with "
+          f"the measured rope lean: {100 * worst['leaning']:.3f} at worst (tilt {lean['tilt_deg']:.1f} deg, sim "
+          f"{lean['sim_time_s']:.1f} s)")
+    check(TOL_LEANING < worst["plumb"] <= TOL_PLUMB, f"within {100 * TOL_PLUMB:g} % points of the plumb-rope statics, "
+          f"and beyond {100 * TOL_LEANING:g}: {100 * worst['plumb']:.3f} at worst (the leans matter)")
+    x, y, z = drawing.cog_load_m
+    wrong = rig_statics.compare(two, drawing.moved(cog_load_m=(x, y, z + 1.0)))
+    least = min(abs(p["recorded"] - p["leaning"]) for p in wrong["points"])
+    check(least > TOL_LEANING, f"a drawing with the CoG 1 m toward the top misses by {100 * least:.2f} % points or "
+          f"more at every quasi-static state (tolerance {100 * TOL_LEANING:g})")
+    check("Statics of the vessel&#x27;s drawing" in html and f"{100 * lean['share']:+.2f} % points" in html,
+          "the page gives the largest deviations under the tilt figure")
 full_s = data["sim_time_s"]
 for damage in ("damaged", "truncated"):
     line = next(l for l in open(w + "/damage.txt") if l.startswith(damage))
