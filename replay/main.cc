@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "rig-replay: %s\n", error.c_str());
     return 1;
   }
-  if (options.window) return rig::replay::RunWindow(&loop, options);
+  if (options.window) return rig::replay::RunWindow(&loop, options, &g_stop);
   while (g_stop == 0 && loop.Tick()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
   return loop.exit_code();
 }

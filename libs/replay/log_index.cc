@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <lcm/lcm-cpp.hpp>
 #include <map>
+#include <vector>
 
 #include "crane_msgs/lcmt_alarm.hpp"
 #include "crane_msgs/lcmt_envelope.hpp"
@@ -18,7 +19,6 @@
 namespace rig::replay {
 namespace {
 
-constexpr int64_t kEventHeaderBytes = 4 + 8 + 8 + 4 + 4;  // magic, eventnum, timestamp, two lengths
 constexpr int8_t kJournalBacktrack = 7;                  // lcmt_input.kind
 
 // The inner message of a recorded packet: an envelope's payload, or the packet itself (a plain
@@ -105,6 +105,55 @@ struct Indexer {
 
 }  // namespace
 
+const DamagedSpan* LogIndex::DamageFrom(int64_t offset) const {
+  for (const DamagedSpan& d : damage) {
+    if (d.begin >= offset) return &d;
+  }
+  return nullptr;
+}
+
+namespace {
+
+// True if a plausible event header starts at `at`.
+bool PlausibleEventAt(FILE* f, int64_t at, int64_t file_bytes) {
+  constexpr int64_t kMaxChannelBytes = 255;
+  uint8_t header[kEventHeaderBytes + kMaxChannelBytes];
+  if (fseeko(f, static_cast<off_t>(at), SEEK_SET) != 0) return false;
+  const size_t got = fread(header, 1, sizeof(header), f);
+  if (got < static_cast<size_t>(kEventHeaderBytes)) return false;
+  const auto be32 = [&](int i) {
+    return static_cast<int64_t>(header[i]) << 24 | static_cast<int64_t>(header[i + 1]) << 16 |
+           static_cast<int64_t>(header[i + 2]) << 8 | static_cast<int64_t>(header[i + 3]);
+  };
+  const int64_t channel_bytes = be32(20), data_bytes = be32(24);
+  if (channel_bytes < 1 || channel_bytes > kMaxChannelBytes || data_bytes < 0 ||
+      at + kEventHeaderBytes + channel_bytes + data_bytes > file_bytes ||
+      got < static_cast<size_t>(kEventHeaderBytes + channel_bytes)) {
+    return false;
+  }
+  return std::all_of(header + kEventHeaderBytes, header + kEventHeaderBytes + channel_bytes,
+                     [](uint8_t ch) { return ch > 32 && ch < 127; });
+}
+
+}  // namespace
+
+int64_t FindNextEvent(FILE* f, int64_t from, int64_t file_bytes) {
+  constexpr uint8_t kMagic[4] = {0xED, 0xA1, 0xDA, 0x01};
+  constexpr int64_t kBlock = 1 << 16;
+  std::vector<uint8_t> block(kBlock + 3);
+  for (int64_t at = from; at + kEventHeaderBytes <= file_bytes; at += kBlock) {
+    if (fseeko(f, static_cast<off_t>(at), SEEK_SET) != 0) return -1;
+    const size_t got = fread(block.data(), 1, block.size(), f);  // 3 bytes more: a magic across blocks
+    for (size_t i = 0; i + 4 <= got; ++i) {
+      if (block[i] == kMagic[0] && std::equal(kMagic, kMagic + 4, block.data() + i)) {
+        const int64_t candidate = at + static_cast<int64_t>(i);
+        if (PlausibleEventAt(f, candidate, file_bytes)) return candidate;
+      }
+    }
+  }
+  return -1;
+}
+
 const StateEntry* LogIndex::StateForSim(int64_t sim_us) const {
   for (size_t i = 0; i < states.size(); ++i) {
     if (states[i].sim_us < sim_us) continue;
@@ -134,15 +183,23 @@ bool BuildIndex(const std::string& path, LogIndex* index, std::string* error) {
   FILE* f = log.getFilePtr();
   Indexer indexer;
   indexer.index = index;
-  int64_t expected_start = 0, skipped = 0;
-  while (const lcm::LogEvent* e = log.readNextEvent()) {
-    const int64_t end = static_cast<int64_t>(ftello(f));
-    const int64_t start = end - kEventHeaderBytes - static_cast<int64_t>(e->channel.size()) - e->datalen;
-    skipped += std::max<int64_t>(0, start - expected_start);  // eventlog resynchronised past damage
-    expected_start = end;
-    indexer.Add(*e, start);
+  int64_t pos = 0;  // the end of the last good event: where the next one should begin
+  while (pos < index->file_bytes) {
+    if (const lcm::LogEvent* e = log.readNextEvent()) {
+      const int64_t end = static_cast<int64_t>(ftello(f));
+      const int64_t start = end - kEventHeaderBytes - static_cast<int64_t>(e->channel.size()) - e->datalen;
+      if (start > pos) index->damage.push_back({pos, start});  // a reader that resynchronised itself
+      indexer.Add(*e, start);
+      pos = end;
+      continue;
+    }
+    const int64_t resume = FindNextEvent(f, pos + 1, index->file_bytes);
+    index->damage.push_back({pos, resume < 0 ? index->file_bytes : resume});
+    if (resume < 0 || fseeko(f, static_cast<off_t>(resume), SEEK_SET) != 0) break;
+    pos = resume;
   }
-  index->readable_bytes = expected_start - skipped;
+  index->readable_bytes = index->file_bytes;
+  for (const DamagedSpan& d : index->damage) index->readable_bytes -= d.resume - d.begin;
   for (auto& [name, count] : indexer.channels) index->channels.push_back(count);
   std::stable_sort(index->markers.begin(), index->markers.end(),
                    [](const Marker& a, const Marker& b) { return a.log_us < b.log_us; });

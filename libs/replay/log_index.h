@@ -11,10 +11,14 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <vector>
 
 namespace rig::replay {
+
+// An lcm-logger event's header: magic word, event number, timestamp, channel and data lengths.
+inline constexpr int64_t kEventHeaderBytes = 4 + 8 + 8 + 4 + 4;
 
 struct StateEntry {
   int64_t offset = 0;  // byte offset of the event in the file
@@ -32,6 +36,15 @@ struct Marker {
   std::string text;
 };
 
+// Bytes that hold no readable event: from the end of the last event read to the next plausible
+// event header (the magic word, sane lengths, a printable channel name) or the file's end. (LCM
+// 1.3.1's reader checks the magic word after an event's data too: the intact event just before
+// damaged bytes is refused with them and counted in the span.)
+struct DamagedSpan {
+  int64_t begin = 0;
+  int64_t resume = 0;
+};
+
 struct ChannelCount {
   std::string name;
   int64_t events = 0;
@@ -43,11 +56,15 @@ struct LogIndex {
   std::vector<StateEntry> states;
   std::vector<Marker> markers;
   std::vector<ChannelCount> channels;
+  std::vector<DamagedSpan> damage;  // in file order
   int64_t events = 0;
   int64_t first_log_us = 0, last_log_us = 0;
   int64_t readable_bytes = 0, file_bytes = 0;  // readable < file: the rest is damaged or cut off
 
-  bool damaged() const { return readable_bytes < file_bytes; }
+  bool damaged() const { return !damage.empty(); }
+  // The damaged span that a read from `offset` runs into (the first one beginning at or after
+  // it), or null.
+  const DamagedSpan* DamageFrom(int64_t offset) const;
   double duration_s() const { return 1e-6 * static_cast<double>(last_log_us - first_log_us); }
   // The state to start from to show sim time sim_us: the last one at or before it in the first
   // stretch of the recording that reaches it (the first state of all if sim_us precedes it).
@@ -57,9 +74,13 @@ struct LogIndex {
   const StateEntry* StateAtLog(int64_t log_us) const;
 };
 
-// Reads the whole log once. False with *error only if the file cannot be opened or holds no event;
-// a damaged tail leaves an index of the readable part (see damaged()).
+// Reads the whole log once. False with *error only if the file cannot be opened or holds no event.
+// Damage is stepped over: LCM 1.3.1's reader stops at a bad header, so the index looks for the
+// next plausible event itself and goes on from there (see damage; the player does the same).
 bool BuildIndex(const std::string& path, LogIndex* index, std::string* error);
+
+// The offset of the next plausible event header at or after `from`, or -1 if there is none.
+int64_t FindNextEvent(FILE* f, int64_t from, int64_t file_bytes);
 
 // "12.5 s" style sim time and "mm:ss.s" session time, for the terminal and the window.
 std::string SessionClock(double seconds);

@@ -24,7 +24,25 @@ bool Player::Passes(const std::string& channel) const {
 
 void Player::ReadAt(int64_t offset) {
   fseeko(log_->getFilePtr(), static_cast<off_t>(offset), SEEK_SET);
+  read_pos_ = offset;
   Next();
+}
+
+void Player::Next() {
+  FILE* f = log_->getFilePtr();
+  for (size_t hops = 0; hops <= index_.damage.size(); ++hops) {
+    next_ = log_->readNextEvent();
+    if (next_ != nullptr) {
+      const int64_t end = static_cast<int64_t>(ftello(f));
+      next_offset_ = end - kEventHeaderBytes - static_cast<int64_t>(next_->channel.size()) - next_->datalen;
+      read_pos_ = end;
+      return;
+    }
+    const DamagedSpan* d = index_.DamageFrom(read_pos_);
+    if (d == nullptr || d->resume >= index_.file_bytes) return;
+    fseeko(f, static_cast<off_t>(d->resume), SEEK_SET);
+    read_pos_ = d->resume;
+  }
 }
 
 void Player::HandOut(const Sink& sink) {
@@ -39,7 +57,9 @@ bool Player::SetLoopSim(double begin_s, double end_s, std::string* error) {
   const StateEntry* begin = index_.StateForSim(std::llround(begin_s * 1e6));
   const StateEntry* end = index_.StateForSim(std::llround(end_s * 1e6));
   if (begin == nullptr) return *error = "sim time " + std::to_string(begin_s) + " s is never reached", false;
-  const int64_t end_log_us = end != nullptr ? end->log_us : index_.last_log_us + 1;
+  // The loop ends where the state after the one showing end_s begins (that one is included).
+  const bool last = end == nullptr || end == &index_.states.back();
+  const int64_t end_log_us = last ? index_.last_log_us + 1 : (end + 1)->log_us;
   if (!playhead_.SetLoop(begin->log_us, end_log_us)) {
     return *error = "the loop must end after it begins", false;
   }
@@ -59,13 +79,16 @@ int Player::Update(int64_t wall_us, const Sink& sink, int max_events) {
 }
 
 void Player::GoTo(const StateEntry* state, int64_t position_log_us, int64_t wall_us, const Sink& sink) {
+  left_loop_ = playhead_.looping() && (position_log_us < playhead_.loop_begin() || position_log_us >= playhead_.loop_end());
+  if (left_loop_) playhead_.ClearLoop();  // a seek out of the loop ends it
   playhead_.MoveTo(position_log_us, wall_us);
   if (state == nullptr) {
     ReadAt(0);
     return;
   }
-  if (const StateEntry* lead = index_.StateAtLog(state->log_us - kSceneLeadUs)) {
-    ReadAt(lead->offset);
+  {
+    const StateEntry* lead = index_.StateAtLog(state->log_us - kSceneLeadUs);
+    ReadAt(lead != nullptr ? lead->offset : 0);  // near the start: from the first event
     while (next_ != nullptr && next_->timestamp < state->log_us) {
       if (next_->channel == transport::kSceneDescriptionChannel && Passes(next_->channel)) {
         sink(*next_);
@@ -98,8 +121,12 @@ void Player::SeekLog(int64_t log_us, int64_t wall_us, const Sink& sink) {
 
 bool Player::StepMessage(int64_t wall_us, const Sink& sink) {
   playhead_.Pause(wall_us);
+  const int64_t from = next_offset_;
   while (next_ != nullptr && !Passes(next_->channel)) Next();
-  if (next_ == nullptr) return false;
+  if (next_ == nullptr) {
+    ReadAt(from);  // none left: stay where it was
+    return false;
+  }
   const int64_t t = std::max(next_->timestamp, playhead_.Position(wall_us));
   HandOut(sink);
   playhead_.MoveTo(t, wall_us);
@@ -108,6 +135,11 @@ bool Player::StepMessage(int64_t wall_us, const Sink& sink) {
 
 bool Player::StepWorldState(int64_t wall_us, const Sink& sink) {
   playhead_.Pause(wall_us);
+  if (next_ == nullptr || !Passes(transport::kWorldStateChannel)) return false;
+  if (index_.StateAtLog(index_.last_log_us) == nullptr ||
+      index_.StateAtLog(index_.last_log_us)->offset < next_offset_) {
+    return false;  // no world state left
+  }
   while (next_ != nullptr) {
     const bool world = next_->channel == transport::kWorldStateChannel;
     const int64_t t = std::max(next_->timestamp, playhead_.Position(wall_us));

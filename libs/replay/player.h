@@ -38,8 +38,8 @@ class Player {
   void Play(int64_t wall_us) { playhead_.Play(wall_us); }
   void Pause(int64_t wall_us) { playhead_.Pause(wall_us); }
   bool SetSpeed(double speed, int64_t wall_us) { return playhead_.SetSpeed(speed, wall_us); }
-  // Loops sim times [begin_s, end_s) of the first stretch that reaches them. False with *error
-  // if the range is empty or not in the log.
+  // Loops from the state that shows sim begin_s to the one that shows end_s, both included (the
+  // first stretch that reaches them). False with *error if the range is empty or not in the log.
   bool SetLoopSim(double begin_s, double end_s, std::string* error);
   void ClearLoop() { playhead_.ClearLoop(); }
 
@@ -51,12 +51,16 @@ class Player {
   bool SeekSim(double sim_s, int64_t wall_us, const Sink& sink, std::string* error);
   // Goes to log time log_us (a timeline position): from the newest world state before it.
   void SeekLog(int64_t log_us, int64_t wall_us, const Sink& sink);
-  // Paused: hands out the next event that passes the filter. False at the end.
+  // Paused: hands out the next event that passes the filter. False (nothing consumed) if none is
+  // left.
   bool StepMessage(int64_t wall_us, const Sink& sink);
-  // Paused: hands out events up to and including the next world state. False at the end.
+  // Paused: hands out events up to and including the next world state. False (nothing consumed)
+  // if none is left or the filter leaves world states out.
   bool StepWorldState(int64_t wall_us, const Sink& sink);
 
   bool at_end() const { return next_ == nullptr; }
+  // True if the last seek went outside the loop and so ended it.
+  bool left_loop() const { return left_loop_; }
   int64_t handed_out() const { return handed_out_; }
   // Log time of the playhead, clamped to the log; sim time of the newest state at or before it.
   int64_t position_log_us(int64_t wall_us) const;
@@ -65,7 +69,8 @@ class Player {
  private:
   // Moves the file to `offset` and reads the event there.
   void ReadAt(int64_t offset);
-  void Next() { next_ = log_->readNextEvent(); }
+  // Reads the next event, stepping over damaged spans (the index's) as it meets them.
+  void Next();
   void HandOut(const Sink& sink);
   // To the state entry (or the file's start with null), the scene of the second before it first.
   void GoTo(const StateEntry* state, int64_t position_log_us, int64_t wall_us, const Sink& sink);
@@ -74,8 +79,11 @@ class Player {
   Playhead playhead_;
   std::unique_ptr<lcm::LogFile> log_;
   const lcm::LogEvent* next_ = nullptr;  // read, not yet handed out
+  int64_t next_offset_ = 0;               // where next_ begins in the file
+  int64_t read_pos_ = 0;                  // where the following read begins
   std::vector<std::string> channels_;
   int64_t handed_out_ = 0;
+  bool left_loop_ = false;
 };
 
 }  // namespace rig::replay

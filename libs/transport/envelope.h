@@ -100,6 +100,14 @@ inline VerifierSettings RecordedLogSettings() {
   return s;
 }
 
+// For a listener of rig-replay (render-proc --replay): recorded packets, so their age is not
+// checked; everything else as live (the budgets hold: the replay's URL is a network like any).
+inline VerifierSettings ReplayListenerSettings() {
+  VerifierSettings s;
+  s.max_age_s = 0.0;
+  return s;
+}
+
 class Verifier {
  public:
   Verifier(Roster roster, VerifierSettings settings = VerifierSettings());

@@ -47,7 +47,7 @@ bool LcmInput::StartReplay(const std::string& flag_url, const transport::Roster*
     lcm_.reset();
     return false;
   }
-  if (roster != nullptr) feed->set_verifier(std::make_shared<transport::Verifier>(*roster, transport::RecordedLogSettings()));
+  if (roster != nullptr) feed->set_verifier(std::make_shared<transport::Verifier>(*roster, transport::ReplayListenerSettings()));
   feed->set_replay(true);
   lcm_->subscribeFunction(kWorldStateChannel, &LcmInput::Handle, feed);
   lcm_->subscribeFunction(kSceneChannel, &LcmInput::Handle, feed);

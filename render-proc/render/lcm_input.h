@@ -20,8 +20,8 @@ class LcmInput {
   bool Start(const std::string& flag_url, const transport::SessionIdentity& identity, SiteFeed* feed,
              std::string* error);
   // Listens to rig-replay: flag_url empty = transport::kReplayLcmUrl; no key, no heartbeat; with
-  // a roster (may be null) the recorded envelopes are verified with RecordedLogSettings (signed,
-  // of this session, by physics; their age not checked); the feed is put in replay mode.
+  // a roster (may be null) the recorded envelopes are verified with ReplayListenerSettings
+  // (signed, of this session, by physics; their age not checked); the feed is put in replay mode.
   bool StartReplay(const std::string& flag_url, const transport::Roster* roster, SiteFeed* feed, std::string* error);
   // Handles every packet that is waiting, waiting at most max_wait_ms for the first one.
   void Poll(int max_wait_ms);

@@ -42,10 +42,19 @@ bool SiteFeed::Open(const std::string& channel, const void* data, int64_t size, 
 
 bool SiteFeed::ReplaySeek(const crane_msgs::lcmt_world_state& w) {
   const bool first = epoch_ < 0;
-  const bool jump = !first && (w.boot_id != boot_id_ || w.epoch != epoch_ ||
-                               (states_.has_state() && (w.utime <= states_.latest_utime() ||
-                                                        w.utime - states_.latest_utime() > kMaxTimeJumpS * 1e6)));
-  if (!first && !jump) return false;
+  // A state that goes back, or skips more than three state intervals (the player's seeks land on
+  // recorded states; interpolating across the gap would draw a moment that never was). The same
+  // sim time again (physics republishes while paused) is no seek: Push drops it.
+  const int64_t gap = states_.has_state() ? w.utime - states_.latest_utime() : 0;
+  // Between the last two states that came in order; before two came, 1/3 s (world states are
+  // published at 60 Hz; even at a time scale of 10 they lie 1/6 s of sim apart).
+  const int64_t interval = replay_gap_us_ > 0 ? replay_gap_us_ : 333333;
+  const bool jump = !first && (w.boot_id != boot_id_ || w.epoch != epoch_ || gap < 0 ||
+                               gap > 3 * interval || gap > kMaxTimeJumpS * 1e6);
+  if (!first && !jump) {
+    if (gap > 0) replay_gap_us_ = gap;
+    return false;
+  }
   states_.Reset();
   if (!first) {
     std::fprintf(stderr, "render-proc: replay moved: drawing from sim t = %.2f s\n", static_cast<double>(w.utime) * 1e-6);

@@ -13,8 +13,9 @@
 // same epoch is refused (a stray far-future state must not freeze the view), unless it comes
 // after a second without states (physics ran on while this station saw nothing) or
 // kReanchorAfter consecutive far states agree with each other: then the view jumps there.
-// Replay mode (fed by rig-replay): a state of an older epoch, another boot, an earlier or the
-// same sim time, or far ahead is a seek or a loop of the player: the view jumps there at once; a
+// Replay mode (fed by rig-replay): a state of another epoch or boot, of an earlier sim time, or
+// more than three state intervals ahead is a seek or a loop of the player: the view jumps there at
+// once (a screenshot waiting for a sim time is not interpolated across it); a
 // signature counter that goes back is a seek too (the counters are forgotten and the packet
 // opened again); the real-time factor is the one observed (the player's speed), not the recorded.
 #pragma once
@@ -97,6 +98,7 @@ class SiteFeed {
   std::shared_ptr<transport::Verifier> verifier_;
   bool replay_ = false;
   int64_t replay_prev_utime_ = 0;
+  int64_t replay_gap_us_ = 0;  // sim time between the last two states in order (0: not known yet)
   Clock::time_point replay_prev_arrival_{};
   crane_msgs::lcmt_envelope envelope_scratch_;
   int64_t boot_id_ = 0;

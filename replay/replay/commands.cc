@@ -86,13 +86,15 @@ CommandResult RunCommand(const std::string& line, Player* player, int64_t wall_u
   }
   if (c == "seek" || c == "goto") {
     if (w.size() != 2 || !Number(w[1], &x)) return Refuse("usage: " + c + (c == "seek" ? " SIM_S" : " SESSION_S"));
+    const char* loop_note = "; outside the loop: loop off";
     if (c == "goto") {
       player->SeekLog(player->index().first_log_us + std::llround(x * 1e6), wall_us, sink);
-      return {Format("at session %.2f s (sim %.2f s)", x, player->sim_s(wall_us))};
+      return {Format("at session %.2f s (sim %.2f s)", x, player->sim_s(wall_us)) +
+              (player->left_loop() ? loop_note : "")};
     }
     std::string error;
     if (!player->SeekSim(x, wall_us, sink, &error)) return Refuse("seek refused: " + error);
-    return {Format("at sim %.3f s", player->sim_s(wall_us))};
+    return {Format("at sim %.3f s", player->sim_s(wall_us)) + (player->left_loop() ? loop_note : "")};
   }
   if ((c == "step" || c == "next") && w.size() == 1) {
     const bool ok = c == "step" ? player->StepMessage(wall_us, sink) : player->StepWorldState(wall_us, sink);

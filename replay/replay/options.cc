@@ -14,8 +14,8 @@ const char* const kUsage =
     "usage: rig-replay LOG [--lcm-url URL] [--speed X] [--start SIM_S] [--paused] [--loop A,B]\n"
     "                  [--channels A,B] [--until SIM_S] [--exit-at-end] [--duration-s S] [--no-stdin]\n"
     "                  [--window [--width W --height H --window-pos X,Y --title TEXT --screenshot FILE.png]]\n"
-    "Plays a recorded session (an lcm-logger file) onto LCM as it was recorded: renderers and consoles\n"
-    "started with --replay on the same URL show it. Default URL udpm://239.255.76.68:7668?ttl=0.\n";
+    "Plays a recorded session (an lcm-logger file) onto LCM as it was recorded: renderers started\n"
+    "with --replay on the same URL show it. Default URL udpm://239.255.76.68:7668?ttl=0.\n";
 
 namespace {
 

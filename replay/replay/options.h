@@ -3,7 +3,8 @@
 //   --lcm-url URL       where to publish (default udpm://239.255.76.68:7668?ttl=0: a group and
 //                       port of their own, never a live session's; ttl above 1 refused)
 //   --speed X           0.1 to 10 (1: as recorded)
-//   --start SIM_S       seek there before playing (default: the log's first event)
+//   --start SIM_S       seek there before playing (default: the log's first event; with --loop and no
+//                       --start: the loop's start)
 //   --paused            start paused (play with `play` / `p` or the window's button)
 //   --loop A,B          loop sim times A to B (s)
 //   --channels A,B      publish only these channels (default: all)

@@ -43,6 +43,11 @@ bool ReplayLoop::Start(const Options& options, std::string* error) {
   player_.set_channels(options.channels);
   player_.SetSpeed(options.speed, now);
   if (options.loop && !player_.SetLoopSim(options.loop_begin_s, options.loop_end_s, error)) return false;
+  const auto outside_loop = [&](double t) { return t >= 0.0 && (t < options.loop_begin_s || t > options.loop_end_s); };
+  if (options.loop && outside_loop(options.until_s)) {
+    return *error = "--until is outside the --loop range: it would never be reached", false;
+  }
+  if (options.loop && outside_loop(options.start_s)) return *error = "--start is outside the --loop range", false;
   if (options.start_s >= 0.0 && !player_.SeekSim(options.start_s, now, sink_, error)) return false;
   if (options.loop && options.start_s < 0.0) player_.SeekLog(player_.playhead().loop_begin(), now, sink_);
   if (!options.paused) player_.Play(now);

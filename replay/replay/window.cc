@@ -72,9 +72,14 @@ std::string Timeline(const Player& player, int64_t wall_us) {
     const double s = std::clamp((mouse.x - origin.x) / width, 0.0f, 1.0f) * length_s;
     ImGui::SetTooltip("session %s", SessionClock(s).c_str());
   }
-  if (ImGui::IsItemActive() && (ImGui::IsMouseClicked(0) || ImGui::GetIO().MouseDelta.x != 0.0f)) {
-    return Fmt("goto %.3f", std::clamp((mouse.x - origin.x) / width, 0.0f, 1.0f) * length_s);
+  // Dragging shows where the playhead would go; it goes there on release (one seek, not one per
+  // frame: each seek sends the scene again).
+  const float fraction = std::clamp((mouse.x - origin.x) / width, 0.0f, 1.0f);
+  if (ImGui::IsItemActive()) {
+    draw->AddLine(ImVec2(origin.x + fraction * width, y0), ImVec2(origin.x + fraction * width, y1),
+                  IM_COL32(255, 255, 255, 120), 2.0f);
   }
+  if (ImGui::IsItemDeactivated()) return Fmt("goto %.3f", fraction * length_s);
   return "";
 }
 
@@ -166,7 +171,7 @@ std::string MarkerTable(const LogIndex& index) {
 
 }  // namespace
 
-int RunWindow(ReplayLoop* loop, const Options& options) {
+int RunWindow(ReplayLoop* loop, const Options& options, const volatile std::sig_atomic_t* stop) {
   console::ImGuiSdlWindow s;
   std::string error;
   if (!s.Open(options.title, options.window_x, options.window_y, options.width, options.height, &error)) {
@@ -180,7 +185,7 @@ int RunWindow(ReplayLoop* loop, const Options& options) {
   bool running = true;
   while (running) {
     const bool closed = s.PollEvents();
-    running = loop->Tick() && !closed;
+    running = loop->Tick() && !closed && *stop == 0;
     const Player& player = loop->player();
     const int64_t now = loop->NowUs();
     s.NewFrame();

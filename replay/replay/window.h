@@ -5,12 +5,14 @@
 // the same command words as the terminal (commands.h), through the ReplayLoop.
 #pragma once
 
+#include <csignal>
+
 #include "replay/options.h"
 #include "replay/replay_loop.h"
 
 namespace rig::replay {
 
-// Runs until the window is closed or the loop ends; the exit code.
-int RunWindow(ReplayLoop* loop, const Options& options);
+// Runs until the window is closed, the loop ends or *stop is set (a signal); the exit code.
+int RunWindow(ReplayLoop* loop, const Options& options, const volatile std::sig_atomic_t* stop);
 
 }  // namespace rig::replay

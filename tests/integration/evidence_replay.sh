@@ -6,7 +6,8 @@
 #  1. Replay = live: a render-proc with --replay, fed by rig-replay from sim 58 s, takes the same
 #     screenshot at sim 60 s; at most 0.05 % of the pixels may differ at all (none did when this
 #     was written: the same packets, interpolated alike). The same comparison against the log's
-#     picture at sim 61 s must fail (1 s of crane motion and the HUD's figures: 0.6 % differ).
+#     picture at sim 61 s must fail (1 s of crane motion and the HUD's figures: 0.6 % differ). A
+#     seek from 40 s to 50 s while the renderer waits for 45 s gives no picture (exit 2).
 #  2. Each player control, re-recorded by a second lcm-logger on the replay URL and compared with
 #     the original log by tests/integration/replay_check.py: 2x and 0.5x (slope of replay time
 #     against recorded time within 5 %), pause (a 1 s gap, nothing lost), seek + step (the exact
@@ -72,6 +73,17 @@ print(("PASS" if ok else "FAIL") + ": the replayed picture equals the live one (
 sys.exit(0 if ok else 1)
 PY
 
+# A seek across the screenshot's time must not be drawn as an interpolation between the two states
+# (a moment that never was): the renderer says the time was passed.
+rig_start jump_render - "$RIG_RENDER" --replay --roster "$RIG_ROSTER" --lcm-url "$replay_url" "${shot[@]}" \
+  --screenshot "$w/jump_45.png" --at 45 --timeout-s 10
+sleep 1
+{ sleep 0.5; echo "seek 50"; sleep 0.5; echo quit; } |
+  timeout 20 "$REPLAY" "$log" --lcm-url "$replay_url" --start 40 --paused >"$w/replay_jump.log" 2>&1
+rig_wait jump_render 12
+[[ "${RIG_RC[jump_render]:-}" == 2 && ! -e "$w/jump_45.png" ]] ||
+  rig_fail "a seek from 40 s to 50 s gave a picture at 45 s (render-proc exit ${RIG_RC[jump_render]:-none})"
+
 # 2. The controls, re-recorded. replay_run NAME CHECK_ARGS -- RIG_REPLAY_ARGS (stdin: the commands)
 replay_run() {
   local name="$1"
@@ -117,7 +129,20 @@ grep -q "rig-replay: playing" "$w/window.log" || rig_fail "a click on Play did n
 grep -q "rig-replay: at session" "$w/window.log" || rig_fail "a click on the timeline did not move the replay (window.log)"
 [[ -s "$w/window.png" ]] || rig_fail "no window screenshot"
 
-# 4. A log cut short.
+# 4. A log damaged in the middle (a world state's header overwritten) plays past the damage; one
+#    cut short says so and plays the readable part.
+python3 - "$log" "$w/damaged.lcmlog" <<'PY'
+import sys
+data = bytearray(open(sys.argv[1], "rb").read())
+at = data.find(b"\xed\xa1\xda\x01" + bytes(8), len(data) // 2)  # an event header (its number's high bytes are 0)
+data[at:at + 40] = bytes(40)
+open(sys.argv[2], "wb").write(data)
+PY
+timeout 20 "$REPLAY" "$w/damaged.lcmlog" --lcm-url "$replay_url" --start 20 --speed 10 --exit-at-end --no-stdin \
+  >"$w/damaged.log" 2>&1 || rig_fail "rig-replay on a damaged log: exit $?"
+grep -q "WARNING: only .* bytes are readable" "$w/damaged.log" || rig_fail "rig-replay did not report the damage (damaged.log)"
+grep -q "end of the log: .* at sim 7[0-9]\." "$w/damaged.log" || rig_fail "rig-replay did not play past the damage to the end (damaged.log)"
+tail -1 "$w/damaged.log"
 head -c $(( $(stat -c %s "$log") / 2 + 77 )) "$log" >"$w/cut.lcmlog"
 timeout 20 "$REPLAY" "$w/cut.lcmlog" --lcm-url "$replay_url" --start 10 --until 12 --no-stdin >"$w/cut.log" 2>&1 ||
   rig_fail "rig-replay on a log cut short: exit $?"

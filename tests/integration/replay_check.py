@@ -17,7 +17,7 @@ counter and signature), which gives its original log time; world states also giv
                    before T0), then exactly the N states that follow it in the original, then the
                    one for T1
   loop A B MIN [X] at least MIN passes over sim A..B, each pass exactly the original's states from
-                   the one showing A to the one before the one showing B, each taking the
+                   the one showing A to the one showing B (both included), each taking the
                    original's log time / X (within 15 % + 50 ms)
   only CHANNELS    nothing but these channels (comma-separated) was replayed
 """
@@ -116,7 +116,7 @@ def main(argv):
         check(got == want, f"world states replayed: {got} (original indices; want seek {i0}, {n} steps, seek {i1})")
     elif check_name == "loop":
         a, b, passes_min = float(args[0]) * 1e6, float(args[1]) * 1e6, int(args[2])
-        want = list(range(shown(orig_states, a), shown(orig_states, b)))  # from the state showing A to B
+        want = list(range(shown(orig_states, a), shown(orig_states, b) + 1))  # the states showing A to B
         passes, cur = [], []
         for r in rs:
             if cur and r[3] < cur[-1][3]:

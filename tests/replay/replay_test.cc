@@ -214,17 +214,81 @@ TEST_F(ReplayTest, LoopsWholePassesAndFiltersChannels) {
   ASSERT_TRUE(p.Open(path_, &error)) << error;
   const Sink sink = Recorder();
   p.set_channels({"world_state"});
-  ASSERT_TRUE(p.SetLoopSim(1.0, 1.5, &error)) << error;
+  // 1.0 to 1.55 s: from the state at 1.0 s to the one that shows 1.55 s (1.5 s), both included.
+  ASSERT_TRUE(p.SetLoopSim(1.0, 1.55, &error)) << error;
   p.SeekLog(p.playhead().loop_begin(), 0, sink);
   p.Play(0);
-  for (int64_t wall = 10000; wall <= 1300000; wall += 10000) p.Update(wall, sink);  // 1.3 s: 2 passes and more
+  for (int64_t wall = 10000; wall <= 1500000; wall += 10000) p.Update(wall, sink);  // 1.5 s: 2 passes and more
   for (const Received& r : got_) EXPECT_EQ(r.channel, "world_state");
   const std::vector<int64_t> t = StateTimes();
-  const std::vector<int64_t> pass = {10 * kStep, 11 * kStep, 12 * kStep, 13 * kStep, 14 * kStep};
-  ASSERT_GE(t.size(), 10u);
-  EXPECT_EQ(std::vector<int64_t>(t.begin(), t.begin() + 5), pass);
-  EXPECT_EQ(std::vector<int64_t>(t.begin() + 5, t.begin() + 10), pass);
+  const std::vector<int64_t> pass = {10 * kStep, 11 * kStep, 12 * kStep, 13 * kStep, 14 * kStep, 15 * kStep};
+  ASSERT_GE(t.size(), 12u);
+  EXPECT_EQ(std::vector<int64_t>(t.begin(), t.begin() + 6), pass);
+  EXPECT_EQ(std::vector<int64_t>(t.begin() + 6, t.begin() + 12), pass);
   EXPECT_FALSE(p.SetLoopSim(1.5, 1.0, &error));
+  // A seek out of the loop ends it; one inside keeps it.
+  ASSERT_TRUE(p.SeekSim(1.2, 2000000, sink, &error));
+  EXPECT_TRUE(p.playhead().looping());
+  ASSERT_TRUE(p.SeekSim(3.0, 2000000, sink, &error));
+  EXPECT_TRUE(p.left_loop());
+  EXPECT_FALSE(p.playhead().looping());
+}
+
+TEST_F(ReplayTest, ASeekNearTheStartSendsTheSceneFromTheFirstEvent) {
+  WriteLog(30);
+  Player p;
+  std::string error;
+  ASSERT_TRUE(p.Open(path_, &error)) << error;
+  const Sink sink = Recorder();
+  ASSERT_TRUE(p.SeekSim(0.45, 0, sink, &error)) << error;
+  ASSERT_FALSE(got_.empty());
+  EXPECT_EQ(got_[0].channel, "scene_description");
+  EXPECT_EQ(got_[0].ts, kT0);
+  EXPECT_EQ(StateTimes(), (std::vector<int64_t>{4 * kStep}));
+}
+
+TEST_F(ReplayTest, AStepThatFindsNothingConsumesNothing) {
+  WriteLog(30);
+  Player p;
+  std::string error;
+  ASSERT_TRUE(p.Open(path_, &error)) << error;
+  const Sink sink = Recorder();
+  ASSERT_TRUE(p.SeekSim(2.0, 0, sink, &error)) << error;
+  p.set_channels({"input_journal"});  // this log has none
+  EXPECT_FALSE(p.StepMessage(0, sink));
+  EXPECT_FALSE(p.StepWorldState(0, sink));  // world states are filtered out
+  p.set_channels({});
+  got_.clear();
+  ASSERT_TRUE(p.StepWorldState(0, sink));
+  EXPECT_EQ(StateTimes(), (std::vector<int64_t>{21 * kStep}));
+}
+
+TEST_F(ReplayTest, DamageInTheMiddleIsSteppedOverByTheIndexAndThePlayer) {
+  WriteLog(30);
+  std::fstream f(path_, std::ios::in | std::ios::out | std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  // Overwrite the magic word of the first event after the middle, and 40 bytes after it.
+  const size_t magic = bytes.find(std::string("\xED\xA1\xDA\x01", 4), bytes.size() / 2);
+  ASSERT_NE(magic, std::string::npos);
+  f.seekp(static_cast<std::streamoff>(magic));
+  f.write(std::string(44, '\0').data(), 44);
+  f.close();
+  Player p;
+  std::string error;
+  ASSERT_TRUE(p.Open(path_, &error)) << error;
+  EXPECT_TRUE(p.index().damaged());
+  ASSERT_EQ(p.index().damage.size(), 1u);
+  // LCM 1.3.1's reader checks the magic word after an event's data and refuses that event when it
+  // is not there: the span begins at or one event before the damaged bytes.
+  EXPECT_LE(p.index().damage[0].begin, static_cast<int64_t>(magic));
+  EXPECT_GT(p.index().damage[0].resume, static_cast<int64_t>(magic) + 44);
+  EXPECT_GE(p.index().states.size(), 28u);  // at most the damaged event and the one before it are lost
+  EXPECT_EQ(p.index().states.back().sim_us, 29 * kStep);
+  const Sink sink = Recorder();
+  p.Play(0);
+  p.Update(10000000, sink);
+  EXPECT_EQ(StateTimes().back(), 29 * kStep);  // played past the damage to the end
+  EXPECT_TRUE(p.at_end());
 }
 
 TEST_F(ReplayTest, ACutLogIsIndexedAsFarAsItIsReadable) {
