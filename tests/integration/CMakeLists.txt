@@ -43,6 +43,7 @@ rig_integration_test(instructor_window "integration;instructor")
 rig_integration_test(stations_windowed_rig "integration;stations")
 # rig_spy.py (the channel spy) against LCM's own generated decoders, from a log and live.
 rig_integration_test(evidence_spy "integration;evidence")
+rig_integration_test(evidence_spy_window "integration;evidence")  # rig-spy-window (spy/) under Xvfb on a log
 # The debrief report of a recorded session: its numbers against the log, a headless browser's view,
 # damaged and truncated logs.
 rig_integration_test(evidence_debrief "integration;evidence")
