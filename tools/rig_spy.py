@@ -69,7 +69,8 @@ class Channel:
         span_s = (self.last_us - self.first_us) * 1e-6 if self.count > 1 else 0.0
         return {"channel": self.name, "type": self.type, "messages": self.count, "refused": self.refused,
                 "refused_reasons": dict(self.reasons),
-                "rate_hz": (self.count - 1) / span_s if span_s > 0 else None,
+                # A rate needs a second of messages: two close together (a burst) are no rate.
+                "rate_hz": (self.count - 1) / span_s if span_s >= 1.0 else None,
                 "mean_bytes": self.bytes / max(1, self.count + self.refused), "largest_bytes": self.largest,
                 "senders": dict(self.senders), "last": self.last}
 
