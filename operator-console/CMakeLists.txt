@@ -3,7 +3,8 @@
 # scripted trainee's ConsolePlanWorld, the LCM loop); rig_console_ui adds the SDL2 window and the
 # Dear ImGui panels; main.cc is thin.
 # Depends on: rig_transport (LCM, SafeDecode), rig_config (YAML, scenario and plan files; pulls in
-# rig_physics for the plan runner), nlohmann_json; the UI on SDL2 and Dear ImGui (Debian
+# rig_physics for the plan runner), rig_assessment (the precision of the summary's numbers),
+# nlohmann_json; the UI on SDL2 and Dear ImGui (Debian
 # libimgui-dev ships the SDL2 and OpenGL3 back ends compiled into libimgui.a; its OpenGL3 back
 # end loads GL itself, so nothing here links libGL).
 find_package(SDL2 REQUIRED)
@@ -20,7 +21,7 @@ add_library(rig_console STATIC
   console/options.cc
   console/virtual_gamepad.cc)
 target_include_directories(rig_console PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rig_console PUBLIC rig_transport rig_config lcmtypes nlohmann_json::nlohmann_json)
+target_link_libraries(rig_console PUBLIC rig_transport rig_config rig_assessment lcmtypes nlohmann_json::nlohmann_json)
 
 add_library(rig_console_ui STATIC
   console/panels.cc

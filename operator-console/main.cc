@@ -124,6 +124,7 @@ int main(int argc, char** argv) {
     w.gamepad_index = options.gamepad_index;
     w.virtual_gamepad_file = options.virtual_gamepad_file;
     w.screenshot_file = options.screenshot_file;
+    w.figures_file = options.figures_file;
     window = WindowFrontEnd::Create(w, mapping, &error);
     if (window == nullptr) {
       std::fprintf(stderr, "operator-console: cannot open the window: %s (use --headless)\n", error.c_str());
@@ -148,6 +149,12 @@ int main(int argc, char** argv) {
   if (window != nullptr && !options.screenshot_file.empty()) {
     if (!window->WriteScreenshot(&error)) {
       std::fprintf(stderr, "operator-console: screenshot: %s\n", error.c_str());
+      if (exit_code == kExitOk) exit_code = kExitBadFile;
+    }
+  }
+  if (window != nullptr && !options.figures_file.empty()) {
+    if (!window->WriteFigures(&error)) {
+      std::fprintf(stderr, "operator-console: --dump-figures: %s\n", error.c_str());
       if (exit_code == kExitOk) exit_code = kExitBadFile;
     }
   }

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <string>
 
+#include "assessment/summary_precision.h"
 #include "physics/contact.h"
 
 namespace rig::physics_proc {
@@ -286,6 +287,12 @@ nlohmann::json RunHeadless(physics::Simulation* sim, const physics::Plan& plan, 
   j["plan"] = p;
 
   return j;
+}
+
+std::string SummaryText(const nlohmann::json& summary) {
+  nlohmann::json rounded = summary;
+  assessment::RoundForPeople(&rounded);
+  return rounded.dump(2);
 }
 
 }  // namespace rig::physics_proc

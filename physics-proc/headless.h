@@ -42,4 +42,9 @@ nlohmann::json SessionSummary(const physics::Simulation& sim, const LiftTracker&
 // collisions, load{...}, cranes[...], plan{...}, collision_events[...].
 nlohmann::json RunHeadless(physics::Simulation* sim, const physics::Plan& plan, const HeadlessOptions& options);
 
+// A summary (headless, real-time, re-simulation) as physics-proc writes it, to its --summary
+// file or stdout: every number rounded to the precision its key's unit calls for
+// (assessment/summary_precision.h), 2-space JSON. `summary` itself is not changed.
+std::string SummaryText(const nlohmann::json& summary);
+
 }  // namespace rig::physics_proc

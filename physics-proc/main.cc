@@ -86,7 +86,7 @@ int ContinueWithPlan(const ResimulateArgs& a, const rig::physics::Scenario& scen
               plan.name.c_str(), a.plan.c_str());
   nlohmann::json j = rig::physics_proc::RunHeadless(sim, plan, a.what_if);
   j["what_if"] = {{"continued_from_s", rerun["stopped_at_s"]}, {"plan_file", a.plan}, {"resimulation", rerun}};
-  if (!a.summary.empty() && !WriteSummary(a.summary, j.dump(2))) return 1;
+  if (!a.summary.empty() && !WriteSummary(a.summary, rig::physics_proc::SummaryText(j))) return 1;
   std::printf("physics-proc: what-if ended at sim %.3f s: %s; set-down error %.3f m; assessment of the continuation "
               "%.1f/100; state hash %s\n",
               j["sim_time_s"].get<double>(), j["plan"]["completed"].get<bool>() ? "plan completed" : "plan did not complete",
@@ -108,7 +108,7 @@ int Resimulate(const ResimulateArgs& a) {
     options.from_s = a.from_s;
     const nlohmann::json j = rig::physics_proc::Resimulate(&sim, options);
     if (j["identical"].get<bool>() && !a.plan.empty()) return ContinueWithPlan(a, scenario, &sim, j);
-    if (!a.summary.empty() && !WriteSummary(a.summary, j.dump(2))) return 1;
+    if (!a.summary.empty() && !WriteSummary(a.summary, rig::physics_proc::SummaryText(j))) return 1;
     if (j["identical"].get<bool>()) {
       std::printf("physics-proc: identical: %lld world states compared, %lld inputs applied, sim %.3f s, final state "
                   "hash %s\n",
@@ -253,7 +253,7 @@ int main(int argc, char** argv) {
       options.tailing_curve = curve.empty() ? nullptr : &curve;
       summary = rig::physics_proc::RunRealtime(&sim, options, &g_stop);
     }
-    const std::string text = summary.dump(2);
+    const std::string text = rig::physics_proc::SummaryText(summary);  // rounded for people
     if (!summary_path.empty()) {
       if (!WriteSummary(summary_path, text)) return 1;
     } else if (headless) {

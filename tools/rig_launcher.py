@@ -58,6 +58,7 @@ import argparse
 import hashlib
 import datetime
 import json
+import math
 import os
 import re
 import shutil
@@ -141,6 +142,43 @@ def peaks(crane):
     return (f"LMI peak {lmi_peak_pct(crane):.1f} % of chart ({q.get('hook_load_kN', 0):.0f} kN), "
             f"dynamic {d.get('capacity_pct', crane.get('max_capacity_pct', 0)):.1f} % "
             f"({d.get('hook_load_kN', crane.get('max_hook_load_kN', 0)):.0f} kN)")
+
+
+# The precision launcher_summary.json writes a number to, by its key's unit: the rows of
+# libs/assessment/summary_precision.h that the launcher's own keys use (physics-proc and the
+# consoles round their summaries there, in C++); other floats to 4 significant digits.
+SUMMARY_DECIMALS = (("_m", 3), ("_deg", 2), ("_s", 3), ("_pct", 2), ("score", 1))
+SUMMARY_SIGNIFICANT = 4
+
+
+def round_half_away(x, decimals):
+    """x to `decimals` after the point, halves away from zero (0.125 -> 0.13, -0.125 -> -0.13), as
+    summary_precision.h rounds; -0.0 comes back 0.0. Python's round() would round halves to even."""
+    scaled = abs(x) * 10 ** decimals if decimals >= 0 else abs(x) / 10 ** -decimals
+    if not math.isfinite(scaled) or scaled >= 2 ** 52:
+        return x
+    whole = math.floor(scaled)
+    whole += 1 if scaled - whole >= 0.5 else 0
+    if whole == 0:
+        return 0.0
+    return math.copysign(whole / 10 ** decimals if decimals >= 0 else float(whole * 10 ** -decimals), x)
+
+
+def for_people(value, key=""):
+    """A copy of `value` (JSON data) with every float rounded to its key's precision
+    (SUMMARY_DECIMALS); ints, strings, booleans and None as they are."""
+    if isinstance(value, dict):
+        return {k: for_people(v, k) for k, v in value.items()}
+    if isinstance(value, list):
+        return [for_people(v, key) for v in value]
+    if not isinstance(value, float) or not math.isfinite(value):
+        return value
+    if value == 0.0:
+        return 0.0  # also -0.0
+    for suffix, decimals in SUMMARY_DECIMALS:
+        if key.endswith(suffix):
+            return round_half_away(value, decimals)
+    return round_half_away(value, SUMMARY_SIGNIFICANT - 1 - math.floor(math.log10(abs(value))))
 
 class HeartbeatWatch:
     """Listens (receive only) to the heartbeat channel of a udpm LCM network, so that a station
@@ -817,7 +855,7 @@ class Launcher:
         result["ok"] = ok
         try:
             with open(os.path.join(self.out, "launcher_summary.json"), "w") as f:
-                json.dump(result, f, indent=1)
+                json.dump(for_people(result), f, indent=1)
         except OSError as e:
             self.log(f"cannot write launcher_summary.json ({e}); the summary above is the record")
         self.log(f"session {'OK' if ok else 'FAILED'}; everything is in {self.out}/")

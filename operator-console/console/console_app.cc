@@ -7,6 +7,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "assessment/summary_precision.h"
 #include "crane_msgs/lcmt_heartbeat.hpp"
 #include "transport/channels.h"
 
@@ -443,8 +444,10 @@ nlohmann::json ConsoleApp::Summary(const RunResult& result, double wall_s) const
 }
 
 bool WriteSummary(const std::string& path, const nlohmann::json& summary, std::string* error) {
+  nlohmann::json rounded = summary;
+  assessment::RoundForPeople(&rounded);  // for people: no 15.999999999999995 s
   std::ofstream out(path);
-  if (out) out << summary.dump(2) << "\n";
+  if (out) out << rounded.dump(2) << "\n";
   out.close();  // a full disk shows here, not before
   if (!out) {
     *error = "cannot write " + path;

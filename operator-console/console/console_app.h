@@ -190,7 +190,8 @@ class ConsoleApp {
   int64_t rate_window_start_us_ = 0;
 };
 
-// Writes `summary` to `path` (2-space JSON). False with *error on failure.
+// Writes `summary` to `path` (2-space JSON), every number rounded to the precision its key's unit
+// calls for (assessment/summary_precision.h). False with *error on failure.
 bool WriteSummary(const std::string& path, const nlohmann::json& summary, std::string* error);
 
 }  // namespace rig::console

@@ -12,8 +12,8 @@ const char* UsageText() {
          "                        [--mapping FILE] [--headless]\n"
          "                        [--scenario SCENARIO.yaml [--script PLAN.yaml]]\n"
          "                        [--duration-s N] [--summary OUT.json] [--screenshot OUT.png]\n"
-         "                        [--window WIDTHxHEIGHT] [--window-pos X,Y] [--gamepad-index N]\n"
-         "                        [--virtual-gamepad FILE]\n"
+         "                        [--dump-figures OUT.txt] [--window WIDTHxHEIGHT] [--window-pos X,Y]\n"
+         "                        [--gamepad-index N] [--virtual-gamepad FILE]\n"
          "Keys: C = claim the crane, X = release it, Space = dead-man (hold),\n"
          "      W/S hoist up/down, A/D slew left/right, Up/Down boom up/down,\n"
          "      Left/Right travel back/forward, Shift = fine (30 %),\n"
@@ -40,7 +40,7 @@ bool ParseOptions(int argc, const char* const* argv, ConsoleOptions* o, std::str
     const bool takes_value = a == "--crane" || a == "--station" || a == "--lcm-url" || a == "--mapping" ||
                              a == "--roster" || a == "--key" ||
                              a == "--script" || a == "--scenario" || a == "--duration-s" || a == "--summary" ||
-                             a == "--screenshot" || a == "--window" || a == "--window-pos" ||
+                             a == "--screenshot" || a == "--dump-figures" || a == "--window" || a == "--window-pos" ||
                              a == "--gamepad-index" || a == "--virtual-gamepad";
     if (takes_value && !value(&v)) return fail(a + " needs a value");
     if (a == "--crane") {
@@ -81,6 +81,8 @@ bool ParseOptions(int argc, const char* const* argv, ConsoleOptions* o, std::str
       o->summary_file = v;
     } else if (a == "--screenshot") {
       o->screenshot_file = v;
+    } else if (a == "--dump-figures") {
+      o->figures_file = v;
     } else if (a == "--window") {
       int w = 0, h = 0;
       char tail = 0;
@@ -120,6 +122,9 @@ bool ParseOptions(int argc, const char* const* argv, ConsoleOptions* o, std::str
   }
   if (o->headless && !o->screenshot_file.empty()) {
     return fail("--screenshot needs a window (drop --headless)");
+  }
+  if (o->headless && !o->figures_file.empty()) {
+    return fail("--dump-figures needs a window (drop --headless): it writes what a frame drew");
   }
   if (o->headless && !o->virtual_gamepad_file.empty()) {
     return fail("--virtual-gamepad needs a window (drop --headless)");

@@ -3,8 +3,8 @@
 //   operator-console --roster ROSTER.yaml --key STATION.key [--crane main|tail] [--lcm-url URL]
 //                    [--mapping FILE] [--headless] [--scenario SCENARIO.yaml [--script PLAN.yaml]]
 //                    [--duration-s N] [--summary OUT.json] [--screenshot OUT.png]
-//                    [--window WIDTHxHEIGHT] [--window-pos X,Y] [--gamepad-index N]
-//                    [--virtual-gamepad FILE]
+//                    [--dump-figures OUT.txt] [--window WIDTHxHEIGHT] [--window-pos X,Y]
+//                    [--gamepad-index N] [--virtual-gamepad FILE]
 //
 //   --crane       the crane this console drives: main (crane_index 0, default) or tail (1)
 //   --roster      the session roster (rig-keys): who may send what, and the session's LCM URL
@@ -23,6 +23,9 @@
 //                 window is closed
 //   --summary     counters and final crane state as JSON at exit
 //   --screenshot  windowed mode: the last frame as a PNG at exit (for checks and docs)
+//   --dump-figures  windowed mode: the text that frame drew, at exit, one line per item
+//                 "PANEL | LABEL | TEXT" with the world state's utime and step first
+//                 (console/panels.h DrawnText); the same frame as --screenshot's
 //   --window      window size in pixels, default 1280x720
 //   --window-pos  top-left corner of the window on the screen, pixels (default: centred)
 //   --gamepad-index  which game controller drives this console (0 = the first SDL finds);
@@ -50,6 +53,7 @@ struct ConsoleOptions {
   double duration_s = 0.0;
   std::string summary_file;
   std::string screenshot_file;
+  std::string figures_file;  // --dump-figures
   int window_width = 1280;
   int window_height = 720;
   int window_x = -1;  // -1: centred

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <string>
 #include <utility>
@@ -42,8 +43,9 @@ bool BeginPanel(const char* title, float x, float y, float w, float h) {
   return ImGui::Begin(title, nullptr, kPanelFlags);
 }
 
-// Horizontal bar 0..120 % coloured by the LMI level, with marks at 90 and 100 %.
-void LmiBar(const CraneFigures& f, float height) {
+// Horizontal bar 0..120 % coloured by the LMI level, with marks at 90 and 100 %. Returns the
+// text drawn on it.
+std::string LmiBar(const CraneFigures& f, float height) {
   const float fraction = static_cast<float>(std::clamp(f.capacity_pct / 120.0, 0.0, 1.0));
   char overlay[48];
   if (f.lmi_rated) {
@@ -62,6 +64,33 @@ void LmiBar(const CraneFigures& f, float height) {
     draw->AddLine(ImVec2(x, origin.y), ImVec2(x, origin.y + height), ImGui::GetColorU32(mark < 100.0 ? kAmber : kRed),
                   2.0f);
   }
+  return overlay;
+}
+
+// One line of the frame's text (DrawnText): "panel | label | text", a line break drawn inside
+// the text written as the two characters \n.
+void Note(DrawnText* out, const char* panel, const std::string& label, const std::string& text) {
+  if (out == nullptr) return;
+  std::string line = std::string(panel) + " | " + label + " | ";
+  for (char c : text) {
+    if (c == '\n') {
+      line += "\\n";
+    } else {
+      line += c;
+    }
+  }
+  out->push_back(line);
+}
+
+// printf into a string, for text that is both drawn and noted.
+std::string Format(const char* format, ...) __attribute__((format(printf, 1, 2)));
+std::string Format(const char* format, ...) {
+  char text[512];
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(text, sizeof text, format, args);
+  va_end(args);
+  return text;
 }
 
 // "-0.00" -> "0.00": a reading that rounds to zero has no sign.
@@ -97,11 +126,12 @@ constexpr float kNarrowPanelPx = 300.0f;
 // their longest label (labels are never cut); values wrap in what is left. Where the labels
 // would take more than half the width (a narrow panel), one cell a line instead: the label, and
 // its value beside it if it fits, else on the next line.
-void CellTable(const char* id, const std::vector<Cell>& cells, int pairs) {
+void CellTable(const char* id, const std::vector<Cell>& cells, int pairs, const char* panel, DrawnText* out) {
   pairs = std::max(1, pairs);
   const float per_pair = ImGui::GetContentRegionAvail().x / static_cast<float>(pairs);
   const bool narrow = per_pair < kNarrowPanelPx;
   auto label = [narrow](const Cell& c) { return narrow && c.brief != nullptr ? c.brief : c.label.c_str(); };
+  for (const Cell& c : cells) Note(out, panel, label(c), c.text);
   float widest[2] = {0.0f, 0.0f};
   for (size_t i = 0; i < cells.size(); ++i) {
     float& w = widest[std::min<size_t>(i % static_cast<size_t>(pairs), 1)];
@@ -159,7 +189,8 @@ CraneExtras ExtrasOf(const CraneFigures& f, const CraneFigures* other, const Con
 // A crane's figures, label-value pairs, `pairs` of them side by side per row (2 on a wide panel).
 // full: the own crane's panel (rigging, no hoist speed: the motion panel has the rates);
 // otherwise the partner's.
-void CraneTable(const char* id, const CraneFigures& f, const CraneExtras& e, bool full, int pairs) {
+void CraneTable(const char* id, const CraneFigures& f, const CraneExtras& e, bool full, int pairs, const char* panel,
+                DrawnText* out) {
   std::vector<Cell> cells;
   cells.push_back(Value("Hook load", "%.2f t", f.hook_load_t));
   cells.push_back(e.share.known ? Value("Load share", "%.0f %%", e.share.own_pct)
@@ -171,9 +202,10 @@ void CraneTable(const char* id, const CraneFigures& f, const CraneExtras& e, boo
     cells.push_back({"Capacity", "not rated: radius outside the chart", ColourOf(Level::kDanger)});
   }
   if (e.tandem.rated) {
-    // The label names the rule, with the scenario's factor.
+    // The label names the rule, with the scenario's factor as given (%g: 1.25 stays 1.25, where
+    // %.1f showed "1.2" for it).
     char label[48];
-    std::snprintf(label, sizeof label, "Tandem cap. (chart / %.1f)", e.tandem.tandem_factor);
+    std::snprintf(label, sizeof label, "Tandem cap. (chart / %g)", e.tandem.tandem_factor);
     cells.push_back(Value(label, "%.1f t", e.tandem.derated_capacity_t, kWhite, "Tandem cap."));
     char margin[48];
     std::snprintf(margin, sizeof margin, "%.1f t, %.0f %%", e.tandem.margin_t, e.tandem.margin_pct);
@@ -221,10 +253,10 @@ void CraneTable(const char* id, const CraneFigures& f, const CraneExtras& e, boo
   cells.push_back({"Control", ControlStateName(f.control_state), control});
   cells.push_back({"Owner", f.owner_station.empty() ? "(free)" : f.owner_station, kWhite});
   if (!f.e_stop_station.empty()) cells.push_back({"E-stop by", f.e_stop_station, kRed});
-  CellTable(id, cells, pairs);
+  CellTable(id, cells, pairs, panel, out);
 }
 
-void Banners(const FrameView& v, float width) {
+void Banners(const FrameView& v, float width, DrawnText* out) {
   if (v.banners.empty()) return;
   const float row = ImGui::GetTextLineHeightWithSpacing() * 1.9f;
   const float height = row * static_cast<float>(v.banners.size()) + 10.0f;
@@ -240,19 +272,22 @@ void Banners(const FrameView& v, float width) {
     ImGui::SetCursorScreenPos(ImVec2(p.x + 10.0f, p.y + 0.2f * row));
     ImGui::SetWindowFontScale(b.level == Level::kDanger ? 1.5f : 1.25f);
     ImGui::TextColored(b.level == Level::kWarning ? ImVec4(0, 0, 0, 1) : kWhite, "%s", b.text.c_str());
+    Note(out, "banner", b.level == Level::kDanger ? "danger" : b.level == Level::kWarning ? "warning" : "info", b.text);
     ImGui::SetWindowFontScale(1.0f);
     ImGui::SetCursorScreenPos(ImVec2(p.x, p.y + row));
   }
   ImGui::End();
 }
 
-void OwnCranePanel(const FrameView& v, float x, float y, float w, float h) {
+void OwnCranePanel(const FrameView& v, float x, float y, float w, float h, DrawnText* out) {
   char title[96];
   std::snprintf(title, sizeof title, "Own crane - %s###own", v.model.station_id().c_str());
   if (BeginPanel(title, x, y, w, h)) {
     const crane_msgs::lcmt_crane_state* own = v.model.own_crane();
     if (own == nullptr) {
-      ImGui::TextColored(kGrey, "no data for crane %d", v.model.own_crane_index());
+      const std::string text = Format("no data for crane %d", v.model.own_crane_index());
+      ImGui::TextColored(kGrey, "%s", text.c_str());
+      Note(out, "own", "crane", text);
     } else {
       const CraneFigures f = FiguresOf(*own);
       ImGui::SetWindowFontScale(1.4f);
@@ -260,20 +295,27 @@ void OwnCranePanel(const FrameView& v, float x, float y, float w, float h) {
       ImGui::SetWindowFontScale(1.0f);
       ImGui::SameLine();
       const bool mine = f.owner_station == v.model.station_id();
+      std::string claim;
       if (mine) {
-        ImGui::TextColored(kGreen, "  claimed by this station");
+        claim = "claimed by this station";
+        ImGui::TextColored(kGreen, "  %s", claim.c_str());
       } else if (!f.owner_station.empty()) {
-        ImGui::TextColored(kRed, "  driven by %s", f.owner_station.c_str());
+        claim = "driven by " + f.owner_station;
+        ImGui::TextColored(kRed, "  %s", claim.c_str());
       } else if (v.claimed) {
-        ImGui::TextColored(kAmber, "  claim sent");
+        claim = "claim sent";
+        ImGui::TextColored(kAmber, "  %s", claim.c_str());
       } else {
-        ImGui::TextColored(kAmber, "  not claimed (%s)", KeyNames::kClaim);
+        claim = Format("not claimed (%s)", KeyNames::kClaim);
+        ImGui::TextColored(kAmber, "  %s", claim.c_str());
       }
+      Note(out, "own", "crane", f.name);
+      Note(out, "own", "claim", claim);
       ImGui::TextUnformatted("Load moment indicator");
-      LmiBar(f, ImGui::GetTextLineHeight() * 2.0f);
+      Note(out, "own", "Load moment indicator", LmiBar(f, ImGui::GetTextLineHeight() * 2.0f));
       const crane_msgs::lcmt_crane_state* partner = v.model.partner_crane();
       const CraneFigures other = partner != nullptr ? FiguresOf(*partner) : CraneFigures();
-      CraneTable("own_table", f, ExtrasOf(f, partner != nullptr ? &other : nullptr, v.site), true, 1);
+      CraneTable("own_table", f, ExtrasOf(f, partner != nullptr ? &other : nullptr, v.site), true, 1, "own", out);
     }
   }
   ImGui::End();
@@ -294,11 +336,12 @@ void StickBar(float value, const ImVec4& colour, float width) {
 
 // Per axis: the stick sent, what physics applies of it, the measured rate and where the axis
 // would stop (at its acceleration limit) if the stick went to neutral now.
-void MotionPanel(const FrameView& v, float x, float y, float w, float h) {
+void MotionPanel(const FrameView& v, float x, float y, float w, float h, DrawnText* out) {
   if (BeginPanel("Motion###motion", x, y, w, h)) {
     const crane_msgs::lcmt_crane_state* own = v.model.own_crane();
     if (own == nullptr) {
       ImGui::TextColored(kGrey, "no data");
+      Note(out, "motion", "axes", "no data");
     } else {
       const auto axes = MotionOf(*own, v.last_command, v.scenario != nullptr &&
                                                                v.model.own_crane_index() <
@@ -316,28 +359,43 @@ void MotionPanel(const FrameView& v, float x, float y, float w, float h) {
           // Two lines per axis: name, sent stick, measured rate; limit, applied stick, stop.
           const double rate = std::abs(m.rate) < 5e-4 ? 0.0 : m.rate;  // no "-0.000"
           const bool moving = rate != 0.0;
+          const std::string axis = Format("%s +%s", m.name, m.plus);
           ImGui::TableNextRow();
           ImGui::TableSetColumnIndex(0);
-          ImGui::Text("%s +%s", m.name, m.plus);
-          if (m.max_rate > 0.0) ImGui::TextColored(kGrey, "max %.2f", m.max_rate);
+          ImGui::TextUnformatted(axis.c_str());
+          if (m.max_rate > 0.0) {
+            const std::string max = Format("max %.2f", m.max_rate);
+            ImGui::TextColored(kGrey, "%s", max.c_str());
+            Note(out, "motion", axis + " max", max);
+          }
           ImGui::TableSetColumnIndex(1);
           const float bar = ImGui::GetContentRegionAvail().x;
           StickBar(static_cast<float>(m.stick), kGrey, bar);
           StickBar(static_cast<float>(m.effective), m.interlocked ? kRed : kGreen, bar);
           ImGui::TableSetColumnIndex(2);
-          ImGui::TextColored(moving ? kWhite : kGrey, "%+.3f %s/s", rate, m.unit);
+          const std::string rate_text = Format("%+.3f %s/s", rate, m.unit);
+          ImGui::TextColored(moving ? kWhite : kGrey, "%s", rate_text.c_str());
+          Note(out, "motion", axis + " rate", rate_text);
+          std::string stop;
+          ImVec4 colour = kGrey;
           if (m.interlocked && m.stick != 0.0) {
-            ImGui::TextColored(kRed, "INTERLOCK: stick to 0");
+            stop = "INTERLOCK: stick to 0";
+            colour = kRed;
           } else if (m.blocked) {
-            ImGui::TextColored(kRed, "LMI BLOCKED");
+            stop = "LMI BLOCKED";
+            colour = kRed;
           } else if (!moving) {
-            ImGui::TextColored(kGrey, "stopped");
+            stop = "stopped";
           } else if (m.max_rate > 0.0) {
-            ImGui::TextColored(m.coasting ? kAmber : kGrey, "%s %.1f s, %+.2f %s", m.coasting ? "COASTS" : "stop",
-                               m.stop_time_s, m.stop_distance, m.unit);
+            stop = Format("%s %.1f s, %+.2f %s", m.coasting ? "COASTS" : "stop", m.stop_time_s, m.stop_distance,
+                          m.unit);
+            colour = m.coasting ? kAmber : kGrey;
           } else {
-            ImGui::TextColored(m.coasting ? kAmber : kGrey, m.coasting ? "COASTING" : "moving");
+            stop = m.coasting ? "COASTING" : "moving";
+            colour = m.coasting ? kAmber : kGrey;
           }
+          ImGui::TextColored(colour, "%s", stop.c_str());
+          Note(out, "motion", axis + " stop", stop);
         }
         ImGui::EndTable();
       }
@@ -361,30 +419,33 @@ void MotionPanel(const FrameView& v, float x, float y, float w, float h) {
   ImGui::End();
 }
 
-void PartnerPanel(const FrameView& v, float x, float y, float w, float h) {
+void PartnerPanel(const FrameView& v, float x, float y, float w, float h, DrawnText* out) {
   if (BeginPanel("Partner crane###partner", x, y, w, h)) {
     const crane_msgs::lcmt_crane_state* partner = v.model.partner_crane();
     if (partner == nullptr) {
       ImGui::TextColored(kGrey, "no partner crane in the world state");
+      Note(out, "partner", "crane", "no partner crane in the world state");
     } else {
       const CraneFigures f = FiguresOf(*partner);
       const crane_msgs::lcmt_crane_state* own = v.model.own_crane();
       const CraneFigures other = own != nullptr ? FiguresOf(*own) : CraneFigures();
       ImGui::Text("%s", f.name.c_str());
-      LmiBar(f, ImGui::GetTextLineHeight() * 1.3f);
+      Note(out, "partner", "crane", f.name);
+      Note(out, "partner", "Load moment indicator", LmiBar(f, ImGui::GetTextLineHeight() * 1.3f));
       // Two pairs a row where there is room (the 1280 px window), one in a tiled 640 px one.
       CraneTable("partner_table", f, ExtrasOf(f, own != nullptr ? &other : nullptr, v.site), false,
-                 w >= 440.0f ? 2 : 1);
+                 w >= 440.0f ? 2 : 1, "partner", out);
     }
   }
   ImGui::End();
 }
 
-void LoadAndLinkPanel(const FrameView& v, float x, float y, float w, float h) {
+void LoadAndLinkPanel(const FrameView& v, float x, float y, float w, float h, DrawnText* out) {
   if (BeginPanel("Load and session###load", x, y, w, h)) {
     const crane_msgs::lcmt_world_state* world = v.model.world();
     if (world == nullptr) {
       ImGui::TextColored(kGrey, "no world state yet");
+      Note(out, "load", "world state", "no world state yet");
     } else {
       const LoadFigures f = LoadFiguresOf(*world);
       const TargetFigures t = TargetOf(*world, v.site);
@@ -423,7 +484,7 @@ void LoadAndLinkPanel(const FrameView& v, float x, float y, float w, float h) {
       std::snprintf(session, sizeof session, "%s, sim %.1f s", RunStateName(world->run_state),
                     static_cast<double>(world->utime) * 1e-6);
       cells.push_back({"Session", session, world->run_state == 0 ? kGreen : kAmber});
-      CellTable("load_table", cells, 1);
+      CellTable("load_table", cells, 1, "load", out);
     }
     ImGui::Separator();
     const LinkState link = v.model.link();
@@ -433,13 +494,24 @@ void LoadAndLinkPanel(const FrameView& v, float x, float y, float w, float h) {
     ImGui::PushStyleColor(ImGuiCol_Text, link == LinkState::kUp ? kGreen : kRed);
     ImGui::TextWrapped("%s", physics.c_str());
     ImGui::PopStyleColor();
-    ImGui::Text("Commands sent %.0f /s, packets refused %lld", v.command_rate_hz,
-                static_cast<long long>(v.rejected_packets));
+    Note(out, "load", "physics", physics);
+    const std::string commands = Format("Commands sent %.0f /s, packets refused %lld", v.command_rate_hz,
+                                        static_cast<long long>(v.rejected_packets));
+    ImGui::TextUnformatted(commands.c_str());
+    Note(out, "load", "commands", commands);
     if (v.plan != nullptr) {
-      ImGui::Text("Script '%s': step %zu of %zu%s", v.plan->name.c_str(), v.plan->next_step, v.plan->steps,
-                  v.plan->finished ? " (finished)" : "");
-      if (v.plan->failed) ImGui::TextColored(kRed, "FAILED: %s", v.plan->failure.c_str());
-      if (v.plan->log != nullptr && !v.plan->log->empty()) ImGui::TextWrapped("%s", v.plan->log->back().c_str());
+      const std::string script = Format("Script '%s': step %zu of %zu%s", v.plan->name.c_str(), v.plan->next_step,
+                                        v.plan->steps, v.plan->finished ? " (finished)" : "");
+      ImGui::TextUnformatted(script.c_str());
+      Note(out, "load", "script", script);
+      if (v.plan->failed) {
+        ImGui::TextColored(kRed, "FAILED: %s", v.plan->failure.c_str());
+        Note(out, "load", "script", "FAILED: " + v.plan->failure);
+      }
+      if (v.plan->log != nullptr && !v.plan->log->empty()) {
+        ImGui::TextWrapped("%s", v.plan->log->back().c_str());
+        Note(out, "load", "script log", v.plan->log->back());
+      }
     }
   }
   ImGui::End();
@@ -461,7 +533,7 @@ const ImVec4 kCraneColour[2] = {ImVec4(0.95f, 0.75f, 0.10f, 1.0f), ImVec4(0.30f,
 // The site from above (mirrors the instructor's site overview, instructor-console/instructor/
 // panels.cc): steel, the foundation, both cranes (base, working-radius circle, boom, hook) and
 // the load's plan projection, its bottom (tail) end marked.
-void TopViewPanel(const FrameView& v, float x, float y, float w, float h) {
+void TopViewPanel(const FrameView& v, float x, float y, float w, float h, DrawnText* out) {
   if (BeginPanel("Top view###plan", x, y, w, h)) {
     const crane_msgs::lcmt_world_state* world = v.model.world();
     const ImVec2 p = ImGui::GetCursorScreenPos(), avail = ImGui::GetContentRegionAvail();
@@ -511,7 +583,9 @@ void TopViewPanel(const FrameView& v, float x, float y, float w, float h) {
         draw->AddCircleFilled(base, 4.0f, colour);
         draw->AddCircle(at(c.hook_world_m[0], c.hook_world_m[1]), 4.0f, IM_COL32(255, 255, 255, 255), 12, 2.0f);
         const bool own = c.crane_index == v.model.own_crane_index();
-        draw->AddText(ImVec2(base.x + 6, base.y + 4), colour, own ? (c.name + " (own)").c_str() : c.name.c_str());
+        const std::string name = own ? c.name + " (own)" : c.name;
+        draw->AddText(ImVec2(base.x + 6, base.y + 4), colour, name.c_str());
+        Note(out, "top view", "crane", name);
       }
       const LoadAxis load = LoadAxisOf(*world, v.site);
       if (load.known) {
@@ -537,8 +611,10 @@ void TopViewPanel(const FrameView& v, float x, float y, float w, float h) {
       char text[96];
       std::snprintf(text, sizeof text, "%.0f m", metres);
       draw->AddText(ImVec2(s0.x, s0.y - ImGui::GetTextLineHeight() - 2), IM_COL32(255, 255, 255, 255), text);
+      Note(out, "top view", "scale", text);
       const char* legend =
           v.site.known ? "green: target, red dot: load bottom" : "no scenario: load 30 m assumed, no target";
+      Note(out, "top view", "legend", legend);
       draw->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(p.x + 4, p.y + 2), IM_COL32(200, 200, 200, 255),
                     legend, nullptr, avail.x - 8.0f);
       draw->PopClipRect();
@@ -547,7 +623,7 @@ void TopViewPanel(const FrameView& v, float x, float y, float w, float h) {
   ImGui::End();
 }
 
-void EventsPanel(const FrameView& v, float x, float y, float w, float h) {
+void EventsPanel(const FrameView& v, float x, float y, float w, float h, DrawnText* out) {
   if (BeginPanel("Alarms and events###events", x, y, w, h)) {
     const crane_msgs::lcmt_world_state* world = v.model.world();
     if (world != nullptr && !world->alarms.empty()) {
@@ -555,24 +631,31 @@ void EventsPanel(const FrameView& v, float x, float y, float w, float h) {
       for (const auto& a : world->alarms) {
         ImGui::PushStyleColor(ImGuiCol_Text, a.severity >= 2 ? kRed : kAmber);
         ImGui::TextWrapped("%s: %s", AlarmCodeName(a.code), a.text.c_str());
+        Note(out, "events", "active", std::string(AlarmCodeName(a.code)) + ": " + a.text);
         ImGui::PopStyleColor();
       }
       ImGui::Separator();
     }
-    if (v.model.events().empty()) ImGui::TextColored(kGrey, "no events");
+    if (v.model.events().empty()) {
+      ImGui::TextColored(kGrey, "no events");
+      Note(out, "events", "event", "no events");
+    }
     for (const EventEntry& e : v.model.events()) {
       const auto& a = e.alarm;
       const ImVec4 colour = a.severity >= 2 ? kRed : (a.severity == 1 ? kAmber : kWhite);
+      const std::string text =
+          Format("%6.1f s %s: ", static_cast<double>(a.utime) * 1e-6, AlarmCodeName(a.code)) + a.text;
       ImGui::PushStyleColor(ImGuiCol_Text, colour);
-      ImGui::TextWrapped("%6.1f s %s: %s", static_cast<double>(a.utime) * 1e-6, AlarmCodeName(a.code), a.text.c_str());
+      ImGui::TextWrapped("%s", text.c_str());
       ImGui::PopStyleColor();
+      Note(out, "events", "event", text);
     }
   }
   ImGui::End();
 }
 
 // The keyboard focus (a clear frame around the whole window) and the main keys.
-void Footer(const WindowState& window, float width, float height, float footer_h) {
+void Footer(const WindowState& window, float width, float height, float footer_h, DrawnText* out) {
   ImDrawList* draw = ImGui::GetForegroundDrawList();
   const ImVec4 edge = window.focused ? kGreen : kGrey;
   draw->AddRect(ImVec2(2, 2), ImVec2(width - 2, height - 2), ImGui::GetColorU32(edge), 0.0f, 0,
@@ -581,13 +664,14 @@ void Footer(const WindowState& window, float width, float height, float footer_h
   ImGui::SetNextWindowSize(ImVec2(width, footer_h));
   ImGui::SetNextWindowBgAlpha(1.0f);
   ImGui::Begin("##footer", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
-  if (window.focused) {
-    ImGui::TextColored(kGreen, "KEYBOARD: %s - %s crane", window.station.c_str(), window.crane.c_str());
-  } else {
-    ImGui::TextColored(kAmber, "NO KEYBOARD FOCUS - click this window to drive %s from it", window.crane.c_str());
-  }
+  const std::string focus =
+      window.focused ? "KEYBOARD: " + window.station + " - " + window.crane + " crane"
+                     : "NO KEYBOARD FOCUS - click this window to drive " + window.crane + " from it";
+  ImGui::TextColored(window.focused ? kGreen : kAmber, "%s", focus.c_str());
+  Note(out, "footer", "keyboard", focus);
   ImGui::SameLine();
   ImGui::TextColored(kGrey, "   gamepad: %s", window.gamepad.empty() ? "none" : window.gamepad.c_str());
+  Note(out, "footer", "gamepad", window.gamepad.empty() ? "none" : window.gamepad);
   ImGui::TextColored(kWhite,
                      "F1 help | C claim X release | SPACE dead-man | W/S hoist A/D slew arrows boom/travel | "
                      "E E-STOP | BKSP 1 s reset | Esc close");
@@ -666,7 +750,18 @@ std::string KeyHelpText(const GamepadMapping* mapping) {
   return text;
 }
 
-void DrawPanels(const FrameView& v, const WindowState& window, float width, float height) {
+void DrawPanels(const FrameView& v, const WindowState& window, float width, float height, DrawnText* drawn) {
+  if (drawn != nullptr) {
+    // Which world state these figures are of: the log holds it with the same utime and step.
+    const crane_msgs::lcmt_world_state* world = v.model.world();
+    Note(drawn, "frame", "world_state",
+         world == nullptr ? std::string("none")
+                          : Format("utime_us %lld step %lld epoch %d boot %lld", static_cast<long long>(world->utime),
+                                   static_cast<long long>(world->step), static_cast<int>(world->epoch),
+                                   static_cast<long long>(world->boot_id)));
+    Note(drawn, "frame", "station", v.model.station_id() + " crane " + std::to_string(v.model.own_crane_index()));
+    Note(drawn, "frame", "size_px", Format("%.0fx%.0f", width, height));
+  }
   const float row = ImGui::GetTextLineHeightWithSpacing() * 1.9f;
   const float top = v.banners.empty() ? 0.0f : row * static_cast<float>(v.banners.size()) + 10.0f;
   const float footer = ImGui::GetTextLineHeightWithSpacing() * 2.0f + 12.0f;
@@ -674,17 +769,17 @@ void DrawPanels(const FrameView& v, const WindowState& window, float width, floa
   // Columns 30 / 40 / 30 %: the motion table needs the room. The right column: load and
   // session, the top view, the events.
   const float left = 0.3f * width, middle = 0.4f * width, right = width - left - middle;
-  OwnCranePanel(v, 0, top, left, body);
+  OwnCranePanel(v, 0, top, left, body, drawn);
   // The motion table is 13 lines high; the partner takes the rest.
   const float motion_h = std::min(body * 0.55f, ImGui::GetTextLineHeightWithSpacing() * 14.5f);
-  MotionPanel(v, left, top, middle, motion_h);
-  PartnerPanel(v, left, top + motion_h, middle, body - motion_h);
+  MotionPanel(v, left, top, middle, motion_h, drawn);
+  PartnerPanel(v, left, top + motion_h, middle, body - motion_h, drawn);
   const float load_h = body * 0.45f, plan_h = std::min(body * 0.30f, right);
-  LoadAndLinkPanel(v, left + middle, top, right, load_h);
-  TopViewPanel(v, left + middle, top + load_h, right, plan_h);
-  EventsPanel(v, left + middle, top + load_h + plan_h, right, body - load_h - plan_h);
-  Banners(v, width);
-  Footer(window, width, height, footer);
+  LoadAndLinkPanel(v, left + middle, top, right, load_h, drawn);
+  TopViewPanel(v, left + middle, top + load_h, right, plan_h, drawn);
+  EventsPanel(v, left + middle, top + load_h + plan_h, right, body - load_h - plan_h, drawn);
+  Banners(v, width, drawn);
+  Footer(window, width, height, footer, drawn);
   if (window.help) HelpOverlay(window, width, height);
   if (window.confirm_close) ConfirmClose(window, width, height);
 }

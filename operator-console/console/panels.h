@@ -10,6 +10,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "console/console_app.h"
 #include "console/input_mapping.h"
@@ -27,8 +28,18 @@ struct WindowState {
   const GamepadMapping* mapping = nullptr;
 };
 
-// width_px, height_px: the display size the panels are laid out on.
-void DrawPanels(const FrameView& view, const WindowState& window, float width_px, float height_px);
+// The text one frame of the panels drew, a line per item in drawing order:
+// "PANEL | LABEL | TEXT", label and text exactly as drawn (a table's label as shown, brief on a
+// narrow panel; the value with its unit; a line break inside the text written \n). Panels: frame (the world state drawn: "world_state |
+// utime_us U step S epoch E boot B", the station, the size), banner, own, motion, partner, load,
+// top view, events, footer. For --dump-figures: checks of what a trainee saw against the world
+// state it came from.
+using DrawnText = std::vector<std::string>;
+
+// width_px, height_px: the display size the panels are laid out on. drawn: if not null, the
+// frame's text is appended to it.
+void DrawPanels(const FrameView& view, const WindowState& window, float width_px, float height_px,
+                DrawnText* drawn = nullptr);
 
 // The help text (keys and gamepad controls), also printed by --help.
 std::string KeyHelpText(const GamepadMapping* mapping);

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstring>
 #include <chrono>
+#include <fstream>
 
 #include "backends/imgui_impl_opengl3.h"
 #include "backends/imgui_impl_sdl.h"
@@ -53,9 +54,13 @@ struct WindowFrontEnd::Impl {
   // keyboard): ignored until seen released.
   bool stale_key[SDL_NUM_SCANCODES] = {};
   std::string screenshot_file;
+  std::string figures_file;
   double last_capture_s = -1e9;
+  int64_t frames = 0;           // drawn so far
+  int64_t captured_frame = -1;  // which one the capture below holds
   int capture_width = 0, capture_height = 0;
-  std::vector<uint8_t> capture;  // RGB, top row first
+  std::vector<uint8_t> capture;  // RGB, top row first (with a screenshot_file)
+  DrawnText captured_text;       // that frame's text (with a figures_file)
 
   ~Impl() {
     if (imgui_gl) ImGui_ImplOpenGL3_Shutdown();
@@ -134,11 +139,19 @@ struct WindowFrontEnd::Impl {
     }
   }
 
-  void Capture(int width, int height) {
+  // Whether this frame is captured (pixels and text alike): every kCapturePeriodS.
+  bool CaptureDue() {
     const double now = SteadyNowS();
-    if (screenshot_file.empty() || now - last_capture_s < kCapturePeriodS) return;
+    if ((screenshot_file.empty() && figures_file.empty()) || now - last_capture_s < kCapturePeriodS) return false;
     last_capture_s = now;
-    gl.ReadRgb(width, height, &capture);
+    return true;
+  }
+
+  // Keeps the frame just rendered (before the swap) and the text it drew, as one capture.
+  void Capture(int width, int height, DrawnText* text) {
+    if (!screenshot_file.empty()) gl.ReadRgb(width, height, &capture);
+    captured_text.swap(*text);
+    captured_frame = frames;
     capture_width = width;
     capture_height = height;
   }
@@ -159,6 +172,7 @@ std::unique_ptr<WindowFrontEnd> WindowFrontEnd::Create(const WindowSettings& set
   impl->mapping = mapping;
   impl->settings = settings;
   impl->screenshot_file = settings.screenshot_file;
+  impl->figures_file = settings.figures_file;
   impl->ui.station = settings.station;
   impl->ui.crane = settings.crane;
   impl->ui.mapping = &impl->mapping;
@@ -338,7 +352,11 @@ void WindowFrontEnd::Draw(const FrameView& view) {
   ImGui_ImplSDL2_NewFrame();
   ImGui::NewFrame();
   const ImVec2 size = ImGui::GetIO().DisplaySize;
-  DrawPanels(view, m.ui, size.x, size.y);
+  // A captured frame keeps its pixels and the text it drew together: what the screenshot shows
+  // is what the figures file says.
+  const bool capture = m.CaptureDue();
+  DrawnText text;
+  DrawPanels(view, m.ui, size.x, size.y, capture && !m.figures_file.empty() ? &text : nullptr);
   ImGui::Render();
   int width = 0, height = 0;
   SDL_GL_GetDrawableSize(m.window, &width, &height);
@@ -346,8 +364,28 @@ void WindowFrontEnd::Draw(const FrameView& view) {
   m.gl.ClearColor(0.08f, 0.09f, 0.11f, 1.0f);
   m.gl.Clear(GL_COLOR_BUFFER_BIT);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-  m.Capture(width, height);
+  if (capture) m.Capture(width, height, &text);
+  ++m.frames;
   SDL_GL_SwapWindow(m.window);
+}
+
+bool WindowFrontEnd::WriteFigures(std::string* error) const {
+  const Impl& m = *impl_;
+  if (m.captured_frame < 0) {
+    *error = "no frame was captured";
+    return false;
+  }
+  std::ofstream out(m.figures_file);
+  out << "# operator-console --dump-figures: the text of frame " << m.captured_frame << " (" << m.capture_width << "x"
+      << m.capture_height << " px)" << (m.screenshot_file.empty() ? "" : ", the frame in " + m.screenshot_file)
+      << "; PANEL | LABEL | TEXT\n";
+  for (const std::string& line : m.captured_text) out << line << "\n";
+  out.close();
+  if (!out) {
+    *error = "cannot write " + m.figures_file;
+    return false;
+  }
+  return true;
 }
 
 bool WindowFrontEnd::WriteScreenshot(std::string* error) const {

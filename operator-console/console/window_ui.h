@@ -40,6 +40,9 @@ struct WindowSettings {
   // If not empty, the frame is read back every 0.5 s and the last one is written there as a PNG
   // by WriteScreenshot().
   std::string screenshot_file;
+  // If not empty, the text of the same frames (DrawnText, panels.h) is kept and the last one is
+  // written there by WriteFigures(): what the screenshot shows, as text.
+  std::string figures_file;
 };
 
 class WindowFrontEnd : public FrontEnd {
@@ -55,6 +58,10 @@ class WindowFrontEnd : public FrontEnd {
 
   // Writes the last captured frame. False with *error if none was captured or writing failed.
   bool WriteScreenshot(std::string* error) const;
+  // Writes the text of the last captured frame (the one WriteScreenshot writes), a header line
+  // naming it, then one DrawnText line a line. False with *error if none was captured or
+  // writing failed.
+  bool WriteFigures(std::string* error) const;
 
  private:
   struct Impl;

@@ -51,3 +51,16 @@ rig_integration_test(evidence_debrief "integration;evidence")
 rig_integration_test(evidence_replay "integration;evidence")
 # The launcher's verdicts: a config typo, a failing child, two sessions at once.
 rig_integration_test(stations_launcher "integration;stations")
+# The console's erection information window against the world state it was drawn from: a known,
+# changing lift from rig-figures-feed (signed as physics), the console under Xvfb writing its
+# screenshot and the text of the same frame (--dump-figures), both checked against the log.
+add_executable(rig-figures-feed figures_feed.cc)
+target_link_libraries(rig-figures-feed PRIVATE rig_transport lcmtypes)
+add_test(NAME integration_console_figures
+  COMMAND timeout --kill-after=10 60 bash ${CMAKE_CURRENT_SOURCE_DIR}/console_figures.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(integration_console_figures PROPERTIES
+  SKIP_RETURN_CODE 77 TIMEOUT 90 RUN_SERIAL TRUE LABELS "integration;stations")
+# launcher_summary.json is rounded for people like the other summaries (tools/rig_launcher.py).
+add_test(NAME launcher_summary_rounding
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/launcher_summary_rounding.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(launcher_summary_rounding PROPERTIES TIMEOUT 30 LABELS stations)

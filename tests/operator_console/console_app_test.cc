@@ -6,10 +6,15 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "../physics_proc/summary_digits.h"
 #include "crane_msgs/lcmt_heartbeat.hpp"
 #include "test_world.h"
 #include "transport/channels.h"
@@ -327,6 +332,51 @@ TEST_F(ConsoleAppTest, ScriptFailureExitsFourWithTheReason) {
   EXPECT_EQ(result.exit_code, kExitPlanFailed);
   EXPECT_EQ(result.reason.rfind("plan failed: line 7: condition not met within", 0), 0u) << result.reason;
   EXPECT_EQ(result.summary["plan"]["failed"], true);
+}
+
+// The summary file is for people: each number to its unit's precision (summary_precision.h), the
+// summary in memory exact.
+TEST_F(ConsoleAppTest, TheWrittenSummaryShowsEachNumberToItsUnitsPrecision) {
+  ConsoleApp app(Options(0, 0.6), &lcm_, nullptr, nullptr, nullptr);
+  Attach(&app, 1.0);
+  const RunResult result = app.Run(nullptr);
+  const nlohmann::json& exact = result.summary;
+  ASSERT_TRUE(exact["final_crane_state"].is_object()) << "a world state arrived";
+  EXPECT_DOUBLE_EQ(exact["final_crane_state"]["boom_angle_deg"].get<double>(), 180.0 / M_PI);  // 1 rad
+
+  const std::string path = ::testing::TempDir() + "console_summary_precision.json";
+  std::string error;
+  ASSERT_TRUE(WriteSummary(path, exact, &error)) << error;
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const summary_digits::Report report = summary_digits::Check(text);
+  EXPECT_GE(report.floats, 10);
+  EXPECT_TRUE(report.too_many.empty()) << report.too_many.front();
+  EXPECT_TRUE(report.by_default.empty()) << report.by_default.front();
+  EXPECT_TRUE(report.long_literals.empty()) << report.long_literals.front();
+  const nlohmann::json written = nlohmann::json::parse(text);
+  EXPECT_EQ(written["final_crane_state"]["boom_angle_deg"].get<double>(), 57.3);  // 57.2957... to 0.01
+  EXPECT_EQ(written["final_crane_state"]["slew_deg"].get<double>(), 14.32);      // 0.25 rad = 14.3239...
+  EXPECT_EQ(written["final_crane_state"]["hook_load_t"].get<double>(), 100.0);
+  EXPECT_EQ(written["commands_sent"], exact["commands_sent"]);
+  std::remove(path.c_str());
+}
+
+TEST(ConsoleOptionsTest, DumpFiguresTakesAFileAndNeedsAWindow) {
+  ConsoleOptions o;
+  std::string error;
+  const char* windowed[] = {"operator-console", "--roster", "r.yaml", "--key", "k.key", "--screenshot", "shot.png",
+                            "--dump-figures", "figures.txt"};
+  ASSERT_TRUE(ParseOptions(9, windowed, &o, &error)) << error;
+  EXPECT_EQ(o.figures_file, "figures.txt");
+  EXPECT_EQ(o.screenshot_file, "shot.png");
+  const char* headless[] = {"operator-console", "--roster", "r.yaml", "--key", "k.key", "--headless", "--dump-figures",
+                            "figures.txt"};
+  EXPECT_FALSE(ParseOptions(8, headless, &o, &error));
+  EXPECT_EQ(error, "--dump-figures needs a window (drop --headless): it writes what a frame drew");
+  const char* missing[] = {"operator-console", "--roster", "r.yaml", "--key", "k.key", "--dump-figures"};
+  EXPECT_FALSE(ParseOptions(6, missing, &o, &error));
+  EXPECT_EQ(error, "--dump-figures needs a value");
 }
 
 TEST_F(ConsoleAppTest, ScriptCutShortByTheDurationIsUnfinished) {

@@ -5,3 +5,5 @@ add_test(NAME physics_proc_cli
 set_tests_properties(physics_proc_cli PROPERTIES TIMEOUT 900)
 rig_add_test(crane_links_test SOURCES crane_links_test.cc LIBS physics_proc_lib LABELS authority)
 rig_add_test(world_messages_test SOURCES world_messages_test.cc LIBS physics_proc_lib)
+# The precision of the summaries' numbers (assessment/summary_precision.h) and a written summary.
+rig_add_test(summary_precision_test SOURCES summary_precision_test.cc LIBS physics_proc_lib)
