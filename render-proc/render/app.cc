@@ -90,6 +90,7 @@ void SyncScene(Session* s) {
 void DrawHud(Session* s, const CameraPose& pose, double dt_s) {
   HudLines lines = HudOf(s->feed.latest_world(), CameraCraneIndex(s->camera), s->options.station, s->camera);
   lines.wind_on_screen_rad = lines.wind_toward_rad - std::atan2(pose.forward.y(), pose.forward.x());
+  if (s->feed.replay()) lines.title += " - REPLAY";  // a recorded session, not the lift now
   if (!s->feed.has_world()) {
     lines.sim_time = {"no world_state yet", HudTone::kWarning};
   }
@@ -479,6 +480,7 @@ int RunLoop(Session* s) {
       glFinish();
       FrameRecord record;
       record.present_us = SteadyNowUs();
+      record.start_us = std::chrono::duration_cast<std::chrono::microseconds>(now.time_since_epoch()).count();
       if (states.has_state() && s->sampled.valid) {
         record.state_utime = states.latest_utime();
         record.render_utime = s->sampled.utime;

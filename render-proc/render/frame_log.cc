@@ -8,9 +8,9 @@
 namespace rig::render {
 namespace {
 
-constexpr const char* kHeader = "# render-proc frame log v1: present_us state_utime render_utime epoch step\n";
-constexpr int kFields = 5;
-constexpr size_t kMaxLineBytes = 256;  // a record is at most 5 x 20 digits and separators
+constexpr const char* kHeader = "# render-proc frame log v1: present_us state_utime render_utime epoch step start_us\n";
+constexpr int kFields = 6;
+constexpr size_t kMaxLineBytes = 256;  // a record is at most 6 x 20 digits and separators
 
 }  // namespace
 
@@ -45,9 +45,10 @@ bool FrameLogWriter::Open(const std::string& path, std::string* error) {
 void FrameLogWriter::Write(const FrameRecord& r) {
   if (file_ == nullptr) return;
   char line[kMaxLineBytes];
-  const int n = std::snprintf(line, sizeof line, "%lld %lld %lld %lld %lld\n", static_cast<long long>(r.present_us),
-                              static_cast<long long>(r.state_utime), static_cast<long long>(r.render_utime),
-                              static_cast<long long>(r.epoch), static_cast<long long>(r.step));
+  const int n = std::snprintf(line, sizeof line, "%lld %lld %lld %lld %lld %lld\n",
+                              static_cast<long long>(r.present_us), static_cast<long long>(r.state_utime),
+                              static_cast<long long>(r.render_utime), static_cast<long long>(r.epoch),
+                              static_cast<long long>(r.step), static_cast<long long>(r.start_us));
   if (n <= 0 || static_cast<size_t>(n) >= sizeof line || std::fwrite(line, 1, n, file_) != static_cast<size_t>(n)) {
     ++write_errors_;
     return;
@@ -72,7 +73,7 @@ bool ParseFrameRecord(const char* line, FrameRecord* record) {
   }
   while (*p == ' ' || *p == '\t' || *p == '\r') ++p;
   if (*p != '\0' && *p != '\n') return false;  // more fields than the format has
-  *record = {values[0], values[1], values[2], values[3], values[4]};
+  *record = {values[0], values[1], values[2], values[3], values[4], values[5]};
   return true;
 }
 
@@ -102,7 +103,7 @@ bool ReadFrameLog(const std::string& path, std::vector<FrameRecord>* records, st
     FrameRecord record;
     if (!ParseFrameRecord(line, &record)) {
       *error = "frame log " + path + ": line " + std::to_string(line_number) +
-               " is not 'present_us state_utime render_utime epoch step': " + std::string(line, length - 1);
+               " is not 'present_us state_utime render_utime epoch step start_us': " + std::string(line, length - 1);
       ok = false;
       break;
     }

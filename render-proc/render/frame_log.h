@@ -4,7 +4,7 @@
 //
 // Format (text, one record per line, fields separated by one space; lines starting with '#' are
 // comments; the first line names the fields):
-//   present_us state_utime render_utime epoch step
+//   present_us state_utime render_utime epoch step start_us
 //     present_us    steady clock (CLOCK_MONOTONIC) microseconds right after the frame was
 //                   handed to the display: the buffer swap returned and glFinish with it.
 //                   Comparable across processes on one Linux machine.
@@ -14,6 +14,8 @@
 //     render_utime  sim time (us) the frame was sampled at (one state interval behind
 //                   state_utime live, the playback clock in a replay); -1 before the first state
 //     epoch, step   epoch and physics step of that newest world state (-1 before the first)
+//     start_us      steady clock us when the frame began, just before it took the waiting
+//                   packets (so present_us - start_us is the frame's input, draw and swap time)
 //
 // The writer allocates nothing per frame: the FILE's buffer is set once at Open, one record is
 // formatted with snprintf into a fixed array and written with fwrite. The stream is line
@@ -34,6 +36,7 @@ struct FrameRecord {
   int64_t render_utime = -1;  // sim time, us
   int64_t epoch = -1;
   int64_t step = -1;
+  int64_t start_us = 0;  // steady clock, us
 };
 
 // Steady-clock (CLOCK_MONOTONIC) time in microseconds, the clock of present_us.

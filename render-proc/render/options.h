@@ -16,8 +16,9 @@
 //   --frame-log FILE         one line per presented frame (render/frame_log.h): steady-clock
 //                            (CLOCK_MONOTONIC) us right after the swap returned (plus glFinish),
 //                            then the sim utime of the newest world state the frame drew, the
-//                            sim utime it was sampled at, and that state's epoch and step
-//                            (-1 before the first state); for input-to-pixel latency
+//                            sim utime it was sampled at, that state's epoch and step (-1
+//                            before the first state), and the steady-clock us at which the
+//                            frame began; for input-to-pixel latency
 //                            (bench/pixel_latency_bench.sh). Not with --screenshot.
 //   --width 1280 --height 720  framebuffer / window size in pixels
 //   --headless               EGL surfaceless context + FBO; otherwise an SDL2 window
