@@ -10,8 +10,11 @@ target_link_libraries(rig_step_bench PRIVATE rig_config benchmark::benchmark)
 target_compile_definitions(rig_step_bench PRIVATE RIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Input -> physics -> world_state latency of a running physics-proc, and the raw LCM round trip
-# as its baseline; run by bench/latency_bench.sh in a private network namespace.
-add_executable(latency_probe latency_probe.cc)
+# as its baseline; run by bench/latency_bench.sh in a private network namespace. With render-proc
+# frame logs also input -> pixel (bench/pixel_latency_bench.sh); the frame log reader is compiled
+# in from render-proc/ (no GL), so the probe builds without RIG_BUILD_GUI as well.
+add_executable(latency_probe latency_probe.cc ${PROJECT_SOURCE_DIR}/render-proc/render/frame_log.cc)
+target_include_directories(latency_probe PRIVATE ${PROJECT_SOURCE_DIR}/render-proc)
 target_link_libraries(latency_probe PRIVATE rig_transport lcmtypes)
 
 # Cost of signing and verifying messages (libsodium), next to plain encoding and decoding.

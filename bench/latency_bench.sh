@@ -6,9 +6,8 @@
 #   physics-proc --scenario configs/tailing_lift.yaml --time-scale 1 (real time, as in training)
 #   bench/latency_probe: claims the main crane, steps the hoist stick and times the first
 #                        world_state that shows the rope rate change (see its header)
-# Rendered frames are not timed: render-proc cannot say which world state a frame showed. Its
-# live view samples one world-state interval behind the newest state (render/interpolation.h),
-# so a frame shows an input at least one more interval (16.7 ms) plus its frame time later.
+# Rendered frames are not timed here (no renderer runs): bench/pixel_latency_bench.sh runs the
+# same probe against the windowed rig and times each input to the frames that show it.
 #
 # usage: bench/latency_bench.sh [SAMPLES]   (default 100 input edges, ~1.3 s each)
 # Environment: BUILD_DIR (default build-bench, Release, relative to the repository root),

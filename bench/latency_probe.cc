@@ -4,6 +4,7 @@
 //
 //   latency_probe --roster ROSTER --key STATION.key [--lcm-url URL] [--samples N] [--pings N]
 //                 [--crane INDEX] [--timeout-s S] [--raw FILE.csv]
+//                 [--frame-log NAME=FILE ...] [--frame-wait-s S]
 //     --roster, --key  the session and the operator key the probe drives with (its station id;
 //                 the crane must be that operator's); commands are signed, states verified
 //     --lcm-url   default udpm://239.255.76.67:7667?ttl=0 (ttl > 1 refused)
@@ -11,7 +12,10 @@
 //     --pings     raw LCM round trips (default 1000)
 //     --crane     crane to drive (default 0, main); it must be free: no console may own it
 //     --timeout-s give up after S s wall (default 240)
-//     --raw       every sample as CSV: kind,latency_us
+//     --raw       every sample as CSV: kind,latency_ms
+//     --frame-log a running render-proc's --frame-log (render-proc/render/frame_log.h), named
+//                 NAME in the output; repeatable (up to 8 renderers)
+//     --frame-wait-s  after the last input, wait up to S s for every frame log to show it (3)
 //
 // 1. Baseline: one lcm::LCM publishes a 16-byte message on channel "bench_ping"; a second
 //    lcm::LCM in the same process (its own socket) receives it; latency = receive - publish on the
@@ -26,6 +30,21 @@
 //    The hoist's acceleration limit makes the rate change on the very next physics step,
 //    so the figure is the transport + physics loop + world_state publication delay, not the
 //    crane's dynamics; its resolution is one world_state period (60 Hz: 16.7 ms).
+// 3. Input -> pixel (with --frame-log): each edge of 2 also keeps the sim utime of that first
+//    world state S that shows it. After the run the probe reads each renderer's frame log and
+//    takes the first frame presented after the input (present_us > input time, both on the
+//    steady clock, CLOCK_MONOTONIC, which all processes of one Linux machine share) whose newest
+//    drawn world state is S or later: latency = that frame's present time - input time.
+//    "input_to_pixel_at_state_time" is the same with the frame's sampling time >= S's utime
+//    (the live view samples one state interval behind the newest state, so this is the frame
+//    that shows S fully rather than the first one that blends towards it). Resolution: the
+//    present times are exact to ~1 us; the figure includes the frame phase (at a 60 fps cap
+//    the frames are 16.7 ms apart) because a trainee sees only presented frames. Not included:
+//    the X server copying the image into its framebuffer and the monitor's scan-out.
+//    "world_state_to_pixel" (S's arrival at the probe -> that frame) splits into
+//    "world_state_to_frame_start" (waiting for the renderer's next frame; slightly negative when
+//    the frame began just before S arrived and took it in its packet poll) and "frame_draw"
+//    (that frame's start -> present: packets, draw, swap).
 // Output: one JSON line on stdout with p50 / p90 / p99 / max of each, in milliseconds.
 #include <lcm/lcm-cpp.hpp>
 
@@ -37,9 +56,11 @@
 #include <cstring>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "crane_msgs/lcmt_operator_command.hpp"
+#include "render/frame_log.h"
 #include "crane_msgs/lcmt_world_state.hpp"
 #include "transport/channels.h"
 #include "transport/publisher.h"
@@ -67,6 +88,16 @@ struct Flags {
   std::string roster_file, key_file;
   double timeout_s = 240.0;
   std::string raw_file;
+  std::vector<std::pair<std::string, std::string>> frame_logs;  // name, file
+  double frame_wait_s = 3.0;
+};
+
+// One timed input edge: when it was sent, when the first world state showing it arrived at the
+// probe, and that state's sim time.
+struct Edge {
+  int64_t input_us = 0;     // steady clock, after the command was published
+  int64_t arrived_us = 0;   // steady clock
+  int64_t state_utime = 0;  // sim time of the first world state that shows the edge
 };
 
 double Percentile(std::vector<double> v, double p) {
@@ -82,6 +113,54 @@ std::string Stats(const char* name, const std::vector<double>& ms) {
                 ms.size(), Percentile(ms, 50), Percentile(ms, 90), Percentile(ms, 99),
                 ms.empty() ? NAN : *std::max_element(ms.begin(), ms.end()));
   return buf;
+}
+
+// Input -> pixel figures of one renderer (milliseconds).
+struct PixelFigures {
+  std::vector<double> to_pixel_ms;        // input -> first frame whose newest drawn state >= S
+  std::vector<double> at_state_time_ms;   // input -> first frame sampled at or after S's sim time
+  std::vector<double> state_to_pixel_ms;  // S's arrival at the probe -> that first frame
+  // ... split in two: S's arrival -> that frame's start (waiting for the next frame), and the
+  // frame's start -> its present time (taking packets, drawing, swapping)
+  std::vector<double> state_to_frame_start_ms;
+  std::vector<double> frame_draw_ms;
+  std::vector<double> frame_interval_ms;  // between consecutive presented frames, during the inputs
+  int unmatched = 0;                      // edges no logged frame showed
+  int64_t frames = 0;
+};
+
+// Matches every edge (time order) with the first frame presented after its input that drew its
+// world state. Frames are in present order (one writer, one line per frame). A renderer that
+// restarted its interpolation (new physics boot or epoch) would draw smaller utimes again; the
+// bench runs one boot and one epoch, so the utimes only grow.
+PixelFigures MatchFrames(const std::vector<Edge>& edges, const std::vector<rig::render::FrameRecord>& frames) {
+  PixelFigures out;
+  out.frames = static_cast<int64_t>(frames.size());
+  // Frame intervals while the inputs ran (not the start-up frames before them).
+  const int64_t from_us = edges.empty() ? 0 : edges.front().input_us;
+  const int64_t to_us = edges.empty() ? 0 : edges.back().input_us + 1000000;
+  for (size_t i = 1; i < frames.size(); ++i) {
+    if (frames[i - 1].present_us < from_us || frames[i].present_us > to_us) continue;
+    out.frame_interval_ms.push_back((frames[i].present_us - frames[i - 1].present_us) / 1000.0);
+  }
+  size_t after_input = 0;
+  for (const Edge& e : edges) {
+    while (after_input < frames.size() && frames[after_input].present_us <= e.input_us) ++after_input;
+    size_t drawn = after_input;
+    while (drawn < frames.size() && frames[drawn].state_utime < e.state_utime) ++drawn;
+    if (drawn == frames.size()) {
+      ++out.unmatched;
+      continue;
+    }
+    out.to_pixel_ms.push_back((frames[drawn].present_us - e.input_us) / 1000.0);
+    out.state_to_pixel_ms.push_back((frames[drawn].present_us - e.arrived_us) / 1000.0);
+    out.state_to_frame_start_ms.push_back((frames[drawn].start_us - e.arrived_us) / 1000.0);
+    out.frame_draw_ms.push_back((frames[drawn].present_us - frames[drawn].start_us) / 1000.0);
+    size_t sampled = drawn;
+    while (sampled < frames.size() && frames[sampled].render_utime < e.state_utime) ++sampled;
+    if (sampled < frames.size()) out.at_state_time_ms.push_back((frames[sampled].present_us - e.input_us) / 1000.0);
+  }
+  return out;
 }
 
 // Raw handler of the ping baseline: the payload is the publish time.
@@ -108,7 +187,17 @@ bool ParseFlags(int argc, char** argv, Flags* f) {
     else if (a == "--key") f->key_file = v;
     else if (a == "--timeout-s") f->timeout_s = std::atof(v);
     else if (a == "--raw") f->raw_file = v;
-    else {
+    else if (a == "--frame-wait-s") f->frame_wait_s = std::atof(v);
+    else if (a == "--frame-log") {
+      const std::string value = v;
+      const size_t eq = value.find('=');
+      if (eq == 0 || eq + 1 >= value.size() || f->frame_logs.size() >= 8) {
+        std::fprintf(stderr, "latency_probe: --frame-log NAME=FILE (up to 8), got '%s'\n", v);
+        return false;
+      }
+      if (eq == std::string::npos) f->frame_logs.push_back({value, value});
+      else f->frame_logs.push_back({value.substr(0, eq), value.substr(eq + 1)});
+    } else {
       std::fprintf(stderr, "latency_probe: unknown argument '%s'\n", a.c_str());
       return false;
     }
@@ -118,8 +207,10 @@ bool ParseFlags(int argc, char** argv, Flags* f) {
     return false;
   }
   if (f->samples < 2 || f->samples > 100000 || f->pings < 1 || f->pings > 1000000 || f->crane < 0 ||
-      f->crane > 7 || !(f->timeout_s > 0)) {
-    std::fprintf(stderr, "latency_probe: --samples 2..100000, --pings 1..1000000, --crane 0..7, --timeout-s > 0\n");
+      f->crane > 7 || !(f->timeout_s > 0) || !(f->frame_wait_s >= 0 && f->frame_wait_s <= 60)) {
+    std::fprintf(stderr,
+                 "latency_probe: --samples 2..100000, --pings 1..1000000, --crane 0..7, --timeout-s > 0, "
+                 "--frame-wait-s 0..60\n");
     return false;
   }
   return true;
@@ -143,7 +234,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   const int64_t deadline_us = NowUs() + static_cast<int64_t>(flags.timeout_s * 1e6);
-  std::vector<std::pair<const char*, double>> raw;
+  std::vector<std::pair<std::string, double>> raw;
 
   // 1. Raw LCM round trip.
   PingReceiver receiver;
@@ -178,6 +269,7 @@ int main(int argc, char** argv) {
     std::string owner;
     int64_t arrived_us = 0;
     int64_t count = 0;
+    int64_t utime = 0;  // sim time of the state
   } latest;
   std::vector<double> world_interval_ms;
   subscriber.Subscribe<crane_msgs::lcmt_world_state>(
@@ -188,7 +280,8 @@ int main(int argc, char** argv) {
           const int64_t now = NowUs();
           if (latest.have) world_interval_ms.push_back((now - latest.arrived_us) / 1000.0);
           const double increment = latest.have ? std::abs(c.rope_rate_m_s) - std::abs(latest.rope_rate) : 0.0;
-          latest = {true, c.rope_rate_m_s, increment, c.control_state, c.owner_station, now, latest.count + 1};
+          latest = {true, c.rope_rate_m_s, increment, c.control_state, c.owner_station, now, latest.count + 1,
+                    ws.utime};
         }
       });
   crane_msgs::lcmt_operator_command cmd{};
@@ -222,6 +315,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::vector<double> on_ms, off_ms;
+  std::vector<Edge> edges;  // both kinds, in time order
   float direction = 0.5f;
   std::mt19937 rng(12345);
   std::uniform_int_distribution<int64_t> phase_us(0, 16667);  // one world-state period at 60 Hz
@@ -244,6 +338,7 @@ int main(int argc, char** argv) {
     const int64_t t_on = NowUs();
     if (!pump_until([&] { return latest.count > seen_before && std::abs(latest.rope_rate) > 1e-9; }, 2.0)) break;
     on_ms.push_back((latest.arrived_us - t_on) / 1000.0);
+    edges.push_back({t_on, latest.arrived_us, latest.utime});
     raw.push_back({"stick_on", on_ms.back()});
     pump_until([&, until = t_on + 300000 + phase_us(rng)] { return NowUs() >= until; }, 1.0);
     // Still accelerating (the stick's target speed takes 0.75 s to reach): each world state
@@ -260,6 +355,7 @@ int main(int argc, char** argv) {
       break;
     } else {
       off_ms.push_back((latest.arrived_us - t_off) / 1000.0);
+      edges.push_back({t_off, latest.arrived_us, latest.utime});
       raw.push_back({"stick_off", off_ms.back()});
     }
     direction = -direction;
@@ -269,17 +365,70 @@ int main(int argc, char** argv) {
   cmd.release_claim = 1;
   send(0.0f);
 
+  // 3. Input -> pixel: every renderer gets up to --frame-wait-s to present the last edge.
+  std::vector<PixelFigures> pixels;
+  bool pixels_ok = true;
+  for (const auto& [name, file] : flags.frame_logs) {
+    std::vector<rig::render::FrameRecord> frames;
+    std::string error;
+    const int64_t wait_until = NowUs() + static_cast<int64_t>(flags.frame_wait_s * 1e6);
+    for (int attempt = 0; attempt < 1000; ++attempt) {
+      error.clear();
+      const bool read = rig::render::ReadFrameLog(file, &frames, &error);
+      const bool shown = read && !edges.empty() && !frames.empty() &&
+                         frames.back().state_utime >= edges.back().state_utime &&
+                         frames.back().present_us > edges.back().input_us;
+      if (shown || NowUs() > wait_until) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    if (!error.empty()) {
+      std::fprintf(stderr, "latency_probe: %s\n", error.c_str());
+      pixels_ok = false;
+    }
+    pixels.push_back(MatchFrames(edges, frames));
+    const PixelFigures& p = pixels.back();
+    if (p.to_pixel_ms.size() < 2) pixels_ok = false;
+    if (p.unmatched > 0) {
+      std::fprintf(stderr, "latency_probe: %s: %d of %zu inputs never shown in %lld frames of %s\n", name.c_str(),
+                   p.unmatched, edges.size(), static_cast<long long>(p.frames), file.c_str());
+    }
+    for (double ms : p.to_pixel_ms) raw.push_back({"pixel:" + name, ms});
+    for (double ms : p.at_state_time_ms) raw.push_back({"pixel_at_state_time:" + name, ms});
+  }
+
   if (!flags.raw_file.empty()) {
     if (FILE* f = std::fopen(flags.raw_file.c_str(), "w")) {
       std::fprintf(f, "kind,latency_ms\n");
-      for (const auto& [kind, ms] : raw) std::fprintf(f, "%s,%.3f\n", kind, ms);
+      for (const auto& [kind, ms] : raw) std::fprintf(f, "%s,%.3f\n", kind.c_str(), ms);
       std::fclose(f);
     }
   }
   std::vector<double> both = on_ms;
   both.insert(both.end(), off_ms.begin(), off_ms.end());
-  std::printf("{%s,%s,%s,%s,%s}\n", Stats("lcm_round_trip", ping_ms).c_str(), Stats("input_to_world_state", both).c_str(),
-              Stats("stick_on", on_ms).c_str(), Stats("stick_off", off_ms).c_str(),
-              Stats("world_state_interval", world_interval_ms).c_str());
-  return both.size() >= 2 && !ping_ms.empty() ? 0 : 1;
+  std::string line = "{" + Stats("lcm_round_trip", ping_ms) + "," + Stats("input_to_world_state", both) + "," +
+                     Stats("stick_on", on_ms) + "," + Stats("stick_off", off_ms) + "," +
+                     Stats("world_state_interval", world_interval_ms);
+  if (!flags.frame_logs.empty()) {
+    // One object per figure, keyed by renderer name.
+    auto per_renderer = [&](const char* figure, auto member) {
+      std::string out = std::string(",\"") + figure + "\":{";
+      for (size_t i = 0; i < pixels.size(); ++i) {
+        out += (i ? "," : "") + Stats(flags.frame_logs[i].first.c_str(), pixels[i].*member);
+      }
+      return out + "}";
+    };
+    line += per_renderer("input_to_pixel", &PixelFigures::to_pixel_ms);
+    line += per_renderer("input_to_pixel_at_state_time", &PixelFigures::at_state_time_ms);
+    line += per_renderer("world_state_to_pixel", &PixelFigures::state_to_pixel_ms);
+    line += per_renderer("world_state_to_frame_start", &PixelFigures::state_to_frame_start_ms);
+    line += per_renderer("frame_draw", &PixelFigures::frame_draw_ms);
+    line += per_renderer("frame_interval", &PixelFigures::frame_interval_ms);
+    line += ",\"pixel_unmatched\":{";
+    for (size_t i = 0; i < pixels.size(); ++i) {
+      line += (i ? ",\"" : "\"") + flags.frame_logs[i].first + "\":" + std::to_string(pixels[i].unmatched);
+    }
+    line += "}";
+  }
+  std::printf("%s}\n", line.c_str());
+  return both.size() >= 2 && !ping_ms.empty() && pixels_ok ? 0 : 1;
 }

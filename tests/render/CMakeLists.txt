@@ -27,6 +27,14 @@ target_compile_definitions(render_hud_screenshot_test PRIVATE
   MAKE_TEST_LOG_BIN="$<TARGET_FILE:make-test-log>"
   RENDER_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 
+# render-proc --frame-log: writer / reader, and one parseable line per frame of a headless replay.
+rig_add_test(render_frame_log_test SOURCES frame_log_test.cc LIBS rig_render)
+add_dependencies(render_frame_log_test render-proc make-test-log)
+target_compile_definitions(render_frame_log_test PRIVATE
+  RENDER_PROC_BIN="$<TARGET_FILE:render-proc>"
+  MAKE_TEST_LOG_BIN="$<TARGET_FILE:make-test-log>"
+  RENDER_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+
 rig_add_test(render_live_test SOURCES live_test.cc LIBS lcmtypes PkgConfig::LCM rig_transport)
 add_dependencies(render_live_test render-proc make-test-log)
 target_compile_definitions(render_live_test PRIVATE
