@@ -3,6 +3,7 @@
 //   operator-console --crane tail --station station-b
 //   operator-console --crane main --headless --script configs/plans/tailing_lift.yaml
 //                    --scenario configs/tailing_lift.yaml --summary out/console-main.json
+//   operator-console --replay --crane main --roster out/session-X/roster.yaml   (rig-replay's)
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -17,12 +18,71 @@
 #include "console/options.h"
 #include "console/window_ui.h"
 #include "transport/channels.h"
+#include "transport/publisher.h"
+#include "transport/roster.h"
 
 namespace {
 
 std::atomic<bool> g_stop{false};
 
 void OnSignal(int) { g_stop.store(true); }
+
+// A live station: its roster and key, the check that it may drive its crane (station_id is
+// filled from the key), the session's URL. kExitOk, or the exit code after a message.
+int LiveIdentity(rig::console::ConsoleOptions* options, rig::transport::SessionIdentity* identity, std::string* url) {
+  using namespace rig::console;
+  try {
+    *identity = rig::transport::LoadSessionIdentity(options->roster_file, options->key_file);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "operator-console: %s\n", e.what());
+    return kExitBadFile;
+  }
+  const rig::transport::RosterMember* me = identity->roster->Find(identity->key.id);
+  if (!options->station_id.empty() && options->station_id != identity->key.id) {
+    std::fprintf(stderr, "operator-console: --station %s is not the key's id '%s'\n", options->station_id.c_str(),
+                 identity->key.id.c_str());
+    return kExitBadArguments;
+  }
+  options->station_id = identity->key.id;
+  if (me->role != rig::transport::Role::kOperator || me->crane != options->crane_name) {
+    std::fprintf(stderr, "operator-console: the roster does not let '%s' drive the %s crane (%s%s%s)\n",
+                 me->id.c_str(), options->crane_name.c_str(), rig::transport::RoleName(me->role),
+                 me->crane.empty() ? "" : " of ", me->crane.c_str());
+    return kExitBadArguments;
+  }
+  try {
+    *url = rig::transport::ResolveLcmUrl(options->lcm_url.empty() ? identity->roster->lcm_url : options->lcm_url);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "operator-console: %s\n", e.what());
+    return kExitBadArguments;
+  }
+  return kExitOk;
+}
+
+// A replay console: the roster if given (it checks the recorded signatures; no key, no station)
+// and rig-replay's URL (--lcm-url, else transport::kReplayLcmUrl).
+int ReplayIdentity(const rig::console::ConsoleOptions& options, rig::transport::SessionIdentity* identity,
+                   std::string* url) {
+  using namespace rig::console;
+  if (!options.roster_file.empty()) {
+    try {
+      identity->roster =
+          std::make_shared<const rig::transport::Roster>(rig::transport::LoadRoster(options.roster_file));
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "operator-console: %s\n", e.what());
+      return kExitBadFile;
+    }
+  } else {
+    std::fprintf(stderr, "operator-console: --replay without --roster: the recorded packets are shown unverified\n");
+  }
+  *url = options.lcm_url.empty() ? rig::transport::kReplayLcmUrl : options.lcm_url;
+  std::string why;
+  if (!rig::transport::CheckLcmUrl(*url, &why)) {
+    std::fprintf(stderr, "operator-console: %s\n", why.c_str());
+    return kExitBadArguments;
+  }
+  return kExitOk;
+}
 
 }  // namespace
 
@@ -79,32 +139,10 @@ int main(int argc, char** argv) {
   }
 
   rig::transport::SessionIdentity identity;
-  try {
-    identity = rig::transport::LoadSessionIdentity(options.roster_file, options.key_file);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "operator-console: %s\n", e.what());
-    return kExitBadFile;
-  }
-  const rig::transport::RosterMember* me = identity.roster->Find(identity.key.id);
-  if (!options.station_id.empty() && options.station_id != identity.key.id) {
-    std::fprintf(stderr, "operator-console: --station %s is not the key's id '%s'\n", options.station_id.c_str(),
-                 identity.key.id.c_str());
-    return kExitBadArguments;
-  }
-  options.station_id = identity.key.id;
-  if (me->role != rig::transport::Role::kOperator || me->crane != options.crane_name) {
-    std::fprintf(stderr, "operator-console: the roster does not let '%s' drive the %s crane (%s%s%s)\n",
-                 me->id.c_str(), options.crane_name.c_str(), rig::transport::RoleName(me->role),
-                 me->crane.empty() ? "" : " of ", me->crane.c_str());
-    return kExitBadArguments;
-  }
   std::string url;
-  try {
-    url = rig::transport::ResolveLcmUrl(options.lcm_url.empty() ? identity.roster->lcm_url : options.lcm_url);
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "operator-console: %s\n", e.what());
-    return kExitBadArguments;
-  }
+  const int opened =
+      options.replay ? ReplayIdentity(options, &identity, &url) : LiveIdentity(&options, &identity, &url);
+  if (opened != kExitOk) return opened;
   lcm::LCM lcm(url);
   if (!lcm.good()) {
     std::fprintf(stderr, "operator-console: cannot open LCM at %s\n", url.c_str());
@@ -118,7 +156,9 @@ int main(int argc, char** argv) {
     w.height = options.window_height;
     w.x = options.window_x;
     w.y = options.window_y;
-    w.title = options.station_id + " - " + options.crane_name + " crane - operator console";
+    w.title = options.replay ? "REPLAY - " + options.crane_name + " crane - operator console"
+                             : options.station_id + " - " + options.crane_name + " crane - operator console";
+    w.replay = options.replay;
     w.station = options.station_id;
     w.crane = options.crane_name;
     w.gamepad_index = options.gamepad_index;

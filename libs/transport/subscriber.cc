@@ -49,11 +49,26 @@ DecodeError SafeSubscriber::Unwrap(const std::string& channel, const lcm::Receiv
   sender_ = nullptr;
   refused_ = DecodeError::kOk;
   if (!options_.verifier) {
+    if (options_.replay_listener &&
+        SafeDecode(buffer.data, buffer.data_size, &envelope_, nullptr) == DecodeError::kOk) {
+      *data = envelope_.payload.data();  // a recorded envelope read without its roster: not verified
+      *size = envelope_.payload_size;
+      return DecodeError::kOk;
+    }
     *data = static_cast<const uint8_t*>(buffer.data);
     *size = buffer.data_size;
     return DecodeError::kOk;
   }
-  return options_.verifier->Open(channel, buffer.data, buffer.data_size, NowUs(), data, size, &sender_, detail);
+  const int64_t now = NowUs();
+  DecodeError error =
+      options_.verifier->Open(channel, buffer.data, buffer.data_size, now, data, size, &sender_, detail);
+  if (error == DecodeError::kReplayed && options_.replay_listener) {  // the player went back: a seek or a loop
+    options_.verifier->ForgetCounters();
+    counter_resets_.fetch_add(1, std::memory_order_relaxed);
+    if (detail != nullptr) detail->clear();
+    error = options_.verifier->Open(channel, buffer.data, buffer.data_size, now, data, size, &sender_, detail);
+  }
+  return error;
 }
 
 void SafeSubscriber::Refuse(DecodeError reason, const std::string& detail) {

@@ -21,6 +21,15 @@
 //   now_us           steady clock, microseconds (tests inject a fake)
 //   verifier         null   the session's Verifier; shared so that several subscribers (or a
 //                           log reader) of one process share its replay counters
+//   replay_listener  false  a listener of rig-replay (a recorded session played back): a
+//                           signature counter that goes back (kReplayed) is the player's seek
+//                           or loop, so the verifier forgets every counter and opens that packet
+//                           once more (counter_resets() counts it). Build the verifier with
+//                           ReplayListenerSettings() (age not checked): with a live verifier an
+//                           old packet stays kReplayed by its age. Off on a live rig, where a
+//                           counter that goes back is an attack. Without a verifier (a replay
+//                           listened to without its roster) an envelope's payload is decoded as
+//                           it is, unverified, and any other packet as a plain message.
 //
 // Thread rules: construct, Subscribe and Handle* from one thread; handlers run on that thread
 // inside Handle*. The counters are atomics: rejected(), accepted() and rejected_total() may be
@@ -47,6 +56,7 @@ struct SafeSubscriberOptions {
   std::function<void(const std::string& line)> log;  // empty: one line to stderr
   std::function<int64_t()> now_us;                   // empty: std::chrono::steady_clock
   std::shared_ptr<Verifier> verifier;                // null: plain messages (see above)
+  bool replay_listener = false;                      // see above
 };
 
 SafeSubscriberOptions DefaultSafeSubscriberOptions();
@@ -85,6 +95,8 @@ class SafeSubscriber {
   // During a handler: count and log the message being handled as rejected for `reason`.
   void Refuse(DecodeError reason, const std::string& detail);
   bool verifying() const { return options_.verifier != nullptr; }
+  // replay_listener: how often the verifier's counters were forgotten (the player went back).
+  int64_t counter_resets() const { return counter_resets_.load(std::memory_order_relaxed); }
 
   // One line per channel: "world_state lcmt_world_state: 120 accepted, 3 rejected
   // (kBadArrayLength 2, kNonFinite 1)". Also written to the log by LogSummary().
@@ -109,9 +121,11 @@ class SafeSubscriber {
   SafeSubscriberOptions options_;
   std::map<std::string, std::unique_ptr<Channel>> channels_;
   std::atomic<int64_t> rejected_total_{0};
+  std::atomic<int64_t> counter_resets_{0};
   const RosterMember* sender_ = nullptr;  // during a handler
   DecodeError refused_ = DecodeError::kOk;  // set by Refuse() during a handler
   std::string refused_detail_;
+  crane_msgs::lcmt_envelope envelope_;  // replay_listener without a verifier: the one opened last
 };
 
 // Per-channel state; the address is LCM's callback context, so it never moves.

@@ -78,18 +78,30 @@ ConsoleApp::ConsoleApp(const ConsoleOptions& options, lcm::LCM* lcm, FrontEnd* f
   if (plan != nullptr && scenario == nullptr) {
     throw std::invalid_argument("ConsoleApp: a script needs the scenario it was written for");
   }
+  if (plan != nullptr && options.replay) {
+    throw std::invalid_argument("ConsoleApp: a replay console runs no script (it drives nothing)");
+  }
   if (plan != nullptr) {
     plan_world_ = std::make_unique<ConsolePlanWorld>(*scenario, options.crane_index);
     runner_ = std::make_unique<physics::PlanRunner>(*plan, *plan_world_);
   }
   transport::SafeSubscriberOptions subscriber_options = transport::DefaultSafeSubscriberOptions();
   std::unique_ptr<transport::Signer> signer;
-  if (identity != nullptr) {
+  if (options.replay) {
+    // Recorded signatures: their age is not checked, and a counter that goes back is a seek.
+    model_.set_replay(true);
+    subscriber_options.replay_listener = true;
+    if (identity != nullptr && identity->roster != nullptr) {
+      subscriber_options.verifier =
+          std::make_shared<transport::Verifier>(*identity->roster, transport::ReplayListenerSettings());
+    }
+  } else if (identity != nullptr) {
     subscriber_options.verifier = std::make_shared<transport::Verifier>(*identity->roster);
     signer = std::make_unique<transport::Signer>(*identity->roster, identity->key);
   }
   subscriber_ = std::make_unique<transport::SafeSubscriber>(lcm_, subscriber_options);
-  publisher_ = std::make_unique<transport::Publisher>(lcm_, std::move(signer));
+  // A replay console has no publisher: nothing it does can reach the wire.
+  if (!options.replay) publisher_ = std::make_unique<transport::Publisher>(lcm_, std::move(signer));
   subscriber_->Subscribe<crane_msgs::lcmt_world_state>(
       transport::kWorldStateChannel,
       [this](const crane_msgs::lcmt_world_state& m, const lcm::ReceiveBuffer&) { OnWorldState(m); });
@@ -136,6 +148,10 @@ void ConsoleApp::OnWorldState(const crane_msgs::lcmt_world_state& world) {
 }
 
 void ConsoleApp::OnEpochChange(const std::string& reason) {
+  if (options_.replay) {  // the player moved: nothing to hold, claim or interrupt
+    std::fprintf(stderr, "operator-console: %s\n", reason.c_str());
+    return;
+  }
   std::fprintf(stderr, "operator-console: %s: %s\n", reason.c_str(),
                runner_ != nullptr ? "the plan is interrupted (it does not carry on against a reset world)"
                                   : "crane held; the operator claims it again");
@@ -288,13 +304,16 @@ RunResult ConsoleApp::Run(const std::atomic<bool>* stop) {
   int64_t next_heartbeat = start_us, next_frame = start_us;
   int64_t ending_until = -1;  // plan over: neutral sticks until then
   const bool scripted = runner_ != nullptr;
+  const bool replay = options_.replay;  // listens only: no command thread, no heartbeats
   auto unfinished = [&]() { return scripted ? kExitPlanUnfinished : kExitOk; };
-  Refresh(start_us, false);
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    thread_stop_ = false;
+  if (!replay) {
+    Refresh(start_us, false);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      thread_stop_ = false;
+    }
+    command_thread_ = std::thread([this] { CommandThread(); });
   }
-  command_thread_ = std::thread([this] { CommandThread(); });
 
   for (;;) {
     const int64_t now = SteadyNowUs();
@@ -308,7 +327,7 @@ RunResult ConsoleApp::Run(const std::atomic<bool>* stop) {
       result = {unfinished(), "duration elapsed", {}};
       break;
     }
-    if (!scripted && front_end_ == nullptr && model_.world() != nullptr && model_.world()->run_state >= 2) {
+    if (!scripted && !replay && front_end_ == nullptr && model_.world() != nullptr && model_.world()->run_state >= 2) {
       result = {kExitOk, std::string("session ") + RunStateName(model_.world()->run_state), {}};
       break;
     }
@@ -329,11 +348,11 @@ RunResult ConsoleApp::Run(const std::atomic<bool>* stop) {
         result = {unfinished(), "closed by the operator", {}};
         break;
       }
-      controls_.Update(raw, now, &input_);
+      if (!replay) controls_.Update(raw, now, &input_);  // a replay's keys drive nothing
     }
     if (scripted) input_.tie = input_.release = false;  // with a script the plan does the rigging
-    Refresh(now, ending_until >= 0);
-    if (now >= next_heartbeat) {
+    if (!replay) Refresh(now, ending_until >= 0);
+    if (!replay && now >= next_heartbeat) {
       PublishHeartbeat(now);
       next_heartbeat = std::max(next_heartbeat + heartbeat_us, now);
     }
@@ -380,7 +399,7 @@ RunResult ConsoleApp::Run(const std::atomic<bool>* stop) {
       front_end_->Draw(view);
       next_frame = std::max(next_frame + frame_us, now);
     }
-    int64_t wake = next_heartbeat;
+    int64_t wake = replay ? now + 20000 : next_heartbeat;
     if (front_end_ != nullptr) wake = std::min(wake, next_frame);
     const int64_t wait_us = std::clamp<int64_t>(wake - SteadyNowUs(), 0, 20000);
     subscriber_->HandleFor(static_cast<int>((wait_us + 999) / 1000));
@@ -390,12 +409,14 @@ RunResult ConsoleApp::Run(const std::atomic<bool>* stop) {
     thread_stop_ = true;
   }
   wake_.notify_all();
-  command_thread_.join();
+  if (command_thread_.joinable()) command_thread_.join();
   // A last neutral message with the dead-man and the claim released: physics holds the crane
   // and frees it at once instead of waiting for its watchdog.
-  const crane_msgs::lcmt_operator_command last = builder_.Closing(WallNowUs(), input_.e_stop);
-  if (!publisher_->Publish(transport::kOperatorCommandChannel, last)) ++publish_failures_;
-  shared_.last_command = last;
+  if (!replay) {
+    const crane_msgs::lcmt_operator_command last = builder_.Closing(WallNowUs(), input_.e_stop);
+    if (!publisher_->Publish(transport::kOperatorCommandChannel, last)) ++publish_failures_;
+    shared_.last_command = last;
+  }
   result.summary = Summary(result, static_cast<double>(SteadyNowUs() - start_us) * 1e-6);
   return result;
 }
@@ -425,7 +446,16 @@ nlohmann::json ConsoleApp::Summary(const RunResult& result, double wall_s) const
   j["physics_link_losses"] = model_.link_losses();
   j["physics_restarts"] = model_.physics_restarts();
   j["refused_time_jumps"] = model_.refused_time_jumps();
-  j["signed"] = publisher_->signing();
+  j["signed"] = publisher_ != nullptr && publisher_->signing();
+  j["replay"] = options_.replay;
+  if (options_.replay) {
+    const bool any = model_.world_states_received() > 0;
+    j["replay_seen"] = {{"seeks", model_.replay_seeks()},
+                        {"counter_resets", subscriber_->counter_resets()},
+                        {"verified", subscriber_->verifying()},
+                        {"lowest_sim_time_s", any ? static_cast<double>(model_.lowest_utime()) * 1e-6 : 0.0},
+                        {"highest_sim_time_s", any ? static_cast<double>(model_.highest_utime()) * 1e-6 : 0.0}};
+  }
   // A link that fell silent after physics said it had finished was not lost: physics ended.
   const bool physics_finished = model_.world() != nullptr && model_.world()->run_state == 2;
   j["physics_link_at_exit"] = physics_finished ? "physics ended the session" : LinkStateName(model_.link());

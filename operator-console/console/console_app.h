@@ -18,6 +18,16 @@
 // the dead-man held. When the plan ends the console sends neutral sticks for 1 s and returns 0;
 // when it fails, the same and 4 with the failure text.
 //
+// Replay mode (options.replay: fed by rig-replay on its own URL): the console only listens. No
+// command thread, no heartbeat, no closing command, no publisher at all (nothing can be sent);
+// the front end's keys are read only for the window's own use (help, close). Packets are
+// verified with ReplayListenerSettings() against the identity's roster when there is one (a
+// signature counter that goes back is the player's seek: SafeSubscriberOptions::replay_listener),
+// the model runs in replay mode (console_model.h: a jump back or far ahead is a seek, and is
+// printed "replay moved to sim T s"), and a headless replay console runs until --duration-s or a
+// signal (a finished session may be sought back). The summary says "replay": true and the range
+// of sim times seen.
+//
 // Parameters: ConsoleAppSettings (defaults below). Call Run from one thread; `stop` may be set
 // from a signal handler.
 #pragma once
@@ -119,6 +129,8 @@ class ConsoleApp {
   // also come alone (axis limits for the rates panel).
   // identity: the session roster and this station's key; every message is then signed and only
   // verified messages are read. Null only for in-process tests (plain messages on memq://).
+  // Replay mode (options.replay): only identity->roster is used, to verify (the key is not); a
+  // null identity or roster reads plain or unverified messages.
   ConsoleApp(const ConsoleOptions& options, lcm::LCM* lcm, FrontEnd* front_end, const physics::Scenario* scenario,
              const physics::Plan* plan, ConsoleAppSettings settings = ConsoleAppSettings(),
              const transport::SessionIdentity* identity = nullptr);
@@ -168,7 +180,7 @@ class ConsoleApp {
   ConsoleAppSettings settings_;
   ConsoleModel model_;
   std::unique_ptr<transport::SafeSubscriber> subscriber_;
-  std::unique_ptr<transport::Publisher> publisher_;
+  std::unique_ptr<transport::Publisher> publisher_;  // null in replay mode: nothing is sent
   std::string interrupted_;   // why the plan was interrupted; empty while it is not
   int64_t e_stop_pressed_us_ = -1;  // when the console's e-stop latched (for "not accepted")
   std::unique_ptr<ConsolePlanWorld> plan_world_;

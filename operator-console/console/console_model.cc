@@ -41,7 +41,8 @@ ConsoleModel::ConsoleModel(int own_crane, std::string station_id, double link_ti
       max_time_jump_us_(static_cast<int64_t>(max_time_jump_s * 1e6)) {}
 
 bool ConsoleModel::OnWorldState(const crane_msgs::lcmt_world_state& world, int64_t now_us) {
-  if (has_world_) {
+  const bool seek = replay_ && has_world_ && ReplaySeek(world, now_us);
+  if (has_world_ && !replay_) {
     if (world.boot_id != world_.boot_id) {
       epoch_change_ = "physics restarted";
       restarted_ = true;
@@ -65,12 +66,14 @@ bool ConsoleModel::OnWorldState(const crane_msgs::lcmt_world_state& world, int64
     }
   }
   far_run_ = 0;
-  if (!has_world_ || world.boot_id != world_.boot_id || world.epoch != world_.epoch) {
+  if (!has_world_ || seek || world.boot_id != world_.boot_id || world.epoch != world_.epoch) {
     active_alarms_.clear();  // sim time starts again: an alarm of the new timeline is new
   }
   world_ = world;  // reuses the vectors' storage once they have grown
   has_world_ = true;
   last_world_us_ = now_us;
+  if (world_states_ == 0 || world.utime < lowest_utime_) lowest_utime_ = world.utime;
+  if (world_states_ == 0 || world.utime > highest_utime_) highest_utime_ = world.utime;
   ++world_states_;
   link_ = LinkState::kUp;
   const crane_msgs::lcmt_crane_state* own = own_crane();
@@ -78,6 +81,52 @@ bool ConsoleModel::OnWorldState(const crane_msgs::lcmt_world_state& world, int64
   ++rate_window_states_;
   LogRaisedAlarms(world, now_us);
   return true;
+}
+
+bool ConsoleModel::ReplaySeek(const crane_msgs::lcmt_world_state& w, int64_t now_us) {
+  // The player's seeks land on recorded states; a jump of a few intervals is lost packets, not a seek.
+  const int64_t gap = w.utime - world_.utime;
+  const int64_t interval = replay_interval_us_ > 0 ? replay_interval_us_ : kReplayFirstIntervalUs;
+  const bool seek = w.boot_id != world_.boot_id || w.epoch != world_.epoch || gap < 0 ||
+                    gap > kReplaySeekIntervals * interval;
+  if (!seek) {
+    // A shorter gap is the interval at once; a longer one (a lost state, or a faster time scale
+    // in the recording) only moves it a quarter of the way, so that one lost state does not hide
+    // the next seek.
+    if (gap > 0) {
+      replay_interval_us_ = replay_interval_us_ == 0 || gap < replay_interval_us_
+                                ? gap
+                                : replay_interval_us_ + (gap - replay_interval_us_) / 4;
+    }
+    return false;
+  }
+  ++replay_seeks_;
+  // Measured again from the states after the seek: a recording whose time scale changed (every
+  // state a "jump" of the old interval) looks like one seek, not like a seek at every state.
+  replay_interval_us_ = 0;
+  far_run_ = 0;
+  restarted_ = false;
+  // What the recording had not shown yet at the new time leaves the list (a backward seek); the
+  // events between the two times of a forward seek were never played, so none are listed.
+  events_.erase(std::remove_if(events_.begin(), events_.end(),
+                               [&w](const EventEntry& e) { return e.alarm.utime > w.utime; }),
+                events_.end());
+  char text[64];
+  std::snprintf(text, sizeof text, "replay moved to sim %.1f s", static_cast<double>(w.utime) * 1e-6);
+  EventEntry entry;
+  entry.received_us = now_us;
+  entry.alarm.utime = w.utime;
+  entry.alarm.crane_index = -1;
+  entry.alarm.text = text;
+  entry.replay_seek = true;
+  ListEvent(entry);
+  epoch_change_ = text;
+  return true;
+}
+
+void ConsoleModel::ListEvent(const EventEntry& entry) {
+  if (events_.size() >= kMaxEvents) events_.pop_back();
+  events_.push_front(entry);
 }
 
 void ConsoleModel::LogRaisedAlarms(const crane_msgs::lcmt_world_state& world, int64_t now_us) {
@@ -102,10 +151,9 @@ void ConsoleModel::LogRaisedAlarms(const crane_msgs::lcmt_world_state& world, in
     it->second = world.utime;
     if (!fresh) continue;
     ++alarms_raised_;
-    if (events_.size() >= kMaxEvents) events_.pop_back();
     EventEntry entry{now_us, a, true};
     entry.alarm.utime = world.utime;
-    events_.push_front(entry);
+    ListEvent(entry);
   }
 }
 
@@ -118,8 +166,7 @@ std::string ConsoleModel::TakeEpochChange() {
 void ConsoleModel::OnEvent(const crane_msgs::lcmt_alarm& alarm, int64_t now_us) {
   ++events_received_;
   if (!ShownInEventList(alarm.code)) return;  // counted, not listed
-  if (events_.size() >= kMaxEvents) events_.pop_back();
-  events_.push_front({now_us, alarm, false});
+  ListEvent({now_us, alarm, false});
 }
 
 void ConsoleModel::OnHeartbeat(const crane_msgs::lcmt_heartbeat& heartbeat, const std::string& signer,
@@ -210,7 +257,58 @@ std::string EStopBanner(const std::string& pressers, const std::string& station,
 
 }  // namespace
 
+std::vector<Banner> ConsoleModel::ReplayBanners(int64_t now_us) const {
+  Banner replay{Level::kInfo, "", true};
+  char text[256];
+  const double sim_s = static_cast<double>(world_.utime) * 1e-6;
+  if (link_ == LinkState::kWaiting) {
+    replay.text = "REPLAY - waiting for rig-replay's first world state - read only: this console sends nothing";
+  } else if (link_ == LinkState::kLost) {
+    std::snprintf(text, sizeof text, "REPLAY - sim %.1f s - paused or ended: no world state for %.1f s", sim_s,
+                  world_state_age_s(now_us));
+    replay.text = text;
+  } else {
+    std::snprintf(text, sizeof text, "REPLAY - sim %.1f s - a recorded session, read only: this console sends nothing",
+                  sim_s);
+    replay.text = text;
+  }
+  std::vector<Banner> danger, warning, info;
+  const crane_msgs::lcmt_crane_state* own = own_crane();
+  if (has_world_ && own == nullptr) {
+    std::snprintf(text, sizeof text, "crane %d is not in the world state", own_crane_);
+    danger.push_back({Level::kDanger, text});
+  }
+  if (has_world_ && world_.run_state == 3) {
+    danger.push_back({Level::kDanger, "SIMULATION STOPPED by the numerical guard"});
+  } else if (has_world_ && world_.run_state == 2) {
+    info.push_back({Level::kInfo, "Session finished"});
+  } else if (has_world_ && world_.run_state == 1) {
+    info.push_back({Level::kInfo, "Session paused by the instructor"});
+  }
+  if (own != nullptr) {
+    if (own->control_state == 2) {
+      danger.push_back({Level::kDanger, "E-STOP latched by " +
+                                            (own->e_stop_station.empty() ? std::string("?") : own->e_stop_station)});
+    }
+    if (!own->owner_station.empty()) {
+      info.push_back({Level::kInfo, "Crane driven by station '" + own->owner_station + "'"});
+    }
+    if (own->lmi_state == 2) {
+      danger.push_back({Level::kDanger, "LMI LIMIT - blocked: " + BlockedMotions(own->lmi_blocked_mask)});
+    } else if (own->lmi_state == 1) {
+      warning.push_back({Level::kWarning, "LMI warning - above 90 % of the rated capacity"});
+    }
+    if (!own->tandem_ok) {
+      warning.push_back({Level::kWarning, "TANDEM derating exceeded (1.2 x hook load over the chart)"});
+    }
+  }
+  std::vector<Banner> out{replay};
+  for (auto* list : {&danger, &warning, &info}) out.insert(out.end(), list->begin(), list->end());
+  return out;
+}
+
 std::vector<Banner> ConsoleModel::Banners(const LocalControls& local, int64_t now_us) const {
+  if (replay_) return ReplayBanners(now_us);
   std::vector<Banner> danger, warning, info;
   char text[256];
   if (link_ == LinkState::kWaiting) {

@@ -22,6 +22,18 @@
 //
 // Rate: world states adopted per second, over the last whole second of the caller's clock.
 //
+// Replay mode (set_replay: a console fed by rig-replay, which plays a recorded session with seeks
+// and loops): a world state of another boot or epoch, of an earlier sim time, or more than three
+// state intervals ahead of the last one (the last gap between two states in order; 1/3 s before
+// two came) is a seek of the player, never refused: it is adopted at once, and what depends on
+// continuity is reset (the alarm repeat table, the far-future run, the state interval: a shorter
+// gap sets it at once, a longer one that is no seek moves it a quarter of the way). Events
+// whose sim time lies after the new time leave the list (the recording had not shown them yet
+// there; those before it stay as they were shown), and the list says "replay moved to sim T s";
+// TakeEpochChange() reports the same text once. The same sim time again (a paused session
+// republishing) is no seek. The banners then describe a recording (ReplayBanners below): no
+// claim, no keys to press. Nothing is refused in replay mode.
+//
 // Heartbeats are kept per signer and process (the signer from the verified envelope, so that a
 // member cannot fill the table in others' names), at most kMaxHeartbeatSources of them.
 #pragma once
@@ -51,6 +63,7 @@ std::string PhysicsStatusText(LinkState link, double world_states_per_s, double 
 struct Banner {
   Level level = Level::kInfo;
   std::string text;
+  bool replay = false;  // the REPLAY banner of replay mode (drawn in its own colour)
 };
 
 // The console's own controls, which banners also depend on.
@@ -78,6 +91,7 @@ struct EventEntry {
   int64_t received_us = 0;  // the caller's clock
   crane_msgs::lcmt_alarm alarm;
   bool from_world_state = false;  // an active alarm as it appeared in the world state
+  bool replay_seek = false;       // replay mode: "replay moved to sim T s" (alarm.utime T, alarm.text)
 };
 
 struct HeartbeatEntry {
@@ -92,13 +106,23 @@ class ConsoleModel {
   static constexpr int kReanchorAfter = 10;
   static constexpr double kAlarmRepeatS = 2.0;  // sim s an active alarm must be gone to be logged again
   static constexpr size_t kMaxActiveAlarmKeys = 64;
+  static constexpr int kReplaySeekIntervals = 3;      // a replay jump of more state intervals is a seek
+  static constexpr int64_t kReplayFirstIntervalUs = 333333;  // the interval before two states came
 
   ConsoleModel(int own_crane, std::string station_id, double link_timeout_s = 1.0, double max_time_jump_s = 30.0);
 
   // False (and nothing changed) for a state refused as a time jump.
   bool OnWorldState(const crane_msgs::lcmt_world_state& world, int64_t now_us);
-  // The reason of a new epoch since the last call ("physics restarted", "backtrack"), or empty.
+  // The reason of a new epoch since the last call ("physics restarted", "backtrack"; in replay
+  // mode "replay moved to sim T s"), or empty.
   std::string TakeEpochChange();
+  // Replay mode (see above). Set before the first world state.
+  void set_replay(bool replay) { replay_ = replay; }
+  bool replay() const { return replay_; }
+  int64_t replay_seeks() const { return replay_seeks_; }
+  // The lowest and highest sim time (us) of the states adopted; 0 before the first.
+  int64_t lowest_utime() const { return lowest_utime_; }
+  int64_t highest_utime() const { return highest_utime_; }
   int64_t physics_restarts() const { return physics_restarts_; }
   int64_t refused_time_jumps() const { return refused_time_jumps_; }
   int64_t refused_out_of_order() const { return refused_out_of_order_; }
@@ -127,8 +151,11 @@ class ConsoleModel {
   // Latest heartbeat per "signer/process", e.g. "physics/physics-proc".
   const std::map<std::string, HeartbeatEntry>& heartbeats() const { return heartbeats_; }
 
-  // Banners, most severe first. now_us ages the link-lost text.
+  // Banners, most severe first. now_us ages the link-lost text. In replay mode ReplayBanners().
   std::vector<Banner> Banners(const LocalControls& local, int64_t now_us) const;
+  // Replay mode: the REPLAY banner first (the sim time, or what the player is doing), then what
+  // the recorded world state shows (session state, e-stop, LMI, tandem), no key hints.
+  std::vector<Banner> ReplayBanners(int64_t now_us) const;
 
   int own_crane_index() const { return own_crane_; }
   const std::string& station_id() const { return station_id_; }
@@ -144,6 +171,9 @@ class ConsoleModel {
  private:
   const crane_msgs::lcmt_crane_state* CraneWithIndex(int index) const;
   void LogRaisedAlarms(const crane_msgs::lcmt_world_state& world, int64_t now_us);
+  // Replay mode: true (and the continuity reset, the event list trimmed) if `world` is a seek.
+  bool ReplaySeek(const crane_msgs::lcmt_world_state& world, int64_t now_us);
+  void ListEvent(const EventEntry& entry);
 
   int own_crane_;
   std::string station_id_;
@@ -171,6 +201,10 @@ class ConsoleModel {
   double world_state_rate_hz_ = 0.0;
   std::map<std::string, int64_t> active_alarms_;  // code/crane/part/severity -> sim utime last seen
   int64_t alarms_raised_ = 0;
+  bool replay_ = false;
+  int64_t replay_seeks_ = 0;
+  int64_t replay_interval_us_ = 0;  // sim time between the last two states in order (0: not known)
+  int64_t lowest_utime_ = 0, highest_utime_ = 0;
 };
 
 }  // namespace rig::console

@@ -14,6 +14,11 @@ const char* UsageText() {
          "                        [--duration-s N] [--summary OUT.json] [--screenshot OUT.png]\n"
          "                        [--dump-figures OUT.txt] [--window WIDTHxHEIGHT] [--window-pos X,Y]\n"
          "                        [--gamepad-index N] [--virtual-gamepad FILE]\n"
+         "       operator-console --replay [--crane main|tail] [--roster ROSTER.yaml] [--lcm-url URL]\n"
+         "                        [--scenario SCENARIO.yaml] [--headless] [--duration-s N] [--summary OUT.json]\n"
+         "                        [--screenshot OUT.png] [--dump-figures OUT.txt] [--window WxH] [--window-pos X,Y]\n"
+         "  --replay: show a session that rig-replay plays back (default URL udpm://239.255.76.68:7668?ttl=0);\n"
+         "            nothing is sent, no key is taken; --roster verifies the recorded signatures.\n"
          "Keys: C = claim the crane, X = release it, Space = dead-man (hold),\n"
          "      W/S hoist up/down, A/D slew left/right, Up/Down boom up/down,\n"
          "      Left/Right travel back/forward, Shift = fine (30 %),\n"
@@ -107,6 +112,8 @@ bool ParseOptions(int argc, const char* const* argv, ConsoleOptions* o, std::str
       }
     } else if (a == "--virtual-gamepad") {
       o->virtual_gamepad_file = v;
+    } else if (a == "--replay") {
+      o->replay = true;
     } else if (a == "--help" || a == "-h") {
       o->help = true;
     } else {
@@ -114,7 +121,19 @@ bool ParseOptions(int argc, const char* const* argv, ConsoleOptions* o, std::str
     }
   }
   if (o->help) return true;
-  if (o->roster_file.empty() || o->key_file.empty()) {
+  if (o->replay) {
+    // A replay console only listens: nothing it could sign, no crane it could drive.
+    if (!o->key_file.empty()) {
+      return fail("--replay takes no --key: a replay console sends nothing (--roster alone checks the recorded "
+                  "signatures)");
+    }
+    if (!o->script_file.empty()) {
+      return fail("--replay takes no --script: a recorded session cannot be driven (drop --script)");
+    }
+    if (!o->station_id.empty()) {
+      return fail("--replay takes no --station: a replay console sends nothing in any station's name");
+    }
+  } else if (o->roster_file.empty() || o->key_file.empty()) {
     return fail("--roster and --key are required: every message is signed (make a session with rig-keys new-session)");
   }
   if (!o->script_file.empty() && o->scenario_file.empty()) {

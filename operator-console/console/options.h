@@ -5,12 +5,20 @@
 //                    [--duration-s N] [--summary OUT.json] [--screenshot OUT.png]
 //                    [--dump-figures OUT.txt] [--window WIDTHxHEIGHT] [--window-pos X,Y]
 //                    [--gamepad-index N] [--virtual-gamepad FILE]
+//   operator-console --replay [--crane main|tail] [--roster ROSTER.yaml] [--lcm-url URL]
+//                    [--scenario SCENARIO.yaml] [--headless] [--duration-s N] [--summary OUT.json]
+//                    [--screenshot OUT.png] [--dump-figures OUT.txt] [--window WxH] [--window-pos X,Y]
 //
+//   --replay      show a recorded session that rig-replay plays (console_app.h, replay mode):
+//                 listen on its URL (--lcm-url, default transport::kReplayLcmUrl), publish
+//                 nothing, no key (--key, --station and --script are refused); with --roster every
+//                 packet is verified against the recorded session's roster (signatures and
+//                 senders; not their age)
 //   --crane       the crane this console drives: main (crane_index 0, default) or tail (1)
 //   --roster      the session roster (rig-keys): who may send what, and the session's LCM URL
 //   --key         this station's private key file (mode 0600); its id is the station id
 //   --station     station_id check: must equal the key's id if given (default: the key's id)
-//   --lcm-url     LCM URL; default the roster's
+//   --lcm-url     LCM URL; default the roster's (with --replay: kReplayLcmUrl)
 //                 (ttl > 1 is refused, see libs/transport/channels.h)
 //   --mapping     gamepad mapping (default configs/input/gamepad.yaml; if that default is
 //                 missing the built-in mapping is used, an explicit file must exist)
@@ -19,8 +27,8 @@
 //   --scenario    the session's scenario: axis limits for the motion panel (maximum rates,
 //                 where each axis will stop) and, with --script, the plan's crane names
 //   --duration-s  exit after N s of wall time; 0 (default) = until the plan ends (script),
-//                 the session ends (headless: world state run_state finished / guard) or the
-//                 window is closed
+//                 the session ends (headless: world state run_state finished / guard; not with
+//                 --replay, whose player may seek back) or the window is closed
 //   --summary     counters and final crane state as JSON at exit
 //   --screenshot  windowed mode: the last frame as a PNG at exit (for checks and docs)
 //   --dump-figures  windowed mode: the text that frame drew, at exit, one line per item
@@ -60,6 +68,7 @@ struct ConsoleOptions {
   int window_y = -1;
   int gamepad_index = 0;
   std::string virtual_gamepad_file;
+  bool replay = false;  // --replay: listen to rig-replay, publish nothing
   bool help = false;
 };
 

@@ -18,6 +18,7 @@ const ImVec4 kAmber(0.95f, 0.65f, 0.05f, 1.0f);
 const ImVec4 kRed(0.90f, 0.12f, 0.10f, 1.0f);
 const ImVec4 kGrey(0.55f, 0.55f, 0.60f, 1.0f);
 const ImVec4 kWhite(1.0f, 1.0f, 1.0f, 1.0f);
+const ImVec4 kReplay(0.45f, 0.25f, 0.75f, 1.0f);  // replay mode: not the live site
 
 ImVec4 ColourOf(Level level) {
   switch (level) {
@@ -256,6 +257,19 @@ void CraneTable(const char* id, const CraneFigures& f, const CraneExtras& e, boo
   CellTable(id, cells, pairs, panel, out);
 }
 
+// The link panel's line in replay mode: what comes from rig-replay.
+std::string ReplayStatusText(LinkState link, double world_states_per_s, double age_s) {
+  switch (link) {
+    case LinkState::kWaiting:
+      return "replay: waiting for rig-replay's first world state";
+    case LinkState::kLost:
+      return Format("replay: no world state for %.1f s\n(the player is paused or at its end)", age_s);
+    case LinkState::kUp:
+      break;
+  }
+  return Format("replay: %.0f world states/s from rig-replay", world_states_per_s);
+}
+
 void Banners(const FrameView& v, float width, DrawnText* out) {
   if (v.banners.empty()) return;
   const float row = ImGui::GetTextLineHeightWithSpacing() * 1.9f;
@@ -268,11 +282,17 @@ void Banners(const FrameView& v, float width, DrawnText* out) {
   for (const Banner& b : v.banners) {
     const ImVec2 p = ImGui::GetCursorScreenPos();
     const float w = ImGui::GetContentRegionAvail().x;
-    draw->AddRectFilled(p, ImVec2(p.x + w, p.y + row - 4.0f), ImGui::GetColorU32(ColourOf(b.level)), 4.0f);
+    const ImVec4 fill = b.replay ? kReplay : ColourOf(b.level);
+    draw->AddRectFilled(p, ImVec2(p.x + w, p.y + row - 4.0f), ImGui::GetColorU32(fill), 4.0f);
     ImGui::SetCursorScreenPos(ImVec2(p.x + 10.0f, p.y + 0.2f * row));
-    ImGui::SetWindowFontScale(b.level == Level::kDanger ? 1.5f : 1.25f);
-    ImGui::TextColored(b.level == Level::kWarning ? ImVec4(0, 0, 0, 1) : kWhite, "%s", b.text.c_str());
-    Note(out, "banner", b.level == Level::kDanger ? "danger" : b.level == Level::kWarning ? "warning" : "info", b.text);
+    ImGui::SetWindowFontScale(b.level == Level::kDanger || b.replay ? 1.5f : 1.25f);
+    ImGui::TextColored(b.level == Level::kWarning && !b.replay ? ImVec4(0, 0, 0, 1) : kWhite, "%s", b.text.c_str());
+    Note(out, "banner",
+         b.replay                         ? "replay"
+         : b.level == Level::kDanger      ? "danger"
+         : b.level == Level::kWarning     ? "warning"
+                                          : "info",
+         b.text);
     ImGui::SetWindowFontScale(1.0f);
     ImGui::SetCursorScreenPos(ImVec2(p.x, p.y + row));
   }
@@ -281,7 +301,11 @@ void Banners(const FrameView& v, float width, DrawnText* out) {
 
 void OwnCranePanel(const FrameView& v, float x, float y, float w, float h, DrawnText* out) {
   char title[96];
-  std::snprintf(title, sizeof title, "Own crane - %s###own", v.model.station_id().c_str());
+  if (v.model.replay()) {
+    std::snprintf(title, sizeof title, "Crane (REPLAY)###own");
+  } else {
+    std::snprintf(title, sizeof title, "Own crane - %s###own", v.model.station_id().c_str());
+  }
   if (BeginPanel(title, x, y, w, h)) {
     const crane_msgs::lcmt_crane_state* own = v.model.own_crane();
     if (own == nullptr) {
@@ -296,7 +320,10 @@ void OwnCranePanel(const FrameView& v, float x, float y, float w, float h, Drawn
       ImGui::SameLine();
       const bool mine = f.owner_station == v.model.station_id();
       std::string claim;
-      if (mine) {
+      if (v.model.replay()) {  // the recording's owner; this console claims nothing
+        claim = f.owner_station.empty() ? "not claimed (recorded)" : "driven by " + f.owner_station + " (recorded)";
+        ImGui::TextColored(kGrey, "  %s", claim.c_str());
+      } else if (mine) {
         claim = "claimed by this station";
         ImGui::TextColored(kGreen, "  %s", claim.c_str());
       } else if (!f.owner_station.empty()) {
@@ -343,12 +370,17 @@ void MotionPanel(const FrameView& v, float x, float y, float w, float h, DrawnTe
       ImGui::TextColored(kGrey, "no data");
       Note(out, "motion", "axes", "no data");
     } else {
-      const auto axes = MotionOf(*own, v.last_command, v.scenario != nullptr &&
+      auto axes = MotionOf(*own, v.last_command, v.scenario != nullptr &&
                                                                v.model.own_crane_index() <
                                                                    static_cast<int>(v.scenario->cranes.size())
                                                            ? &v.scenario->cranes[v.model.own_crane_index()].crane
                                                            : nullptr,
                                  v.model.station_id());
+      // A replay knows no sticks (the world state does not carry them): a moving axis is not
+      // known to coast.
+      if (v.model.replay()) {
+        for (AxisMotion& m : axes) m.coasting = false;
+      }
       const ImGuiTableFlags flags = ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_RowBg;
       if (ImGui::BeginTable("motion_table", 3, flags)) {
         ImGui::TableSetupColumn("axis", ImGuiTableColumnFlags_WidthStretch, 0.8f);
@@ -370,8 +402,12 @@ void MotionPanel(const FrameView& v, float x, float y, float w, float h, DrawnTe
           }
           ImGui::TableSetColumnIndex(1);
           const float bar = ImGui::GetContentRegionAvail().x;
-          StickBar(static_cast<float>(m.stick), kGrey, bar);
-          StickBar(static_cast<float>(m.effective), m.interlocked ? kRed : kGreen, bar);
+          if (v.model.replay()) {
+            ImGui::TextColored(kGrey, "-");  // the recorded sticks are not in the world state
+          } else {
+            StickBar(static_cast<float>(m.stick), kGrey, bar);
+            StickBar(static_cast<float>(m.effective), m.interlocked ? kRed : kGreen, bar);
+          }
           ImGui::TableSetColumnIndex(2);
           const std::string rate_text = Format("%+.3f %s/s", rate, m.unit);
           ImGui::TextColored(moving ? kWhite : kGrey, "%s", rate_text.c_str());
@@ -400,6 +436,13 @@ void MotionPanel(const FrameView& v, float x, float y, float w, float h, DrawnTe
         ImGui::EndTable();
       }
       const auto& c = v.last_command;
+      if (v.model.replay()) {
+        const char* text = "REPLAY: no sticks are sent from here; the rates are the recording's";
+        ImGui::TextColored(kGrey, "%s", text);
+        Note(out, "motion", "sticks", text);
+        ImGui::End();
+        return;
+      }
       ImGui::TextColored(c.dead_man ? kGreen : kGrey, "DEAD-MAN %s", c.dead_man ? "held" : "released");
       ImGui::SameLine();
       ImGui::TextColored(c.e_stop ? kRed : kGrey, "  E-STOP %s", c.e_stop ? "PRESSED" : "off");
@@ -489,14 +532,19 @@ void LoadAndLinkPanel(const FrameView& v, float x, float y, float w, float h, Dr
     ImGui::Separator();
     const LinkState link = v.model.link();
     const std::string physics =
-        PhysicsStatusText(link, v.model.world_state_rate_hz(), world != nullptr ? world->real_time_factor : 0.0,
-                          v.model.world_state_age_s(v.now_us));
+        v.model.replay()
+            ? ReplayStatusText(link, v.model.world_state_rate_hz(), v.model.world_state_age_s(v.now_us))
+            : PhysicsStatusText(link, v.model.world_state_rate_hz(), world != nullptr ? world->real_time_factor : 0.0,
+                                v.model.world_state_age_s(v.now_us));
     ImGui::PushStyleColor(ImGuiCol_Text, link == LinkState::kUp ? kGreen : kRed);
     ImGui::TextWrapped("%s", physics.c_str());
     ImGui::PopStyleColor();
     Note(out, "load", "physics", physics);
-    const std::string commands = Format("Commands sent %.0f /s, packets refused %lld", v.command_rate_hz,
-                                        static_cast<long long>(v.rejected_packets));
+    const std::string commands =
+        v.model.replay() ? Format("Replay: nothing is sent from here, packets refused %lld",
+                                  static_cast<long long>(v.rejected_packets))
+                         : Format("Commands sent %.0f /s, packets refused %lld", v.command_rate_hz,
+                                  static_cast<long long>(v.rejected_packets));
     ImGui::TextUnformatted(commands.c_str());
     Note(out, "load", "commands", commands);
     if (v.plan != nullptr) {
@@ -642,6 +690,12 @@ void EventsPanel(const FrameView& v, float x, float y, float w, float h, DrawnTe
     }
     for (const EventEntry& e : v.model.events()) {
       const auto& a = e.alarm;
+      if (e.replay_seek) {
+        const std::string text = Format("%6.1f s ", static_cast<double>(a.utime) * 1e-6) + a.text;
+        ImGui::TextColored(kReplay, "%s", text.c_str());
+        Note(out, "events", "replay", text);
+        continue;
+      }
       const ImVec4 colour = a.severity >= 2 ? kRed : (a.severity == 1 ? kAmber : kWhite);
       const std::string text =
           Format("%6.1f s %s: ", static_cast<double>(a.utime) * 1e-6, AlarmCodeName(a.code)) + a.text;
@@ -657,13 +711,23 @@ void EventsPanel(const FrameView& v, float x, float y, float w, float h, DrawnTe
 // The keyboard focus (a clear frame around the whole window) and the main keys.
 void Footer(const WindowState& window, float width, float height, float footer_h, DrawnText* out) {
   ImDrawList* draw = ImGui::GetForegroundDrawList();
-  const ImVec4 edge = window.focused ? kGreen : kGrey;
+  // A replay's frame is the replay's colour: a green one would say "this window drives".
+  const ImVec4 edge = window.replay ? kReplay : window.focused ? kGreen : kGrey;
   draw->AddRect(ImVec2(2, 2), ImVec2(width - 2, height - 2), ImGui::GetColorU32(edge), 0.0f, 0,
                 window.focused ? 6.0f : 2.0f);
   ImGui::SetNextWindowPos(ImVec2(0, height - footer_h));
   ImGui::SetNextWindowSize(ImVec2(width, footer_h));
   ImGui::SetNextWindowBgAlpha(1.0f);
   ImGui::Begin("##footer", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
+  if (window.replay) {
+    const std::string text = "REPLAY of the " + window.crane + " crane - read only: this console sends nothing";
+    ImGui::TextColored(kWhite, "%s", text.c_str());
+    Note(out, "footer", "replay", text);
+    ImGui::TextColored(kWhite, "F1 help | Esc close | no claim, no sticks, no e-stop: the player (rig-replay) drives "
+                               "what is shown");
+    ImGui::End();
+    return;
+  }
   const std::string focus =
       window.focused ? "KEYBOARD: " + window.station + " - " + window.crane + " crane"
                      : "NO KEYBOARD FOCUS - click this window to drive " + window.crane + " from it";
@@ -697,15 +761,21 @@ void CentredWindow(const char* id, float width, float height, float w, float h) 
 void HelpOverlay(const WindowState& window, float width, float height) {
   CentredWindow("Keys and gamepad (F1 closes)###help", width, height, std::min(width - 40.0f, 760.0f),
                 std::min(height - 40.0f, 520.0f));
-  ImGui::TextUnformatted(KeyHelpText(window.mapping).c_str());
+  ImGui::TextUnformatted(KeyHelpText(window.mapping, window.replay).c_str());
   ImGui::End();
 }
 
 void ConfirmClose(const WindowState& window, float width, float height) {
   CentredWindow("Close this console?###confirm", width, height, std::min(width - 40.0f, 620.0f), 150.0f);
-  ImGui::TextColored(kAmber, "Close the %s console?", window.station.c_str());
-  ImGui::TextWrapped("The claim on the %s crane is released and the crane is held; the other station goes on.",
-                     window.crane.c_str());
+  if (window.replay) {
+    ImGui::TextColored(kAmber, "Close this replay console?");
+    ImGui::TextWrapped("It only shows the recording of the %s crane: nothing is released or held.",
+                       window.crane.c_str());
+  } else {
+    ImGui::TextColored(kAmber, "Close the %s console?", window.station.c_str());
+    ImGui::TextWrapped("The claim on the %s crane is released and the crane is held; the other station goes on.",
+                       window.crane.c_str());
+  }
   ImGui::Spacing();
   ImGui::TextColored(kWhite, "Y = close      N or Esc = stay");
   ImGui::End();
@@ -713,7 +783,17 @@ void ConfirmClose(const WindowState& window, float width, float height) {
 
 }  // namespace
 
-std::string KeyHelpText(const GamepadMapping* mapping) {
+std::string KeyHelpText(const GamepadMapping* mapping, bool replay) {
+  if (replay) {
+    return "REPLAY: this console shows a recorded session that rig-replay plays back. It only listens:\n"
+           "nothing is sent from here (no claim, no sticks, no dead-man, no e-stop, no heartbeat).\n"
+           "Play, pause, speed and seek are rig-replay's (its terminal or its window); when it seeks,\n"
+           "the console follows at once and the event list says \"replay moved to sim T s\".\n"
+           "\n"
+           "Keyboard\n"
+           "  F1               this help\n"
+           "  Esc              close (asks first)\n";
+  }
   std::string text =
       "Keyboard (this window must have the keyboard: click it)\n"
       "  C                claim this station's crane      X   release the claim\n"
@@ -759,7 +839,9 @@ void DrawPanels(const FrameView& v, const WindowState& window, float width, floa
                           : Format("utime_us %lld step %lld epoch %d boot %lld", static_cast<long long>(world->utime),
                                    static_cast<long long>(world->step), static_cast<int>(world->epoch),
                                    static_cast<long long>(world->boot_id)));
-    Note(drawn, "frame", "station", v.model.station_id() + " crane " + std::to_string(v.model.own_crane_index()));
+    Note(drawn, "frame", "station",
+         (v.model.replay() ? std::string("replay") : v.model.station_id()) + " crane " +
+             std::to_string(v.model.own_crane_index()));
     Note(drawn, "frame", "size_px", Format("%.0fx%.0f", width, height));
   }
   const float row = ImGui::GetTextLineHeightWithSpacing() * 1.9f;

@@ -26,6 +26,7 @@ struct WindowState {
   bool confirm_close = false;      // Esc was pressed: asking before closing
   std::string gamepad;             // name of the open gamepad, empty if none
   const GamepadMapping* mapping = nullptr;
+  bool replay = false;             // a replay console: it shows a recording and sends nothing
 };
 
 // The text one frame of the panels drew, a line per item in drawing order:
@@ -41,7 +42,8 @@ using DrawnText = std::vector<std::string>;
 void DrawPanels(const FrameView& view, const WindowState& window, float width_px, float height_px,
                 DrawnText* drawn = nullptr);
 
-// The help text (keys and gamepad controls), also printed by --help.
-std::string KeyHelpText(const GamepadMapping* mapping);
+// The help text (keys and gamepad controls), also printed by --help. replay: the help of a
+// replay console (it is a replay; only F1 and Esc do anything).
+std::string KeyHelpText(const GamepadMapping* mapping, bool replay = false);
 
 }  // namespace rig::console

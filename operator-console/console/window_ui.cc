@@ -6,6 +6,8 @@
 #include <stb/stb_image_write.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <chrono>
 #include <fstream>
@@ -61,6 +63,22 @@ struct WindowFrontEnd::Impl {
   int capture_width = 0, capture_height = 0;
   std::vector<uint8_t> capture;  // RGB, top row first (with a screenshot_file)
   DrawnText captured_text;       // that frame's text (with a figures_file)
+  std::string title;             // as set on the window (replay mode follows the sim time)
+
+  // Replay mode: the title names the sim time shown, in whole seconds (few X round trips).
+  void UpdateReplayTitle(const ConsoleModel& model) {
+    const crane_msgs::lcmt_world_state* world = model.world();
+    char text[160];
+    if (world == nullptr) {
+      std::snprintf(text, sizeof text, "REPLAY - %s crane - operator console", settings.crane.c_str());
+    } else {
+      std::snprintf(text, sizeof text, "REPLAY sim %.0f s - %s crane - operator console",
+                    std::floor(static_cast<double>(world->utime) * 1e-6), settings.crane.c_str());
+    }
+    if (title == text) return;
+    title = text;
+    SDL_SetWindowTitle(window, title.c_str());
+  }
 
   ~Impl() {
     if (imgui_gl) ImGui_ImplOpenGL3_Shutdown();
@@ -177,6 +195,8 @@ std::unique_ptr<WindowFrontEnd> WindowFrontEnd::Create(const WindowSettings& set
   impl->ui.crane = settings.crane;
   impl->ui.mapping = &impl->mapping;
   impl->ui.focused = false;
+  impl->ui.replay = settings.replay;
+  impl->title = settings.title;
   for (int s = 0; s < kCraneStickCount; ++s) {
     impl->axes[s] = mapping.axes[s].control.empty()
                         ? SDL_CONTROLLER_AXIS_INVALID
@@ -351,6 +371,7 @@ void WindowFrontEnd::Draw(const FrameView& view) {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplSDL2_NewFrame();
   ImGui::NewFrame();
+  if (m.settings.replay) m.UpdateReplayTitle(view.model);
   const ImVec2 size = ImGui::GetIO().DisplaySize;
   // A captured frame keeps its pixels and the text it drew together: what the screenshot shows
   // is what the figures file says.

@@ -16,6 +16,9 @@
 //     - {at_s: 1.0, buttons: {y: 1}}                          # seconds after the window opened
 //     - {at_s: 2.0, axes: {lefty: -0.8}, buttons: {rightshoulder: 1}}
 // Axis values -1..1 (SDL's raw axis / 32767); buttons 0 or 1; a value holds until changed.
+// Replay mode (settings.replay): the title follows the replayed sim time ("REPLAY sim 23 s -
+// main crane - operator console", once a second of sim time at most), the panels say REPLAY and
+// the help names only the window's keys; Poll still reads every key, which the loop ignores.
 // Every call on the thread that created it.
 #pragma once
 
@@ -43,6 +46,7 @@ struct WindowSettings {
   // If not empty, the text of the same frames (DrawnText, panels.h) is kept and the last one is
   // written there by WriteFigures(): what the screenshot shows, as text.
   std::string figures_file;
+  bool replay = false;  // a replay console (see above)
 };
 
 class WindowFrontEnd : public FrontEnd {

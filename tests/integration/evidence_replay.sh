@@ -5,7 +5,8 @@
 # lcm-logger, while a live render-proc takes its screenshot at sim 60 s.
 #  1. Replay = live: a render-proc with --replay, fed by rig-replay from sim 58 s, takes the same
 #     screenshot at sim 60 s; at most 0.05 % of the pixels may differ at all (none did when this
-#     was written: the same packets, interpolated alike). The same comparison against the log's
+#     was written: the same packets, interpolated alike), the HUD's title line left out (the
+#     replayed one says REPLAY). The same comparison against the log's
 #     picture at sim 61 s must fail (1 s of crane motion and the HUD's figures: 0.6 % differ). A
 #     seek from 40 s to 50 s while the renderer waits for 45 s gives no picture (exit 2).
 #  2. Each player control, re-recorded by a second lcm-logger on the replay URL and compared with
@@ -15,6 +16,12 @@
 #  3. The window: Xvfb, clicks on Play and on the timeline (the terminal reports each command),
 #     a screenshot kept as window.png.
 #  4. A log cut short: rig-replay says so and plays the readable part.
+#  5. An operator console with --replay (no key) listens: headless, fed from sim 20 s, then `seek 10`
+#     and played on to about 12 s, its summary shows the replayed sim times (20..25, then 10..12),
+#     the seek followed with no packet refused, and a second lcm-logger on the replay URL holds
+#     nothing but the original's packets (the console published nothing). Windowed on the Xvfb of
+#     step 3: its title and banner say REPLAY with the sim time; the frame kept as
+#     console_replay.png (its text in console_replay_figures.txt).
 # usage: evidence_replay.sh BUILD_DIR   Exit 0 pass, 1 fail, 77 skip.
 set -uo pipefail
 source "$(dirname "$0")/lib.sh"
@@ -62,7 +69,10 @@ import sys
 import numpy as np
 from PIL import Image
 w = sys.argv[1]
-img = lambda n: np.asarray(Image.open(f"{w}/{n}").convert("RGB")).astype(int)
+def img(n):
+    pixels = np.asarray(Image.open(f"{w}/{n}").convert("RGB")).astype(int)
+    pixels[:30, :330] = 0  # the HUD's title line: " - REPLAY" in the replayed picture
+    return pixels
 def differing(a, b):
     return float((np.abs(img(a) - img(b)).max(axis=2) > 0).mean())
 same, moved = differing("live_60.png", "replay_60.png"), differing("live_60.png", "log_61.png")
@@ -148,4 +158,80 @@ timeout 20 "$REPLAY" "$w/cut.lcmlog" --lcm-url "$replay_url" --start 10 --until 
   rig_fail "rig-replay on a log cut short: exit $?"
 grep -q "WARNING: only .* bytes are readable" "$w/cut.log" || rig_fail "rig-replay did not say the log is cut short (cut.log)"
 cat "$w/cut.log" | head -3
+
+# 5. The operator console in replay mode: it only listens.
+rig_start console_replay - "$RIG_CONSOLE" --replay --crane main --roster "$RIG_ROSTER" --lcm-url "$replay_url" \
+  --headless --summary "$w/console_replay.json"
+rig_start rec_console - lcm-logger "--lcm-url=$replay_url" -q "$w/replay_console.lcmlog"
+sleep 0.5
+# Recorded at time scale 8, played at 0.5: 4 sim s per wall s. 20 -> 25 s, then 10 -> 12 s.
+{ sleep 1.25; echo "seek 10"; sleep 0.5; echo pause; sleep 0.3; echo quit; } |
+  timeout 20 "$REPLAY" "$log" --lcm-url "$replay_url" --start 20 --speed 0.5 >"$w/replay_console_feed.log" 2>&1 ||
+  rig_fail "rig-replay for the replay console: exit $? (replay_console_feed.log)"
+sleep 0.3
+rig_stop console_replay
+rig_stop rec_console
+[[ "${RIG_RC[console_replay]:-}" == 0 ]] || rig_fail "the replay console exited with ${RIG_RC[console_replay]:-none}"
+grep -q "replay moved to sim 9\.[89] s\|replay moved to sim 10\.0 s" "$w/console_replay.log" ||
+  rig_fail "the replay console did not report the seek to 10 s (console_replay.log)"
+python3 - "$w/console_replay.json" <<'PY' || rig_fail "the replay console's summary (console_replay.json)"
+import json, sys
+j = json.load(open(sys.argv[1]))
+seen = j.get("replay_seen", {})
+checks = [
+    (j.get("replay") is True, "the summary says replay"),
+    (j["world_states_received"] > 20, f"{j['world_states_received']} world states received"),
+    (21.0 <= seen.get("highest_sim_time_s", 0) <= 26.0, f"highest sim time {seen.get('highest_sim_time_s')} s (20..25 played)"),
+    (9.8 <= seen.get("lowest_sim_time_s", 0) <= 10.05, f"lowest sim time {seen.get('lowest_sim_time_s')} s (the seek to 10)"),
+    (11.3 <= j["last_sim_time_s"] <= 12.7, f"ends at sim {j['last_sim_time_s']} s (about 12)"),
+    (seen.get("seeks") == 1, f"{seen.get('seeks')} seek followed (one: 25 -> 10)"),
+    (seen.get("counter_resets", 0) >= 1 and seen.get("verified") is True,
+     f"signatures verified, counters forgotten {seen.get('counter_resets')} time(s) for the seek"),
+    (j["rejected_packets"] == 0 and j["refused_time_jumps"] == 0, f"{j['rejected_packets']} packets refused"),
+    (j["commands_sent"] == 0 and j["heartbeats_sent"] == 0 and j["signed"] is False, "nothing sent, nothing signed"),
+]
+for ok, text in checks:
+    print(("PASS: " if ok else "FAIL: ") + text)
+sys.exit(0 if all(ok for ok, _ in checks) else 1)
+PY
+python3 - "$log" "$w/replay_console.lcmlog" "$RIG_SRC/tools" <<'PY' || rig_fail "the replay console published something"
+import hashlib, sys
+sys.path.insert(0, sys.argv[3])
+import rig_lcmlog
+key = lambda channel, data: hashlib.sha1(channel.encode() + b"\0" + data).digest()
+original = {key(c, d) for _, c, d in rig_lcmlog.read_log(sys.argv[1])}
+heard = [(c, key(c, d)) for _, c, d in rig_lcmlog.read_log(sys.argv[2])]
+new = sorted({c for c, k in heard if k not in original})
+ok = len(heard) > 100 and not new
+print(("PASS" if ok else "FAIL") + f": {len(heard)} packets on the replay URL, every one the original's"
+      f" (new ones on: {new or 'none'}; no heartbeat or operator_command of the console's)")
+sys.exit(0 if ok else 1)
+PY
+
+# The window: REPLAY in its title (with the sim time) and banner; the frame kept.
+rig_start console_window - "$RIG_CONSOLE" --replay --crane tail --roster "$RIG_ROSTER" --lcm-url "$replay_url" \
+  --scenario "$RIG_SCENARIO" --window 1280x720 --window-pos 0,0 --duration-s 4 \
+  --screenshot "$w/console_replay.png" --dump-figures "$w/console_replay_figures.txt"
+sleep 0.7
+rig_start feed_window - "$REPLAY" "$log" --lcm-url "$replay_url" --start 40 --speed 0.5 --duration-s 5 --no-stdin
+rig_x_window "REPLAY sim [0-9]+ s - tail crane - operator console" 4 >/dev/null ||
+  rig_fail "no window titled 'REPLAY sim T s - tail crane - operator console'"
+rig_wait console_window 8 && [[ "${RIG_RC[console_window]}" == 0 ]] ||
+  rig_fail "the windowed replay console failed (console_window.log)"
+rig_stop feed_window
+[[ -s "$w/console_replay.png" ]] || rig_fail "no replay console screenshot"
+python3 - "$w/console_replay_figures.txt" <<'PY' || rig_fail "the replay console's frame (console_replay_figures.txt)"
+import re, sys
+text = open(sys.argv[1]).read()
+banner = re.search(r"^banner \| replay \| REPLAY - sim ([0-9.]+) s - a recorded session, read only", text, re.M)
+checks = [
+    (banner is not None and 40.0 <= float(banner.group(1)) <= 62.0,
+     "the REPLAY banner with the replayed sim time" + (f" ({banner.group(1)} s)" if banner else "")),
+    ("footer | replay | REPLAY of the tail crane" in text, "the footer says REPLAY"),
+    (not re.search(r"NOT CLAIMED|press C|Commands sent|DEAD-MAN", text), "no claim, key or command in the frame"),
+]
+for ok, what in checks:
+    print(("PASS: " if ok else "FAIL: ") + what)
+sys.exit(0 if all(ok for ok, _ in checks) else 1)
+PY
 rig_finish

@@ -379,6 +379,64 @@ TEST(ConsoleOptionsTest, DumpFiguresTakesAFileAndNeedsAWindow) {
   EXPECT_EQ(error, "--dump-figures needs a value");
 }
 
+TEST(ConsoleOptionsTest, ReplayNeedsNoKeyAndRefusesOne) {
+  ConsoleOptions o;
+  std::string error;
+  const char* replay[] = {"operator-console", "--replay", "--crane", "tail", "--headless"};
+  ASSERT_TRUE(ParseOptions(5, replay, &o, &error)) << error;
+  EXPECT_TRUE(o.replay);
+  EXPECT_EQ(o.crane_index, 1);
+  const char* with_roster[] = {"operator-console", "--replay",  "--roster",
+                               "r.yaml",           "--lcm-url", "udpm://239.1.2.3:7668?ttl=0"};
+  ASSERT_TRUE(ParseOptions(6, with_roster, &o, &error)) << error;
+  EXPECT_EQ(o.roster_file, "r.yaml");
+  const char* keyed[] = {"operator-console", "--replay", "--roster", "r.yaml", "--key", "k.key"};
+  EXPECT_FALSE(ParseOptions(6, keyed, &o, &error));
+  EXPECT_EQ(error,
+            "--replay takes no --key: a replay console sends nothing (--roster alone checks the recorded signatures)");
+  const char* scripted[] = {"operator-console", "--replay", "--scenario", "s.yaml", "--script", "p.yaml"};
+  EXPECT_FALSE(ParseOptions(6, scripted, &o, &error));
+  EXPECT_EQ(error, "--replay takes no --script: a recorded session cannot be driven (drop --script)");
+}
+
+// Replay mode: nothing at all is published (no command, no heartbeat, no closing command), and
+// the sim time going back (the player's seek) is followed, not refused.
+TEST_F(ConsoleAppTest, AReplayConsolePublishesNothingAndFollowsASeek) {
+  ConsoleOptions o = Options(0, 1.0);
+  o.replay = true;
+  o.station_id.clear();
+  ConsoleApp app(o, &lcm_, nullptr, nullptr, nullptr);
+  int any_heartbeat = 0;
+  lcm::Subscription* all = lcm_.subscribeFunction(
+      transport::kHeartbeatChannel, +[](const lcm::ReceiveBuffer*, const std::string&, int* n) { ++*n; },
+      &any_heartbeat);
+  // From loop time 0.5 s on, the replayed sim time is 0.45 s behind: a seek back once.
+  on_world = [](double t, crane_msgs::lcmt_world_state* w) {
+    if (t >= 0.5) w->utime = static_cast<int64_t>((t - 0.45) * 1e6);
+  };
+  Attach(&app, 10.0);
+  const RunResult result = app.Run(nullptr);
+  lcm_.unsubscribe(all);
+  EXPECT_EQ(result.reason, "duration elapsed");
+  EXPECT_TRUE(commands_.empty()) << commands_.size() << " operator commands published";
+  EXPECT_EQ(any_heartbeat, 0);
+  const nlohmann::json& j = result.summary;
+  EXPECT_EQ(j["replay"], true);
+  EXPECT_EQ(j["commands_sent"], 0);
+  EXPECT_EQ(j["heartbeats_sent"], 0);
+  EXPECT_EQ(j["signed"], false);
+  EXPECT_EQ(j["rejected_packets"], 0);
+  EXPECT_EQ(j["refused_time_jumps"], 0);
+  EXPECT_EQ(j["replay_seen"]["seeks"], 1);
+  EXPECT_GT(j["world_states_received"].get<int>(), 40);
+  EXPECT_NEAR(j["last_sim_time_s"].get<double>(), 0.55, 0.06);
+  EXPECT_NEAR(j["replay_seen"]["highest_sim_time_s"].get<double>(), 0.55, 0.06);
+  ASSERT_FALSE(app.model().events().empty());
+  EXPECT_TRUE(app.model().events().back().replay_seek);  // the only event: where the replay moved
+  EXPECT_EQ(app.model().events().back().alarm.text.rfind("replay moved to sim 0.", 0), 0u)
+      << app.model().events().back().alarm.text;
+}
+
 TEST_F(ConsoleAppTest, ScriptCutShortByTheDurationIsUnfinished) {
   const physics::Scenario scenario = testing::TwoCraneScenario();
   const physics::Plan plan = ScriptedPlan();

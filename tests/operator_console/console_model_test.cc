@@ -100,6 +100,119 @@ TEST(ConsoleModelTest, ABacktrackIsANewEpochAndAStateFromBeforeItIsRefused) {
   EXPECT_NEAR(m.world()->utime * 1e-6, 10.0, 1e-9);
 }
 
+// A state at an exact sim time (us), and an event (a collision) raised at one.
+crane_msgs::lcmt_world_state StateAt(int64_t utime_us, int32_t epoch = 0) {
+  crane_msgs::lcmt_world_state w = WorldState(0.0);
+  w.utime = utime_us;
+  w.epoch = epoch;
+  return w;
+}
+
+crane_msgs::lcmt_alarm EventAt(int64_t utime_us, const std::string& text) {
+  crane_msgs::lcmt_alarm a{};
+  a.utime = utime_us;
+  a.code = 4;
+  a.severity = 2;
+  a.text = text;
+  return a;
+}
+
+std::vector<std::string> EventTexts(const ConsoleModel& m) {
+  std::vector<std::string> out;
+  for (const EventEntry& e : m.events()) out.push_back(e.alarm.text);
+  return out;
+}
+
+// Replay mode (rig-replay's player): going back, jumping more than three state intervals ahead,
+// or into another epoch is a seek, adopted at once and never refused; the event list keeps only
+// what the recording had shown up to the new time and says where the replay moved.
+TEST(ConsoleModelTest, ReplaySeeksAreFollowedAndTheEventListShowsTheRecordingUpToThere) {
+  ConsoleModel m(0, "", 1.0);
+  m.set_replay(true);
+  int64_t now = 0;
+  // Played from sim 20 s to 25 s, a state every 0.1 s; events at 20.5 s and 22 s.
+  for (int64_t t = 20000000; t <= 25000000; t += 100000) {
+    ASSERT_TRUE(m.OnWorldState(StateAt(t), now)) << t;
+    if (t == 20500000) m.OnEvent(EventAt(t, "clash at 20.5"), now);
+    if (t == 22000000) m.OnEvent(EventAt(t, "clash at 22"), now);
+    now += 12500;
+  }
+  EXPECT_EQ(m.replay_seeks(), 0);
+  EXPECT_TRUE(m.TakeEpochChange().empty());
+  EXPECT_EQ(EventTexts(m), (std::vector<std::string>{"clash at 22", "clash at 20.5"}));
+
+  // seek 21: followed at once; the clash at 22 s had not happened yet there.
+  ASSERT_TRUE(m.OnWorldState(StateAt(21000000), now));
+  EXPECT_EQ(m.world()->utime, 21000000);
+  EXPECT_EQ(m.replay_seeks(), 1);
+  EXPECT_EQ(m.TakeEpochChange(), "replay moved to sim 21.0 s");
+  EXPECT_EQ(EventTexts(m), (std::vector<std::string>{"replay moved to sim 21.0 s", "clash at 20.5"}));
+  EXPECT_TRUE(m.events().front().replay_seek);
+
+  // seek 10: nothing of the recording after 10 s stays listed.
+  now += 12500;
+  ASSERT_TRUE(m.OnWorldState(StateAt(10000000), now));
+  EXPECT_EQ(m.TakeEpochChange(), "replay moved to sim 10.0 s");
+  EXPECT_EQ(EventTexts(m), (std::vector<std::string>{"replay moved to sim 10.0 s"}));
+  // Plays on to 12 s, with a state lost (0.2 s) and one shown twice (a paused session): no seek.
+  for (int64_t t = 10100000; t <= 12000000; t += 100000) {
+    if (t == 11000000) continue;
+    ASSERT_TRUE(m.OnWorldState(StateAt(t), now += 12500));
+    if (t == 11500000) {
+      ASSERT_TRUE(m.OnWorldState(StateAt(t), now += 12500));
+    }
+  }
+  EXPECT_EQ(m.replay_seeks(), 2);
+  EXPECT_EQ(m.world()->utime, 12000000);
+  // 0.3 s ahead (three intervals) is lost packets; 0.4 s is a seek; so is another epoch (a
+  // backtrack in the recording), even ahead in sim time.
+  ASSERT_TRUE(m.OnWorldState(StateAt(12300000), now += 12500));
+  ASSERT_TRUE(m.OnWorldState(StateAt(12400000), now += 12500));
+  EXPECT_EQ(m.replay_seeks(), 2);
+  ASSERT_TRUE(m.OnWorldState(StateAt(12800000), now += 12500));
+  EXPECT_EQ(m.replay_seeks(), 3);
+  EXPECT_EQ(m.TakeEpochChange(), "replay moved to sim 12.8 s");
+  ASSERT_TRUE(m.OnWorldState(StateAt(12900000, 1), now += 12500));
+  EXPECT_EQ(m.replay_seeks(), 4);
+  // A far jump (a minute ahead) is a seek too, not a stray state to refuse.
+  ASSERT_TRUE(m.OnWorldState(StateAt(72800000, 1), now += 12500));
+  EXPECT_EQ(m.replay_seeks(), 5);
+  // A recording whose time scale went up eightfold: one seek, then followed as it plays.
+  for (int i = 1; i <= 10; ++i) ASSERT_TRUE(m.OnWorldState(StateAt(72800000 + 800000 * i, 1), now += 12500));
+  EXPECT_EQ(m.replay_seeks(), 5);
+  ASSERT_TRUE(m.OnWorldState(StateAt(72800000, 1), now += 12500));  // and back to 72.8 s
+  EXPECT_EQ(m.replay_seeks(), 6);
+  EXPECT_EQ(m.refused_out_of_order(), 0);
+  EXPECT_EQ(m.refused_time_jumps(), 0);
+  EXPECT_EQ(m.physics_restarts(), 0);
+  EXPECT_EQ(m.lowest_utime(), 10000000);
+  EXPECT_EQ(m.highest_utime(), 80800000);
+
+  // The banners say REPLAY and the sim time, name no key, ask for no claim.
+  m.Tick(now);
+  std::vector<Banner> banners = m.Banners({}, now);
+  ASSERT_FALSE(banners.empty());
+  EXPECT_TRUE(banners.front().replay);
+  EXPECT_EQ(banners.front().text, "REPLAY - sim 72.8 s - a recorded session, read only: this console sends nothing");
+  const std::string all = All(banners);
+  EXPECT_EQ(all.find("CLAIM"), std::string::npos) << all;
+  EXPECT_EQ(all.find("press"), std::string::npos) << all;
+  EXPECT_EQ(all.find("PHYSICS"), std::string::npos) << all;
+  // The player paused: no world state for 2.5 s.
+  m.Tick(now + 2500000);
+  banners = m.Banners({}, now + 2500000);
+  EXPECT_EQ(banners.front().text, "REPLAY - sim 72.8 s - paused or ended: no world state for 2.5 s");
+}
+
+// Live, the same going back is refused: it is a packet overtaken on the way, not a seek.
+TEST(ConsoleModelTest, WithoutReplayModeAStateFromTheRecordedPastIsRefused) {
+  ConsoleModel m(0, "station-a", 1.0);
+  ASSERT_TRUE(m.OnWorldState(StateAt(25000000), 0));
+  EXPECT_FALSE(m.OnWorldState(StateAt(10000000), 12500));
+  EXPECT_EQ(m.refused_out_of_order(), 1);
+  EXPECT_EQ(m.world()->utime, 25000000);
+}
+
 TEST(ConsoleModelTest, HeartbeatsAreKeptPerSignerAndBounded) {
   ConsoleModel m(0, "station-a");
   crane_msgs::lcmt_heartbeat h{};

@@ -14,6 +14,9 @@
 #include "crane_msgs/lcmt_scene_description.hpp"
 #include "crane_msgs/lcmt_world_state.hpp"
 #include "transport/channels.h"
+#include "transport/envelope.h"
+#include "transport/keys.h"
+#include "transport/roster.h"
 #include "transport/testing/hostile_packets.h"
 #include "transport/testing/sample_messages.h"
 
@@ -63,6 +66,64 @@ TEST_F(SafeSubscriberTest, DeliversValidMessages) {
   EXPECT_EQ(subscriber.accepted(kOperatorCommandChannel), 3);
   EXPECT_EQ(subscriber.rejected(kOperatorCommandChannel), 0);
   EXPECT_TRUE(lines_.empty());
+}
+
+// A listener of rig-replay: a signature counter that goes back is the player's seek (the counters
+// are forgotten and the packet opened again); by default, as on a live rig, it is refused.
+TEST_F(SafeSubscriberTest, AReplayListenerTakesACounterThatGoesBackForASeek) {
+  const MemberKey physics = GenerateKey("physics");
+  Roster roster;
+  roster.session_id = RandomSessionId();
+  roster.lcm_url = "udpm://239.255.76.67:7667?ttl=0";
+  roster.members = {{"physics", Role::kPhysics, "", physics.public_key()}};
+  Signer signer(roster, physics, /*first_counter=*/1000);
+  std::vector<std::vector<uint8_t>> sealed;  // counters 1000, 1001, 1002
+  for (uint32_t seed = 1; seed <= 3; ++seed) {
+    const std::vector<uint8_t>* out = nullptr;
+    ASSERT_TRUE(signer.Seal(kWorldStateChannel, testing::SampleMessage<lcmt_world_state>(seed), 0, &out));
+    sealed.push_back(*out);
+  }
+  for (const bool replay : {false, true}) {
+    SafeSubscriberOptions options = options_;
+    options.verifier = std::make_shared<Verifier>(roster, ReplayListenerSettings());
+    options.replay_listener = replay;
+    SafeSubscriber subscriber(&lcm_, options);
+    int delivered = 0;
+    subscriber.Subscribe<lcmt_world_state>(kWorldStateChannel,
+                                           [&](const lcmt_world_state&, const lcm::ReceiveBuffer&) { ++delivered; });
+    // Played from the first state to the third, then sought back to the first.
+    for (const int i : {0, 1, 2, 0, 1}) Publish(kWorldStateChannel, sealed[i]);
+    EXPECT_EQ(subscriber.HandleFor(0), 5);
+    if (replay) {
+      EXPECT_EQ(delivered, 5);
+      EXPECT_EQ(subscriber.rejected_total(), 0);
+      EXPECT_EQ(subscriber.counter_resets(), 1);  // once: after it, 1001 follows 1000 again
+    } else {
+      EXPECT_EQ(delivered, 3);
+      EXPECT_EQ(subscriber.rejected(kWorldStateChannel, DecodeError::kReplayed), 2);
+      EXPECT_EQ(subscriber.counter_resets(), 0);
+    }
+  }
+  // Without the roster a replay listener reads the envelopes' payloads, unverified; a plain
+  // message still passes as before. A subscriber that is no replay listener cannot read them.
+  for (const bool replay : {false, true}) {
+    SafeSubscriberOptions options = options_;
+    options.replay_listener = replay;
+    SafeSubscriber subscriber(&lcm_, options);
+    std::vector<int64_t> utimes;
+    subscriber.Subscribe<lcmt_world_state>(
+        kWorldStateChannel, [&](const lcmt_world_state& m, const lcm::ReceiveBuffer&) { utimes.push_back(m.utime); });
+    Publish(kWorldStateChannel, sealed[2]);
+    Publish(kWorldStateChannel, testing::SampleMessage<lcmt_world_state>(4));
+    EXPECT_EQ(subscriber.HandleFor(0), 2);
+    if (replay) {
+      EXPECT_EQ(utimes, (std::vector<int64_t>{testing::SampleMessage<lcmt_world_state>(3).utime,
+                                              testing::SampleMessage<lcmt_world_state>(4).utime}));
+    } else {
+      EXPECT_EQ(utimes, (std::vector<int64_t>{testing::SampleMessage<lcmt_world_state>(4).utime}));
+      EXPECT_EQ(subscriber.rejected(kWorldStateChannel), 1);
+    }
+  }
 }
 
 // The whole corpus of every type on every typed channel: each packet counted once, the process
