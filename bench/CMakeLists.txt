@@ -1,4 +1,6 @@
 # Micro-benchmarks (Google Benchmark). Results and the commands that made them: RESULTS.md.
+# None is in the default build (no test needs one): each bench script builds what it runs, and
+# by hand `cmake --build build --target NAME`.
 add_executable(broad_phase_bench broad_phase_bench.cc)
 target_link_libraries(broad_phase_bench PRIVATE rig_config benchmark::benchmark)
 target_compile_definitions(broad_phase_bench PRIVATE RIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -25,3 +27,6 @@ target_compile_definitions(signing_bench PRIVATE RIG_SOURCE_DIR="${PROJECT_SOURC
 add_executable(signed_latency signed_latency.cc)
 target_link_libraries(signed_latency PRIVATE physics_proc_lib rig_transport)
 target_compile_definitions(signed_latency PRIVATE RIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+set_target_properties(broad_phase_bench rig_step_bench latency_probe signing_bench signed_latency
+                      PROPERTIES EXCLUDE_FROM_ALL TRUE)

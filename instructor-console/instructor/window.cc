@@ -49,9 +49,15 @@ int RunWindow(Link* link, const std::string& station, const WindowOptions& optio
   int64_t seen_worlds = -1;
   bool quit = false, was_pending = false;
   int width = 0, height = 0;
+  // 30 frames a second: the panels read well, and software GL leaves the 3D views their CPU. The
+  // link is served while a frame waits for its turn.
+  constexpr auto kFramePeriod = std::chrono::milliseconds(33);
+  auto frame_start = std::chrono::steady_clock::now();
   while (!quit) {
     if (s.PollEvents()) quit = true;
-    link->Spin(15);
+    const auto wait = kFramePeriod - (std::chrono::steady_clock::now() - frame_start);
+    link->Spin(std::max(1, static_cast<int>(std::chrono::duration_cast<std::chrono::milliseconds>(wait).count())));
+    frame_start = std::chrono::steady_clock::now();
     link->Tick();
     if (link->world() != nullptr && link->world_count() != seen_worlds) {
       seen_worlds = link->world_count();

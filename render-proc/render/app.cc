@@ -298,6 +298,27 @@ void ApplyInput(Session* s, const InputEvents& in, double dt_s) {
   }
 }
 
+// The frame cap. Replaying a log: the next frame starts one period after this one began.
+// Listening: as soon as a new world state arrives, but not before 3/4 of a period, and without
+// one after 5/4 of a period: frames follow the states (a state is drawn when it comes, not up to a
+// period later), at most 4/3 of the cap, and at least 4/5 of it while no state comes (the camera
+// still moves). With 60 Hz states and the 60 fps default, one frame per state.
+void WaitForNextFrame(Session* s, Clock::time_point frame_start, double max_fps) {
+  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / max_fps));
+  if (s->replay) {
+    std::this_thread::sleep_until(frame_start + period);
+    return;
+  }
+  const Clock::time_point drawn = s->feed.latest_state_arrival();
+  std::this_thread::sleep_until(frame_start + period * 3 / 4);
+  for (int polls = 0; polls < 100; ++polls) {  // bounded: each poll waits for a packet or the deadline
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(frame_start + period * 5 / 4 - Clock::now());
+    if (left.count() <= 0) return;
+    s->live.Poll(static_cast<int>(left.count()));
+    if (s->feed.latest_state_arrival() != drawn) return;
+  }
+}
+
 // Frame times of a session, in 1 ms bins up to 1 s (fixed size: a long session allocates
 // nothing), for the line render-proc prints at exit: frames, average rate, p50 / p99.
 class FrameStats {
@@ -497,9 +518,8 @@ int RunLoop(Session* s) {
     if (!bench) {
       if (s->context->headless()) {
         std::this_thread::sleep_for(std::chrono::milliseconds(15));
-      } else if (o.max_fps > 0.0) {  // the frame cap: the rest of the period asleep
-        std::this_thread::sleep_until(now + std::chrono::duration_cast<Clock::duration>(
-                                                std::chrono::duration<double>(1.0 / o.max_fps)));
+      } else if (o.max_fps > 0.0) {
+        WaitForNextFrame(s, now, o.max_fps);
       }
       continue;
     }
