@@ -32,7 +32,7 @@ sys.path.insert(0, HERE)
 import rig_launcher  # noqa: E402  (screen_size, the stations' cranes and cameras)
 
 REPLAY_URL = "udpm://239.255.76.68:7668?ttl=0"  # rig-replay's default group (transport::kReplayLcmUrl)
-TIMELINE_H = 300  # rig-replay's window across the bottom, pixels
+CONSOLE_MIN = (320, 240)  # the smallest window operator-console opens, pixels
 COLUMNS = (  # (column name, crane for its console or None, camera)
     ("station-a", "main", "cab-main"),
     ("station-b", "tail", "cab-tail"),
@@ -45,9 +45,10 @@ def layout(screen, consoles):
     """{name: (x, y, w, h)}: one column per station above rig-replay's strip; a station's console
     in the top half of its column when consoles are shown."""
     width, height = screen
-    top = height - TIMELINE_H
+    timeline_h = max(200, min(300, height // 4))  # rig-replay's window across the bottom
+    top = height - timeline_h
     col_w = width // len(COLUMNS)
-    out = {"timeline": (0, top, width, TIMELINE_H)}
+    out = {"timeline": (0, top, width, timeline_h)}
     for i, (name, crane, _camera) in enumerate(COLUMNS):
         x = i * col_w
         if consoles and crane is not None:
@@ -72,6 +73,10 @@ def commands(a, screen):
     roster = os.path.join(a.folder, "roster.yaml")
     consoles = not a.no_consoles and console_has_replay(os.path.join(b, "operator-console", "operator-console"))
     win = layout(screen, consoles)
+    if consoles and any(win[k][2] < CONSOLE_MIN[0] or win[k][3] < CONSOLE_MIN[1] for k in win if k.startswith("console_")):
+        print(f"rig_replay_session: the screen ({screen[0]}x{screen[1]}) is too small for the consoles too: views only")
+        consoles = False
+        win = layout(screen, consoles)
     out = []
     for name, crane, camera in COLUMNS:
         if consoles and crane is not None:

@@ -234,4 +234,37 @@ for ok, what in checks:
     print(("PASS: " if ok else "FAIL: ") + what)
 sys.exit(0 if all(ok for ok, _ in checks) else 1)
 PY
+# 6. The stations' replay (tools/rig_replay_session.py, run_rig.sh --replay): the session folder's
+#    log and roster, on the Xvfb screen: six windows titled "replay - ..." (two consoles, three
+#    views, the timeline), none overlapping another, each on the screen; exit 0 after its bound.
+python3 "$RIG_SRC/tools/rig_replay_session.py" "$w" --build-dir "$RIG_BIN" --start 30 --duration-s 6 \
+  --screen 1280x720 >"$w/replay_session.log" 2>&1 &
+session_pid=$!
+sleep 4.5
+python3 - >"$w/replay_session_windows.txt" 2>&1 <<'PY' || rig_fail "the stations' replay windows (replay_session_windows.txt)"
+import re, subprocess, sys
+ids = subprocess.run(["xdotool", "search", "--onlyvisible", "--name", "replay"], capture_output=True, text=True).stdout.split()
+wins = []
+for wid in ids:
+    name = subprocess.run(["xdotool", "getwindowname", wid], capture_output=True, text=True).stdout.strip()
+    geo = subprocess.run(["xdotool", "getwindowgeometry", wid], capture_output=True, text=True).stdout
+    m = re.search(r"Position: (-?\d+),(-?\d+).*?Geometry: (\d+)x(\d+)", geo, re.S)
+    if m and (name.startswith("replay - ") or name.startswith("REPLAY sim")):
+        wins.append((name, *map(int, m.groups())))
+for w in wins:
+    print(w)
+ok = len(wins) == 6
+overlap = [(a[0], b[0]) for i, a in enumerate(wins) for b in wins[i + 1:]
+           if a[1] < b[1] + b[3] and b[1] < a[1] + a[3] and a[2] < b[2] + b[4] and b[2] < a[2] + a[4]]
+off = [w[0] for w in wins if w[1] < 0 or w[2] < 0 or w[1] + w[3] > 1280 or w[2] + w[4] > 720]
+print(("PASS" if ok and not overlap and not off else "FAIL") +
+      f": {len(wins)} replay windows (want 6), overlapping {overlap or 'none'}, off the screen {off or 'none'}")
+sys.exit(0 if ok and not overlap and not off else 1)
+PY
+cat "$w/replay_session_windows.txt"
+import -window root "PNG24:$w/replay_session.png" 2>/dev/null || true
+wait "$session_pid"
+rc=$?
+tail -2 "$w/replay_session.log"
+((rc == 0)) || rig_fail "rig_replay_session.py exit $rc (replay_session.log)"
 rig_finish
