@@ -107,6 +107,17 @@ int64_t Verifier::bad_signatures(const std::string& sender) const {
 DecodeError Verifier::Open(const std::string& channel, const void* data, int64_t size, int64_t now_us,
                            const uint8_t** payload, int64_t* payload_size, const RosterMember** sender,
                            std::string* detail) {
+  const DecodeError e = OpenOnce(channel, data, size, now_us, payload, payload_size, sender, detail);
+  if (e != DecodeError::kReplayed || !settings_.replay_listener) return e;
+  ForgetCounters();  // rig-replay went back: a seek or a loop
+  counter_resets_.fetch_add(1, std::memory_order_relaxed);
+  if (detail != nullptr) detail->clear();
+  return OpenOnce(channel, data, size, now_us, payload, payload_size, sender, detail);
+}
+
+DecodeError Verifier::OpenOnce(const std::string& channel, const void* data, int64_t size, int64_t now_us,
+                               const uint8_t** payload, int64_t* payload_size, const RosterMember** sender,
+                               std::string* detail) {
   std::string decode_detail;
   if (SafeDecode(data, size, &envelope_, &decode_detail) != DecodeError::kOk) {
     return Refuse(DecodeError::kUnsigned, detail, "not a signed envelope (" + decode_detail + ")");

@@ -38,6 +38,7 @@
 // Seal and Open allocate only while their buffers grow.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -87,6 +88,10 @@ struct VerifierSettings {
   int64_t counter_window = 5000;              // see Budget above
   double max_age_s = 30.0;                    // freshness of the signed wall time; 0 = not checked
                                               // (reading a recorded log)
+  // A listener of rig-replay: a counter that goes back (kReplayed) is the player's seek or loop,
+  // so every counter is forgotten and the packet opened once more (counter_resets() counts it).
+  // Never on a live rig, where a counter that goes back is an attack.
+  bool replay_listener = false;
 };
 
 // For reading a recorded log: nothing is fresh, and a file is read as fast as the disk allows.
@@ -100,11 +105,13 @@ inline VerifierSettings RecordedLogSettings() {
   return s;
 }
 
-// For a listener of rig-replay (render-proc --replay): recorded packets, so their age is not
-// checked; everything else as live (the budgets hold: the replay's URL is a network like any).
+// For a listener of rig-replay (render-proc and operator-console --replay): recorded packets, so
+// their age is not checked and a counter that goes back is a seek; everything else as live (the
+// budgets hold: the replay's URL is a network like any).
 inline VerifierSettings ReplayListenerSettings() {
   VerifierSettings s;
   s.max_age_s = 0.0;
+  s.replay_listener = true;
   return s;
 }
 
@@ -122,10 +129,16 @@ class Verifier {
   const Roster& roster() const { return roster_; }
   // Forgets every counter seen (a log read again from its start).
   void ForgetCounters();
+  // With replay_listener: how often a counter that went back made it forget them all.
+  int64_t counter_resets() const { return counter_resets_.load(std::memory_order_relaxed); }
   // Bad signatures seen in the name of `sender` since the start (forgery attempts).
   int64_t bad_signatures(const std::string& sender) const;
 
  private:
+  DecodeError OpenOnce(const std::string& channel, const void* data, int64_t size, int64_t now_us,
+                       const uint8_t** payload, int64_t* payload_size, const RosterMember** sender,
+                       std::string* detail);
+  std::atomic<int64_t> counter_resets_{0};
   struct Bucket {
     double tokens = 0.0;
     int64_t refilled_us = 0;

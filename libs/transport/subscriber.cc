@@ -59,16 +59,7 @@ DecodeError SafeSubscriber::Unwrap(const std::string& channel, const lcm::Receiv
     *size = buffer.data_size;
     return DecodeError::kOk;
   }
-  const int64_t now = NowUs();
-  DecodeError error =
-      options_.verifier->Open(channel, buffer.data, buffer.data_size, now, data, size, &sender_, detail);
-  if (error == DecodeError::kReplayed && options_.replay_listener) {  // the player went back: a seek or a loop
-    options_.verifier->ForgetCounters();
-    counter_resets_.fetch_add(1, std::memory_order_relaxed);
-    if (detail != nullptr) detail->clear();
-    error = options_.verifier->Open(channel, buffer.data, buffer.data_size, now, data, size, &sender_, detail);
-  }
-  return error;
+  return options_.verifier->Open(channel, buffer.data, buffer.data_size, NowUs(), data, size, &sender_, detail);
 }
 
 void SafeSubscriber::Refuse(DecodeError reason, const std::string& detail) {

@@ -21,15 +21,13 @@
 //   now_us           steady clock, microseconds (tests inject a fake)
 //   verifier         null   the session's Verifier; shared so that several subscribers (or a
 //                           log reader) of one process share its replay counters
-//   replay_listener  false  a listener of rig-replay (a recorded session played back): a
-//                           signature counter that goes back (kReplayed) is the player's seek
-//                           or loop, so the verifier forgets every counter and opens that packet
-//                           once more (counter_resets() counts it). Build the verifier with
-//                           ReplayListenerSettings() (age not checked): with a live verifier an
-//                           old packet stays kReplayed by its age. Off on a live rig, where a
-//                           counter that goes back is an attack. Without a verifier (a replay
-//                           listened to without its roster) an envelope's payload is decoded as
-//                           it is, unverified, and any other packet as a plain message.
+//   replay_listener  false  a listener of rig-replay (a recorded session played back): build the
+//                           verifier with ReplayListenerSettings() (age not checked; a counter
+//                           that goes back is the player's seek: the verifier forgets them and
+//                           opens the packet again, counter_resets()). Without a verifier (a
+//                           replay listened to without its roster) an envelope's payload is
+//                           decoded as it is, unverified, and any other packet as a plain
+//                           message. Off on a live rig.
 //
 // Thread rules: construct, Subscribe and Handle* from one thread; handlers run on that thread
 // inside Handle*. The counters are atomics: rejected(), accepted() and rejected_total() may be
@@ -96,7 +94,7 @@ class SafeSubscriber {
   void Refuse(DecodeError reason, const std::string& detail);
   bool verifying() const { return options_.verifier != nullptr; }
   // replay_listener: how often the verifier's counters were forgotten (the player went back).
-  int64_t counter_resets() const { return counter_resets_.load(std::memory_order_relaxed); }
+  int64_t counter_resets() const { return options_.verifier ? options_.verifier->counter_resets() : 0; }
 
   // One line per channel: "world_state lcmt_world_state: 120 accepted, 3 rejected
   // (kBadArrayLength 2, kNonFinite 1)". Also written to the log by LogSummary().
@@ -121,7 +119,6 @@ class SafeSubscriber {
   SafeSubscriberOptions options_;
   std::map<std::string, std::unique_ptr<Channel>> channels_;
   std::atomic<int64_t> rejected_total_{0};
-  std::atomic<int64_t> counter_resets_{0};
   const RosterMember* sender_ = nullptr;  // during a handler
   DecodeError refused_ = DecodeError::kOk;  // set by Refuse() during a handler
   std::string refused_detail_;

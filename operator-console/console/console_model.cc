@@ -257,6 +257,21 @@ std::string EStopBanner(const std::string& pressers, const std::string& station,
 
 }  // namespace
 
+void ConsoleModel::AddWorldBanners(std::vector<Banner>* danger, std::vector<Banner>* info) const {
+  if (has_world_ && own_crane() == nullptr) {
+    char text[64];
+    std::snprintf(text, sizeof text, "crane %d is not in the world state", own_crane_);
+    danger->push_back({Level::kDanger, text});
+  }
+  if (has_world_ && world_.run_state == 3) {
+    danger->push_back({Level::kDanger, "SIMULATION STOPPED by the numerical guard"});
+  } else if (has_world_ && world_.run_state == 2) {
+    info->push_back({Level::kInfo, "Session finished"});
+  } else if (has_world_ && world_.run_state == 1) {
+    info->push_back({Level::kInfo, "Session paused by the instructor"});
+  }
+}
+
 std::vector<Banner> ConsoleModel::ReplayBanners(int64_t now_us) const {
   Banner replay{Level::kInfo, "", true};
   char text[256];
@@ -274,17 +289,7 @@ std::vector<Banner> ConsoleModel::ReplayBanners(int64_t now_us) const {
   }
   std::vector<Banner> danger, warning, info;
   const crane_msgs::lcmt_crane_state* own = own_crane();
-  if (has_world_ && own == nullptr) {
-    std::snprintf(text, sizeof text, "crane %d is not in the world state", own_crane_);
-    danger.push_back({Level::kDanger, text});
-  }
-  if (has_world_ && world_.run_state == 3) {
-    danger.push_back({Level::kDanger, "SIMULATION STOPPED by the numerical guard"});
-  } else if (has_world_ && world_.run_state == 2) {
-    info.push_back({Level::kInfo, "Session finished"});
-  } else if (has_world_ && world_.run_state == 1) {
-    info.push_back({Level::kInfo, "Session paused by the instructor"});
-  }
+  AddWorldBanners(&danger, &info);
   if (own != nullptr) {
     if (own->control_state == 2) {
       danger.push_back({Level::kDanger, "E-STOP latched by " +
@@ -319,17 +324,7 @@ std::vector<Banner> ConsoleModel::Banners(const LocalControls& local, int64_t no
     danger.push_back({Level::kDanger, text});
   }
   const crane_msgs::lcmt_crane_state* own = own_crane();
-  if (has_world_ && own == nullptr) {
-    std::snprintf(text, sizeof text, "crane %d is not in the world state", own_crane_);
-    danger.push_back({Level::kDanger, text});
-  }
-  if (has_world_ && world_.run_state == 3) {
-    danger.push_back({Level::kDanger, "SIMULATION STOPPED by the numerical guard"});
-  } else if (has_world_ && world_.run_state == 2) {
-    info.push_back({Level::kInfo, "Session finished"});
-  } else if (has_world_ && world_.run_state == 1) {
-    info.push_back({Level::kInfo, "Session paused by the instructor"});
-  }
+  AddWorldBanners(&danger, &info);
   if (restarted_) {
     danger.push_back({Level::kDanger, std::string("PHYSICS RESTARTED - the world was reset, crane held: press ") +
                                           KeyNames::kClaim + " to claim it again"});

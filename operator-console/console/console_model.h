@@ -156,6 +156,9 @@ class ConsoleModel {
   // Replay mode: the REPLAY banner first (the sim time, or what the player is doing), then what
   // the recorded world state shows (session state, e-stop, LMI, tandem), no key hints.
   std::vector<Banner> ReplayBanners(int64_t now_us) const;
+  // The banners of the world state itself (the own crane missing, stopped, finished, paused),
+  // live and in a replay.
+  void AddWorldBanners(std::vector<Banner>* danger, std::vector<Banner>* info) const;
 
   int own_crane_index() const { return own_crane_; }
   const std::string& station_id() const { return station_id_; }

@@ -17,11 +17,9 @@ bool SiteFeed::Open(const std::string& channel, const void* data, int64_t size, 
     std::string why;
     const int64_t now_us =
         std::chrono::duration_cast<std::chrono::microseconds>(Clock::now().time_since_epoch()).count();
-    transport::DecodeError e = verifier_->Open(channel, data, size, now_us, &payload, inner_size, &sender, &why);
-    if (e == transport::DecodeError::kReplayed && replay_) {  // the player went back: a seek or a loop
-      verifier_->ForgetCounters();
-      e = verifier_->Open(channel, data, size, now_us, &payload, inner_size, &sender, &why);
-    }
+    // A listener of rig-replay has ReplayListenerSettings: the verifier takes a counter that goes
+    // back as the player's seek itself.
+    const transport::DecodeError e = verifier_->Open(channel, data, size, now_us, &payload, inner_size, &sender, &why);
     if (e != transport::DecodeError::kOk) {
       Reject(channel, std::string(transport::DecodeErrorName(e)) + ": " + why);
       return false;

@@ -85,7 +85,9 @@ TEST_F(SafeSubscriberTest, AReplayListenerTakesACounterThatGoesBackForASeek) {
   }
   for (const bool replay : {false, true}) {
     SafeSubscriberOptions options = options_;
-    options.verifier = std::make_shared<Verifier>(roster, ReplayListenerSettings());
+    // A recorded log's reader checks no age either, but keeps the counters: only a replay
+    // listener's verifier takes a counter that goes back as a seek.
+    options.verifier = std::make_shared<Verifier>(roster, replay ? ReplayListenerSettings() : RecordedLogSettings());
     options.replay_listener = replay;
     SafeSubscriber subscriber(&lcm_, options);
     int delivered = 0;
