@@ -24,6 +24,7 @@ target_include_directories(rig_console PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rig_console PUBLIC rig_transport rig_config rig_assessment lcmtypes nlohmann_json::nlohmann_json)
 
 add_library(rig_console_ui STATIC
+  console/panel_widgets.cc
   console/panels.cc
   console/window_ui.cc)
 target_link_libraries(rig_console_ui PUBLIC rig_console PRIVATE PkgConfig::IMGUI SDL2::SDL2 ${CMAKE_DL_LIBS})

@@ -257,6 +257,23 @@ std::string EStopBanner(const std::string& pressers, const std::string& station,
 
 }  // namespace
 
+namespace {
+
+// The LMI's and the tandem rule's banners of a crane, live and in a replay.
+void AddLmiBanners(const crane_msgs::lcmt_crane_state& own, std::vector<Banner>* danger,
+                   std::vector<Banner>* warning) {
+  if (own.lmi_state == 2) {
+    danger->push_back({Level::kDanger, "LMI LIMIT - blocked: " + BlockedMotions(own.lmi_blocked_mask)});
+  } else if (own.lmi_state == 1) {
+    warning->push_back({Level::kWarning, "LMI warning - above 90 % of the rated capacity"});
+  }
+  if (!own.tandem_ok) {
+    warning->push_back({Level::kWarning, "TANDEM derating exceeded (1.2 x hook load over the chart)"});
+  }
+}
+
+}  // namespace
+
 void ConsoleModel::AddWorldBanners(std::vector<Banner>* danger, std::vector<Banner>* info) const {
   if (has_world_ && own_crane() == nullptr) {
     char text[64];
@@ -298,14 +315,7 @@ std::vector<Banner> ConsoleModel::ReplayBanners(int64_t now_us) const {
     if (!own->owner_station.empty()) {
       info.push_back({Level::kInfo, "Crane driven by station '" + own->owner_station + "'"});
     }
-    if (own->lmi_state == 2) {
-      danger.push_back({Level::kDanger, "LMI LIMIT - blocked: " + BlockedMotions(own->lmi_blocked_mask)});
-    } else if (own->lmi_state == 1) {
-      warning.push_back({Level::kWarning, "LMI warning - above 90 % of the rated capacity"});
-    }
-    if (!own->tandem_ok) {
-      warning.push_back({Level::kWarning, "TANDEM derating exceeded (1.2 x hook load over the chart)"});
-    }
+    AddLmiBanners(*own, &danger, &warning);
   }
   std::vector<Banner> out{replay};
   for (auto* list : {&danger, &warning, &info}) out.insert(out.end(), list->begin(), list->end());
@@ -374,14 +384,7 @@ std::vector<Banner> ConsoleModel::Banners(const LocalControls& local, int64_t no
       warning.push_back({Level::kWarning, "INTERLOCK - return " + InterlockedAxes(to_neutral) +
                                               " to neutral before it moves"});
     }
-    if (own->lmi_state == 2) {
-      danger.push_back({Level::kDanger, "LMI LIMIT - blocked: " + BlockedMotions(own->lmi_blocked_mask)});
-    } else if (own->lmi_state == 1) {
-      warning.push_back({Level::kWarning, "LMI warning - above 90 % of the rated capacity"});
-    }
-    if (!own->tandem_ok) {
-      warning.push_back({Level::kWarning, "TANDEM derating exceeded (1.2 x hook load over the chart)"});
-    }
+    AddLmiBanners(*own, &danger, &warning);
   }
   if (local.awaiting_neutral) {
     warning.push_back({Level::kWarning, "LINK RESTORED - return every stick to neutral"});
