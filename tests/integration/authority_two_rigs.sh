@@ -38,9 +38,15 @@ id2="$(sed -n 's/^ *session_id: //p' "$w/rig2/roster.yaml")"
 # Each session folder is evidence on its own: physics-proc --resimulate takes the scenario and the
 # roster from its session.json and re-runs the lift from the journal in its log (which also holds
 # the other rig's traffic, refused as another session's).
+# Both at once (one core each): the two re-runs are independent.
+declare -A resim_pid
 for r in 1 2; do
-  "$RIG_PHYSICS" --resimulate "$w/rig$r" --summary "$w/rig$r/resimulate.json" >"$w/rig$r/resimulate.log" 2>&1
-  rc=$?
+  "$RIG_PHYSICS" --resimulate "$w/rig$r" --summary "$w/rig$r/resimulate.json" >"$w/rig$r/resimulate.log" 2>&1 &
+  resim_pid[$r]=$!
+done
+for r in 1 2; do
+  rc=0
+  wait "${resim_pid[$r]}" || rc=$?
   cat "$w/rig$r/resimulate.log"
   live=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["state_hash"])' "$w/rig$r/physics_summary.json")
   if ((rc == 0)) && grep -q "final state hash $live" "$w/rig$r/resimulate.log"; then
