@@ -18,6 +18,12 @@ target_compile_definitions(rig_step_bench PRIVATE RIG_SOURCE_DIR="${PROJECT_SOUR
 add_executable(latency_probe latency_probe.cc ${PROJECT_SOURCE_DIR}/render-proc/render/frame_log.cc)
 target_include_directories(latency_probe PRIVATE ${PROJECT_SOURCE_DIR}/render-proc)
 target_link_libraries(latency_probe PRIVATE rig_transport lcmtypes)
+# --drive keys (end to end through a console window's keyboard) needs XTEST (libxtst-dev).
+find_package(X11)
+if(X11_XTest_FOUND)
+  target_link_libraries(latency_probe PRIVATE X11::Xtst X11::X11)
+  target_compile_definitions(latency_probe PRIVATE RIG_PROBE_XTEST)
+endif()
 
 # Cost of signing and verifying messages (libsodium), next to plain encoding and decoding.
 add_executable(signing_bench signing_bench.cc)

@@ -16,6 +16,13 @@
 //     --frame-log a running render-proc's --frame-log (render-proc/render/frame_log.h), named
 //                 NAME in the output; repeatable (up to 8 renderers)
 //     --frame-wait-s  after the last input, wait up to S s for every frame log to show it (3)
+//     --drive keys --station ID  end to end through an operator console's window instead of
+//                 publishing: the probe presses real keys on the X display ($DISPLAY, XTEST, as
+//                 a keyboard does) in the window that has the focus, the console of station ID
+//                 (which must own nothing yet): C claims, Space held is the dead-man, W / S are
+//                 the hoist stick's edges. The console reads them, sends the command and physics
+//                 applies it; each input's time is taken just before its key event is sent.
+//                 --key is not needed then (the console signs its own commands)
 //
 // 1. Baseline: one lcm::LCM publishes a 16-byte message on channel "bench_ping"; a second
 //    lcm::LCM in the same process (its own socket) receives it; latency = receive - publish on the
@@ -47,6 +54,11 @@
 //    (that frame's start -> present: packets, draw, swap).
 // Output: one JSON line on stdout with p50 / p90 / p99 / max of each, in milliseconds.
 #include <lcm/lcm-cpp.hpp>
+#ifdef RIG_PROBE_XTEST
+#include <X11/Xlib.h>
+#include <X11/extensions/XTest.h>
+#include <X11/keysym.h>
+#endif
 
 #include <algorithm>
 #include <chrono>
@@ -90,12 +102,107 @@ struct Flags {
   std::string raw_file;
   std::vector<std::pair<std::string, std::string>> frame_logs;  // name, file
   double frame_wait_s = 3.0;
+  bool keys = false;    // --drive keys: through a console window's keyboard
+  std::string station;  // --station: that console's station id
 };
+
+// The stick input of the probe: published as signed commands (the probe is the console), or
+// typed as X key events into the focused console window (--drive keys).
+class Driver {
+ public:
+  virtual ~Driver() = default;
+  virtual bool Start() = 0;                      // claims the crane and holds the dead-man
+  virtual void Hoist(float value) = 0;           // the hoist stick: 0, +x, -x
+  virtual void KeepAlive() {}                    // between inputs (the 50 Hz stream)
+  virtual void Stop() = 0;                       // hands off: dead-man released, claim released
+};
+
+class LcmDriver : public Driver {
+ public:
+  LcmDriver(rig::transport::Publisher* publisher, const std::string& station, int crane) : publisher_(publisher) {
+    cmd_.station_id = station;
+    cmd_.crane_index = static_cast<int8_t>(crane);
+    cmd_.claim = 1;
+    cmd_.dead_man = 1;
+  }
+  bool Start() override {
+    Send();
+    return true;
+  }
+  void Hoist(float value) override {
+    cmd_.hoist_up = value;
+    Send();
+  }
+  void KeepAlive() override {
+    if (NowUs() >= next_send_us_) Send();
+  }
+  void Stop() override {
+    cmd_.release_claim = 1;
+    cmd_.hoist_up = 0.0f;
+    Send();
+  }
+
+ private:
+  void Send() {
+    cmd_.utime = WallUs();
+    cmd_.sequence = sequence_++;
+    publisher_->Publish(rig::transport::kOperatorCommandChannel, cmd_);
+    next_send_us_ = NowUs() + 20000;  // 50 Hz
+  }
+  rig::transport::Publisher* publisher_;
+  crane_msgs::lcmt_operator_command cmd_{};
+  int64_t sequence_ = WallUs();
+  int64_t next_send_us_ = 0;
+};
+
+#ifdef RIG_PROBE_XTEST
+class KeyDriver : public Driver {
+ public:
+  ~KeyDriver() override {
+    if (display_ != nullptr) XCloseDisplay(display_);
+  }
+  bool Start() override {
+    display_ = XOpenDisplay(nullptr);
+    int event = 0, error = 0, major = 0, minor = 0;
+    if (display_ == nullptr || !XTestQueryExtension(display_, &event, &error, &major, &minor)) {
+      std::fprintf(stderr, "latency_probe: --drive keys needs an X display with XTEST ($DISPLAY)\n");
+      return false;
+    }
+    Tap(XK_c);  // claim
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    Key(XK_space, true);  // the dead-man, held from now on
+    return true;
+  }
+  void Hoist(float value) override {
+    if (held_ != 0) Key(held_, false);
+    held_ = value > 0 ? XK_w : value < 0 ? XK_s : 0;
+    if (held_ != 0) Key(held_, true);
+  }
+  void Stop() override {
+    Hoist(0.0f);
+    Key(XK_space, false);
+    Tap(XK_x);  // release the claim
+  }
+
+ private:
+  void Key(KeySym sym, bool down) {
+    XTestFakeKeyEvent(display_, XKeysymToKeycode(display_, sym), down ? True : False, CurrentTime);
+    XFlush(display_);
+  }
+  void Tap(KeySym sym) {
+    Key(sym, true);
+    std::this_thread::sleep_for(std::chrono::milliseconds(150));
+    Key(sym, false);
+  }
+  Display* display_ = nullptr;
+  KeySym held_ = 0;
+};
+#endif
 
 // One timed input edge: when it was sent, when the first world state showing it arrived at the
 // probe, and that state's sim time.
 struct Edge {
-  int64_t input_us = 0;     // steady clock, after the command was published
+  int64_t input_us = 0;     // steady clock, just before the input (command or key event) was sent
   int64_t arrived_us = 0;   // steady clock
   int64_t state_utime = 0;  // sim time of the first world state that shows the edge
 };
@@ -188,6 +295,14 @@ bool ParseFlags(int argc, char** argv, Flags* f) {
     else if (a == "--timeout-s") f->timeout_s = std::atof(v);
     else if (a == "--raw") f->raw_file = v;
     else if (a == "--frame-wait-s") f->frame_wait_s = std::atof(v);
+    else if (a == "--station") f->station = v;
+    else if (a == "--drive") {
+      if (std::strcmp(v, "keys") != 0 && std::strcmp(v, "lcm") != 0) {
+        std::fprintf(stderr, "latency_probe: --drive keys|lcm, got '%s'\n", v);
+        return false;
+      }
+      f->keys = std::strcmp(v, "keys") == 0;
+    }
     else if (a == "--frame-log") {
       const std::string value = v;
       const size_t eq = value.find('=');
@@ -202,10 +317,20 @@ bool ParseFlags(int argc, char** argv, Flags* f) {
       return false;
     }
   }
-  if (f->roster_file.empty() || f->key_file.empty()) {
+  if (f->roster_file.empty() || (f->key_file.empty() && !f->keys)) {
     std::fprintf(stderr, "latency_probe: --roster and --key are required (physics verifies every command)\n");
     return false;
   }
+  if (f->keys && f->station.empty()) {
+    std::fprintf(stderr, "latency_probe: --drive keys needs --station (the console whose window has the focus)\n");
+    return false;
+  }
+#ifndef RIG_PROBE_XTEST
+  if (f->keys) {
+    std::fprintf(stderr, "latency_probe: built without XTEST (libxtst-dev): --drive keys is not available\n");
+    return false;
+  }
+#endif
   if (f->samples < 2 || f->samples > 100000 || f->pings < 1 || f->pings > 1000000 || f->crane < 0 ||
       f->crane > 7 || !(f->timeout_s > 0) || !(f->frame_wait_s >= 0 && f->frame_wait_s <= 60)) {
     std::fprintf(stderr,
@@ -254,13 +379,27 @@ int main(int argc, char** argv) {
   }
 
   // 2. Input -> world_state.
-  const rig::transport::SessionIdentity identity =
-      rig::transport::LoadSessionIdentity(flags.roster_file, flags.key_file);
-  const std::string station = identity.key.id;
+  std::shared_ptr<const rig::transport::Roster> roster;
+  std::unique_ptr<rig::transport::Publisher> publisher;
+  std::string station = flags.station;
+  std::unique_ptr<Driver> driver;
+  if (flags.keys) {
+    roster = std::make_shared<const rig::transport::Roster>(rig::transport::LoadRoster(flags.roster_file));
+#ifdef RIG_PROBE_XTEST
+    driver = std::make_unique<KeyDriver>();
+#endif
+  } else {
+    const rig::transport::SessionIdentity identity =
+        rig::transport::LoadSessionIdentity(flags.roster_file, flags.key_file);
+    roster = identity.roster;
+    station = identity.key.id;
+    publisher = std::make_unique<rig::transport::Publisher>(
+        &lcm, std::make_unique<rig::transport::Signer>(*identity.roster, identity.key));
+    driver = std::make_unique<LcmDriver>(publisher.get(), station, flags.crane);
+  }
   rig::transport::SafeSubscriberOptions subscriber_options = rig::transport::DefaultSafeSubscriberOptions();
-  subscriber_options.verifier = std::make_shared<rig::transport::Verifier>(*identity.roster);
+  subscriber_options.verifier = std::make_shared<rig::transport::Verifier>(*roster);
   rig::transport::SafeSubscriber subscriber(&lcm, subscriber_options);
-  rig::transport::Publisher publisher(&lcm, std::make_unique<rig::transport::Signer>(*identity.roster, identity.key));
   struct Latest {
     bool have = false;
     double rope_rate = 0.0;
@@ -284,31 +423,17 @@ int main(int argc, char** argv) {
                     ws.utime};
         }
       });
-  crane_msgs::lcmt_operator_command cmd{};
-  cmd.station_id = station;
-  cmd.crane_index = static_cast<int8_t>(flags.crane);
-  cmd.claim = 1;
-  cmd.dead_man = 1;
-  int64_t sequence = WallUs();
-  int64_t next_send_us = 0;
-  auto send = [&](float hoist) {
-    cmd.hoist_up = hoist;
-    cmd.utime = WallUs();
-    cmd.sequence = sequence++;
-    publisher.Publish(rig::transport::kOperatorCommandChannel, cmd);
-    next_send_us = NowUs() + 20000;  // 50 Hz
-  };
   // Keeps the 50 Hz stream going and handles traffic until `done` or the deadline.
   auto pump_until = [&](auto done, double max_s) {
     const int64_t until = std::min(deadline_us, NowUs() + static_cast<int64_t>(max_s * 1e6));
     while (!done()) {
       if (NowUs() > until) return false;
-      if (NowUs() >= next_send_us) send(cmd.hoist_up);
+      driver->KeepAlive();
       subscriber.HandleFor(1);
     }
     return true;
   };
-  send(0.0f);
+  if (!driver->Start()) return 1;
   if (!pump_until([&] { return latest.have && latest.control_state == 0 && latest.owner == station; }, 20.0)) {
     std::fprintf(stderr, "latency_probe: could not claim and arm crane %d (world state %s, owner '%s')\n", flags.crane,
                  latest.have ? "seen" : "never seen", latest.owner.c_str());
@@ -334,8 +459,8 @@ int main(int argc, char** argv) {
     // a whole period. A random delay within one period samples the phase a trainee's input has.
     pump_until([&, until = NowUs() + phase_us(rng)] { return NowUs() >= until; }, 1.0);
     const int64_t seen_before = latest.count;
-    send(direction);
     const int64_t t_on = NowUs();
+    driver->Hoist(direction);
     if (!pump_until([&] { return latest.count > seen_before && std::abs(latest.rope_rate) > 1e-9; }, 2.0)) break;
     on_ms.push_back((latest.arrived_us - t_on) / 1000.0);
     edges.push_back({t_on, latest.arrived_us, latest.utime});
@@ -346,8 +471,8 @@ int main(int argc, char** argv) {
     // even if the stick went off late in its period and the speed has not fallen yet.
     const double full_increment = latest.speed_increment;
     const int64_t count_off = latest.count;
-    send(0.0f);
     const int64_t t_off = NowUs();
+    driver->Hoist(0.0f);
     if (full_increment <= 1e-6) {
       std::fprintf(stderr, "latency_probe: hoist not accelerating before stick-off; skipped\n");
     } else if (!pump_until([&] { return latest.count > count_off && latest.speed_increment < 0.9 * full_increment; },
@@ -362,8 +487,7 @@ int main(int argc, char** argv) {
     continue;
   }
   // Hands off: release the claim so that the crane is free again.
-  cmd.release_claim = 1;
-  send(0.0f);
+  driver->Stop();
 
   // 3. Input -> pixel: every renderer gets up to --frame-wait-s to present the last edge.
   std::vector<PixelFigures> pixels;

@@ -17,6 +17,11 @@
 #                                         crane): steps the hoist stick and times each edge to the
 #                                         first world_state showing it, then to the first frame of
 #                                         each renderer that drew that state (see its header)
+#   DRIVE=keys: the whole rig, end to end   station-a's operator console runs windowed too (top
+#                                         left, focused), and the probe presses its keys (XTEST:
+#                                         C, Space held, W / S) instead of publishing: a key event
+#                                         -> the console's window loop -> its command -> physics
+#                                         -> world_state -> each renderer's frame
 # Priorities as the launcher sets them relative to each other (renderers 10 nicer than the rest),
 # the whole rig lifted to RIG_NICE (default -10 as root, like bench/latency_bench.sh). That ranks
 # the rig above other work of this session only: with sched_autogroup (on where the figures in
@@ -28,7 +33,10 @@
 #              SCRIPTED_TAIL=1 (station-b runs configs/plans/tailing_lift.yaml), WARMUP_S (seconds
 #              of rendering between the first drawn world state and the first input, default 10),
 #              RENDER_NICE_GAP (how much nicer the renderers run than the rest; default 10 as
-#              the launcher's RENDER_NICE, 0 = the same priority), RIG=lean (only lcm-logger,
+#              the launcher's RENDER_NICE, 0 = the same priority), DRIVE=keys (above: through
+#              station-a's console window; needs latency_probe built with libxtst-dev),
+#              RENDER_ARGS (more render-proc options, e.g. "--ibeam-distance-m 40"),
+#              RIG=lean (only lcm-logger,
 #              physics-proc and station-a's renderer: the floor with the CPU to spare).
 # Output: the probe's JSON line on stdout and in out/bench/pixel_latency.json, raw samples in
 # out/bench/pixel_latency_raw.csv, the machine and its load (uptime before / after) in
@@ -122,13 +130,22 @@ render() {  # render NAME KEY CAMERA X: a 640x540 render-proc window in the bott
   # shellcheck disable=SC2046
   start "render_$name" "$render_nice" "$build_dir/render-proc/render-proc" --lcm-url "$url" --camera "$camera" \
     $(member "$key") --station "$name" --title "$name - $camera view" --window-pos "$x,540" --width 640 --height 540 \
-    --frame-log "$work/frames_$name.txt"
+    --frame-log "$work/frames_$name.txt" ${RENDER_ARGS:-}
   frame_logs+=(--frame-log "$name=$work/frames_$name.txt")
   renderers+=("$name")
 }
 render station-a render-station-a cab-main 0
 script=()
 [[ "${SCRIPTED_TAIL:-0}" == "1" ]] && script=(--script configs/plans/tailing_lift.yaml)
+keys_drive=0
+[[ "${DRIVE:-lcm}" == "keys" ]] && keys_drive=1
+if [[ $keys_drive -eq 1 ]]; then
+  command -v xdotool >/dev/null || { echo "pixel_latency_bench: DRIVE=keys needs xdotool" >&2; exit 1; }
+  # shellcheck disable=SC2046
+  start console_station-a "$nice_level" "$build_dir/operator-console/operator-console" --crane main --lcm-url "$url" \
+    --scenario "$scenario" --summary "$work/console_station-a.json" $(member station-a) \
+    --window 640x540 --window-pos 0,0 --gamepad-index 0
+fi
 if [[ $full -eq 1 ]]; then
   # shellcheck disable=SC2046
   start console_station-b "$nice_level" "$build_dir/operator-console/operator-console" --crane tail --lcm-url "$url" \
@@ -175,9 +192,17 @@ for pid in "${pids[@]}" "$xvfb"; do cpu_before+=("$(proc_ticks "$pid")"); done
 read -r machine_busy_before machine_all_before < <(machine_ticks)
 wall_before=$(date +%s.%N)
 
+drive=($(member station-a))
+if [[ $keys_drive -eq 1 ]]; then
+  # The keys go to the window with the focus: station-a's console (no window manager here).
+  wid="$(xdotool search --name "station-a - main crane - operator console" | head -1)"
+  [[ -n "$wid" ]] || { echo "pixel_latency_bench: no station-a console window" >&2; exit 1; }
+  xdotool windowfocus --sync "$wid" 2>/dev/null || xdotool windowfocus "$wid"
+  sleep 0.3
+  drive=(--roster "$keys/roster.yaml" --drive keys --station station-a)
+fi
 status=0
-# shellcheck disable=SC2046
-nice -n "$nice_level" "$build_dir/bench/latency_probe" $(member station-a) --lcm-url "$url" --samples "$samples" \
+nice -n "$nice_level" "$build_dir/bench/latency_probe" "${drive[@]}" --lcm-url "$url" --samples "$samples" \
   --pings "${PINGS:-1000}" --raw "$out_dir/pixel_latency_raw.csv" --timeout-s 480 "${frame_logs[@]}" \
   | tee "$out_dir/pixel_latency.json" || status=$?
 wall_s=$(echo "$(date +%s.%N) - $wall_before" | bc)

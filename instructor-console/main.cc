@@ -23,12 +23,13 @@
 //     time-scale X                          the session runs at X sim seconds per wall second
 //     lesson FILE.yaml                      a lesson script (instructor-console/instructor/lesson.h)
 //     window [--width PX] [--height PX] [--x PX] [--y PX] [--title T] [--screenshot F.png]
-//            [--duration-s S]              the instructor's window (needs a display): site
+//            [--duration-s S] [--max-fps N (20)]              the instructor's window (needs a display): site
 //                                          overview, both cranes' figures, tilt, controls, timeline
 // Faults, snapshots and backtracks are confirmed by physics-proc's signed report on
 // instructor_events (taken or refused, with the reason); the others by the world state.
 // Exit: 0 done, 1 cannot send (LCM, key), not confirmed in time or refused, 2 bad arguments or
 // a bad lesson file (file:line, key and rule), 3 window without a display.
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -58,7 +59,8 @@ constexpr const char* kUsage =
     "          fault-off KIND [--crane main|tail|all]\n"
     "          snapshot [--label TEXT] | backtrack N|last|start | time-scale X\n"
     "          lesson FILE.yaml\n"
-    "          window [--width PX] [--height PX] [--x PX] [--y PX] [--title T] [--screenshot F.png] [--duration-s S]\n";
+    "          window [--width PX] [--height PX] [--x PX] [--y PX] [--title T] [--screenshot F.png] [--duration-s S]\n"
+    "                 [--max-fps N (20)]\n";
 
 int Fail(const std::string& why, int code) {
   std::fprintf(stderr, "instructor-console: %s\n%s", why.c_str(), code == 2 ? kUsage : "");
@@ -81,8 +83,9 @@ std::string ParseWindow(const std::vector<std::string>& words, rig::instructor::
     else if (a == "--height" && number && n >= 240 && n <= 8192) o->height = static_cast<int>(n);
     else if (a == "--x" && number && n >= 0 && n <= 16384) o->x = static_cast<int>(n);
     else if (a == "--y" && number && n >= 0 && n <= 16384) o->y = static_cast<int>(n);
+    else if (a == "--max-fps" && number && n >= 5 && n <= 120 && n == std::floor(n)) o->max_fps = static_cast<int>(n);
     else return "window: '" + a + " " + v + "': expected --width 320..8192, --height 240..8192, --x/--y >= 0 pixels, "
-                "--duration-s (0, 86400], --title or --screenshot";
+                "--max-fps 5..120, --duration-s (0, 86400], --title or --screenshot";
   }
   return "";
 }

@@ -84,6 +84,12 @@ int ReplayIdentity(const rig::console::ConsoleOptions& options, rig::transport::
   return kExitOk;
 }
 
+rig::console::ConsoleAppSettings SettingsOf(const rig::console::ConsoleOptions& options) {
+  rig::console::ConsoleAppSettings settings;
+  settings.frame_period_s = 1.0 / options.max_fps;
+  return settings;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -176,7 +182,7 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, OnSignal);
   const bool have_scenario = !options.scenario_file.empty();
   ConsoleApp app(options, &lcm, window.get(), have_scenario ? &scenario : nullptr, scripted ? &plan : nullptr,
-                 ConsoleAppSettings(), &identity);
+                 SettingsOf(options), &identity);
   const RunResult result = app.Run(&g_stop);
 
   std::fprintf(stderr, "operator-console: %s; received:\n%s\n", result.reason.c_str(),

@@ -49,9 +49,8 @@ int RunWindow(Link* link, const std::string& station, const WindowOptions& optio
   int64_t seen_worlds = -1;
   bool quit = false, was_pending = false;
   int width = 0, height = 0;
-  // 30 frames a second: the panels read well, and software GL leaves the 3D views their CPU. The
-  // link is served while a frame waits for its turn.
-  constexpr auto kFramePeriod = std::chrono::milliseconds(33);
+  // options.max_fps frames a second; the link is served while a frame waits for its turn.
+  const auto kFramePeriod = std::chrono::microseconds(1000000 / std::max(1, options.max_fps));
   auto frame_start = std::chrono::steady_clock::now();
   while (!quit) {
     if (s.PollEvents()) quit = true;

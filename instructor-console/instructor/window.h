@@ -16,6 +16,8 @@ struct WindowOptions {
   std::string screenshot_file;     // if set, the last frame is written there (PNG) at exit
   double duration_s = 0.0;         // > 0: close after this many wall seconds (tests)
   double confirm_s = 3.0;          // how long an action waits for physics' confirmation
+  int max_fps = 20;                // frames per second: the panels read as live, and software GL
+                                   // leaves the 3D views their CPU (the link is served between)
 };
 
 // Runs the window until it is closed (or duration_s). Returns 0, or 1 with a message on stderr if

@@ -29,6 +29,20 @@ constexpr double kLateStartS = 0.5;
 
 int64_t Us(double seconds) { return static_cast<int64_t>(std::llround(seconds * 1e6)); }
 
+// A stick change worth a message of its own: an axis left or came back to neutral, or moved by
+// at least kStickStep (a fifth of full deflection: an analog stick's jitter is far smaller).
+constexpr double kStickNeutral = 0.05;
+constexpr double kStickStep = 0.2;
+bool SticksMoved(const crane::OperatorCommand& sent, const crane::OperatorCommand& now) {
+  const double a[] = {sent.travel_forward, sent.slew_left, sent.boom_up, sent.hoist_up};
+  const double b[] = {now.travel_forward, now.slew_left, now.boom_up, now.hoist_up};
+  for (int i = 0; i < 4; ++i) {
+    if ((std::abs(a[i]) < kStickNeutral) != (std::abs(b[i]) < kStickNeutral)) return true;
+    if (std::abs(a[i] - b[i]) >= kStickStep) return true;
+  }
+  return false;
+}
+
 CommandBuilderSettings BuilderSettings(const ConsoleOptions& o, bool scripted) {
   CommandBuilderSettings s;
   s.station_id = o.station_id;
@@ -195,7 +209,13 @@ void ConsoleApp::Refresh(int64_t now_us, bool neutral) {
   s.neutral = s.neutral || neutral;
   s.refreshed_us = now_us;
   auto new_edge = [](bool now, bool was) { return now && !was; };
-  if (s.input.dead_man != before.dead_man || s.input.e_stop != before.e_stop || new_edge(s.input.tie, before.tie) ||
+  const bool sticks_moved = SticksMoved(s.sent_sticks, s.input.sticks) &&
+                            now_us - s.stick_sent_us >= Us(settings_.stick_send_gap_s);
+  if (sticks_moved) {
+    s.sent_sticks = s.input.sticks;
+    s.stick_sent_us = now_us;
+  }
+  if (sticks_moved || s.input.dead_man != before.dead_man || s.input.e_stop != before.e_stop || new_edge(s.input.tie, before.tie) ||
       new_edge(s.input.release, before.release) || new_edge(s.input.claim, before.claim) ||
       new_edge(s.input.release_claim, before.release_claim) || new_edge(s.input.e_stop_reset, before.e_stop_reset)) {
     s.send_now = true;
@@ -401,7 +421,8 @@ RunResult ConsoleApp::Run(const std::atomic<bool>* stop) {
     }
     int64_t wake = replay ? now + 20000 : next_heartbeat;
     if (front_end_ != nullptr) wake = std::min(wake, next_frame);
-    const int64_t wait_us = std::clamp<int64_t>(wake - SteadyNowUs(), 0, 20000);
+    const int64_t longest_wait_us = front_end_ != nullptr && !replay ? Us(settings_.input_poll_s) : 20000;
+    const int64_t wait_us = std::clamp<int64_t>(wake - SteadyNowUs(), 0, longest_wait_us);
     subscriber_->HandleFor(static_cast<int>((wait_us + 999) / 1000));
   }
   {

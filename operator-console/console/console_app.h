@@ -10,7 +10,7 @@
 // If the loop has not handed over fresh input for input_stale_s, the command thread sends
 // neutral sticks with the dead-man released: a frozen UI must not keep a crane moving. Each such
 // stall is counted and printed (with its wall time) when it begins and when the loop is back.
-// Heartbeats (lcmt_heartbeat on "heartbeat") every 0.5 s (2 Hz); front-end frames at 30 Hz.
+// Heartbeats (lcmt_heartbeat on "heartbeat") every 0.5 s (2 Hz); front-end frames at 20 Hz (--max-fps).
 //
 // Scripted trainee (plan and scenario given): the whole plan runs in a physics::PlanRunner on a
 // ConsolePlanWorld, one runner.Update per received world state, so conditions on the partner
@@ -70,7 +70,7 @@ enum ExitCode : int {
 struct ConsoleAppSettings {
   double command_period_s = 0.02;    // 50 Hz operator commands
   double heartbeat_period_s = 0.5;   // 2 Hz heartbeats
-  double frame_period_s = 1.0 / 30;  // front-end frames: 30 Hz reads well and spares software GL
+  double frame_period_s = 1.0 / 20;  // front-end frames (operator-console --max-fps, 20)
   double link_timeout_s = 1.0;       // no world state this long: physics link lost
   double end_neutral_s = 1.0;        // neutral sticks after the plan ends, before exiting
   // Loop silent this long: the command thread sends neutral (and, for a human, the sticks must
@@ -78,6 +78,13 @@ struct ConsoleAppSettings {
   // a window that the display server starves for a moment is no reason to stop a crane sooner
   // than a lost link would.
   double input_stale_s = 0.5;
+  // A stick that leaves or returns to neutral, or moves by a fifth of full deflection, is sent at
+  // once (between the 50 Hz ticks), at most once per this interval: a key press reaches physics
+  // without waiting up to a whole tick, and an analog stick sweeping cannot flood the link.
+  double stick_send_gap_s = 0.008;
+  // With a window, the loop looks at the keyboard and the pads at least this often (it also
+  // wakes on every packet): a key pressed just after a world state waits at most this long.
+  double input_poll_s = 0.004;
 };
 
 struct PlanStatus {
@@ -153,7 +160,9 @@ class ConsoleApp {
     bool link_ok = false;      // physics link up
     bool neutral = false;      // the plan is over: neutral sticks until exit
     int64_t refreshed_us = 0;  // when the loop last handed input over (monotonic)
-    bool send_now = false;     // a button changed: send before the next 20 ms tick
+    bool send_now = false;     // a button or a stick changed: send before the next 20 ms tick
+    int64_t stick_sent_us = 0;  // when a stick change last asked for an early message
+    crane::OperatorCommand sent_sticks;  // the sticks of that message
     crane_msgs::lcmt_operator_command last_command{};
     int64_t commands_in_window = 0;  // since the last heartbeat
     bool stalled = false;            // the command thread is sending neutral for a silent loop

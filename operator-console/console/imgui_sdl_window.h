@@ -10,6 +10,7 @@
 
 #include "backends/imgui_impl_opengl3.h"
 #include "backends/imgui_impl_sdl.h"
+#include "console/imgui_background.h"
 #include "console/sdl_gl.h"
 
 namespace rig::console {
@@ -19,6 +20,7 @@ struct ImGuiSdlWindow {
   SDL_GLContext context = nullptr;
   bool imgui_sdl = false, imgui_gl = false;
   SdlGl gl;
+  ImVec4 clear{0.08f, 0.09f, 0.10f, 1.0f};  // the frame's clear: the panels' background
 
   ImGuiSdlWindow() = default;
   ImGuiSdlWindow(const ImGuiSdlWindow&) = delete;
@@ -51,6 +53,7 @@ struct ImGuiSdlWindow {
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // fixed layout: nothing to remember
     ImGui::StyleColorsDark();
+    clear = UseClearedBackground(clear);
     imgui_sdl = ImGui_ImplSDL2_InitForOpenGL(window, context);
     imgui_gl = imgui_sdl && ImGui_ImplOpenGL3_Init("#version 330");
     if (!imgui_gl) return *error = "Dear ImGui back ends failed to start", false;
@@ -90,7 +93,7 @@ struct ImGuiSdlWindow {
     ImGui::Render();
     SDL_GL_GetDrawableSize(window, width, height);
     gl.Viewport(0, 0, *width, *height);
-    gl.ClearColor(0.08f, 0.09f, 0.10f, 1.0f);
+    gl.ClearColor(clear.x, clear.y, clear.z, 1.0f);
     gl.Clear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   }

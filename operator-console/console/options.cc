@@ -13,7 +13,7 @@ const char* UsageText() {
          "                        [--scenario SCENARIO.yaml [--script PLAN.yaml]]\n"
          "                        [--duration-s N] [--summary OUT.json] [--screenshot OUT.png]\n"
          "                        [--dump-figures OUT.txt] [--window WIDTHxHEIGHT] [--window-pos X,Y]\n"
-         "                        [--gamepad-index N] [--virtual-gamepad FILE]\n"
+         "                        [--gamepad-index N] [--virtual-gamepad FILE] [--max-fps N (20)]\n"
          "       operator-console --replay [--crane main|tail] [--roster ROSTER.yaml] [--lcm-url URL]\n"
          "                        [--scenario SCENARIO.yaml] [--headless] [--duration-s N] [--summary OUT.json]\n"
          "                        [--screenshot OUT.png] [--dump-figures OUT.txt] [--window WxH] [--window-pos X,Y]\n"
@@ -46,7 +46,7 @@ bool ParseOptions(int argc, const char* const* argv, ConsoleOptions* o, std::str
                              a == "--roster" || a == "--key" ||
                              a == "--script" || a == "--scenario" || a == "--duration-s" || a == "--summary" ||
                              a == "--screenshot" || a == "--dump-figures" || a == "--window" || a == "--window-pos" ||
-                             a == "--gamepad-index" || a == "--virtual-gamepad";
+                             a == "--gamepad-index" || a == "--virtual-gamepad" || a == "--max-fps";
     if (takes_value && !value(&v)) return fail(a + " needs a value");
     if (a == "--crane") {
       if (v == "main") {
@@ -109,6 +109,11 @@ bool ParseOptions(int argc, const char* const* argv, ConsoleOptions* o, std::str
       if (std::sscanf(v.c_str(), "%d%c", &o->gamepad_index, &tail) != 1 || o->gamepad_index < 0 ||
           o->gamepad_index > 15) {
         return fail("--gamepad-index '" + v + "': expected 0..15");
+      }
+    } else if (a == "--max-fps") {
+      char tail = 0;
+      if (std::sscanf(v.c_str(), "%d%c", &o->max_fps, &tail) != 1 || o->max_fps < 5 || o->max_fps > 120) {
+        return fail("--max-fps '" + v + "': expected frames per second in 5..120");
       }
     } else if (a == "--virtual-gamepad") {
       o->virtual_gamepad_file = v;

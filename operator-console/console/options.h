@@ -67,6 +67,10 @@ struct ConsoleOptions {
   int window_x = -1;  // -1: centred
   int window_y = -1;
   int gamepad_index = 0;
+  // Window frames per second (the keyboard and pads are read far more often, see
+  // ConsoleAppSettings::input_poll_s). 20: figures read as live, and on a machine that also
+  // renders the 3D views in software each console frame costs them about 8 ms of CPU.
+  int max_fps = 20;
   std::string virtual_gamepad_file;
   bool replay = false;  // --replay: listen to rig-replay, publish nothing
   bool help = false;

@@ -14,6 +14,7 @@
 
 #include "backends/imgui_impl_opengl3.h"
 #include "backends/imgui_impl_sdl.h"
+#include "console/imgui_background.h"
 #include "console/panels.h"
 #include "console/sdl_gl.h"
 #include "console/virtual_gamepad.h"
@@ -39,6 +40,7 @@ struct WindowFrontEnd::Impl {
   SDL_GameController* pad = nullptr;
   bool imgui_sdl = false, imgui_gl = false;
   Gl gl;
+  ImVec4 clear{0.08f, 0.09f, 0.11f, 1.0f};  // the frame's clear: the panels' background
   GamepadMapping mapping;
   SDL_GameControllerAxis axes[kCraneStickCount] = {};
   WindowSettings settings;
@@ -229,7 +231,7 @@ std::unique_ptr<WindowFrontEnd> WindowFrontEnd::Create(const WindowSettings& set
     return nullptr;
   }
   SDL_GL_MakeCurrent(impl->window, impl->context);
-  // No vsync: the loop paces itself (50 Hz commands, 30 Hz frames); a swap that blocked for a
+  // No vsync: the loop paces itself (50 Hz commands, 20 Hz frames); a swap that blocked for a
   // display refresh would jitter the command rate.
   SDL_GL_SetSwapInterval(0);
   if (!impl->gl.Load()) {
@@ -241,6 +243,7 @@ std::unique_ptr<WindowFrontEnd> WindowFrontEnd::Create(const WindowSettings& set
   ImGui::GetIO().IniFilename = nullptr;  // fixed layout: nothing to remember
   ImGui::StyleColorsDark();
   ImGui::GetStyle().WindowRounding = 4.0f;
+  impl->clear = UseClearedBackground(ImVec4(0.08f, 0.09f, 0.11f, 1.0f));
   impl->imgui_sdl = ImGui_ImplSDL2_InitForOpenGL(impl->window, impl->context);
   impl->imgui_gl = ImGui_ImplOpenGL3_Init("#version 330 core");
   if (!impl->imgui_sdl || !impl->imgui_gl) {
@@ -382,7 +385,7 @@ void WindowFrontEnd::Draw(const FrameView& view) {
   int width = 0, height = 0;
   SDL_GL_GetDrawableSize(m.window, &width, &height);
   m.gl.Viewport(0, 0, width, height);
-  m.gl.ClearColor(0.08f, 0.09f, 0.11f, 1.0f);
+  m.gl.ClearColor(m.clear.x, m.clear.y, m.clear.z, 1.0f);
   m.gl.Clear(GL_COLOR_BUFFER_BIT);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   if (capture) m.Capture(width, height, &text);

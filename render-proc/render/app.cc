@@ -74,7 +74,8 @@ void SyncScene(Session* s) {
     return;
   }
   StaticSceneMesh mesh;
-  BuildStaticSceneMesh(scene.site(), scene.members(), s->options.chunk_members, &mesh);
+  BuildStaticSceneMesh(scene.site(), scene.members(), AutoChunkMembers(s->options.chunk_members, scene.members().size()),
+                       &mesh);
   s->renderer->UploadStatic(mesh);
   s->uploaded_generation = scene.generation();
   std::fprintf(stderr,
@@ -164,6 +165,7 @@ bool Setup(Session* s) {
   }
   RendererSettings settings;
   settings.ibeam_distance_m = o.ibeam_distance_m;
+  settings.ibeam_above_px = o.ibeam_above_px;
   settings.line_below_px = o.line_below_px;
   s->renderer = std::make_unique<Renderer>(settings);
   if (!s->renderer->Initialize(&error)) {

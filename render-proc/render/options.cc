@@ -26,7 +26,8 @@ const char* UsageText() {
          "                   [--bench SECONDS [--bench-times FILE]] [--width 1280] [--height 720]\n"
          "                   [--camera orbit|cab-main|cab-tail|hook-main|hook-tail|free|setdown]\n"
          "                   [--orbit-distance M] [--orbit-yaw-deg DEG] [--orbit-pitch-deg DEG]\n"
-         "                   [--ibeam-distance M] [--line-below-px PX] [--chunk-members N]\n"
+         "                   [--ibeam-distance M] [--ibeam-above-px PX] [--line-below-px PX]\n"
+         "                   [--chunk-members N (0 = automatic)]\n"
          "                   [--speed X] [--title TEXT] [--window-pos X,Y]\n"
          "                   [--station NAME] [--no-hud] [--max-fps N (60; 0 = no cap)]\n"
          "                   [--frame-log FILE (per frame: present us, drawn state utime, ...)]\n"
@@ -132,13 +133,18 @@ bool ParseOptions(int argc, const char* const* argv, Options* o, std::string* er
         return false;
       }
       o->ibeam_distance_m = static_cast<float>(number);
+    } else if (flag == "--ibeam-above-px") {
+      if (!numeric(0.0, 1000.0)) {
+        return false;
+      }
+      o->ibeam_above_px = static_cast<float>(number);
     } else if (flag == "--line-below-px") {
       if (!numeric(0.0, 100.0)) {
         return false;
       }
       o->line_below_px = static_cast<float>(number);
     } else if (flag == "--chunk-members") {
-      if (!numeric(1, 1e6)) {
+      if (!numeric(0, 1e6)) {
         return false;
       }
       o->chunk_members = static_cast<int>(number);

@@ -26,10 +26,13 @@
 //   --orbit-distance M       orbit camera distance from the site centre; 0 = fit the site (0)
 //   --orbit-yaw-deg DEG      orbit azimuth seen from the centre, from +x, CCW (-120)
 //   --orbit-pitch-deg DEG    orbit elevation (20)
-//   --ibeam-distance M       chunks closer than this are drawn as I-beams, else boxes (75)
+//   --ibeam-distance M       chunks farther than this are drawn as boxes, not I-beams (75)
+//   --ibeam-above-px PX      ... and so are chunks whose thickest section would span fewer
+//                            than PX pixels on screen (5)
 //   --line-below-px PX       chunks whose sections would be thinner than PX pixels are drawn as
 //                            one line per member; 0 = never (1.5)
-//   --chunk-members N        steel members per culling chunk (200)
+//   --chunk-members N        steel members per culling chunk; 0 = about 64 chunks of 32 to 200
+//                            members (0)
 //   --speed X                replay speed, sim seconds per wall second (1)
 //   --max-fps N              windowed: at most N frames per second (60; 0 = as fast as it can),
 //                            so that three renderers leave the physics and consoles their CPU
@@ -65,8 +68,9 @@ struct Options {
   CameraMode camera = CameraMode::kOrbit;
   OrbitSettings orbit;
   float ibeam_distance_m = 75.0f;
+  float ibeam_above_px = 5.0f;
   float line_below_px = 1.5f;
-  int chunk_members = 200;
+  int chunk_members = 0;  // 0: automatic
   double speed = 1.0;
   double max_fps = 60.0;  // windowed frame cap; 0 = none
   std::string title = "render-proc";

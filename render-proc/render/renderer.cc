@@ -160,6 +160,18 @@ Rgb UnpackRgb(uint32_t rgba) {
 
 }  // namespace
 
+SteelDetail ChooseSteelDetail(float distance_m, float max_section_m, float pixels_per_m_at_1m,
+                              const RendererSettings& settings) {
+  const float section_px_times_distance = max_section_m * pixels_per_m_at_1m;
+  if (distance_m < settings.ibeam_distance_m && section_px_times_distance >= settings.ibeam_above_px * distance_m) {
+    return SteelDetail::kIBeam;
+  }
+  if (settings.line_below_px > 0.0f && section_px_times_distance < settings.line_below_px * distance_m) {
+    return SteelDetail::kLine;
+  }
+  return SteelDetail::kBox;
+}
+
 Renderer::Renderer(RendererSettings settings) : settings_(settings) {}
 
 Renderer::~Renderer() {
@@ -356,14 +368,8 @@ void Renderer::Draw(const FrameView& view, const DynamicGeometry& dynamic, Rende
       continue;
     }
     const float distance = DistanceToAabb(c.bounds, view.eye_m);
-    Detail detail = Detail::kBox;
-    if (distance < settings_.ibeam_distance_m) {
-      detail = Detail::kIBeam;
-    } else if (settings_.line_below_px > 0.0f &&
-               c.max_section_m * pixels_per_m_at_1m < settings_.line_below_px * distance) {
-      detail = Detail::kLine;
-    }
-    visible_.push_back({distance, static_cast<int>(i), detail});
+    visible_.push_back(
+        {distance, static_cast<int>(i), ChooseSteelDetail(distance, c.max_section_m, pixels_per_m_at_1m, settings_)});
   }
   std::sort(visible_.begin(), visible_.end(),
             [](const Visible& a, const Visible& b) { return a.distance_m < b.distance_m; });

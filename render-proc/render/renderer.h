@@ -32,10 +32,14 @@ struct RenderStats {
 };
 
 struct RendererSettings {
-  // Chunks whose bounds come closer to the eye than this are drawn as I-beams. At 75 m and
-  // 1280x720 with a 55 deg view a 0.4 m section spans ~5 px, so the I is still visible;
-  // beyond, the flange recess is a pixel or less and a box looks the same.
+  // Chunks are drawn as I-beams where their bounds come closer to the eye than ibeam_distance_m
+  // and their thickest section would span at least ibeam_above_px pixels on screen; else as
+  // boxes. Below ~5 px the flange recess is a pixel or two and a box looks the same, and every
+  // I-beam costs three times a box's triangles (llvmpipe pays per triangle). The pixel rule
+  // follows the window: at 1280x720 with a 55 deg view a 0.4 m section spans 5 px at 55 m, in
+  // a station's 640x540 window at 41 m.
   float ibeam_distance_m = 75.0f;
+  float ibeam_above_px = 5.0f;
   // Chunks whose thickest section would cover fewer pixels than this on screen are drawn as one
   // line per member: a box that thin is a line anyway, and llvmpipe pays per triangle and tile
   // touched, not per pixel, for such slivers. 0 = never (boxes to the horizon).
@@ -46,6 +50,14 @@ struct RendererSettings {
   float fog_end_m = 3500.0f;
   float fog_max = 1.0f;
 };
+
+// How a steel chunk is drawn: I-beams near, boxes farther, one line per member where even a box
+// would be a sliver. distance_m: from the eye to the chunk's bounds; max_section_m: its thickest
+// member's section; pixels_per_m_at_1m: pixels a metre spans at 1 m (0.5 * P11 * viewport
+// height), so that a section s at distance d spans s * pixels_per_m_at_1m / d pixels.
+enum class SteelDetail : int { kIBeam, kBox, kLine };
+SteelDetail ChooseSteelDetail(float distance_m, float max_section_m, float pixels_per_m_at_1m,
+                              const RendererSettings& settings);
 
 class Renderer {
  public:
@@ -87,7 +99,7 @@ class Renderer {
   GpuMesh dynamic_, highlight_, lines_;
   std::vector<uint32_t> ground_ring_first_;  // first index of each ground ring's triangles
   std::vector<SteelChunk> chunks_;
-  enum class Detail : int { kIBeam, kBox, kLine };
+  using Detail = SteelDetail;
   struct Visible {
     float distance_m;
     int chunk;

@@ -302,6 +302,11 @@ void BuildGrid(const SiteInfo& site, StaticSceneMesh* mesh) {
 
 }  // namespace
 
+int AutoChunkMembers(int option, size_t members) {
+  if (option > 0) return option;
+  return static_cast<int>(std::clamp<size_t>(members / 64, 32, 200));
+}
+
 void BuildStaticSceneMesh(const SiteInfo& site, const std::vector<SteelMember>& members, int members_per_chunk,
                           StaticSceneMesh* mesh) {
   *mesh = StaticSceneMesh();

@@ -113,6 +113,12 @@ struct StaticSceneMesh {
 
 constexpr int kDefaultMembersPerChunk = 200;
 
+// Members per culling chunk: `option` if > 0, else about 64 chunks of 32 to 200 members. Finer
+// chunks cull closer to the view and give near steel its detail without the far steel of the
+// same chunk; each costs a draw call per pass. The shipped 2682 members: 64 chunks of 41-42
+// (the cab-tail view then draws 24,600 triangles a frame, not 38,200 as with 16 of 200).
+int AutoChunkMembers(int option, size_t members);
+
 void BuildStaticSceneMesh(const SiteInfo& site, const std::vector<SteelMember>& members, int members_per_chunk,
                           StaticSceneMesh* mesh);
 

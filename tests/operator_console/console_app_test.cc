@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -144,7 +145,7 @@ TEST_F(ConsoleAppTest, FiftyHertzCommandsAndNeutralSticksOnceThePhysicsLinkIsLos
   EXPECT_EQ(heartbeats_.back().crane_index, 1);
   EXPECT_NEAR(heartbeats_.back().rate_hz, 50.0, 5.0);
 
-  EXPECT_GT(front_end.frames, 60);  // 30 Hz for 2.5 s
+  EXPECT_GT(front_end.frames, 40);  // 20 Hz for 2.5 s
   ASSERT_FALSE(front_end.last_banners.empty());
   EXPECT_EQ(front_end.last_banners.front().text.rfind("PHYSICS LINK LOST", 0), 0u);
 
@@ -222,6 +223,45 @@ TEST_F(ConsoleAppTest, ButtonChangesAreSentAtOnce) {
   ASSERT_EQ(front_end.toggles, 10);
   // 50 ticks in 1 s, plus one message per change (fewer only if a change fell on a tick).
   EXPECT_GE(result.summary["commands_sent"].get<int>(), 50 + 7);
+}
+
+// Sets the hoist stick from a function of the poll count, the dead-man held.
+class StickFrontEnd : public FrontEnd {
+ public:
+  explicit StickFrontEnd(std::function<double(int)> hoist) : hoist_(std::move(hoist)) {}
+  bool Poll(RawControls* input) override {
+    input->sticks.hoist_up = hoist_(polls++);
+    input->dead_man = true;
+    return true;
+  }
+  void Draw(const FrameView&) override {}
+  int polls = 0;
+
+ private:
+  std::function<double(int)> hoist_;
+};
+
+TEST_F(ConsoleAppTest, StickEdgesAreSentAtOnceButAtMostOncePer8Ms) {
+  // A key held and let go on every poll: each edge wants a message of its own.
+  StickFrontEnd front_end([](int poll) { return poll % 2 == 0 ? 1.0 : 0.0; });
+  ConsoleApp app(Options(0, 1.0), &lcm_, &front_end, nullptr, nullptr);
+  Attach(&app, 1.0);
+  const RunResult result = app.Run(nullptr);
+  // The window's input is looked at every 4 ms at least: some 250 polls in the second.
+  ASSERT_GE(front_end.polls, 200);
+  const int sent = result.summary["commands_sent"].get<int>();
+  EXPECT_GE(sent, 50 + 60);            // the 50 ticks and many early messages ...
+  EXPECT_LE(sent, 50 + 125 + 3);       // ... but not one per poll: at most one per 8 ms
+}
+
+TEST_F(ConsoleAppTest, AnAnalogSticksJitterSendsNothingEarly) {
+  // Deflected at once (one early message), then jitter of +-0.05: far below the 0.2 step.
+  StickFrontEnd front_end([](int poll) { return 0.5 + (poll % 2 == 0 ? 0.05 : -0.05); });
+  ConsoleApp app(Options(0, 1.0), &lcm_, &front_end, nullptr, nullptr);
+  Attach(&app, 1.0);
+  const RunResult result = app.Run(nullptr);
+  ASSERT_GE(front_end.polls, 200);
+  EXPECT_LE(result.summary["commands_sent"].get<int>(), 50 + 3);
 }
 
 TEST_F(ConsoleAppTest, HostilePacketsAreCountedAndDoNotStopTheConsole) {

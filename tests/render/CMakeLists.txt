@@ -9,6 +9,7 @@ rig_add_test(render_mesh_test SOURCES mesh_test.cc LIBS rig_render)
 rig_add_test(render_scene_cache_test SOURCES scene_cache_test.cc LIBS rig_render)
 rig_add_test(render_decode_test SOURCES decode_test.cc LIBS rig_render)
 rig_add_test(render_hud_test SOURCES hud_test.cc LIBS rig_render)
+rig_add_test(render_steel_detail_test SOURCES steel_detail_test.cc LIBS rig_render)
 
 rig_add_test(render_screenshot_test SOURCES screenshot_test.cc LIBS rig_render)
 target_include_directories(render_screenshot_test PRIVATE ${RENDER_TEST_STB_DIR})

@@ -1,0 +1,55 @@
+// The steel's level of detail: which chunks are drawn as I-beams, boxes or lines, from the size
+// their sections take on screen (hand-worked pixel spans, not the renderer's own figures).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "render/renderer.h"
+#include "render/scene_cache.h"
+
+namespace rig::render {
+namespace {
+
+// Pixels a metre spans at 1 m: 0.5 * P11 * H, P11 = 1 / tan(fov_y / 2).
+float PixelsPerMetreAt1m(float fov_y_deg, int height_px) {
+  return 0.5f * height_px / std::tan(0.5f * fov_y_deg * static_cast<float>(M_PI) / 180.0f);
+}
+
+TEST(SteelDetail, AnIBeamWhereA04mSectionSpansAtLeast5PxWithin1Percent) {
+  const RendererSettings settings;  // 75 m cap, 5 px, lines below 1.5 px
+  // 1280x720, 55 deg: 691.1 px/m at 1 m, a 0.4 m section spans 5 px at 55.3 m.
+  const float big = PixelsPerMetreAt1m(55.0f, 720);
+  ASSERT_NEAR(big, 691.1f, 0.5f);
+  EXPECT_EQ(ChooseSteelDetail(54.7f, 0.4f, big, settings), SteelDetail::kIBeam);
+  EXPECT_EQ(ChooseSteelDetail(55.9f, 0.4f, big, settings), SteelDetail::kBox);
+  // A station's 640x540 window, same view: 518.3 px/m, 5 px at 41.5 m.
+  const float station = PixelsPerMetreAt1m(55.0f, 540);
+  EXPECT_EQ(ChooseSteelDetail(41.0f, 0.4f, station, settings), SteelDetail::kIBeam);
+  EXPECT_EQ(ChooseSteelDetail(42.0f, 0.4f, station, settings), SteelDetail::kBox);
+}
+
+TEST(SteelDetail, TheDistanceCapAndTheLineRuleStillHold) {
+  RendererSettings settings;
+  const float big = PixelsPerMetreAt1m(55.0f, 720);
+  // A 2 m deep girder spans 18 px at 76 m: big enough, but beyond the 75 m cap.
+  EXPECT_EQ(ChooseSteelDetail(76.0f, 2.0f, big, settings), SteelDetail::kBox);
+  EXPECT_EQ(ChooseSteelDetail(74.0f, 2.0f, big, settings), SteelDetail::kIBeam);
+  // 0.4 m spans 1.5 px at 184 m: a line beyond, a box before.
+  EXPECT_EQ(ChooseSteelDetail(180.0f, 0.4f, big, settings), SteelDetail::kBox);
+  EXPECT_EQ(ChooseSteelDetail(190.0f, 0.4f, big, settings), SteelDetail::kLine);
+  settings.line_below_px = 0.0f;  // lines off: boxes to the horizon
+  EXPECT_EQ(ChooseSteelDetail(5000.0f, 0.4f, big, settings), SteelDetail::kBox);
+  settings.ibeam_above_px = 0.0f;  // the pixel rule off: the cap alone, as before it existed
+  EXPECT_EQ(ChooseSteelDetail(74.0f, 0.01f, big, settings), SteelDetail::kIBeam);
+}
+
+TEST(SteelDetail, AutomaticChunksAreAbout64Of32To200Members) {
+  EXPECT_EQ(AutoChunkMembers(0, 2682), 41);     // 64 or 65 chunks
+  EXPECT_EQ(AutoChunkMembers(0, 26820), 200);   // capped: 135 chunks
+  EXPECT_EQ(AutoChunkMembers(0, 450), 32);      // floor: 15 chunks
+  EXPECT_EQ(AutoChunkMembers(0, 0), 32);
+  EXPECT_EQ(AutoChunkMembers(77, 2682), 77);    // the option wins
+}
+
+}  // namespace
+}  // namespace rig::render
