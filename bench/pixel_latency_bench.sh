@@ -11,7 +11,8 @@
 #                                         without --scripted; SCRIPTED_TAIL=1 gives it the plan)
 #   instructor-console window             the instructor's window
 #   render-proc x 3, windowed, 640x540    station-a cab-main, station-b cab-tail, instructor
-#                                         orbit; default 60 fps cap, HUD on, each with
+#                                         orbit; 60 fps cap (the instructor's 30, as the
+#                                         launcher's INSTRUCTOR_RENDER_FPS), HUD on, each with
 #                                         --frame-log (render-proc/render/frame_log.h)
 #   bench/latency_probe                   stands in for station-a's console (its key, the main
 #                                         crane): steps the hoist stick and times each edge to the
@@ -35,6 +36,9 @@
 #              RENDER_NICE_GAP (how much nicer the renderers run than the rest; default 10 as
 #              the launcher's RENDER_NICE, 0 = the same priority), DRIVE=keys (above: through
 #              station-a's console window; needs latency_probe built with libxtst-dev),
+#              DRIVE_STATION=station-b (with DRIVE=keys: the probe types into station-b's console
+#              and drives the tail crane instead; station-b then must not run SCRIPTED_TAIL),
+#              INSTRUCTOR_FPS (the instructor renderer's --max-fps, default 30 as the launcher's),
 #              RENDER_ARGS (more render-proc options, e.g. "--ibeam-distance-m 40"),
 #              RIG=lean (only lcm-logger,
 #              physics-proc and station-a's renderer: the floor with the CPU to spare).
@@ -125,16 +129,17 @@ frame_logs=()
 renderers=()
 full=1
 [[ "${RIG:-full}" == "lean" ]] && full=0
-render() {  # render NAME KEY CAMERA X: a 640x540 render-proc window in the bottom half
-  local name=$1 key=$2 camera=$3 x=$4
+render() {  # render NAME KEY CAMERA X NICE [ARGS...]: a 640x540 render-proc window in the bottom half
+  local name=$1 key=$2 camera=$3 x=$4 level=$5
+  shift 5
   # shellcheck disable=SC2046
-  start "render_$name" "$render_nice" "$build_dir/render-proc/render-proc" --lcm-url "$url" --camera "$camera" \
+  start "render_$name" "$level" "$build_dir/render-proc/render-proc" --lcm-url "$url" --camera "$camera" \
     $(member "$key") --station "$name" --title "$name - $camera view" --window-pos "$x,540" --width 640 --height 540 \
-    --frame-log "$work/frames_$name.txt" ${RENDER_ARGS:-}
+    --frame-log "$work/frames_$name.txt" ${RENDER_ARGS:-} "$@"
   frame_logs+=(--frame-log "$name=$work/frames_$name.txt")
   renderers+=("$name")
 }
-render station-a render-station-a cab-main 0
+render station-a render-station-a cab-main 0 "$render_nice"
 script=()
 [[ "${SCRIPTED_TAIL:-0}" == "1" ]] && script=(--script configs/plans/tailing_lift.yaml)
 keys_drive=0
@@ -151,7 +156,7 @@ if [[ $full -eq 1 ]]; then
   start console_station-b "$nice_level" "$build_dir/operator-console/operator-console" --crane tail --lcm-url "$url" \
     --scenario "$scenario" --summary "$work/console_station-b.json" $(member station-b) "${script[@]}" \
     --window 640x540 --window-pos 640,0 --gamepad-index 1
-  render station-b render-station-b cab-tail 640
+  render station-b render-station-b cab-tail 640 "$render_nice"
 fi
 # shellcheck disable=SC2046
 start physics-proc "$nice_level" "$build_dir/physics-proc/physics-proc" --scenario "$scenario" --lcm-url "$url" \
@@ -161,7 +166,9 @@ if [[ $full -eq 1 ]]; then
   # shellcheck disable=SC2046
   start instructor_window "$nice_level" "$build_dir/instructor-console/instructor-console" --lcm-url "$url" \
     $(member instructor) window --x 1280 --y 0 --width 640 --height 540 --title "instructor - site overview and controls"
-  render instructor render-instructor orbit 1280
+  # As the launcher's: 30 frames a second, and 5 nicer than the trainees' views.
+  render instructor render-instructor orbit 1280 $((render_nice + ${INSTRUCTOR_RENDER_NICE_GAP:-5})) \
+    --max-fps "${INSTRUCTOR_FPS:-30}"
 fi
 
 # Every renderer drawing world states before the first input (llvmpipe compiles its shaders on
@@ -194,12 +201,16 @@ wall_before=$(date +%s.%N)
 
 drive=($(member station-a))
 if [[ $keys_drive -eq 1 ]]; then
-  # The keys go to the window with the focus: station-a's console (no window manager here).
-  wid="$(xdotool search --name "station-a - main crane - operator console" | head -1)"
-  [[ -n "$wid" ]] || { echo "pixel_latency_bench: no station-a console window" >&2; exit 1; }
+  # The keys go to the window with the focus: the driving station's console (no window manager).
+  driver="${DRIVE_STATION:-station-a}"
+  crane_name=main
+  [[ "$driver" == "station-b" ]] && crane_name=tail
+  wid="$(xdotool search --name "$driver - $crane_name crane - operator console" | head -1)"
+  [[ -n "$wid" ]] || { echo "pixel_latency_bench: no $driver console window" >&2; exit 1; }
   xdotool windowfocus --sync "$wid" 2>/dev/null || xdotool windowfocus "$wid"
   sleep 0.3
-  drive=(--roster "$keys/roster.yaml" --drive keys --station station-a)
+  drive=(--roster "$keys/roster.yaml" --drive keys --station "$driver")
+  [[ "$driver" == "station-b" ]] && drive+=(--crane 1)
 fi
 status=0
 nice -n "$nice_level" "$build_dir/bench/latency_probe" "${drive[@]}" --lcm-url "$url" --samples "$samples" \

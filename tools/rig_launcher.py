@@ -111,10 +111,23 @@ def tile(stations, screen):
         x = i * col_w
         out[station] = {"console": (x, 0, col_w, top_h), "render": (x, top_h, col_w, height - top_h)}
     return out
+def child_nice(name):
+    """The niceness the launcher gives a child: renderers nicer than the rest, the instructor's
+    overview nicer still."""
+    if name == "render_instructor":
+        return INSTRUCTOR_RENDER_NICE
+    return RENDER_NICE if name.startswith("render_") else 0
+
+
 LIVE_SCREENSHOT_AT_S = 150.0  # mid-tail: the vessel at roughly 45 degrees
 REPLAY_CAMERAS = ("orbit", "cab-main", "cab-tail")
 STOP_GRACE_S = 5.0            # SIGINT -> SIGKILL
 RENDER_NICE = 10              # renderers' niceness: frames may drop, commands and records may not
+# The instructor's overview at 30 frames a second and 5 nicer than the trainees' views: it
+# watches, it does not steer, and the cab views on the same machine get the CPU it leaves
+# (bench/RESULTS.md, input -> pixel).
+INSTRUCTOR_RENDER_FPS = 30
+INSTRUCTOR_RENDER_NICE = RENDER_NICE + 5
 POLL_S = 0.1
 STALL_S = 15.0                # log not growing this long while physics runs: stalled
 RECORD_STALL_S = 5.0          # the log not growing this long while physics runs: recording failed
@@ -458,7 +471,8 @@ class Launcher:
         x, y, w, h = self.windows["instructor"]["render"]
         render = [self.binary("render-proc/render-proc"), "--lcm-url", self.args.lcm_url, "--camera", "orbit",
                   "--station", "instructor"] + self.identity("render-instructor") + \
-            ["--title", "instructor - orbit view", "--window-pos", f"{x},{y}", "--width", str(w), "--height", str(h)]
+            ["--title", "instructor - orbit view", "--window-pos", f"{x},{y}", "--width", str(w), "--height", str(h),
+             "--max-fps", str(INSTRUCTOR_RENDER_FPS)]
         return window, render
 
     def logger_argv(self):
@@ -884,7 +898,7 @@ class Launcher:
                     break
                 if group == "physics" and len(self.children) > 1:
                     time.sleep(1.5)  # the stations and the logger subscribe first
-                self.spawn(name, argv, group, nice=RENDER_NICE if name.startswith("render_") else 0)
+                self.spawn(name, argv, group, nice=child_nice(name))
             self.watch()
         finally:
             self.stop_all()
