@@ -317,8 +317,12 @@ bool ParseFlags(int argc, char** argv, Flags* f) {
       return false;
     }
   }
-  if (f->roster_file.empty() || (f->key_file.empty() && !f->keys)) {
-    std::fprintf(stderr, "latency_probe: --roster and --key are required (physics verifies every command)\n");
+  if (f->roster_file.empty()) {
+    std::fprintf(stderr, "latency_probe: --roster is required (every world state is verified)\n");
+    return false;
+  }
+  if (f->key_file.empty() && !f->keys) {
+    std::fprintf(stderr, "latency_probe: --key is required to publish commands (physics verifies every one)\n");
     return false;
   }
   if (f->keys && f->station.empty()) {
@@ -437,6 +441,7 @@ int main(int argc, char** argv) {
   if (!pump_until([&] { return latest.have && latest.control_state == 0 && latest.owner == station; }, 20.0)) {
     std::fprintf(stderr, "latency_probe: could not claim and arm crane %d (world state %s, owner '%s')\n", flags.crane,
                  latest.have ? "seen" : "never seen", latest.owner.c_str());
+    driver->Stop();  // no key left held on the display
     return 1;
   }
   std::vector<double> on_ms, off_ms;

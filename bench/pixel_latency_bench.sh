@@ -39,7 +39,9 @@
 #              DRIVE_STATION=station-b (with DRIVE=keys: the probe types into station-b's console
 #              and drives the tail crane instead; station-b then must not run SCRIPTED_TAIL),
 #              INSTRUCTOR_FPS (the instructor renderer's --max-fps, default 30 as the launcher's),
-#              RENDER_ARGS (more render-proc options, e.g. "--ibeam-distance-m 40"),
+#              INSTRUCTOR_RENDER_NICE_GAP (how much nicer than the cab views it runs; 5 as the
+#              launcher's INSTRUCTOR_RENDER_NICE),
+#              RENDER_ARGS (more render-proc options, e.g. "--ibeam-distance 40"),
 #              RIG=lean (only lcm-logger,
 #              physics-proc and station-a's renderer: the floor with the CPU to spare).
 # Output: the probe's JSON line on stdout and in out/bench/pixel_latency.json, raw samples in
@@ -144,6 +146,11 @@ script=()
 [[ "${SCRIPTED_TAIL:-0}" == "1" ]] && script=(--script configs/plans/tailing_lift.yaml)
 keys_drive=0
 [[ "${DRIVE:-lcm}" == "keys" ]] && keys_drive=1
+if [[ "${DRIVE_STATION:-station-a}" != "station-a" ]] &&
+  [[ $keys_drive -eq 0 || "${DRIVE_STATION}" != "station-b" || $full -eq 0 || "${SCRIPTED_TAIL:-0}" == "1" ]]; then
+  echo "pixel_latency_bench: DRIVE_STATION=station-b needs DRIVE=keys, the full rig and no SCRIPTED_TAIL" >&2
+  exit 2
+fi
 if [[ $keys_drive -eq 1 ]]; then
   command -v xdotool >/dev/null || { echo "pixel_latency_bench: DRIVE=keys needs xdotool" >&2; exit 1; }
   # shellcheck disable=SC2046
@@ -199,7 +206,7 @@ for pid in "${pids[@]}" "$xvfb"; do cpu_before+=("$(proc_ticks "$pid")"); done
 read -r machine_busy_before machine_all_before < <(machine_ticks)
 wall_before=$(date +%s.%N)
 
-drive=($(member station-a))
+read -r -a drive <<<"$(member station-a)"
 if [[ $keys_drive -eq 1 ]]; then
   # The keys go to the window with the focus: the driving station's console (no window manager).
   driver="${DRIVE_STATION:-station-a}"

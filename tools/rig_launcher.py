@@ -111,6 +111,8 @@ def tile(stations, screen):
         x = i * col_w
         out[station] = {"console": (x, 0, col_w, top_h), "render": (x, top_h, col_w, height - top_h)}
     return out
+
+
 def child_nice(name):
     """The niceness the launcher gives a child: renderers nicer than the rest, the instructor's
     overview nicer still."""

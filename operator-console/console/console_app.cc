@@ -29,16 +29,19 @@ constexpr double kLateStartS = 0.5;
 
 int64_t Us(double seconds) { return static_cast<int64_t>(std::llround(seconds * 1e6)); }
 
-// A stick change worth a message of its own: an axis left or came back to neutral, or moved by
-// at least kStickStep (a fifth of full deflection: an analog stick's jitter is far smaller).
+// A stick change worth a message of its own: an axis left or came back to neutral by more than
+// jitter (kStickHysteresis: a stick resting on the neutral line sends nothing early), or moved
+// by at least kStickStep (a fifth of full deflection: an analog stick's jitter is far smaller).
 constexpr double kStickNeutral = 0.05;
+constexpr double kStickHysteresis = 0.03;
 constexpr double kStickStep = 0.2;
 bool SticksMoved(const crane::OperatorCommand& sent, const crane::OperatorCommand& now) {
   const double a[] = {sent.travel_forward, sent.slew_left, sent.boom_up, sent.hoist_up};
   const double b[] = {now.travel_forward, now.slew_left, now.boom_up, now.hoist_up};
   for (int i = 0; i < 4; ++i) {
-    if ((std::abs(a[i]) < kStickNeutral) != (std::abs(b[i]) < kStickNeutral)) return true;
-    if (std::abs(a[i] - b[i]) >= kStickStep) return true;
+    const double change = std::abs(a[i] - b[i]);
+    if ((std::abs(a[i]) < kStickNeutral) != (std::abs(b[i]) < kStickNeutral) && change >= kStickHysteresis) return true;
+    if (change >= kStickStep) return true;
   }
   return false;
 }

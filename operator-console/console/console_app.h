@@ -3,10 +3,12 @@
 //
 // Threads: the loop thread (the caller of Run) receives, runs the plan, polls and draws the front
 // end and publishes heartbeats; between those it waits inside SafeSubscriber::HandleFor (at most
-// 20 ms), so handlers run on it. A command thread publishes lcmt_operator_command on
-// "operator_command" every 20 ms (50 Hz, wall time) from the latest input the loop handed over,
-// so that a slow frame (software GL draws a frame in tens of ms) does not slow the command rate,
-// and at once on every change of a button (dead-man, e-stop, tie, release).
+// 20 ms, 4 ms with a window: input_poll_s), so handlers run on it. A command thread publishes
+// lcmt_operator_command on "operator_command" every 20 ms (50 Hz, wall time) from the latest
+// input the loop handed over, so that a slow frame (software GL draws a frame in tens of ms)
+// does not slow the command rate, and at once on every change of a button (dead-man, e-stop,
+// tie, release) and on a stick leaving or returning to neutral or moving by a fifth of its
+// travel (at most once per stick_send_gap_s).
 // If the loop has not handed over fresh input for input_stale_s, the command thread sends
 // neutral sticks with the dead-man released: a frozen UI must not keep a crane moving. Each such
 // stall is counted and printed (with its wall time) when it begins and when the loop is back.

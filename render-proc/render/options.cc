@@ -147,6 +147,10 @@ bool ParseOptions(int argc, const char* const* argv, Options* o, std::string* er
       if (!numeric(0, 1e6)) {
         return false;
       }
+      if (number != std::floor(number)) {
+        *error = "--chunk-members: expected a whole number of members (0 = automatic)";
+        return false;
+      }
       o->chunk_members = static_cast<int>(number);
     } else if (flag == "--title") {
       if (value.empty() || value.size() > 200) {

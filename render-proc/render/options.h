@@ -31,8 +31,8 @@
 //                            than PX pixels on screen (5)
 //   --line-below-px PX       chunks whose sections would be thinner than PX pixels are drawn as
 //                            one line per member; 0 = never (1.5)
-//   --chunk-members N        steel members per culling chunk; 0 = about 64 chunks of 32 to 200
-//                            members (0)
+//   --chunk-members N        most steel members per culling chunk; 0 = a 64th of the members,
+//                            32 to 200 (render/scene_cache.h AutoChunkMembers) (0)
 //   --speed X                replay speed, sim seconds per wall second (1)
 //   --max-fps N              windowed: at most N frames per second (60; 0 = as fast as it can),
 //                            so that three renderers leave the physics and consoles their CPU

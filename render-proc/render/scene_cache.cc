@@ -304,7 +304,7 @@ void BuildGrid(const SiteInfo& site, StaticSceneMesh* mesh) {
 
 int AutoChunkMembers(int option, size_t members) {
   if (option > 0) return option;
-  return static_cast<int>(std::clamp<size_t>(members / 64, 32, 200));
+  return static_cast<int>(std::clamp<size_t>(members / 64, 32, kMaxAutoChunkMembers));
 }
 
 void BuildStaticSceneMesh(const SiteInfo& site, const std::vector<SteelMember>& members, int members_per_chunk,

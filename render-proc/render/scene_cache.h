@@ -111,12 +111,14 @@ struct StaticSceneMesh {
   std::vector<SteelChunk> chunks;
 };
 
-constexpr int kDefaultMembersPerChunk = 200;
+constexpr int kMaxAutoChunkMembers = 200;  // AutoChunkMembers' upper bound
 
-// Members per culling chunk: `option` if > 0, else about 64 chunks of 32 to 200 members. Finer
-// chunks cull closer to the view and give near steel its detail without the far steel of the
-// same chunk; each costs a draw call per pass. The shipped 2682 members: 64 chunks of 41-42
-// (the cab-tail view then draws 24,600 triangles a frame, not 38,200 as with 16 of 200).
+// The most members per culling chunk (PartitionMembers' capacity): `option` if > 0, else a 64th
+// of the members, 32 to 200; the median splits then give 64 to 128 chunks. Finer chunks cull
+// closer to the view and give near steel its detail without the far steel of the same chunk;
+// each costs a draw call per pass. The shipped 2682 members: capacity 41, 122 chunks of 20-41
+// (the cab-tail view at sim 40 s then draws 23,868 triangles a frame, not 38,196 as with 16 of
+// at most 200).
 int AutoChunkMembers(int option, size_t members);
 
 void BuildStaticSceneMesh(const SiteInfo& site, const std::vector<SteelMember>& members, int members_per_chunk,

@@ -39,17 +39,15 @@ id2="$(sed -n 's/^ *session_id: //p' "$w/rig2/roster.yaml")"
 # roster from its session.json and re-runs the lift from the journal in its log (which also holds
 # the other rig's traffic, refused as another session's).
 # Both at once (one core each): the two re-runs are independent.
-declare -A resim_pid
 for r in 1 2; do
-  "$RIG_PHYSICS" --resimulate "$w/rig$r" --summary "$w/rig$r/resimulate.json" >"$w/rig$r/resimulate.log" 2>&1 &
-  resim_pid[$r]=$!
+  rig_start "resimulate$r" - "$RIG_PHYSICS" --resimulate "$w/rig$r" --summary "$w/rig$r/resimulate.json"
 done
 for r in 1 2; do
-  rc=0
-  wait "${resim_pid[$r]}" || rc=$?
-  cat "$w/rig$r/resimulate.log"
+  rig_wait "resimulate$r" 120 || { rig_fail "rig $r's re-simulation did not end"; rig_stop "resimulate$r"; }
+  rc="${RIG_RC[resimulate$r]:-1}"
+  cat "$w/resimulate$r.log"
   live=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["state_hash"])' "$w/rig$r/physics_summary.json")
-  if ((rc == 0)) && grep -q "final state hash $live" "$w/rig$r/resimulate.log"; then
+  if ((rc == 0)) && grep -q "final state hash $live" "$w/resimulate$r.log"; then
     rig_note "PASS: rig $r's session re-runs identically from its folder (hash $live)"
   else
     rig_fail "rig $r's session did not re-run identically from its folder (exit $rc, live hash $live)"

@@ -11,7 +11,8 @@ ramps at `a` toward `v` (AxisController): it accelerates for min(D, v/a), cruise
 release decelerates at `a` to rest. The distance of that trapezoid (or triangle) is what the
 joint must travel, within 10 %; D is taken from the commands physics received (first to last
 message with the stick over by the consoles' send times, plus one 20 ms period), and D must match the key's held time
-within 0.15 s (the key reaches the console's 30 Hz poll and its 50 Hz commands with jitter).
+within 0.15 s (the key reaches the console's 4 ms poll, and its commands, at once and at 50 Hz,
+with jitter).
 """
 import json
 import os

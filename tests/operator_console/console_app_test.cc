@@ -241,6 +241,12 @@ class StickFrontEnd : public FrontEnd {
   std::function<double(int)> hoist_;
 };
 
+// The messages a run of wall_s seconds sends without any early one: the 50 Hz ticks (the first
+// at the start) and the closing message.
+int TicksAndClosing(const nlohmann::json& summary) {
+  return static_cast<int>(std::floor(summary["wall_time_s"].get<double>() * 50.0)) + 1 + 1;
+}
+
 TEST_F(ConsoleAppTest, StickEdgesAreSentAtOnceButAtMostOncePer8Ms) {
   // A key held and let go on every poll: each edge wants a message of its own.
   StickFrontEnd front_end([](int poll) { return poll % 2 == 0 ? 1.0 : 0.0; });
@@ -249,9 +255,10 @@ TEST_F(ConsoleAppTest, StickEdgesAreSentAtOnceButAtMostOncePer8Ms) {
   const RunResult result = app.Run(nullptr);
   // The window's input is looked at every 4 ms at least: some 250 polls in the second.
   ASSERT_GE(front_end.polls, 200);
-  const int sent = result.summary["commands_sent"].get<int>();
-  EXPECT_GE(sent, 50 + 60);            // the 50 ticks and many early messages ...
-  EXPECT_LE(sent, 50 + 125 + 3);       // ... but not one per poll: at most one per 8 ms
+  const int early = result.summary["commands_sent"].get<int>() - TicksAndClosing(result.summary);
+  const double wall_s = result.summary["wall_time_s"].get<double>();
+  EXPECT_GE(early, 60);                                                 // many early messages ...
+  EXPECT_LE(early, static_cast<int>(std::ceil(wall_s / 0.008)) + 1);  // ... but at most one per 8 ms
 }
 
 TEST_F(ConsoleAppTest, AnAnalogSticksJitterSendsNothingEarly) {
@@ -261,7 +268,18 @@ TEST_F(ConsoleAppTest, AnAnalogSticksJitterSendsNothingEarly) {
   Attach(&app, 1.0);
   const RunResult result = app.Run(nullptr);
   ASSERT_GE(front_end.polls, 200);
-  EXPECT_LE(result.summary["commands_sent"].get<int>(), 50 + 3);
+  EXPECT_LE(result.summary["commands_sent"].get<int>() - TicksAndClosing(result.summary), 1);
+}
+
+TEST_F(ConsoleAppTest, AStickRestingOnTheNeutralLineSendsNothingEarly) {
+  // 0.04 / 0.06 on every poll: across the 0.05 neutral line each time, by 0.02 (under the 0.03
+  // hysteresis). Without the hysteresis this would be an early message every 8 ms.
+  StickFrontEnd front_end([](int poll) { return poll % 2 == 0 ? 0.04 : 0.06; });
+  ConsoleApp app(Options(0, 1.0), &lcm_, &front_end, nullptr, nullptr);
+  Attach(&app, 1.0);
+  const RunResult result = app.Run(nullptr);
+  ASSERT_GE(front_end.polls, 200);
+  EXPECT_LE(result.summary["commands_sent"].get<int>() - TicksAndClosing(result.summary), 1);
 }
 
 TEST_F(ConsoleAppTest, HostilePacketsAreCountedAndDoNotStopTheConsole) {

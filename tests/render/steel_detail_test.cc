@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "render/renderer.h"
 #include "render/scene_cache.h"
@@ -43,12 +44,31 @@ TEST(SteelDetail, TheDistanceCapAndTheLineRuleStillHold) {
   EXPECT_EQ(ChooseSteelDetail(74.0f, 0.01f, big, settings), SteelDetail::kIBeam);
 }
 
-TEST(SteelDetail, AutomaticChunksAreAbout64Of32To200Members) {
-  EXPECT_EQ(AutoChunkMembers(0, 2682), 41);     // 64 or 65 chunks
-  EXPECT_EQ(AutoChunkMembers(0, 26820), 200);   // capped: 135 chunks
-  EXPECT_EQ(AutoChunkMembers(0, 450), 32);      // floor: 15 chunks
+// N members along a line, 1 m apart (the median splits only need distinct positions).
+std::vector<SteelMember> MembersInARow(int n) {
+  std::vector<SteelMember> members(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    members[static_cast<size_t>(i)].start_m = Eigen::Vector3f(static_cast<float>(i), 0.0f, 0.0f);
+    members[static_cast<size_t>(i)].end_m = Eigen::Vector3f(static_cast<float>(i), 0.0f, 5.0f);
+  }
+  return members;
+}
+
+TEST(SteelDetail, AutomaticChunksHoldAtMostA64thOfTheMembers32To200) {
+  EXPECT_EQ(AutoChunkMembers(0, 2682), 41);
+  EXPECT_EQ(AutoChunkMembers(0, 26820), 200);  // capped
+  EXPECT_EQ(AutoChunkMembers(0, 450), 32);     // floor
   EXPECT_EQ(AutoChunkMembers(0, 0), 32);
-  EXPECT_EQ(AutoChunkMembers(77, 2682), 77);    // the option wins
+  EXPECT_EQ(AutoChunkMembers(77, 2682), 77);   // the option wins
+  // What the median splits make of it: 64 to 128 chunks, none over the capacity.
+  for (int n : {2682, 5000, 12800}) {
+    const int capacity = AutoChunkMembers(0, static_cast<size_t>(n));
+    const auto chunks = PartitionMembers(MembersInARow(n), capacity);
+    EXPECT_GE(chunks.size(), 64u) << n;
+    EXPECT_LE(chunks.size(), 128u) << n;
+    for (const auto& c : chunks) EXPECT_LE(static_cast<int>(c.size()), capacity) << n;
+  }
+  EXPECT_EQ(PartitionMembers(MembersInARow(2682), 41).size(), 122u);  // the shipped frame's count
 }
 
 }  // namespace
