@@ -50,11 +50,11 @@ int RunWindow(Link* link, const std::string& station, const WindowOptions& optio
   bool quit = false, was_pending = false;
   int width = 0, height = 0;
   // options.max_fps frames a second; the link is served while a frame waits for its turn.
-  const auto kFramePeriod = std::chrono::microseconds(1000000 / std::max(1, options.max_fps));
+  const auto frame_period = std::chrono::microseconds(1000000 / std::max(1, options.max_fps));
   auto frame_start = std::chrono::steady_clock::now();
   while (!quit) {
     if (s.PollEvents()) quit = true;
-    const auto wait = kFramePeriod - (std::chrono::steady_clock::now() - frame_start);
+    const auto wait = frame_period - (std::chrono::steady_clock::now() - frame_start);
     link->Spin(std::max(1, static_cast<int>(std::chrono::duration_cast<std::chrono::milliseconds>(wait).count())));
     frame_start = std::chrono::steady_clock::now();
     link->Tick();

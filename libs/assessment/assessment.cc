@@ -1,9 +1,11 @@
 #include "assessment/assessment.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
+#include "crane/axis_control.h"
 #include "physics/contact.h"
 #include "physics/faults.h"
 
@@ -105,10 +107,9 @@ namespace {
 // Whether a stick moved by more than 0.05; `skip_axis` (0..3, -1 none) is left out.
 bool SticksMoved(const crane::OperatorCommand& a, const crane::OperatorCommand& b, int skip_axis) {
   constexpr double kMoved = 0.05;
-  const double da[4] = {a.travel_forward - b.travel_forward, a.slew_left - b.slew_left, a.boom_up - b.boom_up,
-                        a.hoist_up - b.hoist_up};
-  for (int k = 0; k < 4; ++k) {
-    if (k != skip_axis && std::abs(da[k]) > kMoved) return true;
+  const std::array<double, crane::kAxisCount> sa = crane::SticksOf(a), sb = crane::SticksOf(b);
+  for (int k = 0; k < crane::kAxisCount; ++k) {
+    if (k != skip_axis && std::abs(sa[k] - sb[k]) > kMoved) return true;
   }
   return false;
 }

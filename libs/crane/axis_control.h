@@ -16,6 +16,12 @@ struct OperatorCommand {
   double hoist_up = 0.0;        // + = hook raised (rope length decreases)
 };
 
+// The sticks as an array in crane::Axis order (travel, slew, luff, hoist), operator sense, as given
+// (not sanitised): for comparing two commands axis by axis.
+inline std::array<double, kAxisCount> SticksOf(const OperatorCommand& c) {
+  return {c.travel_forward, c.slew_left, c.boom_up, c.hoist_up};
+}
+
 // Counts of inputs that were not usable as given.
 struct CommandStats {
   int64_t non_finite = 0;  // NaN or infinite values replaced by 0

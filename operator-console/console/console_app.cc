@@ -1,6 +1,7 @@
 #include "console/console_app.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include <stdexcept>
 
 #include "assessment/summary_precision.h"
+#include "crane/axis_control.h"
 #include "crane_msgs/lcmt_heartbeat.hpp"
 #include "transport/channels.h"
 
@@ -36,9 +38,8 @@ constexpr double kStickNeutral = 0.05;
 constexpr double kStickHysteresis = 0.03;
 constexpr double kStickStep = 0.2;
 bool SticksMoved(const crane::OperatorCommand& sent, const crane::OperatorCommand& now) {
-  const double a[] = {sent.travel_forward, sent.slew_left, sent.boom_up, sent.hoist_up};
-  const double b[] = {now.travel_forward, now.slew_left, now.boom_up, now.hoist_up};
-  for (int i = 0; i < 4; ++i) {
+  const std::array<double, crane::kAxisCount> a = crane::SticksOf(sent), b = crane::SticksOf(now);
+  for (int i = 0; i < crane::kAxisCount; ++i) {
     const double change = std::abs(a[i] - b[i]);
     if ((std::abs(a[i]) < kStickNeutral) != (std::abs(b[i]) < kStickNeutral) && change >= kStickHysteresis) return true;
     if (change >= kStickStep) return true;

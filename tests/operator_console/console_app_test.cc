@@ -83,6 +83,10 @@ class ConsoleAppTest : public ::testing::Test {
     return o;
   }
 
+  // The main crane's console for 1 s with the hoist stick from `hoist` (of the poll count) and
+  // the dead-man held; its summary, and how often it polled in *polls.
+  nlohmann::json RunSticks(std::function<double(int)> hoist, int* polls);
+
   lcm::LCM lcm_;
   crane_msgs::lcmt_world_state world_ = testing::WorldState(0.0);
   std::function<void(double t, crane_msgs::lcmt_world_state*)> on_world;
@@ -241,6 +245,15 @@ class StickFrontEnd : public FrontEnd {
   std::function<double(int)> hoist_;
 };
 
+nlohmann::json ConsoleAppTest::RunSticks(std::function<double(int)> hoist, int* polls) {
+  StickFrontEnd front_end(std::move(hoist));
+  ConsoleApp app(Options(0, 1.0), &lcm_, &front_end, nullptr, nullptr);
+  Attach(&app, 1.0);
+  const RunResult result = app.Run(nullptr);
+  *polls = front_end.polls;
+  return result.summary;
+}
+
 // The messages a run of wall_s seconds sends without any early one: the 50 Hz ticks (the first
 // at the start) and the closing message.
 int TicksAndClosing(const nlohmann::json& summary) {
@@ -249,37 +262,31 @@ int TicksAndClosing(const nlohmann::json& summary) {
 
 TEST_F(ConsoleAppTest, StickEdgesAreSentAtOnceButAtMostOncePer8Ms) {
   // A key held and let go on every poll: each edge wants a message of its own.
-  StickFrontEnd front_end([](int poll) { return poll % 2 == 0 ? 1.0 : 0.0; });
-  ConsoleApp app(Options(0, 1.0), &lcm_, &front_end, nullptr, nullptr);
-  Attach(&app, 1.0);
-  const RunResult result = app.Run(nullptr);
+  int polls = 0;
+  const nlohmann::json s = RunSticks([](int poll) { return poll % 2 == 0 ? 1.0 : 0.0; }, &polls);
   // The window's input is looked at every 4 ms at least: some 250 polls in the second.
-  ASSERT_GE(front_end.polls, 200);
-  const int early = result.summary["commands_sent"].get<int>() - TicksAndClosing(result.summary);
-  const double wall_s = result.summary["wall_time_s"].get<double>();
+  ASSERT_GE(polls, 200);
+  const int early = s["commands_sent"].get<int>() - TicksAndClosing(s);
+  const double wall_s = s["wall_time_s"].get<double>();
   EXPECT_GE(early, 60);                                                 // many early messages ...
   EXPECT_LE(early, static_cast<int>(std::ceil(wall_s / 0.008)) + 1);  // ... but at most one per 8 ms
 }
 
 TEST_F(ConsoleAppTest, AnAnalogSticksJitterSendsNothingEarly) {
   // Deflected at once (one early message), then jitter of +-0.05: far below the 0.2 step.
-  StickFrontEnd front_end([](int poll) { return 0.5 + (poll % 2 == 0 ? 0.05 : -0.05); });
-  ConsoleApp app(Options(0, 1.0), &lcm_, &front_end, nullptr, nullptr);
-  Attach(&app, 1.0);
-  const RunResult result = app.Run(nullptr);
-  ASSERT_GE(front_end.polls, 200);
-  EXPECT_LE(result.summary["commands_sent"].get<int>() - TicksAndClosing(result.summary), 1);
+  int polls = 0;
+  const nlohmann::json s = RunSticks([](int poll) { return 0.5 + (poll % 2 == 0 ? 0.05 : -0.05); }, &polls);
+  ASSERT_GE(polls, 200);
+  EXPECT_LE(s["commands_sent"].get<int>() - TicksAndClosing(s), 1);
 }
 
 TEST_F(ConsoleAppTest, AStickRestingOnTheNeutralLineSendsNothingEarly) {
   // 0.04 / 0.06 on every poll: across the 0.05 neutral line each time, by 0.02 (under the 0.03
   // hysteresis). Without the hysteresis this would be an early message every 8 ms.
-  StickFrontEnd front_end([](int poll) { return poll % 2 == 0 ? 0.04 : 0.06; });
-  ConsoleApp app(Options(0, 1.0), &lcm_, &front_end, nullptr, nullptr);
-  Attach(&app, 1.0);
-  const RunResult result = app.Run(nullptr);
-  ASSERT_GE(front_end.polls, 200);
-  EXPECT_LE(result.summary["commands_sent"].get<int>() - TicksAndClosing(result.summary), 1);
+  int polls = 0;
+  const nlohmann::json s = RunSticks([](int poll) { return poll % 2 == 0 ? 0.04 : 0.06; }, &polls);
+  ASSERT_GE(polls, 200);
+  EXPECT_LE(s["commands_sent"].get<int>() - TicksAndClosing(s), 1);
 }
 
 TEST_F(ConsoleAppTest, HostilePacketsAreCountedAndDoNotStopTheConsole) {
