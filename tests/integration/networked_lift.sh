@@ -77,6 +77,38 @@ done
 for sender in physics-proc/physics operator-console/station-a operator-console/station-b; do
   rig_check "log holds heartbeats of $sender" "s['heartbeats'].get('$sender', 0) > 0" "$w/log_summary.json"
 done
+# What an input changes goes out at once: physics-proc publishes a world state right after the
+# step that applied it (WorldStateDue), not at the next 60 Hz period. Without that only one input
+# in a period's worth of steps (133 at time scale 8) would land on a publishing step.
+python3 - "$RIG_SRC/tools" "$w/session.lcmlog" "$RIG_ROSTER" >"$w/prompt_states.json" 2>&1 <<'PY'
+import bisect, json, sys
+sys.path.insert(0, sys.argv[1])
+import rig_lcmlog, rig_trust
+d = rig_lcmlog.Decoder(roster=rig_trust.Roster(sys.argv[3]))
+steps, inputs = [], []
+for ts, ch, m in rig_lcmlog.messages(sys.argv[2], d, {"world_state", "input_journal"}):
+    if ch == "world_state" and m["run_state"] == 0 and m["epoch"] == 0:
+        steps.append(m["step"])
+    elif ch == "input_journal" and m["epoch"] == 0 and not m["automatic"] and m["kind"] != 10:
+        inputs.append(m["step"])
+steps.sort()
+delays = []
+for s in inputs:
+    k = bisect.bisect_right(steps, s)
+    if k < len(steps):
+        delays.append(steps[k] - s)
+gaps = sorted(b - a for a, b in zip(steps, steps[1:]))
+print(json.dumps({"inputs": len(delays), "shown_after_their_step": sum(1 for x in delays if x == 1),
+                  "median_state_gap_steps": gaps[len(gaps) // 2] if gaps else 0,
+                  "min_state_gap_steps": gaps[0] if gaps else 0}))
+PY
+echo "  prompt world states: $(cat "$w/prompt_states.json")"
+# The scripted consoles change their sticks about 2,500 times a lift, often several times within
+# one period, when one extra state per period shows the first of them.
+rig_check "a quarter of the inputs or more show in the world state right after their step (>= 0.25; 1/133 without)" \
+  's["inputs"] >= 10 and s["shown_after_their_step"] >= 0.25 * s["inputs"]' "$w/prompt_states.json"
+rig_check "world states stay a quarter period apart (>= median gap / 4 - 1 steps)" \
+  's["min_state_gap_steps"] >= s["median_state_gap_steps"] // 4 - 1' "$w/prompt_states.json"
 # render-proc has no station flag: its heartbeat carries the host name.
 rig_check "log holds heartbeats of render-proc" \
   "any(k.startswith('render-proc/') for k in s['heartbeats'])" "$w/log_summary.json"
