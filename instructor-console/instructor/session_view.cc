@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "crane/plan_repeats.h"
+
 namespace rig::instructor {
 namespace {
 
@@ -81,6 +83,7 @@ void SessionView::OnScene(const crane_msgs::lcmt_scene_description& d) {
     members.push_back({{e.start_m[0], e.start_m[1]}, {e.end_m[0], e.end_m[1]}, e.kind});
   }
   plan_.steel.insert(plan_.steel.end(), members.begin(), members.end());
+  crane::DropPlanRepeats(&plan_.steel);  // one line per plan segment, not one per storey
   for (const SitePlan::Member& m : members) {
     Grow(&plan_.bounds_m, m.from_m[0], m.from_m[1], 2.0);
     Grow(&plan_.bounds_m, m.to_m[0], m.to_m[1], 2.0);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "crane/crane_params.h"
+#include "crane/plan_repeats.h"
 #include "physics/scenario.h"
 
 namespace rig::console {
@@ -231,6 +232,7 @@ ConsoleSite SiteOf(const physics::Scenario* scenario) {
     line.kind = static_cast<int>(e.kind);
     site.steel.push_back(line);
   }
+  crane::DropPlanRepeats(&site.steel);  // one line per plan segment, not one per storey
   return site;
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "console/console_model.h"
+#include "config/rig_config.h"
 #include "console/crane_figures.h"
 #include "test_world.h"
 
@@ -165,6 +166,44 @@ TEST(ErectionFiguresTest, SiteFromTheScenario) {
   ASSERT_EQ(site.steel.size(), 1u);
   EXPECT_EQ(site.steel[0].kind, 1);
   EXPECT_DOUBLE_EQ(site.steel[0].to_m[0], 7.0);
+}
+
+TEST(ErectionFiguresTest, TheTopViewKeepsOneLinePerPlanSegment) {
+  physics::Scenario s;
+  auto member = [](physics::SteelKind kind, Eigen::Vector3d a, Eigen::Vector3d b) {
+    physics::SteelElement e;
+    e.kind = kind;
+    e.start_m = a;
+    e.end_m = b;
+    return e;
+  };
+  using K = physics::SteelKind;
+  s.steel = {
+      member(K::kBeam, {0, 0, 4}, {8, 0, 4}),        // kept
+      member(K::kBeam, {0, 0, 8}, {8, 0, 8}),        // the storey above: a repeat
+      member(K::kBeam, {8, 0, 12}, {0, 0, 12}),      // laid the other way: a repeat
+      member(K::kBrace, {0, 0, 4}, {8, 0, 8}),       // a brace over it: kept (another kind)
+      member(K::kColumn, {8, 0, 0}, {8, 0, 4}),      // kept (a point)
+      member(K::kColumn, {8, 0, 4}, {8, 0, 8}),      // the column above: a repeat
+      member(K::kBeam, {0, 0.02, 4}, {8, 0.02, 4}),  // 2 cm off: kept
+      member(K::kBeam, {0, 0.004, 16}, {8, 0, 16}),  // 4 mm off: a repeat (to the centimetre)
+  };
+  const ConsoleSite site = SiteOf(&s);
+  ASSERT_EQ(site.steel.size(), 4u);
+  EXPECT_EQ(site.steel[0].kind, 1);
+  EXPECT_EQ(site.steel[1].kind, 2);
+  EXPECT_EQ(site.steel[2].kind, 0);
+  EXPECT_DOUBLE_EQ(site.steel[3].from_m[1], 0.02);
+}
+
+TEST(ErectionFiguresTest, TheShippedFramesTopViewIsItsGridOnce) {
+  // configs/scenes/frame_2682.yaml: 12 x 7 bays of 10 storeys, 2682 members erected storey by
+  // storey, so every storey below the top is whole: (13 x 8) column points, 12 x 8 beams along x
+  // and 7 x 13 along y.
+  const physics::Scenario s = config::LoadScenario(std::string(RIG_SOURCE_DIR) + "/configs/tailing_lift.yaml");
+  ASSERT_EQ(s.steel.size(), 2682u);
+  const ConsoleSite site = SiteOf(&s);
+  EXPECT_EQ(site.steel.size(), static_cast<size_t>(13 * 8 + 12 * 8 + 7 * 13));
 }
 
 TEST(ErectionFiguresTest, TopViewBoundsHoldBothCranesCirclesTheLoadAndTheTarget) {
