@@ -156,13 +156,13 @@ if [[ $keys_drive -eq 1 ]]; then
   # shellcheck disable=SC2046
   start console_station-a "$nice_level" "$build_dir/operator-console/operator-console" --crane main --lcm-url "$url" \
     --scenario "$scenario" --summary "$work/console_station-a.json" $(member station-a) \
-    --window 640x540 --window-pos 0,0 --gamepad-index 0
+    --window 640x540 --window-pos 0,0 --gamepad-index 0 ${CONSOLE_ARGS:-}
 fi
 if [[ $full -eq 1 ]]; then
   # shellcheck disable=SC2046
   start console_station-b "$nice_level" "$build_dir/operator-console/operator-console" --crane tail --lcm-url "$url" \
     --scenario "$scenario" --summary "$work/console_station-b.json" $(member station-b) "${script[@]}" \
-    --window 640x540 --window-pos 640,0 --gamepad-index 1
+    --window 640x540 --window-pos 640,0 --gamepad-index 1 ${CONSOLE_ARGS:-}
   render station-b render-station-b cab-tail 640 "$render_nice"
 fi
 # shellcheck disable=SC2046

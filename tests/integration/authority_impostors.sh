@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # authority_impostors: who may move a crane, tried as a hostile host on the rig's LAN would.
-# One private network namespace, time scale 8, a signed session (rig-keys): lcm-logger,
+# One private network namespace, time scale 12, a signed session (rig-keys): lcm-logger,
 # physics-proc, the scripted consoles of station-a (main) and station-b (tail), a renderer.
 # While the main crane hoists (sim 25 s on), rig-forge sends, each as a burst of commands for
 # the main crane in station-a's name (dead-man held, hoist up, rigging release edges):
@@ -23,7 +23,7 @@
 set -uo pipefail
 source "$(dirname "$0")/lib.sh"
 
-readonly TIME_SCALE=8
+readonly TIME_SCALE=12
 readonly ATTACK_AT_SIM_S=25
 readonly LIFT_TIMEOUT_S=180
 
@@ -72,7 +72,9 @@ attack_end_us=$(rig_now_us)
 rig_note "attack over ($(( (attack_end_us - attack_start_us) / 1000 )) ms)"
 
 rig_wait_lift physics "$LIFT_TIMEOUT_S" console_a console_b || rig_stop physics
-for name in console_a console_b render; do rig_wait "$name" 20 || rig_stop "$name"; done
+# The consoles run their plan until stopped (its last steps wait on a landed vessel) and the
+# renderer until its timeout: once physics has ended the lift they are stopped, as the launcher does.
+for name in console_a console_b render; do rig_wait "$name" 3 || rig_stop "$name"; done
 rig_stop logger
 
 s="$w/physics_summary.json"

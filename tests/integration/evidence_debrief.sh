@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # evidence_debrief: the debrief of a recorded session (tools/rig_debrief.py). One private network
-# namespace, a signed session at time scale 8, both scripted consoles running the tailing lift for
+# namespace, a signed session at time scale 12, both scripted consoles running the tailing lift for
 # about 25 s of wall time (lift-off through the tailing to near vertical), recorded by lcm-logger.
 # Then the debrief of the folder: its numbers (each crane's peak hook load and when, the largest
 # tilt, the events and their times) against the log read here with rig_lcmlog; six figures; the
@@ -35,7 +35,7 @@ for s in a b; do
     --script "$RIG_PLAN" --scenario "$RIG_SCENARIO" --duration-s 60 --summary "$w/console_station-$s.json"
 done
 rig_start_physics_last physics - "$RIG_PHYSICS" --scenario "$RIG_SCENARIO" --lcm-url "$url" \
-  --time-scale 8 --summary "$w/physics_summary.json" $(rig_id physics)
+  --time-scale 12 --summary "$w/physics_summary.json" $(rig_id physics)
 rig_lcmlog wait-sim "$w/session.lcmlog" 190 --timeout-s 60 >/dev/null || rig_fail "sim never reached 190 s"
 for name in console_a console_b physics; do rig_stop "$name"; done
 rig_stop logger

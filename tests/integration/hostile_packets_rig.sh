@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # hostile_packets_rig: the whole rig, started by tools/rig_launcher.py (scripted lift, time
-# scale 8, headless, replay screenshots at the end), runs in a private network namespace while
+# scale 12, headless, replay screenshots at the end), runs in a private network namespace while
 # hostile-sender floods every rig channel with malformed packets (the corpus of
 # libs/transport/testing: bad counts and lengths, truncations, wrong fingerprints, garbage,
 # oversize packets, NaN poses, out-of-range commands), ROUNDS rounds of COUNT_PER_KIND per kind.
@@ -28,7 +28,7 @@ out="$w/session"
 
 # The launcher joins this namespace (--lcm-url) instead of making its own.
 rig_start launcher - python3 "$RIG_SRC/tools/rig_launcher.py" --lcm-url "$url" --headless \
-  --time-scale 8 --build-dir "$RIG_BIN" --out "$out" --timeout-s "$LAUNCHER_TIMEOUT_S" --plan "$RIG_PLAN"
+  --time-scale 12 --build-dir "$RIG_BIN" --out "$out" --timeout-s "$LAUNCHER_TIMEOUT_S" --plan "$RIG_PLAN"
 
 children_of() {  # process names (comm) of the launcher's children
   local pid

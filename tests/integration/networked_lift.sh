@@ -16,9 +16,9 @@
 set -uo pipefail
 source "$(dirname "$0")/lib.sh"
 
-readonly TIME_SCALE=8
+readonly TIME_SCALE=12
 readonly SHOT_AT_S=250        # sim s: tail released at ~235 s, slew starts at ~262 s
-readonly LIFT_TIMEOUT_S=180   # wall; the lift takes ~55 s at time scale 8
+readonly LIFT_TIMEOUT_S=180   # wall; the lift takes ~37 s at time scale 12
 
 rig_require_root
 rig_init networked_lift "$1"
@@ -79,7 +79,7 @@ for sender in physics-proc/physics operator-console/station-a operator-console/s
 done
 # What an input changes goes out at once: physics-proc publishes a world state right after the
 # step that applied it (WorldStateDue), not at the next 60 Hz period. Without that only one input
-# in a period's worth of steps (133 at time scale 8) would land on a publishing step.
+# in a period's worth of steps (200 at time scale 12) would land on a publishing step.
 python3 - "$RIG_SRC/tools" "$w/session.lcmlog" "$RIG_ROSTER" >"$w/prompt_states.json" 2>&1 <<'PY'
 import bisect, json, sys
 sys.path.insert(0, sys.argv[1])
@@ -105,7 +105,7 @@ PY
 echo "  prompt world states: $(cat "$w/prompt_states.json")"
 # The scripted consoles change their sticks about 2,500 times a lift, often several times within
 # one period, when one extra state per period shows the first of them.
-rig_check "a quarter of the inputs or more show in the world state right after their step (>= 0.25; 1/133 without)" \
+rig_check "a quarter of the inputs or more show in the world state right after their step (>= 0.25; 1/200 without)" \
   's["inputs"] >= 10 and s["shown_after_their_step"] >= 0.25 * s["inputs"]' "$w/prompt_states.json"
 rig_check "world states stay a quarter period apart (>= median gap / 4 - 1 steps)" \
   's["min_state_gap_steps"] >= s["median_state_gap_steps"] // 4 - 1' "$w/prompt_states.json"
