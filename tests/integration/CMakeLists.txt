@@ -18,6 +18,14 @@ rig_integration_test(hostile_packets_rig integration)
 # The windowed human session under Xvfb: keyboard (xdotool) and the virtual gamepad (below).
 rig_integration_test(human_keyboard "integration;human")
 rig_integration_test(human_gamepad "integration;human")
+# A complete lift flown through both consoles' keyboards: two station hosts, each with its own
+# display, the keys pressed by rig-key-pilot (XTEST) from the tailing plan.
+find_package(X11)
+if(X11_XTest_FOUND)
+  add_executable(rig-key-pilot key_pilot.cc)
+  target_link_libraries(rig-key-pilot PRIVATE rig_console X11::Xtst X11::X11)
+  rig_integration_test(human_keyboard_lift "integration;human;stations")
+endif()
 
 # Session authority (signed messages, roster, e-stops, restart, recording failures, two rigs).
 add_executable(rig-forge forge.cc)

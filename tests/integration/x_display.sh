@@ -1,9 +1,10 @@
 # tests/integration/x_display.sh: a virtual X display (Xvfb) and keyboard injection for the
 # windowed tests. Source it after lib.sh.
 #
-#   rig_x_up [WxH]               Xvfb on a free display number (1920x1080 by default), exports
+#   rig_x_up [WxH] [NAME]        Xvfb on a free display number (1920x1080 by default), exports
 #                                DISPLAY; exit 77 (skip) without Xvfb or xdotool. Stopped by
-#                                the cleanup trap (RIG_PID[xvfb]).
+#                                the cleanup trap (RIG_PID[NAME], default xvfb: a second display
+#                                needs another NAME).
 #   rig_x_window NAME TIMEOUT_S  prints the X window id whose title is exactly NAME (waits)
 #   rig_x_focus WID              gives WID the keyboard focus (no window manager: XSetInputFocus)
 #   rig_x_hold WID KEY SECONDS   focus WID, press KEY, hold it SECONDS, release (one xdotool
@@ -14,13 +15,13 @@
 # Key names are X keysyms as xdotool takes them: c, space, a, w, Up, BackSpace, Escape, F1.
 
 rig_x_up() {
-  local size="${1:-1920x1080}" n
+  local size="${1:-1920x1080}" name="${2:-xvfb}" n
   command -v Xvfb >/dev/null || { echo "SKIP: no Xvfb"; exit 77; }
   command -v xdotool >/dev/null || { echo "SKIP: no xdotool"; exit 77; }
   for n in $(seq 70 99); do
     [[ -e /tmp/.X11-unix/X$n || -e /tmp/.X$n-lock ]] || break
   done
-  rig_start xvfb - Xvfb ":$n" -screen 0 "${size}x24" -nolisten tcp -noreset
+  rig_start "$name" - Xvfb ":$n" -screen 0 "${size}x24" -nolisten tcp -noreset
   export DISPLAY=":$n"
   local i
   for i in $(seq 50); do
