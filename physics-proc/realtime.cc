@@ -324,7 +324,7 @@ bool Service::StepDue(int64_t now_us) {
     if (sim_->step_count() % assess_every_ == 0) PublishAssessment(false);
     session::Input snapshot;
     if (applier_.AutomaticSnapshotDue(&snapshot)) queue_.Push(snapshot);
-    if (WorldStateDue(sim_->step_count(), world_every_, last_world_step_, input_since_world_)) {
+    if (sim_->step_count() % world_every_ == 0) {
       PublishWorld(0);
       PublishEvents();
     }
@@ -396,8 +396,6 @@ void Service::PublishWorld(int8_t run_state) {
   ApplyDisplayFaults(&ws);
   publisher_.Publish(transport::kWorldStateChannel, ws);
   ++world_states_;
-  last_world_step_ = sim_->step_count();
-  input_since_world_ = false;
 }
 
 void Service::PublishAssessment(bool final) {

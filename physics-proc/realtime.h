@@ -3,7 +3,7 @@
 // Fixed physics step paced to the wall clock (optionally scaled by time_scale): each loop runs
 // the steps that are due, then waits for LCM traffic until the next one. More than
 // max_catch_up_steps behind counts an overrun and re-syncs the clock instead of racing to catch
-// up. Publishes world_state at 60 Hz (sim time; one more at once after a step that applied an input), the scene description (all chunks) at 1 Hz, a
+// up. Publishes world_state at 60 Hz (sim time), the scene description (all chunks) at 1 Hz, a
 // heartbeat at 2 Hz and one lcmt_alarm on "events" per new event, every message signed with the
 // physics member's roster key. Consumes, verified against the session roster (no handler sees an
 // unsigned or foreign message): operator_command through CraneLinks (ownership, e-stop from any

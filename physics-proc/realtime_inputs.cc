@@ -61,7 +61,6 @@ void Service::PushInstructorInput(const crane_msgs::lcmt_instructor_command& cmd
 void Service::OnApplied(const session::Input& in, const session::Outcome& outcome) {
   JournalStamp stamp{journal_index_++, identity_.boot_id, identity_.epoch, static_cast<double>(in.step) * dt_};
   publisher_.Publish(transport::kInputJournalChannel, ToJournal(in, outcome, stamp));
-  if (!in.automatic) input_since_world_ = true;  // shown at once (WorldStateDue)
   const std::string by(in.origin_id());
   const std::string tag = in.request != 0 ? "[seq " + std::to_string(in.request) + "] " : "";
   char text[200];

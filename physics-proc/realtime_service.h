@@ -106,8 +106,6 @@ class Service {
   LiftTracker track_;
   double dt_, scale_ = 1.0;
   int64_t world_every_ = 1, max_catch_up_ = 1;
-  int64_t last_world_step_ = -1;    // the step of the last world state published (WorldStateDue)
-  bool input_since_world_ = false;  // an input applied since the last world state
   int64_t clock_origin_us_ = 0, steps_since_origin_ = 0;
   int64_t commands_ = 0, overruns_ = 0, world_states_ = 0, steps_at_last_rate_ = 0;
   int64_t next_scene_us_ = 0, next_heartbeat_us_ = 0, rate_window_us_ = 0, paused_published_us_ = 0;

@@ -32,17 +32,6 @@ void FillBodies(const physics::Simulation& sim, std::vector<crane_msgs::lcmt_bod
   }
 }
 
-bool WorldStateDue(int64_t step, int64_t every, int64_t last_step, bool input_pending) {
-  every = std::max<int64_t>(1, every);
-  if (step % every == 0) return true;
-  if (!input_pending) return false;
-  const int64_t quarter = std::max<int64_t>(1, every / 4);
-  const int64_t period_start = step - step % every;
-  if (last_step > step) return every - step % every >= quarter;  // a backtrack went back
-  // One extra per period, a quarter period from the last state and from the next regular one.
-  return last_step <= period_start && step - last_step >= quarter && every - step % every >= quarter;
-}
-
 crane_msgs::lcmt_world_state MakeWorldState(const physics::Simulation& sim, double real_time_factor,
                                             int8_t run_state, const std::vector<CraneLinkStatus>& links,
                                             const std::vector<crane_msgs::lcmt_alarm>& alarms,

@@ -30,14 +30,6 @@ struct WorldIdentity {
 // Every body's pose as world_state carries it (float), into *out (resized, reused).
 void FillBodies(const physics::Simulation& sim, std::vector<crane_msgs::lcmt_body_pose>* out);
 
-// Whether a world state goes out after step `step`: on the regular schedule, every `every` steps
-// (world_state_hz of wall time), or at once when the step applied an input (`input_pending`: a
-// changed stick, dead-man or e-stop, rigging, an instructor action) so that what a station does
-// shows on every screen without waiting for the next period. At most one extra state per period,
-// a quarter period from the last state (`last_step`) and from the next regular one, so a stream
-// of inputs at most doubles the rate. A `last_step` after `step` (a backtrack went back) counts as long ago.
-bool WorldStateDue(int64_t step, int64_t every, int64_t last_step, bool input_pending);
-
 // World state at the simulation's current time. `alarms` are the active ones (at most 16 used).
 crane_msgs::lcmt_world_state MakeWorldState(const physics::Simulation& sim, double real_time_factor,
                                             int8_t run_state, const std::vector<CraneLinkStatus>& links,

@@ -2,7 +2,7 @@
 # networked_lift: the scripted 120 t tailing lift with every process on its own host of a
 # private three-host LAN (tools/netns/lan.sh: namespaces joined by a bridge, LCM over
 # udpm://239.255.76.67:7667?ttl=1), as the rig runs on separate station machines:
-#   rig-phys   physics-proc (time scale 8) + lcm-logger
+#   rig-phys   physics-proc (time scale 12) + lcm-logger
 #   rig-sta-a  operator-console main (station-a, scripted) + render-proc (live, headless,
 #              one orbit screenshot at sim t = 250 s: the vessel hangs vertical from the main
 #              crane after the tail let go, before the slew)
@@ -77,38 +77,21 @@ done
 for sender in physics-proc/physics operator-console/station-a operator-console/station-b; do
   rig_check "log holds heartbeats of $sender" "s['heartbeats'].get('$sender', 0) > 0" "$w/log_summary.json"
 done
-# What an input changes goes out at once: physics-proc publishes a world state right after the
-# step that applied it (WorldStateDue), not at the next 60 Hz period. Without that only one input
-# in a period's worth of steps (200 at time scale 12) would land on a publishing step.
-python3 - "$RIG_SRC/tools" "$w/session.lcmlog" "$RIG_ROSTER" >"$w/prompt_states.json" 2>&1 <<'PY'
-import bisect, json, sys
+# World states come at a regular period of steps (60 Hz of wall time: 200 steps at time scale
+# 12): the renderers' interpolation and the replays' seek detection count on it.
+python3 - "$RIG_SRC/tools" "$w/session.lcmlog" "$RIG_ROSTER" >"$w/state_gaps.json" 2>&1 <<'PY'
+import json, sys
 sys.path.insert(0, sys.argv[1])
 import rig_lcmlog, rig_trust
 d = rig_lcmlog.Decoder(roster=rig_trust.Roster(sys.argv[3]))
-steps, inputs = [], []
-for ts, ch, m in rig_lcmlog.messages(sys.argv[2], d, {"world_state", "input_journal"}):
-    if ch == "world_state" and m["run_state"] == 0 and m["epoch"] == 0:
-        steps.append(m["step"])
-    elif ch == "input_journal" and m["epoch"] == 0 and not m["automatic"] and m["kind"] != 10:
-        inputs.append(m["step"])
-steps.sort()
-delays = []
-for s in inputs:
-    k = bisect.bisect_right(steps, s)
-    if k < len(steps):
-        delays.append(steps[k] - s)
+steps = sorted(m["step"] for ts, ch, m in rig_lcmlog.messages(sys.argv[2], d, {"world_state"})
+               if m["run_state"] == 0 and m["epoch"] == 0)
 gaps = sorted(b - a for a, b in zip(steps, steps[1:]))
-print(json.dumps({"inputs": len(delays), "shown_after_their_step": sum(1 for x in delays if x == 1),
-                  "median_state_gap_steps": gaps[len(gaps) // 2] if gaps else 0,
-                  "min_state_gap_steps": gaps[0] if gaps else 0}))
+print(json.dumps({"states": len(steps), "gap_min": gaps[0] if gaps else 0, "gap_max": gaps[-1] if gaps else 0}))
 PY
-echo "  prompt world states: $(cat "$w/prompt_states.json")"
-# The scripted consoles change their sticks about 2,500 times a lift, often several times within
-# one period, when one extra state per period shows the first of them.
-rig_check "a quarter of the inputs or more show in the world state right after their step (>= 0.25; 1/200 without)" \
-  's["inputs"] >= 10 and s["shown_after_their_step"] >= 0.25 * s["inputs"]' "$w/prompt_states.json"
-rig_check "world states stay a quarter period apart (>= median gap / 4 - 1 steps)" \
-  's["min_state_gap_steps"] >= s["median_state_gap_steps"] // 4 - 1' "$w/prompt_states.json"
+echo "  world-state gaps (steps): $(cat "$w/state_gaps.json")"
+rig_check "world states every 200 steps, none in between (60 Hz of wall time at time scale 12)" \
+  's["states"] > 1000 and s["gap_min"] == 200 and s["gap_max"] == 200' "$w/state_gaps.json"
 # render-proc has no station flag: its heartbeat carries the host name.
 rig_check "log holds heartbeats of render-proc" \
   "any(k.startswith('render-proc/') for k in s['heartbeats'])" "$w/log_summary.json"

@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 
 #include "config/rig_config.h"
@@ -20,56 +19,6 @@ std::vector<uint8_t> Encode(const T& m) {
   std::vector<uint8_t> buf(m.getEncodedSize());
   EXPECT_EQ(m.encode(buf.data(), 0, static_cast<int>(buf.size())), static_cast<int>(buf.size()));
   return buf;
-}
-
-// The publication schedule over a run of steps: `inputs` holds the steps whose input applied.
-std::vector<int64_t> PublishedSteps(int64_t every, int64_t steps, const std::vector<int64_t>& inputs) {
-  std::vector<int64_t> out;
-  int64_t last = -1;
-  bool pending = false;
-  for (int64_t step = 1; step <= steps; ++step) {
-    pending = pending || std::find(inputs.begin(), inputs.end(), step) != inputs.end();
-    if (WorldStateDue(step, every, last, pending)) {
-      out.push_back(step);
-      last = step;
-      pending = false;
-    }
-  }
-  return out;
-}
-
-TEST(WorldStateScheduleTest, WithoutInputsEveryPeriodAndNothingElse) {
-  // 1 ms steps at 60 Hz: every 17th step (the service rounds 1000 / 60).
-  const std::vector<int64_t> s = PublishedSteps(17, 170, {});
-  ASSERT_EQ(s.size(), 10u);
-  for (size_t i = 0; i < s.size(); ++i) EXPECT_EQ(s[i], 17 * static_cast<int64_t>(i + 1));
-}
-
-TEST(WorldStateScheduleTest, AnInputShowsAfterItsOwnStepUnlessARegularStateIsWithinAQuarterPeriod) {
-  // Period 16 steps, a quarter 4. An input at step 21: published at once, at 21.
-  EXPECT_EQ(PublishedSteps(16, 48, {21}), (std::vector<int64_t>{16, 21, 32, 48}));
-  // At 17, a step after the regular 16: held to a quarter after it (20).
-  EXPECT_EQ(PublishedSteps(16, 48, {17}), (std::vector<int64_t>{16, 20, 32, 48}));
-  // At 30, 2 steps before the regular 32: the regular state shows it.
-  EXPECT_EQ(PublishedSteps(16, 48, {30}), (std::vector<int64_t>{16, 32, 48}));
-  // The regular schedule never moves.
-  EXPECT_EQ(PublishedSteps(16, 48, {3, 21, 41}), (std::vector<int64_t>{3, 16, 21, 32, 41, 48}));
-}
-
-TEST(WorldStateScheduleTest, InputsAtEveryStepAtMostDoubleTheRate) {
-  std::vector<int64_t> all(1600);
-  for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int64_t>(i + 1);
-  const std::vector<int64_t> s = PublishedSteps(16, 1600, all);
-  EXPECT_LE(s.size(), 2u * 100u + 1u);
-  EXPECT_GE(s.size(), 100u);
-  for (size_t i = 1; i < s.size(); ++i) EXPECT_GE(s[i] - s[i - 1], 4) << "at " << s[i];
-}
-
-TEST(WorldStateScheduleTest, AfterABacktrackAnInputStillShowsAtOnce) {
-  // The last state went out at step 500; a backtrack took the sim back to step 100.
-  EXPECT_TRUE(WorldStateDue(101, 16, 500, true));
-  EXPECT_FALSE(WorldStateDue(101, 16, 500, false));
-  EXPECT_TRUE(WorldStateDue(112, 1, 111, false));  // a period of one step: every step
 }
 
 TEST(WorldMessagesTest, WorldStateCarriesTheReadingsAndPassesSafeDecode) {
