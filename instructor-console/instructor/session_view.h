@@ -31,7 +31,7 @@ struct SitePlan {
   int64_t scene_hash = 0;
   Box foundation;
   std::vector<Box> saddles;
-  std::vector<Member> steel;           // every chunk received so far
+  std::vector<Member> steel;           // every chunk received so far, each plan line once (DropPlanRepeats)
   std::vector<std::string> crane_names;
   std::vector<double> boom_length_m;   // per crane: the largest working radius possible
   double load_length_m = 0.0, load_diameter_m = 0.0;

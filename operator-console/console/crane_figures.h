@@ -162,7 +162,7 @@ struct ConsoleSite {
   double load_cog_m[3] = {0.0, 0.0, 0.0};  // centre of mass in the load frame (origin at the cylinder's centre)
   double tandem_factor[2] = {1.2, 1.2};    // per crane index
   double max_radius_m[2] = {0.0, 0.0};     // per crane index, boom foot offset + boom length (boom level); 0 unknown
-  std::vector<PlanLine> steel;             // each member's axis projected on the ground
+  std::vector<PlanLine> steel;             // the members projected on the ground, each plan line once (DropPlanRepeats)
 };
 
 // Copies what the panels need out of the scenario (null: nothing known). Call once.

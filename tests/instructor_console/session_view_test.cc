@@ -115,6 +115,33 @@ TEST(SessionViewTest, SitePlanBoundsHoldTheCranesReachAndTheSteel) {
   EXPECT_TRUE(v.plan().steel.empty());
 }
 
+TEST(SessionViewTest, TheSitePlanKeepsEachPlanLineOnceAcrossChunks) {
+  // Two chunks of a two-storey frame: the upper storey's beam and column stand over the lower's.
+  auto chunk = [](int index, float z) {
+    crane_msgs::lcmt_scene_description d{};
+    d.scene_hash = 7;
+    d.chunk_count = 2;
+    d.chunk_index = index;
+    d.num_elements = 2;
+    d.elements.resize(2);
+    d.elements[0].start_m[0] = 0.0f;  // a beam along x at height z
+    d.elements[0].end_m[0] = 8.0f;
+    d.elements[0].start_m[2] = d.elements[0].end_m[2] = z;
+    d.elements[0].kind = 1;
+    d.elements[1].start_m[0] = d.elements[1].end_m[0] = 8.0f;  // the column under its end
+    d.elements[1].start_m[2] = z - 4.0f;
+    d.elements[1].end_m[2] = z;
+    d.elements[1].kind = 0;
+    return d;
+  };
+  SessionView v;
+  v.OnScene(chunk(0, 4.0f));
+  v.OnScene(chunk(1, 8.0f));
+  ASSERT_EQ(v.plan().steel.size(), 2u) << "one beam line and one column point, not one per storey";
+  EXPECT_EQ(v.plan().steel[0].kind, 1);
+  EXPECT_EQ(v.plan().steel[1].kind, 0);
+}
+
 TEST(FaultFormTest, EveryKindTheWindowOffersParsesAsTheCommandLineWould) {
   ControlsState form;
   for (int kind = 0; kind < 9; ++kind) {

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # evidence_debrief: the debrief of a recorded session (tools/rig_debrief.py). One private network
 # namespace, a signed session at time scale 12, both scripted consoles running the tailing lift for
-# about 25 s of wall time (lift-off through the tailing to near vertical), recorded by lcm-logger.
+# about 16 s of wall time (lift-off through the tailing to near vertical), recorded by lcm-logger.
 # Then the debrief of the folder: its numbers (each crane's peak hook load and when, the largest
 # tilt, the events and their times) against the log read here with rig_lcmlog; six figures; the
 # strip of key moments rendered by render-proc from the log (lift-off, 30 and 60 deg: each at the

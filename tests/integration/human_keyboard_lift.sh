@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # human_keyboard_lift: the whole tailing lift flown by hand, through both consoles' keyboards, in
-# the human session (no console runs a script). Three hosts as a training centre sets them up,
-# in one private network namespace: the physics host (tools/rig_launcher.py --role physics:
-# physics-proc and lcm-logger) and two station hosts (--role station-a / station-b), each with
-# its own display (Xvfb) holding its console and its cab view. On each station's display
+# the human session (no console runs a script). The launcher's three roles, as a training centre
+# runs them on three hosts, here side by side in one private network namespace: the physics host
+# (tools/rig_launcher.py --role physics: physics-proc and lcm-logger) and two station hosts
+# (--role station-a / station-b), each station with its own display (Xvfb) holding its console
+# and its cab view. On each station's display
 # rig-key-pilot gives the console window the keys a trainee would press (XTEST: C, Space held,
 # the stick keys, T and R), paced from the tailing plan and the world states it sees.
 # Checked: physics-proc ended the lift by itself (set down on the foundation within 0.2 m, tilt
@@ -11,14 +12,16 @@
 # log came from the two human consoles (no script: each console's summary has no plan); the
 # launchers' verdicts; both pilots ended their plans. Screenshots of each station's display
 # (console and cab view) mid-lift and at the end stay in the work folder.
-# TIME_SCALE (default 6) runs the sim faster than the wall clock, as an instructor may.
+# TIME_SCALE (a whole number, default 6) runs the sim faster than the wall clock, as an
+# instructor may.
 # usage: human_keyboard_lift.sh BUILD_DIR   Exit 0 pass, 1 fail, 77 skip.
 set -uo pipefail
 source "$(dirname "$0")/lib.sh"
 source "$(dirname "$0")/x_display.sh"
 
 readonly TIME_SCALE="${TIME_SCALE:-6}"
-readonly LIFT_TIMEOUT_S=$((600 / TIME_SCALE + 120))  # wall: 445 s of sim plus start-up
+[[ "$TIME_SCALE" =~ ^[1-9][0-9]*$ ]] || { echo "TIME_SCALE must be a whole number >= 1" >&2; exit 2; }
+readonly LIFT_TIMEOUT_S=$((600 / TIME_SCALE + 120))  # wall: the lift's ~450 s of sim, margin, start-up
 
 rig_require_root
 rig_in_private_netns "$0" "$@"
@@ -27,6 +30,7 @@ url="$RIG_URL_PRIVATE"
 w="$RIG_WORK"
 PILOT="$RIG_BIN/tests/integration/rig-key-pilot"
 [[ -x "$PILOT" ]] || { echo "SKIP: $PILOT is not built (needs libxtst-dev)"; exit 77; }
+command -v import >/dev/null || { echo "SKIP: no ImageMagick import (screenshots)"; exit 77; }
 rig_make_session "$url"
 launcher() {  # launcher NAME ROLE [ARGS...]: one host's launcher on the shared network
   local name="$1" role="$2"
@@ -47,6 +51,12 @@ console_a="$(DISPLAY="$display_a" rig_x_window "station-a - main crane - operato
   { rig_fail "no station-a console window"; rig_finish; }
 console_b="$(DISPLAY="$display_b" rig_x_window "station-b - tail crane - operator console" 60)" ||
   { rig_fail "no station-b console window"; rig_finish; }
+# The cab view maps after its console and, with no window manager, takes the focus when it does:
+# both windows first, then the keyboard to the console.
+DISPLAY="$display_a" rig_x_window "station-a - main crane - cab-main view" 60 >/dev/null ||
+  rig_fail "no station-a cab view window"
+DISPLAY="$display_b" rig_x_window "station-b - tail crane - cab-tail view" 60 >/dev/null ||
+  rig_fail "no station-b cab view window"
 DISPLAY="$display_a" rig_x_focus "$console_a"
 DISPLAY="$display_b" rig_x_focus "$console_b"
 launcher host_physics physics --no-screenshots
@@ -58,17 +68,20 @@ for s in a b; do
 done
 
 shoot() {  # shoot TAG: each station's whole display (console above, cab view below)
-  DISPLAY="$display_a" import -window root "$w/station-a_$1.png" 2>/dev/null
-  DISPLAY="$display_b" import -window root "$w/station-b_$1.png" 2>/dev/null
+  DISPLAY="$display_a" import -window root "$w/station-a_$1.png" || rig_fail "no screenshot of station-a's display"
+  DISPLAY="$display_b" import -window root "$w/station-b_$1.png" || rig_fail "no screenshot of station-b's display"
 }
-rig_lcmlog wait-sim "$w/physics/session.lcmlog" 150 --timeout-s "$LIFT_TIMEOUT_S" >/dev/null &&
-  shoot mid_150s || rig_fail "the sim never reached 150 s"
+if rig_lcmlog wait-sim "$w/physics/session.lcmlog" 150 --timeout-s "$LIFT_TIMEOUT_S" >/dev/null; then
+  shoot mid_150s
+else
+  rig_fail "the sim never reached 150 s"
+fi
 rig_wait host_physics "$LIFT_TIMEOUT_S" || { rig_fail "the physics host did not end"; rig_stop host_physics; }
 shoot end
 for name in pilot_a pilot_b host_a host_b; do rig_wait "$name" 30 || { rig_fail "$name did not end"; rig_stop "$name"; }; done
 
 for s in a b; do
-  [[ "${RIG_RC[pilot_$s]}" == 0 ]] && rig_note "PASS: station-$s's pilot ended its plan" ||
+  [[ "${RIG_RC[pilot_$s]}" == 0 ]] && rig_note "PASS: station-$s's pilot flew its plan until physics finished the lift" ||
     rig_fail "station-$s's pilot exit ${RIG_RC[pilot_$s]} (see its log)"
   [[ "${RIG_RC[host_$s]}" == 0 ]] && rig_note "PASS: station-$s's launcher: OK" ||
     rig_fail "station-$s's launcher exit ${RIG_RC[host_$s]}"

@@ -12,16 +12,21 @@
 //
 //   rig-key-pilot --roster ROSTER --station ID --crane main|tail --scenario FILE --plan FILE
 //                 [--lcm-url URL] [--timeout-s S (900)]
-// Exit 0 when the plan has ended (its `end` step) or physics ended the session (the lift set
-// down: physics stops a second after, while the plan's last steps still wait) with the plan not
-// failed; 1 when the plan failed; 2 on bad arguments; 3 on the timeout.
+// Exit 0 when the plan has ended (its `end` step) or physics finished the session (run_state 2:
+// the lift set down, physics stops a second after while the plan's last steps still wait) with
+// the plan not failed; 1 when the plan failed, physics stopped otherwise (run_state 3), the plan
+// asked for an e-stop (not pressed by this pilot), LCM could not open, or SIGINT / SIGTERM came;
+// 2 on bad arguments or no X display; 3 when the crane was never ours or on the timeout. Every
+// key is released on the way out.
 // Every executed step is printed as the plan logs it.
 #include <lcm/lcm-cpp.hpp>
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -43,6 +48,9 @@
 #include <X11/keysym.h>
 
 namespace {
+
+std::atomic<bool> g_stop{false};
+void OnSignal(int) { g_stop = true; }
 
 int64_t NowUs() {
   return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now().time_since_epoch())
@@ -159,6 +167,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "rig-key-pilot: %s\n", e.what());
     return 2;
   }
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
   Keyboard keys;
   if (!keys.Open()) {
     std::fprintf(stderr, "rig-key-pilot: needs an X display with XTEST ($DISPLAY)\n");
@@ -182,12 +192,12 @@ int main(int argc, char** argv) {
   const int64_t deadline_us = NowUs() + static_cast<int64_t>(flags.timeout_s * 1e6);
   auto wait_for = [&](auto done) {
     while (!done()) {
-      if (NowUs() > deadline_us) return false;
+      if (NowUs() > deadline_us || g_stop) return false;
       subscriber.HandleFor(5);
     }
     return true;
   };
-  // Claim (C) until the crane is ours and running, then hold the dead-man.
+  // Claim (C) until the crane is ours, then hold the dead-man.
   int64_t next_claim_us = 0;
   const bool owned = wait_for([&] {
     if (NowUs() >= next_claim_us) {
@@ -216,6 +226,10 @@ int main(int argc, char** argv) {
   int exit_code = 3;
   bool session_over = false;
   while (NowUs() < deadline_us) {
+    if (g_stop) {
+      exit_code = 1;
+      break;
+    }
     subscriber.HandleFor(5);
     if (rigging_key_up_us != 0 && NowUs() >= rigging_key_up_us) {
       keys.Set(XK_t, false);
@@ -224,8 +238,8 @@ int main(int argc, char** argv) {
     }
     if (states == seen) continue;
     seen = states;
-    if (latest.run_state >= 2) {  // physics ended the session (the lift set down, or stopped)
-      exit_code = runner.failed() ? 1 : 0;
+    if (latest.run_state >= 2) {  // 2: physics finished the lift; 3: its numerical guard stopped it
+      exit_code = latest.run_state == 2 && !runner.failed() ? 0 : 1;
       session_over = true;
       break;
     }
@@ -263,6 +277,7 @@ int main(int argc, char** argv) {
   }
   keys.Set(XK_space, false);
   if (exit_code == 3) std::fprintf(stderr, "rig-key-pilot: timed out after %.0f s\n", flags.timeout_s);
+  if (g_stop) std::fprintf(stderr, "rig-key-pilot: stopped by a signal\n");
   std::printf("rig-key-pilot: %s at plan step %zu of %zu, sim %.1f s: %s\n",
               session_over ? "physics ended the session" : "stopped", runner.next_step(), plan.steps.size(),
               latest.utime * 1e-6, exit_code == 0 ? "the plan did not fail" : "NOT flown through");

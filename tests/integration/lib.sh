@@ -151,7 +151,7 @@ rig_start() {
 
 # Starts physics-proc (same arguments as rig_start) after the stations had 1.5 s to subscribe.
 # Why last: a scripted console that joins after the plan's first relative goto (main and tail
-# hoist delta_m -1.0 at sim 2 s, 0.25 s wall at time scale 8) follows its partner's goto from a
+# hoist delta_m -1.0 at sim 2 s, 0.25 s wall at time scale 8, 0.17 s at 12) follows its partner's goto from a
 # different starting point, and its plan-wide `reached` wait then never comes true.
 rig_start_physics_last() {
   sleep 1.5

@@ -197,8 +197,8 @@ TEST(ErectionFiguresTest, TheTopViewKeepsOneLinePerPlanSegment) {
 }
 
 TEST(ErectionFiguresTest, TheShippedFramesTopViewIsItsGridOnce) {
-  // configs/scenes/frame_2682.yaml: 12 x 7 bays of 10 storeys, 2682 members erected storey by
-  // storey, so every storey below the top is whole: (13 x 8) column points, 12 x 8 beams along x
+  // The shipped scenario's frame (configs/tailing_lift.yaml names configs/scenes/frame_2682.yaml):
+  // 12 x 7 bays of 10 storeys, 2682 members erected storey by storey, so every storey below the top is whole: (13 x 8) column points, 12 x 8 beams along x
   // and 7 x 13 along y.
   const physics::Scenario s = config::LoadScenario(std::string(RIG_SOURCE_DIR) + "/configs/tailing_lift.yaml");
   ASSERT_EQ(s.steel.size(), 2682u);
