@@ -17,7 +17,7 @@ PKGS=(
   libstb-dev            # PNG output of screenshots
   libgl-dev libegl-dev libgl1-mesa-dri libegl-mesa0 # OpenGL / EGL (Mesa llvmpipe)
   xvfb xauth            # virtual display for headless runs and the windowed tests
-  libxtst-dev           # bench/latency_probe presses keys in a console window (XTEST), end to end
+  libxtst-dev           # latency_probe and rig-key-pilot press keys in a console window (XTEST)
   xdotool x11-utils     # the windowed tests type into the consoles (XTEST) and find windows;
                         # xdpyinfo tells the launcher the screen size for tiling
   imagemagick           # `import`: screenshots of windows as the X server shows them (tests)
