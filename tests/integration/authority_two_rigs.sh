@@ -6,7 +6,7 @@
 # Each rig must refuse the other's traffic by its session id and complete its own lift exactly
 # as alone: both sessions OK, both physics-procs counting the other session's commands as
 # kWrongSession, every console counting the other rig's world states as refused.
-# Headless, no renderers, time scale 8 (two rigs share the two cores).
+# Headless, no renderers, time scale 12 (two rigs share the two cores).
 # usage: authority_two_rigs.sh BUILD_DIR   Exit 0 pass, 1 fail, 77 skip.
 set -uo pipefail
 source "$(dirname "$0")/lib.sh"
@@ -18,7 +18,7 @@ url="$RIG_URL_PRIVATE"
 w="$RIG_WORK"
 for r in 1 2; do
   rig_start "rig$r" - python3 "$RIG_SRC/tools/rig_launcher.py" --lcm-url "$url" --headless --no-render \
-    --no-screenshots --time-scale 8 --timeout-s 220 --build-dir "$RIG_BIN" --out "$w/rig$r"
+    --no-screenshots --time-scale 12 --timeout-s 220 --build-dir "$RIG_BIN" --out "$w/rig$r"
   sleep 0.5
 done
 for r in 1 2; do rig_wait "rig$r" 240 || { rig_fail "rig $r did not end"; rig_stop "rig$r"; }; done

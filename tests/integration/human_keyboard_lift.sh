@@ -12,14 +12,14 @@
 # log came from the two human consoles (no script: each console's summary has no plan); the
 # launchers' verdicts; both pilots ended their plans. Screenshots of each station's display
 # (console and cab view) mid-lift and at the end stay in the work folder.
-# TIME_SCALE (a whole number, default 6) runs the sim faster than the wall clock, as an
+# TIME_SCALE (a whole number, default 8) runs the sim faster than the wall clock, as an
 # instructor may.
 # usage: human_keyboard_lift.sh BUILD_DIR   Exit 0 pass, 1 fail, 77 skip.
 set -uo pipefail
 source "$(dirname "$0")/lib.sh"
 source "$(dirname "$0")/x_display.sh"
 
-readonly TIME_SCALE="${TIME_SCALE:-6}"
+readonly TIME_SCALE="${TIME_SCALE:-8}"
 [[ "$TIME_SCALE" =~ ^[1-9][0-9]*$ ]] || { echo "TIME_SCALE must be a whole number >= 1" >&2; exit 2; }
 readonly LIFT_TIMEOUT_S=$((600 / TIME_SCALE + 120))  # wall: the lift's ~450 s of sim, margin, start-up
 

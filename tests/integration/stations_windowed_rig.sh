@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # stations_windowed_rig: the whole rig windowed on a virtual display (Xvfb 1280x720), as the
 # README's main command runs it with a display: tools/rig_launcher.py --scripted (the consoles
-# follow the plan in their windows) --instructor-station, time scale 6, one private network
+# follow the plan in their windows) --instructor-station, time scale 8, one private network
 # namespace. Six windows: two operator consoles, two cab views, the instructor window and its
 # orbit view. Checks: every window is there with its own title, on the screen and overlapping no
 # other; a screenshot of each at sim 150 s (mid-tail) shows content (kept in the work folder: look
@@ -18,7 +18,7 @@ rig_init stations_windowed_rig "$1"
 url="$RIG_URL_PRIVATE"
 w="$RIG_WORK"
 rig_x_up 1280x720
-timeout 230 python3 "$RIG_SRC/tools/rig_launcher.py" --lcm-url "$url" --scripted --time-scale 6 --instructor-station \
+timeout 230 python3 "$RIG_SRC/tools/rig_launcher.py" --lcm-url "$url" --scripted --time-scale 8 --instructor-station \
   --build-dir "$RIG_BIN" --timeout-s 200 --no-screenshots --out "$w/session" >"$w/launcher.out" 2>&1 &
 launcher=$!
 rig_lcmlog wait-sim "$w/session/session.lcmlog" 150 --timeout-s 120 || rig_fail "the windowed session never reached sim 150 s"
