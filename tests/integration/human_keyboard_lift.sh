@@ -12,14 +12,16 @@
 # log came from the two human consoles (no script: each console's summary has no plan); the
 # launchers' verdicts; both pilots ended their plans. Screenshots of each station's display
 # (console and cab view) mid-lift and at the end stay in the work folder.
-# TIME_SCALE (a whole number, default 8) runs the sim faster than the wall clock, as an
-# instructor may.
+# TIME_SCALE (a whole number, default 4) runs the sim faster than the wall clock, as an
+# instructor may. The pilot decides once a world state (60 Hz of wall time), so a higher scale
+# makes its hands coarser in sim time: at 8 one run of three left the vessel swinging after the
+# slew (the plan's settle wait timed out); 4 and 6 passed every run.
 # usage: human_keyboard_lift.sh BUILD_DIR   Exit 0 pass, 1 fail, 77 skip.
 set -uo pipefail
 source "$(dirname "$0")/lib.sh"
 source "$(dirname "$0")/x_display.sh"
 
-readonly TIME_SCALE="${TIME_SCALE:-8}"
+readonly TIME_SCALE="${TIME_SCALE:-4}"
 [[ "$TIME_SCALE" =~ ^[1-9][0-9]*$ ]] || { echo "TIME_SCALE must be a whole number >= 1" >&2; exit 2; }
 readonly LIFT_TIMEOUT_S=$((600 / TIME_SCALE + 120))  # wall: the lift's ~450 s of sim, margin, start-up
 
