@@ -21,7 +21,6 @@
 // Every executed step is printed as the plan logs it.
 #include <lcm/lcm-cpp.hpp>
 
-#include <algorithm>
 #include <array>
 #include <atomic>
 #include <chrono>
@@ -117,29 +116,27 @@ class Keyboard {
   std::set<KeySym> down_;
 };
 
-// The console's keys per stick (operator sense, as window_ui.cc reads them): + key, - key.
+// The console's keys per axis in crane::Axis order and axis sense (crane::ToAxisRates: luff + is
+// boom down, hoist + pays out), as window_ui.cc reads them: the key for +, the key for -.
 constexpr std::array<std::array<KeySym, 2>, 4> kStickKeys = {{
-    {XK_Right, XK_Left},  // travel forward
-    {XK_a, XK_d},         // slew left
-    {XK_Up, XK_Down},     // boom up
-    {XK_w, XK_s},         // hoist up
+    {XK_Right, XK_Left},  // travel: forward, back
+    {XK_a, XK_d},         // slew: left, right
+    {XK_Down, XK_Up},     // luff: boom down, boom up
+    {XK_s, XK_w},         // hoist: down (rope out), up
 }};
 
 // A key is down or up, and the crane's axes ramp their speed at their acceleration limit both
 // ways, so a trainee feathers a key by watching the speed: down while the axis is slower than
-// wanted, up once it is as fast. Per axis, in the operator's sense: the wanted speed is the plan's
-// stick times the axis's max speed; +1 presses the + key, -1 the - key, 0 neither.
-int FeatherKey(double stick, double speed_op, double max_speed) {
+// wanted, up once it is as fast. Per axis, in axis sense: the wanted speed is the plan's rate
+// fraction (-1..1) times the axis's max speed; +1 presses the + key, -1 the - key, 0 neither.
+int FeatherKey(double rate_fraction, double speed, double max_speed) {
   // A slow speed wanted (the last millimetres of a goto) comes out as taps: one world state down,
   // then up until the axis has slowed below it again.
-  const double wanted = std::clamp(stick, -1.0, 1.0) * max_speed;
-  if (wanted > 0.0) return speed_op < wanted ? 1 : 0;
-  if (wanted < 0.0) return speed_op > wanted ? -1 : 0;
+  const double wanted = rate_fraction * max_speed;
+  if (wanted > 0.0) return speed < wanted ? 1 : 0;
+  if (wanted < 0.0) return speed > wanted ? -1 : 0;
   return 0;
 }
-
-// Operator sense of each axis's joint velocity (crane::ToAxisRates: luff and hoist are reversed).
-constexpr std::array<double, 4> kOperatorSign = {1.0, 1.0, -1.0, -1.0};
 
 const crane_msgs::lcmt_crane_state* CraneOf(const crane_msgs::lcmt_world_state& ws, int index) {
   for (const auto& c : ws.cranes) {
@@ -252,13 +249,13 @@ int main(int argc, char** argv) {
       if (runner.failed()) std::fprintf(stderr, "rig-key-pilot: plan failed: %s\n", runner.failure().c_str());
       break;
     }
-    const std::array<double, 4> sticks = rig::crane::SticksOf(world.own_command());
+    const std::array<double, 4> rates = rig::crane::ToAxisRates(world.own_command(), nullptr);
     const rig::crane::JointState joints = world.joints(own);
     for (int a = 0; a < 4; ++a) {
       const size_t i = static_cast<size_t>(a);
-      const int press = FeatherKey(sticks[i], kOperatorSign[i] * joints.velocity[i], world.axis_limits(own, a).max_speed);
-      keys.Set(kStickKeys[static_cast<size_t>(a)][0], press > 0);
-      keys.Set(kStickKeys[static_cast<size_t>(a)][1], press < 0);
+      const int press = FeatherKey(rates[i], joints.velocity[i], world.axis_limits(own, a).max_speed);
+      keys.Set(kStickKeys[i][0], press > 0);
+      keys.Set(kStickKeys[i][1], press < 0);
     }
     const bool tie = world.TakeTieRequest(), release = world.TakeReleaseRequest();
     if (tie || release) {
