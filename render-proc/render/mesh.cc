@@ -9,9 +9,6 @@ namespace {
 // Direction toward the sun, world frame: from the south-west and high, so that the default
 // orbit view (from the -x -y side) looks at lit faces.
 const Eigen::Vector3f kSunDirection = Eigen::Vector3f(-0.4f, -0.6f, 0.7f).normalized();
-constexpr float kAmbientBase = 0.38f;  // every face
-constexpr float kAmbientSky = 0.22f;   // extra for faces looking up (hemisphere term)
-constexpr float kDiffuse = 0.55f;
 
 uint8_t ToByte(float value) { return static_cast<uint8_t>(std::lround(std::clamp(value, 0.0f, 1.0f) * 255.0f)); }
 
@@ -39,7 +36,7 @@ Eigen::Vector3f SunDirection() { return kSunDirection; }
 uint32_t ShadeRgba(const Rgb& colour, const Eigen::Vector3f& normal_world) {
   const float diffuse = std::max(0.0f, normal_world.dot(kSunDirection));
   const float hemisphere = 0.5f + 0.5f * normal_world.z();
-  const float intensity = kAmbientBase + kAmbientSky * hemisphere + kDiffuse * diffuse;
+  const float intensity = kLightAmbientBase + kLightAmbientSky * hemisphere + kLightDiffuse * diffuse;
   return PackScaled(colour, intensity);
 }
 

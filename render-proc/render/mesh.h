@@ -49,6 +49,11 @@ constexpr int kIBeamTriangles = 36;  // three boxes: two flanges and the web
 
 // Unit vector toward the sun, world frame (the one light of the scene).
 Eigen::Vector3f SunDirection();
+// ShadeRgba's intensity: base + sky * (0.5 + 0.5 n_z) + diffuse * max(0, n . sun). The steel
+// line shader (renderer.cc) lights with the same terms.
+constexpr float kLightAmbientBase = 0.38f;  // every face
+constexpr float kLightAmbientSky = 0.22f;   // extra for faces looking up (hemisphere term)
+constexpr float kLightDiffuse = 0.55f;
 
 // Colour of a surface with unit normal `normal_world` under the fixed sun, packed RGBA8.
 uint32_t ShadeRgba(const Rgb& colour, const Eigen::Vector3f& normal_world);

@@ -30,7 +30,7 @@
 //   --ibeam-above-px PX      ... and so are chunks whose thickest section would span fewer
 //                            than PX pixels on screen (5)
 //   --line-below-px PX       chunks whose sections would be thinner than PX pixels are drawn as
-//                            one line per member; 0 = never (1.5)
+//                            one line per member, as wide as the section looks; 0 = never (5)
 //   --chunk-members N        most steel members per culling chunk; 0 = a 64th of the members,
 //                            32 to 200 (render/scene_cache.h AutoChunkMembers) (0)
 //   --speed X                replay speed, sim seconds per wall second (1)
@@ -69,7 +69,7 @@ struct Options {
   OrbitSettings orbit;
   float ibeam_distance_m = 75.0f;
   float ibeam_above_px = 5.0f;
-  float line_below_px = 1.5f;
+  float line_below_px = 5.0f;
   int chunk_members = 0;  // 0: automatic
   double speed = 1.0;
   double max_fps = 60.0;  // windowed frame cap; 0 = none

@@ -37,6 +37,63 @@ out vec4 o_colour;
 void main() { o_colour = vec4(v_colour, 1.0); }
 )";
 
+// Far steel as one line per member. A pre-lit colour cannot stand for a box, whose look depends
+// on the side it is seen from (the lit top from above, the dark underside from below), so the
+// line is lit here, once per member: the shade of each long face of the member's box (its
+// frame as ComputeMemberFrame builds it, its light as ShadeRgba's), weighted by the area that
+// face shows toward the eye. The vertex colour is the member's unlit colour, alpha the width's
+// share of the section (SteelLineRgba): the faces facing the depth direction span the width.
+const char* kSteelLineVertexShader = R"(
+layout(location = 0) in vec3 a_position_m;
+layout(location = 1) in vec4 a_colour;
+out vec3 g_position_m;
+out vec4 g_colour;
+void main() {
+  g_position_m = a_position_m;
+  g_colour = a_colour;
+}
+)";
+
+const char* kSteelLineGeometryShader = R"(
+layout(lines) in;
+layout(line_strip, max_vertices = 2) out;
+in vec3 g_position_m[];
+in vec4 g_colour[];
+uniform mat4 u_view_projection;
+uniform vec3 u_eye_m;
+uniform vec3 u_fog;
+uniform vec3 u_fog_colour;
+uniform vec3 u_sun;
+uniform vec3 u_light;  // ambient base, ambient sky, diffuse
+flat out vec3 v_colour;
+float Shade(vec3 n) { return u_light.x + u_light.y * (0.5 + 0.5 * n.z) + u_light.z * max(0.0, dot(n, u_sun)); }
+void main() {
+  vec3 axis = g_position_m[1] - g_position_m[0];
+  vec3 u = length(axis) > 1e-6 ? normalize(axis) : vec3(0.0, 0.0, 1.0);
+  vec3 reference = abs(u.z) > 0.906 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 0.0, 1.0);
+  vec3 depth_dir = normalize(reference - dot(reference, u) * u);
+  vec3 width_dir = cross(u, depth_dir);
+  vec3 middle = 0.5 * (g_position_m[0] + g_position_m[1]);
+  vec3 to_eye = u_eye_m - middle;
+  to_eye = length(to_eye) > 1e-6 ? normalize(to_eye) : vec3(0.0, 0.0, 1.0);
+  float cos_depth = dot(to_eye, depth_dir), cos_width = dot(to_eye, width_dir);
+  float area_depth_face = g_colour[0].a * abs(cos_depth);
+  float area_width_face = (1.0 - g_colour[0].a) * abs(cos_width);
+  float area = area_depth_face + area_width_face;
+  float intensity = area > 1e-6
+      ? (area_depth_face * Shade(sign(cos_depth) * depth_dir) + area_width_face * Shade(sign(cos_width) * width_dir)) / area
+      : Shade(depth_dir);
+  float fog = clamp((distance(middle, u_eye_m) - u_fog.x) * u_fog.y, 0.0, u_fog.z);
+  vec3 colour = mix(min(g_colour[0].rgb * intensity, vec3(1.0)), u_fog_colour, fog);
+  for (int i = 0; i < 2; ++i) {
+    v_colour = colour;
+    gl_Position = u_view_projection * vec4(g_position_m[i], 1.0);
+    EmitVertex();
+  }
+  EndPrimitive();
+}
+)";
+
 // Sky dome around the eye: rings of constant elevation, colour from the horizon to the zenith.
 // Radius 10 m: it is drawn first without depth, so only its direction matters, and so close it
 // gets no fog.
@@ -125,21 +182,36 @@ bool Compile(GLenum type, const char* source, GLuint* shader, std::string* error
   return false;
 }
 
-bool Link(const char* interpolation, GLuint* program, std::string* error) {
+// Compiles and links the given stages (geometry may be null) with the prefix "#version 330
+// core" and INTERPOLATION defined.
+bool Link(const char* interpolation, const char* vertex, const char* geometry, const char* fragment, GLuint* program,
+          std::string* error) {
   const std::string prefix = std::string("#version 330 core\n#define INTERPOLATION ") + interpolation + "\n";
-  const std::string vs_source = prefix + kVertexShader;
-  const std::string fs_source = prefix + kFragmentShader;
-  GLuint vs = 0, fs = 0;
-  if (!Compile(GL_VERTEX_SHADER, vs_source.c_str(), &vs, error) ||
-      !Compile(GL_FRAGMENT_SHADER, fs_source.c_str(), &fs, error)) {
+  struct Stage {
+    GLenum type;
+    const char* source;
+    GLuint shader = 0;
+  };
+  Stage stages[] = {{GL_VERTEX_SHADER, vertex}, {GL_GEOMETRY_SHADER, geometry}, {GL_FRAGMENT_SHADER, fragment}};
+  bool compiled = true;
+  for (Stage& stage : stages) {
+    if (stage.source != nullptr && compiled) {
+      compiled = Compile(stage.type, (prefix + stage.source).c_str(), &stage.shader, error);
+    }
+  }
+  if (compiled) {
+    *program = glCreateProgram();
+    for (const Stage& stage : stages) {
+      if (stage.shader != 0) glAttachShader(*program, stage.shader);
+    }
+    glLinkProgram(*program);
+  }
+  for (const Stage& stage : stages) {
+    if (stage.shader != 0) glDeleteShader(stage.shader);
+  }
+  if (!compiled) {
     return false;
   }
-  *program = glCreateProgram();
-  glAttachShader(*program, vs);
-  glAttachShader(*program, fs);
-  glLinkProgram(*program);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
   GLint ok = 0;
   glGetProgramiv(*program, GL_LINK_STATUS, &ok);
   if (ok) {
@@ -172,6 +244,11 @@ SteelDetail ChooseSteelDetail(float distance_m, float max_section_m, float pixel
   return SteelDetail::kBox;
 }
 
+float SteelLineWidthPx(float distance_m, float max_section_m, float pixels_per_m_at_1m, float max_width_px) {
+  const float section_px = max_section_m * pixels_per_m_at_1m / std::max(distance_m, 1.0f);
+  return std::clamp(std::round(section_px), 1.0f, std::max(1.0f, max_width_px));
+}
+
 Renderer::Renderer(RendererSettings settings) : settings_(settings) {}
 
 Renderer::~Renderer() {
@@ -186,15 +263,16 @@ Renderer::~Renderer() {
       glDeleteBuffers(1, &m->ibo);
     }
   }
-  for (Program* p : {&smooth_, &flat_}) {
+  for (Program* p : {&smooth_, &flat_, &steel_lines_}) {
     if (p->id) {
       glDeleteProgram(p->id);
     }
   }
 }
 
-bool Renderer::LinkProgram(const char* interpolation, Program* program, std::string* error) {
-  if (!Link(interpolation, &program->id, error)) {
+bool Renderer::LinkProgram(const char* interpolation, const char* vertex, const char* geometry, Program* program,
+                           std::string* error) {
+  if (!Link(interpolation, vertex, geometry, kFragmentShader, &program->id, error)) {
     return false;
   }
   program->view_projection = glGetUniformLocation(program->id, "u_view_projection");
@@ -202,11 +280,15 @@ bool Renderer::LinkProgram(const char* interpolation, Program* program, std::str
   program->eye = glGetUniformLocation(program->id, "u_eye_m");
   program->fog = glGetUniformLocation(program->id, "u_fog");
   program->fog_colour = glGetUniformLocation(program->id, "u_fog_colour");
+  program->sun = glGetUniformLocation(program->id, "u_sun");
+  program->light = glGetUniformLocation(program->id, "u_light");
   return true;
 }
 
 bool Renderer::Initialize(std::string* error) {
-  if (!LinkProgram("smooth", &smooth_, error) || !LinkProgram("flat", &flat_, error)) {
+  if (!LinkProgram("smooth", kVertexShader, nullptr, &smooth_, error) ||
+      !LinkProgram("flat", kVertexShader, nullptr, &flat_, error) ||
+      !LinkProgram("flat", kSteelLineVertexShader, kSteelLineGeometryShader, &steel_lines_, error)) {
     return false;
   }
   for (GpuMesh* m : {&sky_, &ibeam_, &box_, &site_, &ground_, &dynamic_, &highlight_}) {
@@ -221,6 +303,14 @@ bool Renderer::Initialize(std::string* error) {
   MeshBuffer ground;
   BuildGroundRings(&ground, &ground_ring_first_);
   UploadMesh(&ground_, ground, GL_STATIC_DRAW);
+  // Wide lines for far steel where the driver has them; a forward-compatible context refuses
+  // widths over 1, and then far steel is drawn one pixel wide.
+  GLint context_flags = 0;
+  glGetIntegerv(GL_CONTEXT_FLAGS, &context_flags);
+  GLfloat line_range_px[2] = {1.0f, 1.0f};
+  glGetFloatv(GL_ALIASED_LINE_WIDTH_RANGE, line_range_px);
+  max_line_width_px_ =
+      (context_flags & GL_CONTEXT_FLAG_FORWARD_COMPATIBLE_BIT) ? 1.0f : std::max(1.0f, line_range_px[1]);
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
   glFrontFace(GL_CCW);
@@ -290,6 +380,11 @@ void Renderer::UseProgram(const Program& program, const FrameView& view, const E
   glUniform3f(program.fog, settings_.fog_start_m, 1.0f / fog_span, settings_.fog_max);
   const Rgb& horizon = palette::kSkyHorizon;
   glUniform3f(program.fog_colour, horizon.r, horizon.g, horizon.b);
+  if (program.sun >= 0) {
+    const Eigen::Vector3f sun = SunDirection();
+    glUniform3f(program.sun, sun.x(), sun.y(), sun.z());
+    glUniform3f(program.light, kLightAmbientBase, kLightAmbientSky, kLightDiffuse);
+  }
 }
 
 void Renderer::Draw(const FrameView& view, const DynamicGeometry& dynamic, RenderStats* stats) {
@@ -368,8 +463,10 @@ void Renderer::Draw(const FrameView& view, const DynamicGeometry& dynamic, Rende
       continue;
     }
     const float distance = DistanceToAabb(c.bounds, view.eye_m);
-    visible_.push_back(
-        {distance, static_cast<int>(i), ChooseSteelDetail(distance, c.max_section_m, pixels_per_m_at_1m, settings_)});
+    visible_.push_back({distance, static_cast<int>(i),
+                        ChooseSteelDetail(distance, c.max_section_m, pixels_per_m_at_1m, settings_),
+                        SteelLineWidthPx((c.bounds.centre() - view.eye_m).norm(), c.max_section_m, pixels_per_m_at_1m,
+                                         max_line_width_px_)});
   }
   std::sort(visible_.begin(), visible_.end(),
             [](const Visible& a, const Visible& b) { return a.distance_m < b.distance_m; });
@@ -398,15 +495,19 @@ void Renderer::Draw(const FrameView& view, const DynamicGeometry& dynamic, Rende
                    ByteOffset(c.box_first_index * sizeof(uint32_t)));
     local.triangles += c.box_index_count / 3;
   }
+  UseProgram(steel_lines_, view, view_projection);
   glBindVertexArray(line_steel_.vao);
   for (const Visible& v : visible_) {
     if (v.detail != Detail::kLine) {
       continue;
     }
     const SteelChunk& c = chunks_[static_cast<size_t>(v.chunk)];
+    glLineWidth(v.line_width_px);
     glDrawArrays(GL_LINES, static_cast<GLint>(c.line_first_vertex), static_cast<GLsizei>(c.line_vertex_count));
     ++local.chunks_line;
   }
+  glLineWidth(1.0f);
+  UseProgram(flat_, view, view_projection);
   draw_triangles(site_);
 
   // Cranes, rigging and the load: rebuilt every frame.

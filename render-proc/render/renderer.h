@@ -1,7 +1,7 @@
 // Draws one frame: a sky dome and the ground, then static steel from chunked GPU buffers
-// (frustum culled per chunk; I-beams near the camera, plain boxes further away, single lines
-// where a member is thinner than a pixel or so; chunks front to back), the site, the dynamic
-// geometry of the cranes and the load, highlights and lines.
+// (frustum culled per chunk; I-beams near the camera, one line per member as wide as its section
+// looks where that is under a few pixels, plain boxes for thick steel far away; chunks front to
+// back), the site, the dynamic geometry of the cranes and the load, highlights and lines.
 // Needs a current OpenGL 3.3 core context; all calls on that context's thread.
 #pragma once
 
@@ -41,9 +41,12 @@ struct RendererSettings {
   float ibeam_distance_m = 75.0f;
   float ibeam_above_px = 5.0f;
   // Chunks whose thickest section would cover fewer pixels than this on screen are drawn as one
-  // line per member: a box that thin is a line anyway, and llvmpipe pays per triangle and tile
-  // touched, not per pixel, for such slivers. 0 = never (boxes to the horizon).
-  float line_below_px = 1.5f;
+  // line per member, as wide as that section looks at the chunk's nearest point (rounded, at
+  // least 1 px: SteelLineWidthPx). A box that thin shows one or two faces a few pixels across,
+  // and llvmpipe pays per triangle and per tile touched, not per pixel, for such slivers: a
+  // box's six visible triangles run the member's length, a wide line is one quad. 0 = never
+  // (boxes to the horizon).
+  float line_below_px = 5.0f;
   // Distance fog toward the horizon colour; it reaches 1 before the far plane, so the ground
   // (which reaches the horizon) fades into the sky without a seam.
   float fog_start_m = 300.0f;
@@ -58,6 +61,9 @@ struct RendererSettings {
 enum class SteelDetail : int { kIBeam, kBox, kLine };
 SteelDetail ChooseSteelDetail(float distance_m, float max_section_m, float pixels_per_m_at_1m,
                               const RendererSettings& settings);
+// The width (px) of a chunk's lines: its thickest section's span at distance_m, rounded, from 1
+// to max_width_px (the driver's widest line).
+float SteelLineWidthPx(float distance_m, float max_section_m, float pixels_per_m_at_1m, float max_width_px);
 
 class Renderer {
  public:
@@ -88,12 +94,14 @@ class Renderer {
   struct Program {
     unsigned id = 0;
     int view_projection = -1, origin = -1, eye = -1, fog = -1, fog_colour = -1;
+    int sun = -1, light = -1;  // the steel line program only
   };
-  bool LinkProgram(const char* interpolation, Program* program, std::string* error);
+  bool LinkProgram(const char* interpolation, const char* vertex, const char* geometry, Program* program,
+                   std::string* error);
   // Binds the program and sets the per-frame uniforms (origin 0).
   void UseProgram(const Program& program, const FrameView& view, const Eigen::Matrix4f& view_projection);
 
-  Program smooth_, flat_;
+  Program smooth_, flat_, steel_lines_;
   GpuMesh sky_;
   GpuMesh ibeam_, box_, line_steel_, site_, ground_, grid_;
   GpuMesh dynamic_, highlight_, lines_;
@@ -104,8 +112,10 @@ class Renderer {
     float distance_m;
     int chunk;
     Detail detail;
+    float line_width_px;  // as a line: SteelLineWidthPx
   };
   std::vector<Visible> visible_;  // reused every frame
+  float max_line_width_px_ = 1.0f;  // GL_ALIASED_LINE_WIDTH_RANGE's upper end
 };
 
 }  // namespace rig::render

@@ -272,15 +272,10 @@ Rgb SteelColour(int kind) {
 }
 
 uint32_t SteelLineRgba(const SteelMember& member) {
-  // The sun direction made perpendicular to the member axis: the normal of its brightest side.
-  const Eigen::Vector3f sun = SunDirection();
-  Eigen::Vector3f axis = member.end_m - member.start_m;
-  axis = axis.norm() > 0.0f ? axis.normalized() : Eigen::Vector3f::UnitZ();
-  Eigen::Vector3f normal = sun - sun.dot(axis) * axis;
-  normal = normal.norm() > 1e-3f ? normal.normalized() : Eigen::Vector3f::UnitZ();
-  const Rgb c = SteelColour(member.kind);
-  constexpr float kLineDarkening = 0.85f;
-  return ShadeRgba(Rgb{c.r * kLineDarkening, c.g * kLineDarkening, c.b * kLineDarkening}, normal);
+  const float section_m = member.depth_m + member.width_m;
+  const float width_share = section_m > 0.0f ? member.width_m / section_m : 0.5f;
+  const uint32_t rgb = PackRgba(SteelColour(member.kind)) & 0x00FFFFFFu;
+  return rgb | (static_cast<uint32_t>(std::lround(std::clamp(width_share, 0.0f, 1.0f) * 255.0f)) << 24);
 }
 
 namespace {

@@ -105,7 +105,7 @@ struct SteelChunk {
 struct StaticSceneMesh {
   MeshBuffer ibeam;  // near: 36 triangles per member
   MeshBuffer box;    // far: 12 triangles per member
-  LineBuffer line;   // farthest, thinner than ~1.5 px: one line along the member axis
+  LineBuffer line;   // thinner than a few pixels: one line along the member axis (SteelLineRgba)
   MeshBuffer site;   // foundation, saddles
   LineBuffer grid;
   std::vector<SteelChunk> chunks;
@@ -127,8 +127,9 @@ void BuildStaticSceneMesh(const SiteInfo& site, const std::vector<SteelMember>& 
 // Colour of a steel member by kind.
 Rgb SteelColour(int kind);
 
-// Colour of a member drawn as a single line: its sunlit side, a little darker (a line stands for
-// a lit and an unlit face at once).
+// Vertex colour of a member drawn as a single line: RGB its unlit colour, alpha the share of its
+// section that is width, width / (depth + width). The renderer's steel line shader lights the
+// line for the view as the box it stands for would look (renderer.cc kSteelLineGeometryShader).
 uint32_t SteelLineRgba(const SteelMember& member);
 
 }  // namespace rig::render

@@ -141,5 +141,21 @@ TEST(StaticSceneMeshTest, ChunksCoverEveryMemberAtBothLevelsOfDetail) {
   EXPECT_GT(mesh.grid.segment_count(), 0u);
 }
 
+TEST(StaticSceneMeshTest, SteelLineVertexIsTheUnlitColourWithTheWidthShareInAlpha) {
+  SteelMember beam;
+  beam.start_m = Eigen::Vector3f(0.0f, 0.0f, 4.0f);
+  beam.end_m = Eigen::Vector3f(6.0f, 0.0f, 4.0f);
+  beam.kind = 1;
+  beam.depth_m = 0.5f;
+  beam.width_m = 0.25f;
+  const uint32_t rgba = SteelLineRgba(beam);
+  EXPECT_EQ(rgba & 0x00FFFFFFu, PackRgba(SteelColour(1)) & 0x00FFFFFFu);  // lit by the shader, not here
+  EXPECT_EQ(rgba >> 24, 85u);  // 0.25 / 0.75 of 255
+  beam.width_m = 0.5f;
+  EXPECT_EQ(SteelLineRgba(beam) >> 24, 128u);  // a square section: half (127.5 rounds up)
+  beam.depth_m = beam.width_m = 0.0f;
+  EXPECT_EQ(SteelLineRgba(beam) >> 24, 128u);  // no section: half, never a division by zero
+}
+
 }  // namespace
 }  // namespace rig::render

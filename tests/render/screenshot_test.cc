@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdint>
 #include <cstdlib>
 #include <string>
 
@@ -125,6 +126,72 @@ TEST_F(ScreenshotTest, BadFlagsFailWithTheFlagNamed) {
   EXPECT_NE(LastStderr().find("--camera sideways"), std::string::npos) << LastStderr();
   EXPECT_NE(RunCommand(std::string(RENDER_PROC_BIN) + " --headless --screenshot x.png"), 0);
   EXPECT_NE(LastStderr().find("--at"), std::string::npos) << LastStderr();
+}
+
+// Far steel is drawn as one lit, wide line per member (render/renderer.h line_below_px); it
+// must look like the boxes and I-beams it stands for. The reference is the same view with
+// --line-below-px 0 (no lines: I-beams near, boxes far). On the shipped 2682-member frame, from
+// views that see it at 40-250 m, from above and from low down: at most 3 % of the pixels may
+// differ by more than 24 levels in a channel, and the mean brightness by 1.5 levels of 255.
+// (It fails where it should: with every line one pixel wide the low orbit view differed in 9 %
+// of its pixels, with each line lit as its depth face whatever the view in 7-14 % of each view.)
+struct ImageDifference {
+  double differing_fraction = 1.0;  // pixels with a channel more than 24 levels off
+  double mean_level_difference = 255.0;  // test image minus reference, mean over all channels
+};
+
+ImageDifference Compare(const std::string& reference_path, const std::string& test_path) {
+  int w = 0, h = 0, c = 0, w2 = 0, h2 = 0;
+  unsigned char* a = stbi_load(reference_path.c_str(), &w, &h, &c, 3);
+  unsigned char* b = stbi_load(test_path.c_str(), &w2, &h2, &c, 3);
+  ImageDifference result;
+  if (a != nullptr && b != nullptr && w == w2 && h == h2) {
+    int64_t differing = 0, level_sum = 0;
+    for (int i = 0; i < w * h; ++i) {
+      int worst = 0;
+      for (int k = 0; k < 3; ++k) {
+        const int d = static_cast<int>(b[3 * i + k]) - static_cast<int>(a[3 * i + k]);
+        worst = std::max(worst, std::abs(d));
+        level_sum += d;
+      }
+      differing += worst > 24 ? 1 : 0;
+    }
+    result.differing_fraction = static_cast<double>(differing) / (w * h);
+    result.mean_level_difference = static_cast<double>(level_sum) / (3.0 * w * h);
+  } else {
+    ADD_FAILURE() << "cannot read " << reference_path << " and " << test_path << " at one size";
+  }
+  stbi_image_free(a);
+  stbi_image_free(b);
+  return result;
+}
+
+TEST(SteelLinesScreenshotTest, FarSteelAsLitLinesLooksLikeItsBoxesWithin3PercentOfPixels) {
+  const std::string log = kOut + "/steel_lines_" + kTag + ".lcm";
+  ASSERT_EQ(RunCommand(std::string(MAKE_TEST_LOG_BIN) + " --out " + log + " --scene-file " + RIG_SOURCE_DIR +
+                       "/configs/scenes/frame_2682.yaml --duration-s 1"),
+            0)
+      << LastStderr();
+  struct View {
+    const char* name;
+    const char* flags;
+  };
+  const View views[] = {{"orbit_high", "--camera orbit --orbit-yaw-deg -120 --orbit-pitch-deg 35"},
+                        {"orbit_low", "--camera orbit --orbit-yaw-deg 60 --orbit-pitch-deg 4"},
+                        {"setdown", "--camera setdown"}};
+  for (const View& view : views) {
+    const std::string base = std::string(RENDER_PROC_BIN) + " --headless --no-hud --width 640 --height 540 --log " +
+                             log + " --at 0.5 " + view.flags + " --screenshot " + kOut + "/steel_" + view.name;
+    ASSERT_EQ(RunCommand(base + "_boxes.png --line-below-px 0"), 0) << view.name << ": " << LastStderr();
+    ASSERT_EQ(RunCommand(base + "_lines.png"), 0) << view.name << ": " << LastStderr();
+    const std::string stem = kOut + "/steel_" + view.name;
+    const ImageDifference d = Compare(stem + "_boxes.png", stem + "_lines.png");
+    EXPECT_LT(d.differing_fraction, 0.03) << view.name;
+    EXPECT_LT(std::abs(d.mean_level_difference), 1.5) << view.name;
+    std::printf("%s: %.2f %% of the pixels differ, mean %+.2f levels\n", view.name, 100.0 * d.differing_fraction,
+                d.mean_level_difference);
+  }
+  std::remove(log.c_str());
 }
 
 }  // namespace
