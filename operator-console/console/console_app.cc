@@ -380,7 +380,9 @@ RunResult ConsoleApp::Run(const std::atomic<bool>* stop) {
       PublishHeartbeat(now);
       next_heartbeat = std::max(next_heartbeat + heartbeat_us, now);
     }
-    if (front_end_ != nullptr && now >= next_frame) {
+    // A frame drawn on an earlier turn is shown once the GL has finished it; none is drawn before.
+    const bool frame_waits = front_end_ != nullptr && !front_end_->Present();
+    if (front_end_ != nullptr && !frame_waits && now >= next_frame) {
       LocalControls local;
       crane_msgs::lcmt_operator_command last_command;
       bool claimed = false;

@@ -2,7 +2,8 @@
 // sticks out.
 //
 // Threads: the loop thread (the caller of Run) receives, runs the plan, polls and draws the front
-// end and publishes heartbeats; between those it waits inside SafeSubscriber::HandleFor (at most
+// end (a frame is drawn on one turn and shown by FrontEnd::Present on a later one, once the GL
+// has finished it: the keys are read meanwhile) and publishes heartbeats; between those it waits inside SafeSubscriber::HandleFor (at most
 // 20 ms, 4 ms with a window: input_poll_s), so handlers run on it. A command thread publishes
 // lcmt_operator_command on "operator_command" every 20 ms (50 Hz, wall time) from the latest
 // input the loop handed over, so that a slow frame (software GL draws a frame in tens of ms)
@@ -12,7 +13,7 @@
 // If the loop has not handed over fresh input for input_stale_s, the command thread sends
 // neutral sticks with the dead-man released: a frozen UI must not keep a crane moving. Each such
 // stall is counted and printed (with its wall time) when it begins and when the loop is back.
-// Heartbeats (lcmt_heartbeat on "heartbeat") every 0.5 s (2 Hz); front-end frames at 20 Hz (--max-fps).
+// Heartbeats (lcmt_heartbeat on "heartbeat") every 0.5 s (2 Hz); front-end frames at 15 Hz (--max-fps).
 //
 // Scripted trainee (plan and scenario given): the whole plan runs in a physics::PlanRunner on a
 // ConsolePlanWorld, one runner.Update per received world state, so conditions on the partner
@@ -72,7 +73,7 @@ enum ExitCode : int {
 struct ConsoleAppSettings {
   double command_period_s = 0.02;    // 50 Hz operator commands
   double heartbeat_period_s = 0.5;   // 2 Hz heartbeats
-  double frame_period_s = 1.0 / 20;  // front-end frames (operator-console --max-fps, 20)
+  double frame_period_s = 1.0 / 15;  // front-end frames (operator-console --max-fps, 15)
   double link_timeout_s = 1.0;       // no world state this long: physics link lost
   double end_neutral_s = 1.0;        // neutral sticks after the plan ends, before exiting
   // Loop silent this long: the command thread sends neutral (and, for a human, the sticks must
@@ -122,7 +123,12 @@ class FrontEnd {
   // Reads the keyboard and the gamepad into *raw (levels; the loop turns them into latches and
   // requests). False once the operator has confirmed closing the console.
   virtual bool Poll(RawControls* raw) = 0;
+  // Draws a frame and sets the GL on it; Present shows it once the GL has finished it.
   virtual void Draw(const FrameView& view) = 0;
+  // Shows the frame Draw left as soon as it is finished; true when no frame waits any more. The
+  // loop polls the keys between Draw and Present, so that a key is not held up for the time
+  // software GL takes to rasterise the frame. Without a GL (test doubles) nothing waits.
+  virtual bool Present() { return true; }
 };
 
 struct RunResult {

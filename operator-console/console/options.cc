@@ -13,7 +13,7 @@ const char* UsageText() {
          "                        [--scenario SCENARIO.yaml [--script PLAN.yaml]]\n"
          "                        [--duration-s N] [--summary OUT.json] [--screenshot OUT.png]\n"
          "                        [--dump-figures OUT.txt] [--window WIDTHxHEIGHT] [--window-pos X,Y]\n"
-         "                        [--gamepad-index N] [--virtual-gamepad FILE] [--max-fps N (20)]\n"
+         "                        [--gamepad-index N] [--virtual-gamepad FILE] [--max-fps N (15)]\n"
          "       operator-console --replay [--crane main|tail] [--roster ROSTER.yaml] [--lcm-url URL]\n"
          "                        [--scenario SCENARIO.yaml] [--headless] [--duration-s N] [--summary OUT.json]\n"
          "                        [--screenshot OUT.png] [--dump-figures OUT.txt] [--window WxH] [--window-pos X,Y]\n"

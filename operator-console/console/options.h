@@ -68,9 +68,11 @@ struct ConsoleOptions {
   int window_y = -1;
   int gamepad_index = 0;
   // Window frames per second (the keyboard and pads are read far more often, see
-  // ConsoleAppSettings::input_poll_s). 20: figures read as live, and on a machine that also
-  // renders the 3D views in software each console frame costs them about 8 ms of CPU.
-  int max_fps = 20;
+  // ConsoleAppSettings::input_poll_s). 15: figures still read as live (a crane's load moment
+  // indicator shows a few a second), and on a machine that also renders the 3D views in software
+  // each console frame costs them about 8 ms of CPU: at 20 the tail crane's cab view showed a
+  // key 45-49 ms after it at p99, at 15 37-39 ms (bench/RESULTS.md).
+  int max_fps = 15;
   std::string virtual_gamepad_file;
   bool replay = false;  // --replay: listen to rig-replay, publish nothing
   bool help = false;

@@ -19,6 +19,10 @@ struct SdlGl {
   void(APIENTRY* Clear)(GLbitfield) = nullptr;
   void(APIENTRY* PixelStorei)(GLenum, GLint) = nullptr;
   void(APIENTRY* ReadPixels)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*) = nullptr;
+  void(APIENTRY* Flush)() = nullptr;
+  GLsync(APIENTRY* FenceSync)(GLenum, GLbitfield) = nullptr;
+  GLenum(APIENTRY* ClientWaitSync)(GLsync, GLbitfield, GLuint64) = nullptr;
+  void(APIENTRY* DeleteSync)(GLsync) = nullptr;
 
   // False if the context lacks one of them.
   bool Load() {
@@ -27,7 +31,12 @@ struct SdlGl {
     Clear = reinterpret_cast<decltype(Clear)>(SDL_GL_GetProcAddress("glClear"));
     PixelStorei = reinterpret_cast<decltype(PixelStorei)>(SDL_GL_GetProcAddress("glPixelStorei"));
     ReadPixels = reinterpret_cast<decltype(ReadPixels)>(SDL_GL_GetProcAddress("glReadPixels"));
-    return Viewport && ClearColor && Clear && PixelStorei && ReadPixels;
+    Flush = reinterpret_cast<decltype(Flush)>(SDL_GL_GetProcAddress("glFlush"));
+    FenceSync = reinterpret_cast<decltype(FenceSync)>(SDL_GL_GetProcAddress("glFenceSync"));
+    ClientWaitSync = reinterpret_cast<decltype(ClientWaitSync)>(SDL_GL_GetProcAddress("glClientWaitSync"));
+    DeleteSync = reinterpret_cast<decltype(DeleteSync)>(SDL_GL_GetProcAddress("glDeleteSync"));
+    return Viewport && ClearColor && Clear && PixelStorei && ReadPixels && Flush && FenceSync && ClientWaitSync &&
+           DeleteSync;
   }
 
   // The frame just drawn, width x height RGB, top row first, into *out (resized).

@@ -61,6 +61,7 @@ struct WindowFrontEnd::Impl {
   std::string figures_file;
   double last_capture_s = -1e9;
   int64_t frames = 0;           // drawn so far
+  GLsync drawn = nullptr;       // the frame Draw left, until Present shows it
   int64_t captured_frame = -1;  // which one the capture below holds
   int capture_width = 0, capture_height = 0;
   std::vector<uint8_t> capture;  // RGB, top row first (with a screenshot_file)
@@ -83,6 +84,7 @@ struct WindowFrontEnd::Impl {
   }
 
   ~Impl() {
+    if (drawn != nullptr) gl.DeleteSync(drawn);
     if (imgui_gl) ImGui_ImplOpenGL3_Shutdown();
     if (imgui_sdl) ImGui_ImplSDL2_Shutdown();
     if (ImGui::GetCurrentContext() != nullptr) ImGui::DestroyContext();
@@ -231,7 +233,7 @@ std::unique_ptr<WindowFrontEnd> WindowFrontEnd::Create(const WindowSettings& set
     return nullptr;
   }
   SDL_GL_MakeCurrent(impl->window, impl->context);
-  // No vsync: the loop paces itself (50 Hz commands, 20 Hz frames); a swap that blocked for a
+  // No vsync: the loop paces itself (50 Hz commands, 15 Hz frames); a swap that blocked for a
   // display refresh would jitter the command rate.
   SDL_GL_SetSwapInterval(0);
   if (!impl->gl.Load()) {
@@ -390,7 +392,19 @@ void WindowFrontEnd::Draw(const FrameView& view) {
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   if (capture) m.Capture(width, height, &text);
   ++m.frames;
+  if (m.drawn != nullptr) m.gl.DeleteSync(m.drawn);
+  m.drawn = m.gl.FenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+  m.gl.Flush();  // llvmpipe's rasteriser threads start on it while the loop reads the keys
+}
+
+bool WindowFrontEnd::Present() {
+  Impl& m = *impl_;
+  if (m.drawn == nullptr) return true;
+  if (m.gl.ClientWaitSync(m.drawn, 0, 0) == GL_TIMEOUT_EXPIRED) return false;
+  m.gl.DeleteSync(m.drawn);
+  m.drawn = nullptr;
   SDL_GL_SwapWindow(m.window);
+  return true;
 }
 
 bool WindowFrontEnd::WriteFigures(std::string* error) const {

@@ -59,6 +59,7 @@ class WindowFrontEnd : public FrontEnd {
 
   bool Poll(RawControls* raw) override;
   void Draw(const FrameView& view) override;
+  bool Present() override;
 
   // Writes the last captured frame. False with *error if none was captured or writing failed.
   bool WriteScreenshot(std::string* error) const;

@@ -303,21 +303,30 @@ void ApplyInput(Session* s, const InputEvents& in, double dt_s) {
 // The frame cap. Replaying a log: the next frame starts one period after this one began.
 // Listening: as soon as a new world state arrives, but not before 3/4 of a period, and without
 // one after 5/4 of a period: frames follow the states (a state is drawn when it comes, not up to a
-// period later), at most 4/3 of the cap, and at least 4/5 of it while no state comes (the camera
-// still moves). With 60 Hz states and the 60 fps default, one frame per state.
+// period later), and at least 4/5 of the cap while no state comes (the camera still moves). With
+// 60 Hz states and the 60 fps default, one frame per state. A state counts if its sim time is at
+// least a period, less half a state interval, after the one drawn: where the cap is meant to skip
+// states (the instructor's 30 fps over 60 Hz states) a state that came during the sleep would
+// otherwise start every frame at 3/4 of the period, and 30 fps would be 40.
 void WaitForNextFrame(Session* s, Clock::time_point frame_start, double max_fps) {
   const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / max_fps));
   if (s->replay) {
     std::this_thread::sleep_until(frame_start + period);
     return;
   }
-  const Clock::time_point drawn = s->feed.latest_state_arrival();
+  const StateInterpolator& states = s->feed.states();
+  const int64_t drawn_utime = states.latest_utime();
+  const int64_t counts_from_utime =
+      drawn_utime + ToUtime(s->feed.real_time_factor() / max_fps) - states.state_interval_us() / 2;
+  auto new_state = [&] {
+    return states.has_state() && states.latest_utime() >= std::max(counts_from_utime, drawn_utime + 1);
+  };
   std::this_thread::sleep_until(frame_start + period * 3 / 4);
   for (int polls = 0; polls < 100; ++polls) {  // bounded: each poll waits for a packet or the deadline
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(frame_start + period * 5 / 4 - Clock::now());
     if (left.count() <= 0) return;
     s->live.Poll(static_cast<int>(left.count()));
-    if (s->feed.latest_state_arrival() != drawn) return;
+    if (new_state()) return;
   }
 }
 

@@ -149,7 +149,7 @@ TEST_F(ConsoleAppTest, FiftyHertzCommandsAndNeutralSticksOnceThePhysicsLinkIsLos
   EXPECT_EQ(heartbeats_.back().crane_index, 1);
   EXPECT_NEAR(heartbeats_.back().rate_hz, 50.0, 5.0);
 
-  EXPECT_GT(front_end.frames, 40);  // 20 Hz for 2.5 s
+  EXPECT_GT(front_end.frames, 30);  // 15 Hz for 2.5 s
   ASSERT_FALSE(front_end.last_banners.empty());
   EXPECT_EQ(front_end.last_banners.front().text.rfind("PHYSICS LINK LOST", 0), 0u);
 
