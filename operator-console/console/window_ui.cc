@@ -28,6 +28,9 @@ constexpr double kCapturePeriodS = 0.5;     // screenshot read-back period
 
 using Gl = SdlGl;  // console/sdl_gl.h
 
+// Present's patience with a frame the GL has not finished (a frame takes 3-15 ms in software).
+constexpr double kPresentDeadlineS = 0.25;
+
 double SteadyNowS() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -62,6 +65,7 @@ struct WindowFrontEnd::Impl {
   double last_capture_s = -1e9;
   int64_t frames = 0;           // drawn so far
   GLsync drawn = nullptr;       // the frame Draw left, until Present shows it
+  double drawn_s = 0.0;         // when Draw left it (SteadyNowS)
   int64_t captured_frame = -1;  // which one the capture below holds
   int capture_width = 0, capture_height = 0;
   std::vector<uint8_t> capture;  // RGB, top row first (with a screenshot_file)
@@ -394,13 +398,22 @@ void WindowFrontEnd::Draw(const FrameView& view) {
   ++m.frames;
   if (m.drawn != nullptr) m.gl.DeleteSync(m.drawn);
   m.drawn = m.gl.FenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+  if (m.drawn == nullptr) {
+    SDL_GL_SwapWindow(m.window);  // no fence: shown now, as before Present existed
+    return;
+  }
+  m.drawn_s = SteadyNowS();
   m.gl.Flush();  // llvmpipe's rasteriser threads start on it while the loop reads the keys
 }
 
 bool WindowFrontEnd::Present() {
   Impl& m = *impl_;
   if (m.drawn == nullptr) return true;
-  if (m.gl.ClientWaitSync(m.drawn, 0, 0) == GL_TIMEOUT_EXPIRED) return false;
+  // A frame the GL has not finished after kPresentDeadlineS is swapped all the same: the swap
+  // then blocks the loop as a hung driver always did, so that the command thread's stale-input
+  // watchdog stops the crane, rather than the keys driving it behind a frozen screen.
+  const bool overdue = SteadyNowS() - m.drawn_s > kPresentDeadlineS;
+  if (!overdue && m.gl.ClientWaitSync(m.drawn, 0, 0) == GL_TIMEOUT_EXPIRED) return false;
   m.gl.DeleteSync(m.drawn);
   m.drawn = nullptr;
   SDL_GL_SwapWindow(m.window);

@@ -47,6 +47,10 @@ constexpr int kExitNotReached = 2;
 constexpr int kBenchWarmupFrames = 20;  // llvmpipe compiles shaders on first use
 constexpr float kOrbitDragRad_px = 0.005f;
 constexpr float kFreeSpeed_m_s = 25.0f;
+// WaitForNextFrame's sim time per frame uses the session's real-time factor up to this (the
+// instructor's fastest time scale is far below it): a nonsense factor cannot push the next frame
+// out beyond the 5/4-period deadline it has anyway.
+constexpr double kMaxCountedRealTimeFactor = 1000.0;
 
 struct Session {
   Options options;
@@ -307,7 +311,9 @@ void ApplyInput(Session* s, const InputEvents& in, double dt_s) {
 // 60 Hz states and the 60 fps default, one frame per state. A state counts if its sim time is at
 // least a period, less half a state interval, after the one drawn: where the cap is meant to skip
 // states (the instructor's 30 fps over 60 Hz states) a state that came during the sleep would
-// otherwise start every frame at 3/4 of the period, and 30 fps would be 40.
+// otherwise start every frame at 3/4 of the period, and 30 fps would be 40. (The factor is
+// physics' measured one: for about a second after the time scale drops, states may not count
+// and frames come at the deadline, 4/5 of the cap.)
 void WaitForNextFrame(Session* s, Clock::time_point frame_start, double max_fps) {
   const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / max_fps));
   if (s->replay) {
@@ -315,11 +321,15 @@ void WaitForNextFrame(Session* s, Clock::time_point frame_start, double max_fps)
     return;
   }
   const StateInterpolator& states = s->feed.states();
+  const bool had_state = states.has_state();
   const int64_t drawn_utime = states.latest_utime();
-  const int64_t counts_from_utime =
-      drawn_utime + ToUtime(s->feed.real_time_factor() / max_fps) - states.state_interval_us() / 2;
+  const double sim_per_frame_s = std::min(s->feed.real_time_factor(), kMaxCountedRealTimeFactor) / max_fps;
+  const int64_t counts_from_utime = drawn_utime + ToUtime(sim_per_frame_s) - states.state_interval_us() / 2;
+  // The first state, and one that goes back (a backtrack, a replay's seek), count at once.
   auto new_state = [&] {
-    return states.has_state() && states.latest_utime() >= std::max(counts_from_utime, drawn_utime + 1);
+    if (!states.has_state()) return false;
+    const int64_t latest = states.latest_utime();
+    return !had_state || latest < drawn_utime || latest >= std::max(counts_from_utime, drawn_utime + 1);
   };
   std::this_thread::sleep_until(frame_start + period * 3 / 4);
   for (int polls = 0; polls < 100; ++polls) {  // bounded: each poll waits for a packet or the deadline

@@ -178,7 +178,8 @@ bool Compile(GLenum type, const char* source, GLuint* shader, std::string* error
   }
   char log[2048] = {0};
   glGetShaderInfoLog(*shader, sizeof(log) - 1, nullptr, log);
-  *error = std::string(type == GL_VERTEX_SHADER ? "vertex" : "fragment") + " shader did not compile: " + log;
+  const char* stage = type == GL_VERTEX_SHADER ? "vertex" : type == GL_GEOMETRY_SHADER ? "geometry" : "fragment";
+  *error = std::string(stage) + " shader did not compile: " + log;
   return false;
 }
 

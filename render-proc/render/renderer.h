@@ -41,8 +41,8 @@ struct RendererSettings {
   float ibeam_distance_m = 75.0f;
   float ibeam_above_px = 5.0f;
   // Chunks whose thickest section would cover fewer pixels than this on screen are drawn as one
-  // line per member, as wide as that section looks at the chunk's nearest point (rounded, at
-  // least 1 px: SteelLineWidthPx). A box that thin shows one or two faces a few pixels across,
+  // line per member, as wide as that section looks at the chunk's centre (rounded, at least
+  // 1 px: SteelLineWidthPx; every member of a chunk gets the chunk's thickest section). A box that thin shows one or two faces a few pixels across,
   // and llvmpipe pays per triangle and per tile touched, not per pixel, for such slivers: a
   // box's six visible triangles run the member's length, a wide line is one quad. 0 = never
   // (boxes to the horizon).
