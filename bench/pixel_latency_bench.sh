@@ -11,7 +11,7 @@
 #                                         without --scripted; SCRIPTED_TAIL=1 gives it the plan)
 #   instructor-console window             the instructor's window
 #   render-proc x 3, windowed, 640x540    station-a cab-main, station-b cab-tail, instructor
-#                                         orbit; 60 fps cap (the instructor's 30, as the
+#                                         orbit; 60 fps cap (the instructor's 32, as the
 #                                         launcher's INSTRUCTOR_RENDER_FPS), HUD on, each with
 #                                         --frame-log (render-proc/render/frame_log.h)
 #   bench/latency_probe                   stands in for station-a's console (its key, the main
@@ -38,7 +38,7 @@
 #              station-a's console window; needs latency_probe built with libxtst-dev),
 #              DRIVE_STATION=station-b (with DRIVE=keys: the probe types into station-b's console
 #              and drives the tail crane instead; station-b then must not run SCRIPTED_TAIL),
-#              INSTRUCTOR_FPS (the instructor renderer's --max-fps, default 30 as the launcher's),
+#              INSTRUCTOR_FPS (the instructor renderer's --max-fps, default 32 as the launcher's),
 #              INSTRUCTOR_RENDER_NICE_GAP (how much nicer than the cab views it runs; 5 as the
 #              launcher's INSTRUCTOR_RENDER_NICE),
 #              RENDER_ARGS (more render-proc options, e.g. "--ibeam-distance 40"),
@@ -175,7 +175,7 @@ if [[ $full -eq 1 ]]; then
     $(member instructor) window --x 1280 --y 0 --width 640 --height 540 --title "instructor - site overview and controls"
   # As the launcher's: 30 frames a second, and 5 nicer than the trainees' views.
   render instructor render-instructor orbit 1280 $((render_nice + ${INSTRUCTOR_RENDER_NICE_GAP:-5})) \
-    --max-fps "${INSTRUCTOR_FPS:-30}"
+    --max-fps "${INSTRUCTOR_FPS:-32}"
 fi
 
 # Every renderer drawing world states before the first input (llvmpipe compiles its shaders on

@@ -125,10 +125,11 @@ LIVE_SCREENSHOT_AT_S = 150.0  # mid-tail: the vessel at roughly 45 degrees
 REPLAY_CAMERAS = ("orbit", "cab-main", "cab-tail")
 STOP_GRACE_S = 5.0            # SIGINT -> SIGKILL
 RENDER_NICE = 10              # renderers' niceness: frames may drop, commands and records may not
-# The instructor's overview at 30 frames a second and 5 nicer than the trainees' views: it
-# watches, it does not steer, and the cab views on the same machine get the CPU it leaves
-# (bench/RESULTS.md, input -> pixel).
-INSTRUCTOR_RENDER_FPS = 30
+# The instructor's overview at 32 frames a second (30 and a little for frames that come late;
+# render-proc's cap is an average) and 5 nicer than the trainees' views: it watches, it does not
+# steer, and the cab views on the same machine get the CPU it leaves (bench/RESULTS.md, input ->
+# pixel).
+INSTRUCTOR_RENDER_FPS = 32
 INSTRUCTOR_RENDER_NICE = RENDER_NICE + 5
 POLL_S = 0.1
 STALL_S = 15.0                # log not growing this long while physics runs: stalled

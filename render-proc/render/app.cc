@@ -47,10 +47,6 @@ constexpr int kExitNotReached = 2;
 constexpr int kBenchWarmupFrames = 20;  // llvmpipe compiles shaders on first use
 constexpr float kOrbitDragRad_px = 0.005f;
 constexpr float kFreeSpeed_m_s = 25.0f;
-// WaitForNextFrame's sim time per frame uses the session's real-time factor up to this (the
-// instructor's fastest time scale is far below it): a nonsense factor cannot push the next frame
-// out beyond the 5/4-period deadline it has anyway.
-constexpr double kMaxCountedRealTimeFactor = 1000.0;
 
 struct Session {
   Options options;
@@ -70,6 +66,8 @@ struct Session {
   FreeCamera free_camera;
   CabLook cab_look;  // the operator's head in the cab (look-around keys, mouse)
   RenderStats stats;
+  bool frame_due_set = false;   // WaitForNextFrame's pacing: the sim time the next frame is due
+  int64_t frame_due_utime = 0;  // to show (NextFrameDueUtime)
 };
 
 void SyncScene(Session* s) {
@@ -305,15 +303,13 @@ void ApplyInput(Session* s, const InputEvents& in, double dt_s) {
 }
 
 // The frame cap. Replaying a log: the next frame starts one period after this one began.
-// Listening: as soon as a new world state arrives, but not before 3/4 of a period, and without
-// one after 5/4 of a period: frames follow the states (a state is drawn when it comes, not up to a
-// period later), and at least 4/5 of the cap while no state comes (the camera still moves). With
-// 60 Hz states and the 60 fps default, one frame per state. A state counts if its sim time is at
-// least a period, less half a state interval, after the one drawn: where the cap is meant to skip
-// states (the instructor's 30 fps over 60 Hz states) a state that came during the sleep would
-// otherwise start every frame at 3/4 of the period, and 30 fps would be 40. (The factor is
-// physics' measured one: for about a second after the time scale drops, states may not count
-// and frames come at the deadline, 4/5 of the cap.)
+// Listening: when a state that is due arrives (StateStartsFrame), but not before 3/4 of a period,
+// and without one after 5/4 of a period: frames follow the states (a state is drawn when it comes,
+// not up to a period later), and come at least at 4/5 of the cap while no state comes (the camera
+// still moves). With 60 Hz states and the 60 fps default, one frame per state; where the cap is
+// meant to skip states (the instructor's overview over 60 Hz states) every other one, a late frame
+// made up by the next, so that the rate averages the cap (NextFrameDueUtime). Counting any new
+// state instead started every such frame at 3/4 of the period: 30 fps were 36-38.
 void WaitForNextFrame(Session* s, Clock::time_point frame_start, double max_fps) {
   const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / max_fps));
   if (s->replay) {
@@ -321,22 +317,25 @@ void WaitForNextFrame(Session* s, Clock::time_point frame_start, double max_fps)
     return;
   }
   const StateInterpolator& states = s->feed.states();
-  const bool had_state = states.has_state();
+  const bool had_drawn = states.has_state();
   const int64_t drawn_utime = states.latest_utime();
-  const double sim_per_frame_s = std::min(s->feed.real_time_factor(), kMaxCountedRealTimeFactor) / max_fps;
-  const int64_t counts_from_utime = drawn_utime + ToUtime(sim_per_frame_s) - states.state_interval_us() / 2;
-  // The first state, and one that goes back (a backtrack, a replay's seek), count at once.
-  auto new_state = [&] {
-    if (!states.has_state()) return false;
-    const int64_t latest = states.latest_utime();
-    return !had_state || latest < drawn_utime || latest >= std::max(counts_from_utime, drawn_utime + 1);
+  double factor = s->feed.real_time_factor();  // physics' measured one, as LiveRenderTime takes it
+  if (!std::isfinite(factor) || factor <= 0.0 || factor > 100.0) factor = 1.0;
+  if (had_drawn) {
+    s->frame_due_utime =
+        NextFrameDueUtime(s->frame_due_set, s->frame_due_utime, drawn_utime, ToUtime(factor / max_fps));
+    s->frame_due_set = true;
+  }
+  auto due_state = [&] {
+    return states.has_state() && StateStartsFrame(had_drawn, drawn_utime, states.latest_utime(), s->frame_due_utime,
+                                                  states.state_interval_us());
   };
   std::this_thread::sleep_until(frame_start + period * 3 / 4);
   for (int polls = 0; polls < 100; ++polls) {  // bounded: each poll waits for a packet or the deadline
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(frame_start + period * 5 / 4 - Clock::now());
     if (left.count() <= 0) return;
     s->live.Poll(static_cast<int>(left.count()));
-    if (new_state()) return;
+    if (due_state()) return;
   }
 }
 

@@ -236,4 +236,17 @@ int64_t LiveRenderTime(int64_t latest_utime, int64_t state_interval_us, double w
   return latest_utime - state_interval_us + std::min(advanced_us, state_interval_us);
 }
 
+int64_t NextFrameDueUtime(bool has_last_due, int64_t last_due_utime, int64_t drawn_utime, int64_t period_utime) {
+  const int64_t anchored = drawn_utime + period_utime;
+  if (!has_last_due) return anchored;
+  const int64_t due = last_due_utime + period_utime;
+  return std::abs(due - anchored) > period_utime ? anchored : due;
+}
+
+bool StateStartsFrame(bool had_drawn, int64_t drawn_utime, int64_t latest_utime, int64_t due_utime,
+                      int64_t state_interval_us) {
+  if (!had_drawn || latest_utime < drawn_utime) return true;
+  return latest_utime > drawn_utime && latest_utime >= due_utime - state_interval_us / 2;
+}
+
 }  // namespace rig::render

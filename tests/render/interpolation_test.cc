@@ -155,6 +155,63 @@ TEST(InterpolateStatesTest, MatchesBodiesByIdWhateverTheirOrder) {
   EXPECT_EQ(out.bodies[1].position_m, Eigen::Vector3d(0, 0, 1));
 }
 
+// The frame cap's pacing over 60 Hz states (16667 us apart), without the clock: which states a
+// renderer at `fps` draws when every frame that should draw state k draws state k + 1 instead
+// when `late(k)` (its process did not get a core in time). Returns the frames drawn.
+int FramesOverStates(double fps, int states, bool (*late)(int)) {
+  constexpr int64_t kInterval_us = 16667;
+  const int64_t period_us = static_cast<int64_t>(std::llround(1e6 / fps));
+  bool has_due = false;
+  int64_t due = 0;
+  int frames = 1;
+  int drawn = 0;  // index of the state drawn last; the first frame draws state 0
+  for (int k = 1; k < states; ++k) {
+    if (k <= drawn) continue;
+    due = NextFrameDueUtime(has_due, due, drawn * kInterval_us, period_us);
+    has_due = true;
+    int next = k;
+    while (next < states && !StateStartsFrame(true, drawn * kInterval_us, next * kInterval_us, due, kInterval_us)) {
+      ++next;
+    }
+    if (next >= states) break;
+    if (late(next) && next + 1 < states) ++next;
+    drawn = next;
+    k = next;
+    ++frames;
+  }
+  return frames;
+}
+
+TEST(FramePacingTest, A30FpsCapOver60HzStatesAveragesThirtyAndMakesUpLateFramesWithin1Frame) {
+  auto never = [](int) { return false; };
+  auto every_seventh = [](int k) { return k % 7 == 0; };
+  // 600 states = 10 s: 300 frames at 30 fps, every other state.
+  EXPECT_NEAR(FramesOverStates(30.0, 601, never), 301, 1);
+  // Late frames are made up: still 300 in 10 s (the pacing counts from the due time, not from
+  // the state a late frame drew); counting from the state drawn would give about 260.
+  EXPECT_NEAR(FramesOverStates(30.0, 601, every_seventh), 301, 1);
+  // The 60 fps default draws every state, late or not.
+  EXPECT_EQ(FramesOverStates(60.0, 601, never), 601);
+  EXPECT_NEAR(FramesOverStates(60.0, 601, every_seventh), 601 - 600 / 7, 2);  // a late frame skips one
+  // 20 fps: every third state.
+  EXPECT_NEAR(FramesOverStates(20.0, 601, never), 201, 1);
+}
+
+TEST(FramePacingTest, FirstStateAJumpBackAndAPauseStartFramesWithoutWaitingForTheDueTime) {
+  EXPECT_TRUE(StateStartsFrame(false, 0, 0, 999999, 16667));             // nothing drawn yet
+  EXPECT_TRUE(StateStartsFrame(true, 5000000, 2000000, 5033333, 16667));  // a backtrack
+  EXPECT_FALSE(StateStartsFrame(true, 5000000, 5000000, 4000000, 16667)); // the same state again
+  EXPECT_FALSE(StateStartsFrame(true, 5000000, 5016667, 5033333, 16667)); // not due: skipped at 30 fps
+  EXPECT_TRUE(StateStartsFrame(true, 5000000, 5033333, 5033333, 16667));
+  // Anchoring: at the start, after a pause (the due time ran ahead of a sim time that stood
+  // still) and after a seek, the next frame is due one period after the state drawn.
+  EXPECT_EQ(NextFrameDueUtime(false, 0, 7000000, 33333), 7033333);
+  EXPECT_EQ(NextFrameDueUtime(true, 7033333, 7033333, 33333), 7066666);  // in step
+  EXPECT_EQ(NextFrameDueUtime(true, 7033333, 7050000, 33333), 7066666);  // a late frame: kept
+  EXPECT_EQ(NextFrameDueUtime(true, 9000000, 7050000, 33333), 7083333);  // ran ahead: anchored
+  EXPECT_EQ(NextFrameDueUtime(true, 1000000, 7050000, 33333), 7083333);  // a seek forward
+}
+
 TEST(LiveRenderTimeTest, OneIntervalBehindAndNeverPastTheNewestState) {
   EXPECT_EQ(LiveRenderTime(1000000, 16667, 0.0, 1.0), 1000000 - 16667);
   EXPECT_EQ(LiveRenderTime(1000000, 16667, 0.008, 1.0), 1000000 - 16667 + 8000);
