@@ -173,7 +173,7 @@ if [[ $full -eq 1 ]]; then
   # shellcheck disable=SC2046
   start instructor_window "$nice_level" "$build_dir/instructor-console/instructor-console" --lcm-url "$url" \
     $(member instructor) window --x 1280 --y 0 --width 640 --height 540 --title "instructor - site overview and controls"
-  # As the launcher's: 30 frames a second, and 5 nicer than the trainees' views.
+  # As the launcher's: 32 frames a second, and 5 nicer than the trainees' views.
   render instructor render-instructor orbit 1280 $((render_nice + ${INSTRUCTOR_RENDER_NICE_GAP:-5})) \
     --max-fps "${INSTRUCTOR_FPS:-32}"
 fi

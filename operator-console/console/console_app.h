@@ -3,8 +3,9 @@
 //
 // Threads: the loop thread (the caller of Run) receives, runs the plan, polls and draws the front
 // end (a frame is drawn on one turn and shown by FrontEnd::Present on a later one, once the GL
-// has finished it: the keys are read meanwhile) and publishes heartbeats; between those it waits inside SafeSubscriber::HandleFor (at most
-// 20 ms, 4 ms with a window: input_poll_s), so handlers run on it. A command thread publishes
+// has finished it: the keys are read meanwhile) and publishes heartbeats; between those it waits
+// inside SafeSubscriber::HandleFor (at most 20 ms, 4 ms with a window: input_poll_s), so
+// handlers run on it. A command thread publishes
 // lcmt_operator_command on "operator_command" every 20 ms (50 Hz, wall time) from the latest
 // input the loop handed over, so that a slow frame (software GL draws a frame in tens of ms)
 // does not slow the command rate, and at once on every change of a button (dead-man, e-stop,

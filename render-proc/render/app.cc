@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -66,8 +67,7 @@ struct Session {
   FreeCamera free_camera;
   CabLook cab_look;  // the operator's head in the cab (look-around keys, mouse)
   RenderStats stats;
-  bool frame_due_set = false;   // WaitForNextFrame's pacing: the sim time the next frame is due
-  int64_t frame_due_utime = 0;  // to show (NextFrameDueUtime)
+  std::optional<int64_t> frame_due_utime;  // WaitForNextFrame: the sim time the next frame is due to show
 };
 
 void SyncScene(Session* s) {
@@ -319,16 +319,13 @@ void WaitForNextFrame(Session* s, Clock::time_point frame_start, double max_fps)
   const StateInterpolator& states = s->feed.states();
   const bool had_drawn = states.has_state();
   const int64_t drawn_utime = states.latest_utime();
-  double factor = s->feed.real_time_factor();  // physics' measured one, as LiveRenderTime takes it
-  if (!std::isfinite(factor) || factor <= 0.0 || factor > 100.0) factor = 1.0;
   if (had_drawn) {
-    s->frame_due_utime =
-        NextFrameDueUtime(s->frame_due_set, s->frame_due_utime, drawn_utime, ToUtime(factor / max_fps));
-    s->frame_due_set = true;
+    const double factor = UsableRealTimeFactor(s->feed.real_time_factor());  // physics' measured one
+    s->frame_due_utime = NextFrameDueUtime(s->frame_due_utime, drawn_utime, ToUtime(factor / max_fps));
   }
   auto due_state = [&] {
-    return states.has_state() && StateStartsFrame(had_drawn, drawn_utime, states.latest_utime(), s->frame_due_utime,
-                                                  states.state_interval_us());
+    return states.has_state() && StateStartsFrame(had_drawn, drawn_utime, states.latest_utime(),
+                                                  s->frame_due_utime.value_or(0), states.state_interval_us());
   };
   std::this_thread::sleep_until(frame_start + period * 3 / 4);
   for (int polls = 0; polls < 100; ++polls) {  // bounded: each poll waits for a packet or the deadline

@@ -226,9 +226,7 @@ int64_t StateInterpolator::state_interval_us() const {
 
 int64_t LiveRenderTime(int64_t latest_utime, int64_t state_interval_us, double wall_since_latest_s,
                        double real_time_factor) {
-  if (!std::isfinite(real_time_factor) || real_time_factor <= 0.0 || real_time_factor > 100.0) {
-    real_time_factor = 1.0;
-  }
+  real_time_factor = UsableRealTimeFactor(real_time_factor);
   if (!std::isfinite(wall_since_latest_s) || wall_since_latest_s < 0.0) {
     wall_since_latest_s = 0.0;
   }
@@ -236,10 +234,15 @@ int64_t LiveRenderTime(int64_t latest_utime, int64_t state_interval_us, double w
   return latest_utime - state_interval_us + std::min(advanced_us, state_interval_us);
 }
 
-int64_t NextFrameDueUtime(bool has_last_due, int64_t last_due_utime, int64_t drawn_utime, int64_t period_utime) {
+double UsableRealTimeFactor(double real_time_factor) {
+  return std::isfinite(real_time_factor) && real_time_factor > 0.0 && real_time_factor <= 100.0 ? real_time_factor
+                                                                                                 : 1.0;
+}
+
+int64_t NextFrameDueUtime(std::optional<int64_t> last_due_utime, int64_t drawn_utime, int64_t period_utime) {
   const int64_t anchored = drawn_utime + period_utime;
-  if (!has_last_due) return anchored;
-  const int64_t due = last_due_utime + period_utime;
+  if (!last_due_utime) return anchored;
+  const int64_t due = *last_due_utime + period_utime;
   return std::abs(due - anchored) > period_utime ? anchored : due;
 }
 

@@ -8,6 +8,7 @@
 
 #include <Eigen/Dense>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -121,13 +122,16 @@ class StateInterpolator {
 // passes the newest state. Microseconds of sim time.
 int64_t LiveRenderTime(int64_t latest_utime, int64_t state_interval_us, double wall_since_latest_s,
                        double real_time_factor);
+// The real-time factor a renderer paces itself by: the session's, or 1 where that is not finite,
+// not positive or over 100 (no time scale goes so far).
+double UsableRealTimeFactor(double real_time_factor);
 
 // Live frame pacing (render-proc's frame cap, app.cc WaitForNextFrame), sim microseconds.
 // The sim time the next frame is due to show: one frame period after the last frame's due time,
 // so that a frame that came late (it drew a later state than due) is made up by the next one and
 // the frame rate averages the cap; anchored one period after the state just drawn at the start
-// (!has_last_due) and whenever the due time is more than a period off that (a pause, a seek).
-int64_t NextFrameDueUtime(bool has_last_due, int64_t last_due_utime, int64_t drawn_utime, int64_t period_utime);
+// (no last due time) and whenever the due time is more than a period off that (a pause, a seek).
+int64_t NextFrameDueUtime(std::optional<int64_t> last_due_utime, int64_t drawn_utime, int64_t period_utime);
 // Whether the newest state starts the next frame: any state when none was drawn yet
 // (!had_drawn), one that goes back (a backtrack, a replay's seek), and a newer one from half a
 // state interval before the due time on.

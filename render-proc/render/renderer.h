@@ -42,10 +42,10 @@ struct RendererSettings {
   float ibeam_above_px = 5.0f;
   // Chunks whose thickest section would cover fewer pixels than this on screen are drawn as one
   // line per member, as wide as that section looks at the chunk's centre (rounded, at least
-  // 1 px: SteelLineWidthPx; every member of a chunk gets the chunk's thickest section). A box that thin shows one or two faces a few pixels across,
-  // and llvmpipe pays per triangle and per tile touched, not per pixel, for such slivers: a
-  // box's six visible triangles run the member's length, a wide line is one quad. 0 = never
-  // (boxes to the horizon).
+  // 1 px: SteelLineWidthPx; every member of a chunk gets the chunk's thickest section). A box
+  // that thin shows one or two faces a few pixels across, and llvmpipe pays per triangle and per
+  // tile touched, not per pixel, for such slivers: a box's six visible triangles run the member's
+  // length, a wide line is one quad. 0 = never (boxes to the horizon).
   float line_below_px = 5.0f;
   // Distance fog toward the horizon colour; it reaches 1 before the far plane, so the ground
   // (which reaches the horizon) fades into the sky without a seam.

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 namespace rig::render {
 namespace {
@@ -161,16 +162,14 @@ TEST(InterpolateStatesTest, MatchesBodiesByIdWhateverTheirOrder) {
 int FramesOverStates(double fps, int states, bool (*late)(int)) {
   constexpr int64_t kInterval_us = 16667;
   const int64_t period_us = static_cast<int64_t>(std::llround(1e6 / fps));
-  bool has_due = false;
-  int64_t due = 0;
+  std::optional<int64_t> due;
   int frames = 1;
   int drawn = 0;  // index of the state drawn last; the first frame draws state 0
   for (int k = 1; k < states; ++k) {
     if (k <= drawn) continue;
-    due = NextFrameDueUtime(has_due, due, drawn * kInterval_us, period_us);
-    has_due = true;
+    due = NextFrameDueUtime(due, drawn * kInterval_us, period_us);
     int next = k;
-    while (next < states && !StateStartsFrame(true, drawn * kInterval_us, next * kInterval_us, due, kInterval_us)) {
+    while (next < states && !StateStartsFrame(true, drawn * kInterval_us, next * kInterval_us, *due, kInterval_us)) {
       ++next;
     }
     if (next >= states) break;
@@ -205,11 +204,11 @@ TEST(FramePacingTest, FirstStateAJumpBackAndAPauseStartFramesWithoutWaitingForTh
   EXPECT_TRUE(StateStartsFrame(true, 5000000, 5033333, 5033333, 16667));
   // Anchoring: at the start, after a pause (the due time ran ahead of a sim time that stood
   // still) and after a seek, the next frame is due one period after the state drawn.
-  EXPECT_EQ(NextFrameDueUtime(false, 0, 7000000, 33333), 7033333);
-  EXPECT_EQ(NextFrameDueUtime(true, 7033333, 7033333, 33333), 7066666);  // in step
-  EXPECT_EQ(NextFrameDueUtime(true, 7033333, 7050000, 33333), 7066666);  // a late frame: kept
-  EXPECT_EQ(NextFrameDueUtime(true, 9000000, 7050000, 33333), 7083333);  // ran ahead: anchored
-  EXPECT_EQ(NextFrameDueUtime(true, 1000000, 7050000, 33333), 7083333);  // a seek forward
+  EXPECT_EQ(NextFrameDueUtime(std::nullopt, 7000000, 33333), 7033333);
+  EXPECT_EQ(NextFrameDueUtime(7033333, 7033333, 33333), 7066666);  // in step
+  EXPECT_EQ(NextFrameDueUtime(7033333, 7050000, 33333), 7066666);  // a late frame: kept
+  EXPECT_EQ(NextFrameDueUtime(9000000, 7050000, 33333), 7083333);  // ran ahead: anchored
+  EXPECT_EQ(NextFrameDueUtime(1000000, 7050000, 33333), 7083333);  // a seek forward
 }
 
 TEST(LiveRenderTimeTest, OneIntervalBehindAndNeverPastTheNewestState) {
